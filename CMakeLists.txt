@@ -1,0 +1,32 @@
+cmake_minimum_required(VERSION 3.25)
+project(celkit VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(CELKIT_BUILD_TESTS "Build the GoogleTest suite (ctest)" ON)
+option(CELKIT_BUILD_BENCH "Build the Google Benchmark targets in bench/" ON)
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(CelkitDependencies)
+include(CelkitModule)
+
+# Where `celkit demo` and the tests find data/ unless told otherwise.
+set(CELKIT_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
+
+add_subdirectory(core)
+add_subdirectory(segment)
+add_subdirectory(pipeline)
+add_subdirectory(cli)
+
+if(CELKIT_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(CELKIT_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,85 @@
+// celkit demo [-o OUTDIR] [--data DIR]: the main job on the demo data, end to end.
+#include <cstdio>
+#include <memory>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <celkit/core/error.h>
+#include <celkit/core/frame_sequence.h>
+#include <celkit/core/json_io.h>
+#include <celkit/pipeline/build_library.h>
+#include <celkit/pipeline/evaluate_segmentation.h>
+#include <celkit/segment/train_model.h>
+
+#include "commands.h"
+#include "progress_bar.h"
+
+namespace celkit::cli {
+namespace fs = std::filesystem;
+namespace {
+
+struct DemoArguments {
+  std::string output = "celkit-demo";
+  std::string data;
+  int jobs = 0;
+};
+
+// Character library of the kid sequence: train on the scribbles of frames 0, 30, 60; segment
+// all 61 frames; score against the true masks.
+nlohmann::json character_library_demo(const fs::path& data, const fs::path& out, int jobs) {
+  const fs::path kid = data / "kid" / "scanned";
+  if (!fs::is_directory(kid)) throw InputError(kid.string() + ": demo data not found (pass --data DIR)");
+  std::vector<segment::TrainingFrame> training;
+  for (const char* n : {"0000", "0030", "0060"})
+    training.push_back({kid / "frames" / ("frame_" + std::string(n) + ".jpg"),
+                        kid / "scribbles" / ("frame_" + std::string(n) + ".png")});
+  std::printf("[1/3] training the SVM colour model on scribbles of frames 0, 30, 60\n");
+  const segment::SegmentationModel model = segment::train_model(training);
+  segment::save_model(out / "kid_model.json", model);
+  std::printf("      C = 2^%g, gamma = 2^%g, CV accuracy %.4f, %d support vectors\n", std::log2(model.svm.c),
+              std::log2(model.svm.gamma), model.svm.cv_accuracy, model.svm.support_vectors);
+
+  std::printf("[2/3] building the character library of %s\n", (kid / "frames").c_str());
+  pipeline::LibraryBuildOptions options;
+  options.model = out / "kid_model.json";
+  options.output = out / "kid_library";
+  options.frames = list_frames(kid / "frames");
+  options.jobs = jobs;
+  options.force = true;
+  options.progress = terminal_progress("      library");
+  const pipeline::LibraryBuildSummary s = pipeline::build_library(options);
+  std::printf("      %zu frames in %.2f s (%.1f frames/s), %zu flagged for a look\n", s.frames, s.seconds,
+              s.frames / s.seconds, s.flagged);
+
+  std::printf("[3/3] scoring the masks against the true masks\n");
+  const pipeline::SegmentationScores scores = pipeline::evaluate_segmentation(options.output, kid / "truth", 0.95);
+  write_json(out / "kid_eval.json", pipeline::to_json(scores));
+  std::printf("      mean IoU %.4f, min IoU %.4f (%s)\n", scores.mean_iou, scores.min_iou, scores.min_frame.c_str());
+  return {{{"path", "kid_model.json"}, {"kind", "model"}},
+          {{"path", "kid_library/manifest.json"}, {"kind", "library"}},
+          {{"path", "kid_library/contact_sheet.png"}, {"kind", "preview"}},
+          {{"path", "kid_eval.json"}, {"kind", "evaluation"}}};
+}
+
+void run_demo(const DemoArguments& a) {
+  const fs::path out = a.output;
+  nlohmann::json outputs = character_library_demo(a.data, out, a.jobs);
+  write_json(out / "manifest.json", {{"format", "celkit-demo"}, {"outputs", outputs}});
+  std::printf("done. Look at %s (frame | mask overlay | cutout); everything is listed in %s\n",
+              (out / "kid_library" / "contact_sheet.png").c_str(), (out / "manifest.json").c_str());
+}
+
+}  // namespace
+
+void add_demo_command(CLI::App& app, const std::string& default_data_dir) {
+  CLI::App* demo = app.add_subcommand("demo", "Run celkit's jobs on the demo data in data/ and write what to look at");
+  auto args = std::make_shared<DemoArguments>();
+  args->data = default_data_dir;
+  demo->add_option("-o,--output", args->output, "Output folder")->capture_default_str();
+  demo->add_option("--data", args->data, "The demo data folder (the repository's data/)")->capture_default_str();
+  demo->add_option("-j,--jobs", args->jobs, "Frames in parallel (0 = all cores)")->check(CLI::NonNegativeNumber);
+  demo->callback([args] { run_demo(*args); });
+}
+
+}  // namespace celkit::cli

@@ -1,0 +1,14 @@
+# Every dependency comes from a Debian 12 package (see scripts/setup.sh and README.md).
+find_package(Threads REQUIRED)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc video)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(OpenImageIO CONFIG REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+
+# libsvm ships neither a CMake config nor a pkg-config file.
+find_path(LIBSVM_INCLUDE_DIR libsvm/svm.h REQUIRED)
+find_library(LIBSVM_LIBRARY NAMES svm REQUIRED)
+add_library(celkit_libsvm INTERFACE)
+target_include_directories(celkit_libsvm SYSTEM INTERFACE "${LIBSVM_INCLUDE_DIR}")
+target_link_libraries(celkit_libsvm INTERFACE "${LIBSVM_LIBRARY}")

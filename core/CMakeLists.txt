@@ -1,0 +1,4 @@
+celkit_module(NAME core
+  SOURCES src/image_io.cpp src/atomic_write.cpp src/json_io.cpp src/frame_sequence.cpp src/mask_metrics.cpp
+  PUBLIC_DEPS opencv_core nlohmann_json::nlohmann_json
+  PRIVATE_DEPS OpenImageIO::OpenImageIO)

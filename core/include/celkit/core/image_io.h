@@ -1,0 +1,28 @@
+#pragma once
+// Image files in and out through OpenImageIO: every format it reads (PNG, TIFF, JPEG, EXR, DPX...).
+//
+// Conventions, everywhere in celkit:
+//  - an image is a cv::Mat whose channels are in file order: grey, grey+alpha, RGB or RGBA
+//    (not OpenCV's BGR);
+//  - the sample depth is kept: 8-bit files give CV_8U, 16-bit files CV_16U, anything else
+//    (half, float, 32-bit) CV_32F with 1.0 = white;
+//  - alpha is straight (unassociated) on read and on write, whatever the file format's habit.
+#include <filesystem>
+
+#include <opencv2/core/mat.hpp>
+
+namespace celkit {
+
+// Reads the first subimage. More than four channels: the first four are kept.
+// Throws InputError naming the file if it is missing or cannot be decoded.
+cv::Mat read_image(const std::filesystem::path& path);
+
+// Writes an image atomically (temporary name, then rename); the format follows the extension.
+// Accepts CV_8U, CV_16U and CV_32F with 1 to 4 channels; 4 channels are written as RGBA with
+// straight alpha. Throws InputError if the extension is unknown or the write fails.
+void write_image(const std::filesystem::path& path, const cv::Mat& image);
+
+// The value of full intensity for a celkit image depth: 255, 65535 or 1.0.
+double full_scale(int depth);
+
+}  // namespace celkit

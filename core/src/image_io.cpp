@@ -1,0 +1,85 @@
+#include <celkit/core/image_io.h>
+
+#include <algorithm>
+
+#include <OpenImageIO/imageio.h>
+
+#include <celkit/core/atomic_write.h>
+#include <celkit/core/error.h>
+
+namespace celkit {
+namespace {
+
+// The celkit depth and the OIIO sample type of a file's native format.
+std::pair<int, OIIO::TypeDesc> depth_for(const OIIO::TypeDesc& format) {
+  if (format == OIIO::TypeDesc::UINT8 || format == OIIO::TypeDesc::INT8)
+    return {CV_8U, OIIO::TypeDesc::UINT8};
+  if (format == OIIO::TypeDesc::UINT16 || format == OIIO::TypeDesc::INT16)
+    return {CV_16U, OIIO::TypeDesc::UINT16};
+  return {CV_32F, OIIO::TypeDesc::FLOAT};
+}
+
+OIIO::TypeDesc type_for(int depth) {
+  switch (depth) {
+    case CV_8U: return OIIO::TypeDesc::UINT8;
+    case CV_16U: return OIIO::TypeDesc::UINT16;
+    case CV_32F: return OIIO::TypeDesc::FLOAT;
+    default: return OIIO::TypeDesc::UNKNOWN;
+  }
+}
+
+std::string oiio_message(const std::string& fallback) {
+  std::string message = OIIO::geterror();
+  message.erase(std::remove(message.begin(), message.end(), '\n'), message.end());
+  return message.empty() ? fallback : message;
+}
+
+}  // namespace
+
+double full_scale(int depth) {
+  switch (depth) {
+    case CV_8U: return 255.0;
+    case CV_16U: return 65535.0;
+    default: return 1.0;
+  }
+}
+
+cv::Mat read_image(const std::filesystem::path& path) {
+  if (!std::filesystem::is_regular_file(path)) throw InputError(path.string() + ": no such file");
+  OIIO::ImageSpec config;
+  config.attribute("oiio:UnassociatedAlpha", 1);
+  auto input = OIIO::ImageInput::open(path.string(), &config);
+  if (!input) throw InputError(path.string() + ": cannot read image: " + oiio_message("unknown format"));
+  const OIIO::ImageSpec& spec = input->spec();
+  if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
+    throw InputError(path.string() + ": image has no pixels");
+  const int channels = std::min(spec.nchannels, 4);
+  const auto [depth, type] = depth_for(spec.format);
+  cv::Mat image(spec.height, spec.width, CV_MAKETYPE(depth, channels));
+  if (!input->read_image(0, 0, 0, channels, type, image.data)) {
+    const std::string message = input->geterror();
+    throw InputError(path.string() + ": cannot decode image: " +
+                     (message.empty() ? "truncated or corrupt" : message.substr(0, message.find('\n'))));
+  }
+  input->close();
+  return image;
+}
+
+void write_image(const std::filesystem::path& path, const cv::Mat& image) {
+  const OIIO::TypeDesc type = type_for(image.depth());
+  if (image.empty() || type == OIIO::TypeDesc::UNKNOWN || image.channels() > 4)
+    throw InputError(path.string() + ": cannot write an image of this type");
+  const cv::Mat pixels = image.isContinuous() ? image : image.clone();
+  write_atomically(path, [&](const std::filesystem::path& tmp) {
+    auto output = OIIO::ImageOutput::create(tmp.string());
+    if (!output) throw InputError(path.string() + ": no image format for this extension");
+    OIIO::ImageSpec spec(pixels.cols, pixels.rows, pixels.channels(), type);
+    spec.attribute("oiio:UnassociatedAlpha", 1);
+    if (!output->open(tmp.string(), spec) || !output->write_image(type, pixels.data) || !output->close()) {
+      const std::string message = output->geterror();
+      throw InputError(path.string() + ": cannot write image: " + message.substr(0, message.find('\n')));
+    }
+  });
+}
+
+}  // namespace celkit

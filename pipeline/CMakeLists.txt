@@ -1,0 +1,4 @@
+celkit_module(NAME pipeline
+  SOURCES src/preview.cpp src/library_manifest.cpp src/build_library.cpp src/evaluate_segmentation.cpp
+  PUBLIC_DEPS celkit::core celkit::segment
+  PRIVATE_DEPS opencv_imgproc nlohmann_json::nlohmann_json Threads::Threads)

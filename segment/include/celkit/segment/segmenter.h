@@ -1,0 +1,44 @@
+#pragma once
+// Applying a segmentation model to frames (de Juan & Bodenheimer Sec. 3): "the output of
+// classification are the predicted labels for each pixel, which become the resulting binary
+// segmentation mask". One-shot segment() and a Segmenter that builds its decision table once.
+#include <memory>
+
+#include <opencv2/core/mat.hpp>
+
+#include <celkit/segment/decision_table.h>
+#include <celkit/segment/segmentation_model.h>
+#include <celkit/segment/svm_classifier.h>
+
+namespace celkit::segment {
+
+enum class Classification {
+  Tabulated,  // RGB: the exact decision table; RGB+flow: the decision function per pixel
+  Libsvm,     // libsvm's svm_predict per pixel (the paper's method; for checking)
+};
+
+class Segmenter {
+ public:
+  // Throws InputError if the model's libsvm text does not fit its feature set.
+  explicit Segmenter(SegmentationModel model, Classification method = Classification::Tabulated);
+  Segmenter(const Segmenter&) = delete;
+  Segmenter& operator=(const Segmenter&) = delete;
+
+  const SegmentationModel& model() const { return model_; }
+  bool needs_flow() const { return model_.features == FeatureSet::RgbFlow; }
+  const DecisionTable* table() const { return table_.get(); }
+
+  // Per-pixel classification of a frame (any celkit image; grey replicated, alpha ignored).
+  // `flow` is the flow magnitude map (flow_magnitude(), CV_32F, the frame's size), required by
+  // RGB+flow models and ignored otherwise. Returns CV_8U, 255 = character.
+  // Throws InputError if the flow is missing or of another size.
+  cv::Mat classify(const cv::Mat& frame, const cv::Mat& flow = {}) const;
+
+ private:
+  SegmentationModel model_;
+  SvmClassifier classifier_;
+  std::unique_ptr<DecisionTable> table_;  // RGB models with the tabulated method
+  Classification method_;
+};
+
+}  // namespace celkit::segment

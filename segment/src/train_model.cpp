@@ -1,0 +1,63 @@
+#include <celkit/segment/train_model.h>
+
+#include <optional>
+
+#include <celkit/core/error.h>
+#include <celkit/core/frame_sequence.h>
+#include <celkit/core/image_io.h>
+#include <celkit/segment/labels.h>
+
+namespace celkit::segment {
+namespace fs = std::filesystem;
+namespace {
+
+cv::Mat frame_flow(const fs::path& frame_path, const cv::Mat& frame) {
+  const AdjacentFrames adjacent = adjacent_frames(frame_path);
+  std::optional<cv::Mat> previous, next;
+  if (adjacent.previous) previous = read_image(*adjacent.previous);
+  if (adjacent.next) next = read_image(*adjacent.next);
+  if (!previous && !next)
+    throw InputError(frame_path.string() + ": rgb+flow needs the adjacent frames of its sequence in its folder");
+  try {
+    return flow_magnitude(previous ? &*previous : nullptr, frame, next ? &*next : nullptr);
+  } catch (const InputError& e) {
+    throw InputError(frame_path.string() + ": " + e.what());
+  }
+}
+
+}  // namespace
+
+SegmentationModel train_model(const std::vector<TrainingFrame>& frames, const TrainOptions& options) {
+  if (frames.empty()) throw InputError("training needs at least one labelled frame");
+  SegmentationModel model;
+  model.features = options.features;
+  model.flow_scale = options.flow_scale;
+  TrainingSamples samples;
+  samples.dimensions = feature_count(options.features);
+  std::optional<cv::Size> size;
+  for (const TrainingFrame& entry : frames) {
+    const fs::path frame_path = entry.frame.empty() ? read_labels(entry.labels).frame : entry.frame;
+    if (frame_path.empty()) throw InputError(entry.labels.string() + ": no frame given for these labels");
+    const cv::Mat frame = read_image(frame_path);
+    if (size && *size != frame.size())
+      throw InputError(frame_path.string() + ": reference frames differ in size");
+    size = frame.size();
+    const FrameLabels labels = read_labels(entry.labels, frame.size());  // checks size and points
+    const cv::Mat rgb = to_rgb(frame);
+    const cv::Mat flow = options.features == FeatureSet::RgbFlow ? frame_flow(frame_path, frame) : cv::Mat();
+    for (const auto& [points, label] : {std::pair{&labels.character, +1}, std::pair{&labels.background, -1}}) {
+      for (const cv::Point& p : *points) {
+        const auto f = rgb_feature(rgb, p.x, p.y);
+        samples.x.insert(samples.x.end(), f.begin(), f.end());
+        if (!flow.empty()) samples.x.push_back(flow.at<float>(p) / options.flow_scale);
+        samples.y.push_back(label);
+      }
+      (label > 0 ? model.labelled_character : model.labelled_background) += static_cast<int>(points->size());
+    }
+    model.training_frames.push_back(frame_path.string());
+  }
+  model.svm = train_svm(samples, options.grid);
+  return model;
+}
+
+}  // namespace celkit::segment
