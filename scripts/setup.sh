@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# Installs celkit's Debian 12 packages (if any is missing), then configures and builds celkit
+# in build/ (Release, with tests and benchmarks). Run as root on a fresh machine; safe to rerun.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+packages=(
+  cmake g++ ninja-build pkg-config
+  libopencv-dev libsvm-dev libeigen3-dev libopenimageio-dev openimageio-tools
+  libtbb-dev libboost-iostreams-dev libopenvdb-dev libcgal-dev
+  libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "setup: installing ${missing[*]}"
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq
+  apt-get install -y --no-install-recommends "${missing[@]}"
+fi
+
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DCELKIT_BUILD_TESTS=ON -DCELKIT_BUILD_BENCH=ON
+cmake --build build -j"$(nproc)"

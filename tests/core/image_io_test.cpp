@@ -1,0 +1,57 @@
+#include <celkit/core/error.h>
+#include <celkit/core/image_io.h>
+
+#include <fstream>
+
+#include <gtest/gtest.h>
+#include <opencv2/core.hpp>
+
+#include "support/test_support.h"
+
+namespace celkit {
+namespace {
+
+TEST(ImageIo, RgbaPngKeepsStraightAlpha) {
+  const auto dir = test::scratch_dir("png");
+  cv::Mat rgba(4, 5, CV_8UC4, cv::Scalar(200, 100, 50, 128));
+  rgba.at<cv::Vec4b>(0, 0) = {10, 20, 30, 0};  // colour under zero alpha survives too
+  write_image(dir / "a.png", rgba);
+  const cv::Mat back = read_image(dir / "a.png");
+  ASSERT_EQ(back.type(), CV_8UC4);
+  EXPECT_EQ(cv::norm(back, rgba, cv::NORM_INF), 0.0);
+}
+
+TEST(ImageIo, SixteenBitIsKept) {
+  const auto dir = test::scratch_dir("png16");
+  cv::Mat rgb(3, 3, CV_16UC3);
+  cv::randu(rgb, 0, 65535);
+  write_image(dir / "a.png", rgb);
+  const cv::Mat back = read_image(dir / "a.png");
+  ASSERT_EQ(back.type(), CV_16UC3);
+  EXPECT_EQ(cv::norm(back, rgb, cv::NORM_INF), 0.0);
+}
+
+TEST(ImageIo, FloatExrIsKept) {
+  const auto dir = test::scratch_dir("exr");
+  cv::Mat rgba(3, 3, CV_32FC4, cv::Scalar(0.25f, 0.5f, 1.5f, 0.75f));
+  write_image(dir / "a.exr", rgba);
+  const cv::Mat back = read_image(dir / "a.exr");
+  ASSERT_EQ(back.depth(), CV_32F);
+  ASSERT_EQ(back.channels(), 4);
+  EXPECT_LT(cv::norm(back, rgba, cv::NORM_INF), 1e-3);  // EXR stores half floats by default
+}
+
+TEST(ImageIo, MissingAndCorruptFilesNameTheFile) {
+  const auto dir = test::scratch_dir("bad");
+  try {
+    read_image(dir / "missing.png");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("missing.png"), std::string::npos);
+  }
+  std::ofstream(dir / "corrupt.png") << "not a png at all";
+  EXPECT_THROW(read_image(dir / "corrupt.png"), InputError);
+}
+
+}  // namespace
+}  // namespace celkit

@@ -1,0 +1,22 @@
+#pragma once
+// Shared by the tests: where data/ is, fresh scratch folders, running the celkit binary.
+#include <filesystem>
+#include <string>
+
+namespace celkit::test {
+
+// The repository's data/ folder.
+inline std::filesystem::path data_dir() { return CELKIT_TEST_DATA_DIR; }
+
+// A new empty folder under the system temp folder, unique to this test and process.
+std::filesystem::path scratch_dir(const std::string& name);
+
+struct CommandResult {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr together
+};
+
+// Runs `celkit <arguments>` through the shell and captures its output.
+CommandResult run_celkit(const std::string& arguments);
+
+}  // namespace celkit::test
