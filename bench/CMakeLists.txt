@@ -1,1 +1,7 @@
-
+# Benchmarks (Google Benchmark), never part of ctest. Each compares against the method it
+# replaces in the same run and prints the ratio. Run: build/bench/bench_segment
+find_package(benchmark CONFIG REQUIRED)
+add_executable(bench_segment bench_segment.cpp)
+target_link_libraries(bench_segment PRIVATE celkit::pipeline celkit::segment celkit::core benchmark::benchmark
+                      opencv_imgproc Threads::Threads)
+target_compile_definitions(bench_segment PRIVATE CELKIT_DATA_DIR="${CELKIT_DATA_DIR}")

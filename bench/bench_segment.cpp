@@ -1,0 +1,154 @@
+// Segmentation speed (issue: "Apply >= 500x faster than direct libsvm ... <= 5 ms per 720x480
+// frame; training with grid search <= 10 s for about 200 samples").
+//  - apply: the decision table against libsvm's svm_predict per pixel (the paper's method) on the
+//    same 720x480 frame, with the agreement of their labels;
+//  - table build, once per model;
+//  - training with grid search, ~200 and 2000 samples;
+//  - library build of the 61 kid frames on 2 cores, decode and write included.
+// Medians of repeated runs; the machine is shared, so ratios matter more than absolutes.
+#include <celkit/core/frame_sequence.h>
+#include <celkit/core/image_io.h>
+#include <celkit/pipeline/build_library.h>
+#include <celkit/segment/features.h>
+#include <celkit/segment/segmenter.h>
+#include <celkit/segment/train_model.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <unistd.h>
+
+#include <benchmark/benchmark.h>
+#include <opencv2/imgproc.hpp>
+
+namespace {
+namespace fs = std::filesystem;
+using namespace celkit;
+
+const fs::path kKid = fs::path(CELKIT_DATA_DIR) / "kid" / "scanned";
+
+std::vector<segment::TrainingFrame> kid_training() {
+  std::vector<segment::TrainingFrame> t;
+  for (const char* n : {"0000", "0030", "0060"})
+    t.push_back({kKid / "frames" / ("frame_" + std::string(n) + ".jpg"), kKid / "scribbles" / ("frame_" + std::string(n) + ".png")});
+  return t;
+}
+
+const segment::SegmentationModel& kid_model() {
+  static const segment::SegmentationModel model = segment::train_model(kid_training());
+  return model;
+}
+
+// A soft-margin model (C fixed at 2^-3, gamma by CV) on the paper's ~200 samples: most samples
+// become support vectors, as in models with overlapping colours. libsvm's cost grows with the
+// support-vector count; the table's does not.
+const segment::SegmentationModel& soft_model() {
+  static const segment::SegmentationModel model = [] {
+    segment::TrainOptions options;
+    options.grid.max_samples_per_class = 100;
+    options.grid.log2_c_min = options.grid.log2_c_max = -3;
+    return segment::train_model(kid_training(), options);
+  }();
+  return model;
+}
+
+const segment::SegmentationModel& model_for(int which) { return which == 0 ? kid_model() : soft_model(); }
+
+const cv::Mat& frame_720x480() {
+  static const cv::Mat frame = [] {
+    cv::Mat f;
+    cv::resize(segment::to_rgb(read_image(kKid / "frames" / "frame_0045.jpg")), f, cv::Size(720, 480), 0, 0, cv::INTER_AREA);
+    return f;
+  }();
+  return frame;
+}
+
+void BM_ApplyTable(benchmark::State& state) {
+  const segment::Segmenter segmenter(model_for(static_cast<int>(state.range(0))));
+  for (auto _ : state) benchmark::DoNotOptimize(segmenter.classify(frame_720x480()));
+}
+
+void BM_ApplyLibsvm(benchmark::State& state) {
+  const segment::Segmenter segmenter(model_for(static_cast<int>(state.range(0))), segment::Classification::Libsvm);
+  for (auto _ : state) benchmark::DoNotOptimize(segmenter.classify(frame_720x480()));
+}
+
+void BM_TableBuild(benchmark::State& state) {
+  const segment::SvmClassifier classifier(kid_model().svm.libsvm_model, 3);
+  for (auto _ : state) benchmark::DoNotOptimize(segment::DecisionTable(classifier));
+}
+
+void BM_TrainGridSearch(benchmark::State& state) {
+  segment::TrainOptions options;
+  options.grid.max_samples_per_class = static_cast<std::size_t>(state.range(0));
+  for (auto _ : state) benchmark::DoNotOptimize(segment::train_model(kid_training(), options));
+}
+
+void BM_LibraryBuild2Cores(benchmark::State& state) {
+  const fs::path out = fs::temp_directory_path() / ("celkit-bench-library-" + std::to_string(::getpid()));
+  const fs::path model = out.string() + "-model.json";
+  segment::save_model(model, kid_model());
+  pipeline::LibraryBuildOptions options;
+  options.model = model;
+  options.output = out;
+  options.frames = list_frames(kKid / "frames");
+  options.jobs = 2;
+  options.force = true;
+  for (auto _ : state) benchmark::DoNotOptimize(pipeline::build_library(options));
+  fs::remove_all(out);
+  fs::remove(model);
+}
+
+BENCHMARK(BM_ApplyTable)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Repetitions(7)->ReportAggregatesOnly(true);
+BENCHMARK(BM_ApplyLibsvm)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Repetitions(3)->Iterations(2)->ReportAggregatesOnly(true);
+BENCHMARK(BM_TableBuild)->Unit(benchmark::kMillisecond)->Repetitions(3)->ReportAggregatesOnly(true);
+BENCHMARK(BM_TrainGridSearch)->Arg(100)->Arg(1000)->Unit(benchmark::kMillisecond)->Repetitions(3)->Iterations(1)->ReportAggregatesOnly(true);
+BENCHMARK(BM_LibraryBuild2Cores)->Unit(benchmark::kMillisecond)->Repetitions(3)->Iterations(1)->ReportAggregatesOnly(true);
+
+// Console output plus a record of each benchmark's median, for the ratios printed at the end.
+class MedianReporter : public benchmark::ConsoleReporter {
+ public:
+  std::map<std::string, double> median_ms;
+  void ReportRuns(const std::vector<Run>& runs) override {
+    for (const Run& run : runs)
+      if (run.aggregate_name == "median")
+        median_ms[run.run_name.function_name + (run.run_name.args.empty() ? "" : "/" + run.run_name.args)] =
+            run.GetAdjustedRealTime() * benchmark::GetTimeUnitMultiplier(benchmark::kMillisecond) /
+            benchmark::GetTimeUnitMultiplier(run.time_unit);
+    ConsoleReporter::ReportRuns(runs);
+  }
+};
+
+double label_agreement(const segment::SegmentationModel& model) {
+  const segment::Segmenter table(model), libsvm(model, segment::Classification::Libsvm);
+  const cv::Mat a = table.classify(frame_720x480()), b = libsvm.classify(frame_720x480());
+  return 1.0 - static_cast<double>(cv::countNonZero(a != b)) / a.total();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  MedianReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  auto& m = reporter.median_ms;
+  std::printf("\n");
+  for (int which : {0, 1}) {
+    const std::string arg = "/" + std::to_string(which);
+    const segment::SegmentationModel& model = model_for(which);
+    if (m.count("BM_ApplyTable" + arg) && m.count("BM_ApplyLibsvm" + arg))
+      std::printf("apply 720x480, %s model (%d SVs, C = %g, gamma = %g): table %.3f ms, libsvm %.1f ms per frame -> "
+                  "%.0fx; labels agree on %.4f %% of pixels\n",
+                  which == 0 ? "grid-searched" : "soft-margin", model.svm.support_vectors, model.svm.c, model.svm.gamma,
+                  m["BM_ApplyTable" + arg], m["BM_ApplyLibsvm" + arg], m["BM_ApplyLibsvm" + arg] / m["BM_ApplyTable" + arg],
+                  100 * label_agreement(model));
+  }
+  if (m.count("BM_TrainGridSearch/100"))
+    std::printf("training with grid search: %.0f ms for 200 samples, %.0f ms for 2000 samples\n",
+                m["BM_TrainGridSearch/100"], m["BM_TrainGridSearch/1000"]);
+  if (m.count("BM_LibraryBuild2Cores"))
+    std::printf("library build, 61 frames of 576x1008 on 2 jobs: %.0f ms = %.1f frames/s\n", m["BM_LibraryBuild2Cores"],
+                61000.0 / m["BM_LibraryBuild2Cores"]);
+  benchmark::Shutdown();
+  return 0;
+}
