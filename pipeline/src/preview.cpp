@@ -64,7 +64,7 @@ cv::Mat mask_overlay(const cv::Mat& frame, const cv::Mat& mask) {
   darker.copyTo(shown, mask == 0);
   std::vector<std::vector<cv::Point>> outlines;
   cv::findContours(mask.clone(), outlines, cv::RETR_LIST, cv::CHAIN_APPROX_NONE);
-  const int thickness = std::max(1, frame.cols / 300);
+  const int thickness = std::max(2, frame.cols / 150);  // still visible in a thumbnail
   cv::drawContours(shown, outlines, -1, kGreen, thickness, cv::LINE_8);
   return shown;
 }

@@ -1,5 +1,5 @@
 // The kid's scanned sequence (data/kid/scanned): train on the scribbles of frames 0, 30 and 60,
-// segment all 61 frames, score against the true masks. Measured: mean IoU 0.981, min 0.975
+// segment all 61 frames, score against the true masks. Measured: mean IoU 0.9811, min 0.9748
 // (frame 17) for rgb; the losses are the blurred one-pixel outline ring and the gap between arm
 // and body, which hole filling closes as the paper's automatic flood fill does.
 #include <celkit/core/frame_sequence.h>
