@@ -7,6 +7,7 @@
 
 #include <celkit/core/error.h>
 #include <celkit/core/image_io.h>
+#include <celkit/segment/features.h>
 
 namespace celkit::segment {
 namespace {
@@ -136,8 +137,7 @@ void DecisionTable::classify_rows(const cv::Mat& rgb, cv::Mat& mask) const {
       if constexpr (std::is_same_v<T, std::uint8_t>) {
         out[x] = is_character(p[0], p[1], p[2]) ? 255 : 0;
       } else {
-        const double f[3] = {std::clamp(p[0] / full, 0.0, 1.0), std::clamp(p[1] / full, 0.0, 1.0),
-                             std::clamp(p[2] / full, 0.0, 1.0)};
+        const double f[3] = {unit_feature(p[0], full), unit_feature(p[1], full), unit_feature(p[2], full)};
         const Cell cell = cell_class(cell_of_unit(f[0]), cell_of_unit(f[1]), cell_of_unit(f[2]));
         const bool character = cell == kBoundary ? classifier_->is_character(f) : cell == kCharacter;
         out[x] = character ? 255 : 0;

@@ -52,7 +52,7 @@ std::array<double, 3> rgb_feature(const cv::Mat& rgb, int x, int y) {
       case CV_16U: v = rgb.ptr<std::uint16_t>(y)[3 * x + c]; break;
       default: v = rgb.ptr<float>(y)[3 * x + c]; break;
     }
-    f[c] = std::clamp(v / full, 0.0, 1.0);
+    f[c] = unit_feature(v, full);
   }
   return f;
 }

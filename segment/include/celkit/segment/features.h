@@ -2,6 +2,7 @@
 // The per-pixel features of de Juan & Bodenheimer Sec. 3: colour alone, "RGB values ...
 // in the range of [0,1]", or colour with the optical-flow vector magnitude "computed using a
 // standard algorithm [LK81] from the temporally adjacent frames".
+#include <algorithm>
 #include <array>
 #include <string>
 
@@ -25,9 +26,12 @@ cv::Mat to_rgb(const cv::Mat& image);
 // Luminance (Rec. 601 weights) of a celkit image as CV_32F in [0,1].
 cv::Mat luminance(const cv::Mat& image);
 
+// One channel sample as a feature: its value over the depth's full scale, clamped to [0,1].
+inline double unit_feature(double sample, double full_scale) { return std::clamp(sample / full_scale, 0.0, 1.0); }
+
 // Feature vector of one pixel of an RGB image (any celkit depth): each channel divided by its
 // full scale and clamped to [0,1], in double precision. Training and classification both use
-// this one formula, so a tabulated decision reproduces the model exactly.
+// unit_feature(), so a tabulated decision reproduces the model exactly.
 std::array<double, 3> rgb_feature(const cv::Mat& rgb, int x, int y);
 
 // Magnitude of the optical flow (pixels per frame) at every pixel of `frame`: the mean of the
