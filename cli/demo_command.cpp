@@ -1,4 +1,5 @@
 // celkit demo [-o OUTDIR] [--data DIR]: the main job on the demo data, end to end.
+#include <cmath>
 #include <cstdio>
 #include <memory>
 

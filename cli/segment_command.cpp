@@ -1,5 +1,6 @@
 // celkit segment train --frame F --labels L [--frame F --labels L ...] [--features rgb|rgb+flow] -o MODEL.json
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <memory>
 

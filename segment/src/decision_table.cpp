@@ -21,8 +21,8 @@ static_assert(1 << kDepth == kCells);
 inline int cell_of_8bit(int c) { return std::min(kCells - 1, c * kCells / 255); }
 inline int cell_of_unit(double v) { return std::clamp(static_cast<int>(v * kCells), 0, kCells - 1); }
 
-// Bounds of the decision value over the box [lo, hi]^3 (per axis), by interval bounds on each
-// RBF term. `slack` widens them by a margin for rounding.
+// Bounds of the decision value over the box [lo, hi] (per axis), by interval bounds on each
+// RBF term. The caller compares them with a margin for rounding.
 struct Interval {
   double low, high;
 };
@@ -109,7 +109,7 @@ DecisionTable::DecisionTable(const SvmClassifier& classifier, int threads)
               const Cell cell = cell_class(cr, cg, cell_of_8bit(b));
               bool character = cell == kCharacter;
               if (cell == kBoundary) {
-                const double x[3] = {r / 255.0, g / 255.0, b / 255.0};
+                const double x[3] = {unit_feature(r, 255.0), unit_feature(g, 255.0), unit_feature(b, 255.0)};
                 character = classifier.is_character(x);
                 ++evaluated;
               }
