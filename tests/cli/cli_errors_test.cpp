@@ -19,6 +19,13 @@ std::string kid(const std::string& rest) { return (test::data_dir() / "kid" / "s
 
 int count_lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
 
+// `celkit segment train` on kid frame 0 with `scribble` saved as dir/file, the model to dir/m.json.
+test::CommandResult train_with_scribble(const fs::path& dir, const cv::Mat& scribble, const std::string& file) {
+  write_image(dir / file, scribble);
+  return run_celkit("segment train --frame " + kid("frames/frame_0000.jpg") + " --labels " + (dir / file).string() +
+                    " -o " + (dir / "m.json").string());
+}
+
 TEST(CliErrors, MissingModelNamesTheFileAndWritesNothing) {
   const auto dir = test::scratch_dir("nomodel");
   const auto r = run_celkit("library build --model " + (dir / "absent.json").string() + " -o " +
@@ -34,9 +41,7 @@ TEST(CliErrors, LabelsWithOneClassAreRefused) {
   const auto dir = test::scratch_dir("oneclass");
   cv::Mat scribble(1008, 576, CV_8UC3, cv::Scalar(0, 0, 0));
   scribble(cv::Rect(250, 500, 4, 4)).setTo(cv::Scalar(255, 0, 0));  // character only
-  write_image(dir / "s.png", scribble);
-  const auto r = run_celkit("segment train --frame " + kid("frames/frame_0000.jpg") + " --labels " +
-                            (dir / "s.png").string() + " -o " + (dir / "m.json").string());
+  const auto r = train_with_scribble(dir, scribble, "s.png");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("each class"), std::string::npos);
   EXPECT_FALSE(fs::exists(dir / "m.json"));
@@ -44,10 +49,7 @@ TEST(CliErrors, LabelsWithOneClassAreRefused) {
 
 TEST(CliErrors, ScribbleOfAnotherSizeNamesTheFile) {
   const auto dir = test::scratch_dir("size");
-  cv::Mat scribble(100, 100, CV_8UC3, cv::Scalar(0, 0, 255));
-  write_image(dir / "small.png", scribble);
-  const auto r = run_celkit("segment train --frame " + kid("frames/frame_0000.jpg") + " --labels " +
-                            (dir / "small.png").string() + " -o " + (dir / "m.json").string());
+  const auto r = train_with_scribble(dir, cv::Mat(100, 100, CV_8UC3, cv::Scalar(0, 0, 255)), "small.png");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("small.png"), std::string::npos);
   EXPECT_FALSE(fs::exists(dir / "m.json"));

@@ -11,31 +11,32 @@
 namespace celkit {
 namespace {
 
+// Writes `image` as `file` in a scratch folder and reads it back.
+cv::Mat round_trip(const cv::Mat& image, const std::string& file) {
+  const auto dir = test::scratch_dir(file);
+  write_image(dir / file, image);
+  return read_image(dir / file);
+}
+
 TEST(ImageIo, RgbaPngKeepsStraightAlpha) {
-  const auto dir = test::scratch_dir("png");
   cv::Mat rgba(4, 5, CV_8UC4, cv::Scalar(200, 100, 50, 128));
   rgba.at<cv::Vec4b>(0, 0) = {10, 20, 30, 0};  // colour under zero alpha survives too
-  write_image(dir / "a.png", rgba);
-  const cv::Mat back = read_image(dir / "a.png");
+  const cv::Mat back = round_trip(rgba, "a.png");
   ASSERT_EQ(back.type(), CV_8UC4);
   EXPECT_EQ(cv::norm(back, rgba, cv::NORM_INF), 0.0);
 }
 
 TEST(ImageIo, SixteenBitIsKept) {
-  const auto dir = test::scratch_dir("png16");
   cv::Mat rgb(3, 3, CV_16UC3);
   cv::randu(rgb, 0, 65535);
-  write_image(dir / "a.png", rgb);
-  const cv::Mat back = read_image(dir / "a.png");
+  const cv::Mat back = round_trip(rgb, "b.png");
   ASSERT_EQ(back.type(), CV_16UC3);
   EXPECT_EQ(cv::norm(back, rgb, cv::NORM_INF), 0.0);
 }
 
 TEST(ImageIo, FloatExrIsKept) {
-  const auto dir = test::scratch_dir("exr");
-  cv::Mat rgba(3, 3, CV_32FC4, cv::Scalar(0.25f, 0.5f, 1.5f, 0.75f));
-  write_image(dir / "a.exr", rgba);
-  const cv::Mat back = read_image(dir / "a.exr");
+  const cv::Mat rgba(3, 3, CV_32FC4, cv::Scalar(0.25f, 0.5f, 1.5f, 0.75f));
+  const cv::Mat back = round_trip(rgba, "c.exr");
   ASSERT_EQ(back.depth(), CV_32F);
   ASSERT_EQ(back.channels(), 4);
   EXPECT_LT(cv::norm(back, rgba, cv::NORM_INF), 1e-3);  // EXR stores half floats by default
