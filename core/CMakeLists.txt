@@ -1,4 +1,5 @@
 celkit_module(NAME core
-  SOURCES src/image_io.cpp src/atomic_write.cpp src/json_io.cpp src/frame_sequence.cpp src/mask_metrics.cpp
+  SOURCES src/image_io.cpp src/atomic_write.cpp src/json_io.cpp src/frame_sequence.cpp src/mask_metrics.cpp src/timing.cpp src/chamfer.cpp
+          src/nearest_points.cpp
   PUBLIC_DEPS opencv_core nlohmann_json::nlohmann_json
-  PRIVATE_DEPS OpenImageIO::OpenImageIO)
+  PRIVATE_DEPS opencv_flann OpenImageIO::OpenImageIO)

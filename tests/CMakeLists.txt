@@ -4,7 +4,7 @@ include(GoogleTest)
 # One test executable per module; tests read data/ and, for CLI tests, run the celkit binary.
 function(celkit_test NAME)
   add_executable(${NAME} ${ARGN} support/test_support.cpp)
-  target_link_libraries(${NAME} PRIVATE celkit::pipeline celkit::segment celkit::core GTest::gtest_main
+  target_link_libraries(${NAME} PRIVATE celkit::pipeline celkit::contour celkit::segment celkit::core GTest::gtest_main
                         opencv_imgproc nlohmann_json::nlohmann_json Threads::Threads)
   target_include_directories(${NAME} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
   target_compile_definitions(${NAME} PRIVATE CELKIT_TEST_DATA_DIR="${CELKIT_DATA_DIR}"
@@ -12,10 +12,12 @@ function(celkit_test NAME)
   gtest_discover_tests(${NAME} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
-celkit_test(core_tests core/image_io_test.cpp core/atomic_write_test.cpp core/frame_sequence_test.cpp)
+celkit_test(core_tests core/image_io_test.cpp core/atomic_write_test.cpp core/frame_sequence_test.cpp
+            core/timing_test.cpp)
 celkit_test(segment_tests segment/morphology_test.cpp segment/svm_training_test.cpp
             segment/decision_table_test.cpp segment/labels_test.cpp segment/lucas_kanade_test.cpp
             segment/kid_segmentation_test.cpp segment/drawings_segmentation_test.cpp)
+celkit_test(contour_tests contour/kid_contour_test.cpp)
 celkit_test(pipeline_tests pipeline/build_library_test.cpp)
 celkit_test(cli_tests cli/cli_errors_test.cpp cli/resume_test.cpp)
 add_dependencies(cli_tests celkit)

@@ -1,0 +1,227 @@
+#include "celkit/contour/rbf_interpolant.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include <Eigen/Dense>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include "celkit/core/error.h"
+
+namespace celkit::contour {
+namespace {
+
+constexpr int kMaxTileSamples = 700;  // stop growing a support past this many samples
+
+// Wendland's compactly supported C2 function on [0, 1], the partition-of-unity weight.
+double wendland(double r) {
+  if (r >= 1.0) return 0.0;
+  const double s = 1.0 - r;
+  return s * s * s * s * (4.0 * r + 1.0);
+}
+
+double cube_of_distance(double dx, double dy, double dz) {
+  const double r2 = dx * dx + dy * dy + dz * dz;
+  return r2 * std::sqrt(r2);
+}
+
+}  // namespace
+
+RbfInterpolant::RbfInterpolant(std::span<const RbfSample> samples, const RbfOptions& options) {
+  if (samples.size() < 5) throw InputError("RBF fit: needs at least 5 samples, got " + std::to_string(samples.size()));
+  double xmin = samples[0].x, xmax = xmin, ymin = samples[0].y, ymax = ymin;
+  double zmin = samples[0].z, zmax = zmin;
+  for (const auto& s : samples) {
+    if (!std::isfinite(s.x) || !std::isfinite(s.y) || !std::isfinite(s.z) || !std::isfinite(s.value)) {
+      throw InputError("RBF fit: a sample is not finite");
+    }
+    xmin = std::min(xmin, s.x), xmax = std::max(xmax, s.x);
+    ymin = std::min(ymin, s.y), ymax = std::max(ymax, s.y);
+    zmin = std::min(zmin, s.z), zmax = std::max(zmax, s.z);
+  }
+  const double z_tolerance = 1e-9 * (1.0 + zmax - zmin);
+  const bool two_ends = zmax - zmin > z_tolerance;
+
+  if (options.tile_size <= 0) {  // the dense direct solve: one tile, weight 1 everywhere
+    Tile tile;
+    tile.cx = 0.5 * (xmin + xmax), tile.cy = 0.5 * (ymin + ymax);
+    tile.radius = std::numeric_limits<double>::infinity();
+    tile.scale = std::max({xmax - xmin, ymax - ymin, zmax - zmin, 1.0});
+    std::vector<std::size_t> all(samples.size());
+    for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
+    fit_tile(tile, samples, all);
+    tiles_.push_back(std::move(tile));
+    cell_tiles_.assign(1, {0});
+    cell_ = std::numeric_limits<double>::infinity();
+    return;
+  }
+
+  // Bin the samples into cells of the tile grid.
+  cell_ = options.tile_size;
+  x0_ = xmin, y0_ = ymin;
+  cols_ = static_cast<int>(std::floor((xmax - xmin) / cell_)) + 1;
+  rows_ = static_cast<int>(std::floor((ymax - ymin) / cell_)) + 1;
+  std::vector<std::vector<std::size_t>> bins(static_cast<std::size_t>(cols_) * rows_);
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    const int c = std::min(cols_ - 1, static_cast<int>((samples[i].x - x0_) / cell_));
+    const int r = std::min(rows_ - 1, static_cast<int>((samples[i].y - y0_) / cell_));
+    bins[static_cast<std::size_t>(r) * cols_ + c].push_back(i);
+  }
+
+  // One tile per occupied cell; its support starts at the cell's circumscribed disc (with some
+  // overlap) and grows until it sees enough of both keys.
+  std::vector<std::pair<int, int>> occupied;
+  for (int r = 0; r < rows_; ++r)
+    for (int c = 0; c < cols_; ++c)
+      if (!bins[static_cast<std::size_t>(r) * cols_ + c].empty()) occupied.emplace_back(c, r);
+  tiles_.resize(occupied.size());
+  tbb::parallel_for(std::size_t{0}, occupied.size(), [&](std::size_t t) {
+    const auto [c, r] = occupied[t];
+    Tile& tile = tiles_[t];
+    tile.cx = x0_ + (c + 0.5) * cell_, tile.cy = y0_ + (r + 0.5) * cell_;
+    const double first_radius = cell_;  // reaches past the cell corners (at 0.71 cell)
+    std::vector<std::size_t> ids;
+    for (double radius = first_radius;; radius *= 1.5) {
+      ids.clear();
+      int low = 0, high = 0;
+      const int reach = static_cast<int>(std::ceil(radius / cell_));
+      for (int rr = std::max(0, r - reach); rr <= std::min(rows_ - 1, r + reach); ++rr) {
+        for (int cc = std::max(0, c - reach); cc <= std::min(cols_ - 1, c + reach); ++cc) {
+          for (std::size_t i : bins[static_cast<std::size_t>(rr) * cols_ + cc]) {
+            const double dx = samples[i].x - tile.cx, dy = samples[i].y - tile.cy;
+            if (dx * dx + dy * dy >= radius * radius) continue;
+            ids.push_back(i);
+            low += samples[i].z <= zmin + z_tolerance;
+            high += samples[i].z >= zmax - z_tolerance;
+          }
+        }
+      }
+      tile.radius = radius;
+      const bool enough = !two_ends || (low >= options.min_samples && high >= options.min_samples);
+      if (enough || radius * 1.5 > options.max_growth * first_radius ||
+          ids.size() >= static_cast<std::size_t>(kMaxTileSamples)) {
+        break;
+      }
+    }
+    tile.scale = tile.radius;
+    fit_tile(tile, samples, ids);
+  });
+
+  // For each cell, the tiles whose support reaches into it.
+  cell_tiles_.assign(bins.size(), {});
+  for (std::size_t t = 0; t < tiles_.size(); ++t) {
+    const Tile& tile = tiles_[t];
+    const int c0 = std::max(0, static_cast<int>(std::floor((tile.cx - tile.radius - x0_) / cell_)));
+    const int c1 = std::min(cols_ - 1, static_cast<int>(std::floor((tile.cx + tile.radius - x0_) / cell_)));
+    const int r0 = std::max(0, static_cast<int>(std::floor((tile.cy - tile.radius - y0_) / cell_)));
+    const int r1 = std::min(rows_ - 1, static_cast<int>(std::floor((tile.cy + tile.radius - y0_) / cell_)));
+    for (int r = r0; r <= r1; ++r)
+      for (int c = c0; c <= c1; ++c) cell_tiles_[static_cast<std::size_t>(r) * cols_ + c].push_back(static_cast<int>(t));
+  }
+}
+
+void RbfInterpolant::fit_tile(Tile& tile, std::span<const RbfSample> samples, const std::vector<std::size_t>& ids) {
+  const Eigen::Index n = static_cast<Eigen::Index>(ids.size());
+  double zc = 0;
+  for (std::size_t i : ids) zc += samples[i].z;
+  zc /= static_cast<double>(std::max<Eigen::Index>(n, 1));
+  Eigen::MatrixXd pts(n, 3);
+  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n + 4);
+  double zspread = 0;
+  for (Eigen::Index k = 0; k < n; ++k) {
+    const auto& s = samples[ids[static_cast<std::size_t>(k)]];
+    pts(k, 0) = (s.x - tile.cx) / tile.scale;
+    pts(k, 1) = (s.y - tile.cy) / tile.scale;
+    pts(k, 2) = (s.z - zc) / tile.scale;
+    zspread = std::max(zspread, std::abs(pts(k, 2)));
+    rhs(k) = s.value;
+  }
+  // A tile that sees one z plane only cannot determine the z slope: leave it out (zero).
+  const Eigen::Index terms = zspread > 1e-9 ? 4 : 3;
+  const Eigen::Index m = n + terms;
+  Eigen::MatrixXd system = Eigen::MatrixXd::Zero(m, m);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    for (Eigen::Index j = 0; j < i; ++j) {
+      const double v = cube_of_distance(pts(i, 0) - pts(j, 0), pts(i, 1) - pts(j, 1), pts(i, 2) - pts(j, 2));
+      system(i, j) = v, system(j, i) = v;
+    }
+    system(i, n) = system(n, i) = 1.0;
+    for (Eigen::Index d = 0; d + 1 < terms; ++d) system(i, n + 1 + d) = system(n + 1 + d, i) = pts(i, d);
+  }
+  const Eigen::VectorXd b = rhs.head(m);
+  Eigen::VectorXd x = system.partialPivLu().solve(b);
+  const double tolerance = 1e-6 * (1.0 + b.cwiseAbs().maxCoeff());
+  if (!x.allFinite() || (system * x - b).cwiseAbs().maxCoeff() > tolerance) {
+    // Nearly coincident samples make the kernel matrix singular: a tiny ridge keeps the fit
+    // within the tolerance of every sample (a smoothing spline in the limit).
+    system.topLeftCorner(n, n).diagonal().array() += 1e-10;
+    x = system.fullPivLu().solve(b);
+    if (!x.allFinite() || (system * x - b).cwiseAbs().maxCoeff() > 1e3 * tolerance) {
+      throw NumericError("RBF fit: the local system near (" + std::to_string(tile.cx) + ", " +
+                         std::to_string(tile.cy) + ") is singular (duplicate or degenerate samples)");
+    }
+  }
+  tile.zc = zc;
+  tile.centres.resize(static_cast<std::size_t>(n));
+  tile.weights.resize(static_cast<std::size_t>(n));
+  for (Eigen::Index k = 0; k < n; ++k) {
+    tile.centres[static_cast<std::size_t>(k)] = {pts(k, 0), pts(k, 1), pts(k, 2)};
+    tile.weights[static_cast<std::size_t>(k)] = x(k);
+  }
+  tile.a0 = x(n), tile.ax = x(n + 1), tile.ay = x(n + 2), tile.az = terms == 4 ? x(n + 3) : 0.0;
+}
+
+double RbfInterpolant::tile_value(const Tile& tile, double x, double y, double z) const {
+  const double u = (x - tile.cx) / tile.scale, v = (y - tile.cy) / tile.scale, w = (z - tile.zc) / tile.scale;
+  double sum = tile.a0 + tile.ax * u + tile.ay * v + tile.az * w;
+  const std::size_t n = tile.weights.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    const auto& c = tile.centres[k];
+    sum += tile.weights[k] * cube_of_distance(u - c[0], v - c[1], w - c[2]);
+  }
+  // Values were fitted in pixel units; the kernel scaling is absorbed by the weights.
+  return sum;
+}
+
+double RbfInterpolant::operator()(double x, double y, double z) const {
+  if (tiles_.size() == 1 && std::isinf(tiles_[0].radius)) return tile_value(tiles_[0], x, y, z);
+  const int c = std::clamp(static_cast<int>(std::floor((x - x0_) / cell_)), 0, cols_ - 1);
+  const int r = std::clamp(static_cast<int>(std::floor((y - y0_) / cell_)), 0, rows_ - 1);
+  double sum = 0, weight = 0;
+  for (int t : cell_tiles_[static_cast<std::size_t>(r) * cols_ + c]) {
+    const Tile& tile = tiles_[static_cast<std::size_t>(t)];
+    const double w = wendland(std::hypot(x - tile.cx, y - tile.cy) / tile.radius);
+    if (w <= 0) continue;
+    sum += w * tile_value(tile, x, y, z);
+    weight += w;
+  }
+  if (weight > 0) return sum / weight;
+  // Outside every support (far from all samples): the nearest tile's own fit.
+  std::size_t nearest = 0;
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t t = 0; t < tiles_.size(); ++t) {
+    const double d = std::hypot(x - tiles_[t].cx, y - tiles_[t].cy) / tiles_[t].radius;
+    if (d < best) best = d, nearest = t;
+  }
+  return tile_value(tiles_[nearest], x, y, z);
+}
+
+void RbfInterpolant::evaluate(std::span<const float> xyz, std::span<float> values) const {
+  if (xyz.size() != 3 * values.size()) throw InputError("RBF evaluate: point and value counts differ");
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, values.size(), 256), [&](const auto& range) {
+    for (std::size_t i = range.begin(); i != range.end(); ++i) {
+      values[i] = static_cast<float>((*this)(xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]));
+    }
+  });
+}
+
+std::size_t RbfInterpolant::solved_samples() const {
+  std::size_t n = 0;
+  for (const auto& tile : tiles_) n += tile.weights.size();
+  return n;
+}
+
+}  // namespace celkit::contour
