@@ -5,3 +5,7 @@ add_executable(bench_segment bench_segment.cpp)
 target_link_libraries(bench_segment PRIVATE celkit::pipeline celkit::segment celkit::core benchmark::benchmark
                       opencv_imgproc Threads::Threads)
 target_compile_definitions(bench_segment PRIVATE CELKIT_DATA_DIR="${CELKIT_DATA_DIR}")
+
+add_executable(bench_contour bench_contour.cpp)
+target_link_libraries(bench_contour PRIVATE celkit::contour celkit::core benchmark::benchmark)
+target_compile_definitions(bench_contour PRIVATE CELKIT_DATA_DIR="${CELKIT_DATA_DIR}")

@@ -15,10 +15,10 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <map>
 #include <unistd.h>
 
 #include <benchmark/benchmark.h>
+#include "median_reporter.h"
 #include <opencv2/imgproc.hpp>
 
 namespace {
@@ -104,20 +104,6 @@ BENCHMARK(BM_ApplyLibsvm)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Repeti
 BENCHMARK(BM_TableBuild)->Unit(benchmark::kMillisecond)->Repetitions(3)->ReportAggregatesOnly(true);
 BENCHMARK(BM_TrainGridSearch)->Arg(100)->Arg(1000)->Unit(benchmark::kMillisecond)->Repetitions(3)->Iterations(1)->ReportAggregatesOnly(true);
 BENCHMARK(BM_LibraryBuild2Cores)->Unit(benchmark::kMillisecond)->Repetitions(3)->Iterations(1)->ReportAggregatesOnly(true);
-
-// Console output plus a record of each benchmark's median, for the ratios printed at the end.
-class MedianReporter : public benchmark::ConsoleReporter {
- public:
-  std::map<std::string, double> median_ms;
-  void ReportRuns(const std::vector<Run>& runs) override {
-    for (const Run& run : runs)
-      if (run.aggregate_name == "median")
-        median_ms[run.run_name.function_name + (run.run_name.args.empty() ? "" : "/" + run.run_name.args)] =
-            run.GetAdjustedRealTime() * benchmark::GetTimeUnitMultiplier(benchmark::kMillisecond) /
-            benchmark::GetTimeUnitMultiplier(run.time_unit);
-    ConsoleReporter::ReportRuns(runs);
-  }
-};
 
 double label_agreement(const segment::SegmentationModel& model) {
   const segment::Segmenter table(model), libsvm(model, segment::Classification::Libsvm);

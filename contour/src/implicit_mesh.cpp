@@ -15,7 +15,7 @@ namespace celkit::contour {
 namespace {
 
 constexpr float kBackground = 3.0f;  // |value| stored where the sign alone is known
-constexpr int kTopLayer = 7;         // the slab fills one leaf layer of z: 0..7
+constexpr int kMaxLevels = 6;
 
 // Pixels whose 4-neighbourhood leaves `band`: where the sampled region meets the known region.
 cv::Mat band_rim(const cv::Mat& band) {
@@ -30,7 +30,7 @@ cv::Mat band_rim(const cv::Mat& band) {
 SlabMesh mesh_implicit_slab(const RbfInterpolant& surface, const cv::Mat& inside_a, const cv::Mat& inside_b,
                             const SlabSampling& sampling) {
   if (inside_a.size() != inside_b.size()) throw InputError("slab meshing: the two key masks differ in size");
-  const int levels = std::clamp(sampling.z_levels, 1, kTopLayer - 1);
+  const int levels = std::clamp(sampling.z_levels, 1, kMaxLevels);
   const double dz = sampling.key_spacing / levels;
   const cv::Mat a = inside_a != 0, b = inside_b != 0;
   const int rows = a.rows, cols = a.cols;
@@ -44,18 +44,15 @@ SlabMesh mesh_implicit_slab(const RbfInterpolant& surface, const cv::Mat& inside
 
   cv::Mat values(rows * cols, levels + 1, CV_32F, cv::Scalar(0));  // per pixel, per level
   std::vector<int> todo;
+  std::vector<cv::Point2f> xy;
   for (int y = 0; y < rows; ++y)
     for (int x = 0; x < cols; ++x)
-      if (band.at<uchar>(y, x)) todo.push_back(y * cols + x);
-  std::vector<float> xyz(todo.size() * (levels + 1) * 3), f(todo.size() * (levels + 1));
-  for (std::size_t i = 0; i < todo.size(); ++i) {
-    for (int k = 0; k <= levels; ++k) {
-      float* p = &xyz[3 * (i * (levels + 1) + k)];
-      p[0] = static_cast<float>(todo[i] % cols), p[1] = static_cast<float>(todo[i] / cols), p[2] = static_cast<float>(k * dz);
-    }
-  }
-  surface.evaluate(xyz, f);
-  for (std::size_t i = 0; i < todo.size(); ++i) std::copy_n(&f[i * (levels + 1)], levels + 1, values.ptr<float>(todo[i]));
+      if (band.at<uchar>(y, x)) todo.push_back(y * cols + x), xy.emplace_back(static_cast<float>(x), static_cast<float>(y));
+  std::vector<double> zs(static_cast<std::size_t>(levels + 1));
+  for (int k = 0; k <= levels; ++k) zs[static_cast<std::size_t>(k)] = k * dz;
+  std::vector<float> f(todo.size() * zs.size());
+  surface.evaluate_columns(xy, zs, f);
+  for (std::size_t i = 0; i < todo.size(); ++i) std::copy_n(&f[i * zs.size()], zs.size(), values.ptr<float>(todo[i]));
   SlabMesh result;
   result.sampled_voxels = f.size();
 
@@ -80,8 +77,8 @@ SlabMesh mesh_implicit_slab(const RbfInterpolant& surface, const cv::Mat& inside
     }
   }
 
-  // The slab as a dense block (z = 0..7, one VDB leaf layer), copied into a sparse level set.
-  const openvdb::CoordBBox box(openvdb::Coord(-1, -1, -1), openvdb::Coord(cols, rows, kTopLayer));
+  // The slab as a dense block, one voxel layer past each key, copied into a sparse level set.
+  const openvdb::CoordBBox box(openvdb::Coord(-1, -1, -1), openvdb::Coord(cols, rows, levels + 1));
   openvdb::tools::Dense<float, openvdb::tools::LayoutZYX> dense(box, kBackground);
   for (int y = 0; y < rows; ++y) {
     for (int x = 0; x < cols; ++x) {
@@ -89,7 +86,7 @@ SlabMesh mesh_implicit_slab(const RbfInterpolant& surface, const cv::Mat& inside
       const float* v = values.ptr<float>(y * cols + x);
       const float below = in_band ? v[0] : (a.at<uchar>(y, x) ? -kBackground : kBackground);
       const float above = in_band ? v[levels] : (b.at<uchar>(y, x) ? -kBackground : kBackground);
-      for (int k = -1; k <= kTopLayer; ++k) {
+      for (int k = -1; k <= levels + 1; ++k) {
         const float value = k <= 0 ? below : k >= levels ? above : (in_band ? v[k] : below);
         dense.setValue(openvdb::Coord(x, y, k), value);
       }

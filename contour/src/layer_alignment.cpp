@@ -14,6 +14,8 @@ namespace {
 
 constexpr int kIcpIterations = 50;
 constexpr double kIcpTrim = 3.0;
+constexpr std::size_t kIcpStride = 3;   // every third contour point of key A is matched
+constexpr double kIcpConverged = 1e-4;  // radians plus pixels moved in one step
 
 cv::Point2d rotate(double angle, cv::Point2d v) {
   const double c = std::cos(angle), s = std::sin(angle);
@@ -77,14 +79,23 @@ RigidMotion fit_rigid_motion(const std::vector<cv::Point2d>& a, const std::vecto
 }
 
 double aligned_overlap(const cv::Mat& mask_a, const cv::Mat& mask_b, const RigidMotion& motion) {
+  // Only the region around both keys can overlap: warp key B into a crop around them.
+  cv::Rect box = cv::boundingRect(mask_a) | cv::boundingRect(mask_b);
+  const int pad = static_cast<int>(std::ceil(cv::norm(motion.shift))) + 2;
+  box = cv::Rect(box.x - pad, box.y - pad, box.width + 2 * pad, box.height + 2 * pad) & cv::Rect(0, 0, mask_a.cols, mask_a.rows);
+  cv::Matx23d to_b = motion.matrix_at(1.0);
+  to_b(0, 2) += to_b(0, 0) * box.x + to_b(0, 1) * box.y;
+  to_b(1, 2) += to_b(1, 0) * box.x + to_b(1, 1) * box.y;
   cv::Mat back;
-  cv::warpAffine(mask_b != 0, back, cv::Mat(motion.matrix_at(1.0)), mask_a.size(), cv::INTER_NEAREST | cv::WARP_INVERSE_MAP,
+  cv::warpAffine(mask_b != 0, back, cv::Mat(to_b), box.size(), cv::INTER_NEAREST | cv::WARP_INVERSE_MAP,
                  cv::BORDER_CONSTANT, 0);
-  return iou(mask_a != 0, back);
+  return iou(mask_a(box) != 0, back);
 }
 
 RigidMotion icp_alignment(const std::vector<Boundary>& a, const std::vector<Boundary>& b, RigidMotion start) {
-  const auto pa = positions(a), pb = positions(b);
+  std::vector<cv::Point2d> pa;
+  const auto all_a = positions(a), pb = positions(b);
+  for (std::size_t i = 0; i < all_a.size(); i += kIcpStride) pa.push_back(all_a[i]);
   if (pa.size() < 2 || pb.size() < 2) return start;
   const NearestPoints tree(pb);
   RigidMotion motion = start;
@@ -106,7 +117,7 @@ RigidMotion icp_alignment(const std::vector<Boundary>& a, const std::vector<Boun
     const RigidMotion next = fit_rigid_motion(from, to, motion.pivot);
     const double change = std::abs(next.angle - motion.angle) + cv::norm(next.shift - motion.shift);
     motion = next;
-    if (change < 1e-6) break;
+    if (change < kIcpConverged) break;
   }
   return motion;
 }

@@ -18,12 +18,12 @@ namespace celkit::contour {
 
 struct SlabSampling {
   double key_spacing = 8.0;  // z of key B (key A is at z = 0), in pixels
-  int z_levels = 4;          // voxel layers between the keys (at most 6)
-  int band_radius = 3;       // pixels sampled on each side of a contour
+  int z_levels = 2;          // voxel layers between the keys (1 to 6)
+  int band_radius = 2;       // pixels sampled on each side of a contour
 };
 
 struct SlabMesh {
-  TriangleMesh mesh;                // in pixel coordinates of the masks' frame, z in [0, key_spacing]
+  TriangleMesh mesh;  // pixel coordinates of the masks' frame; the part a slice at z in [0, D] meets
   std::size_t sampled_voxels = 0;   // implicit-function evaluations made
   std::size_t clamped_rim_pixels = 0;  // band-edge pixels whose fitted sign was overruled
 };

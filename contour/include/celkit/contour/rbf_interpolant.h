@@ -11,10 +11,12 @@
 // interpolated exactly, up to the blend of neighbouring exact local fits. A tile grows its support
 // until it holds samples of both ends of the z range, so the surface between two keys is fitted
 // from both. `tile_size <= 0` makes one global tile: the dense direct solve, kept as the reference.
-#include <array>
+#include <atomic>
 #include <cstddef>
 #include <span>
 #include <vector>
+
+#include <opencv2/core/types.hpp>
 
 namespace celkit::contour {
 
@@ -37,27 +39,39 @@ class RbfInterpolant {
 
   double operator()(double x, double y, double z) const;
 
-  // Values at many points (x, y, z interleaved), in parallel.
-  void evaluate(std::span<const float> xyz, std::span<float> values) const;
+  // Values on columns: at every (x, y) of `xy` and every z of `zs` (at most kMaxColumnLevels),
+  // values[i * zs.size() + k] = s(x_i, y_i, zs[k]); in parallel.
+  static constexpr std::size_t kMaxColumnLevels = 8;
+  void evaluate_columns(std::span<const cv::Point2f> xy, std::span<const double> zs, std::span<float> values) const;
 
   std::size_t tile_count() const { return tiles_.size(); }
   // Sum over tiles of the samples each solved for (the work of the fit).
   std::size_t solved_samples() const;
+  // Tiles whose system needed full pivoting.
+  std::size_t regularised_tiles() const { return fallbacks_; }
 
  private:
   struct Tile {
     double cx = 0, cy = 0, radius = 0;  // support disc; weights vanish outside
     double zc = 0;                      // local coordinates: (x - cx, y - cy, z - zc) / scale
     double scale = 1;
-    std::vector<std::array<double, 3>> centres;  // in local coordinates
-    std::vector<double> weights;                 // kernel weights
+    // Centres in local coordinates and their kernel weights, as separate arrays so evaluation
+    // vectorises. Double: on contours sampled every pixel the weights are large and cancel, and
+    // rounding them to float moved the kid's inbetween silhouettes by 0.1-0.4 % IoU.
+    std::vector<double> px, py, pz, weights;
     double a0 = 0, ax = 0, ay = 0, az = 0;       // the linear polynomial
   };
 
   double tile_value(const Tile& tile, double x, double y, double z) const;
+  // Adds weight * the tile's value at (x, y, zs[k]) to out[k].
+  void add_tile_column(const Tile& tile, double weight, double x, double y, std::span<const double> zs, double* out) const;
+  // The tiles covering (x, y) with their partition-of-unity weights (normalised), or the nearest
+  // tile with weight 1 outside every support.
+  void covering_tiles(double x, double y, std::vector<std::pair<int, double>>& out) const;
   void fit_tile(Tile& tile, std::span<const RbfSample> samples, const std::vector<std::size_t>& ids);
 
   std::vector<Tile> tiles_;
+  std::atomic<std::size_t> fallbacks_{0};
   // Tiles whose support meets each cell of the lookup grid.
   double cell_ = 1, x0_ = 0, y0_ = 0;
   int cols_ = 1, rows_ = 1;
