@@ -4,9 +4,6 @@
 
 #include <opencv2/imgproc.hpp>
 #include <openvdb/openvdb.h>
-#include <openvdb/tools/Activate.h>
-#include <openvdb/tools/Dense.h>
-#include <openvdb/tools/Prune.h>
 #include <openvdb/tools/VolumeToMesh.h>
 
 #include "celkit/core/error.h"
@@ -15,7 +12,7 @@ namespace celkit::contour {
 namespace {
 
 constexpr float kBackground = 3.0f;  // |value| stored where the sign alone is known
-constexpr int kMaxLevels = 6;
+constexpr int kMaxLevels = 6;  // key A, the levels and one layer below fit a leaf's 8 z values
 
 // Pixels whose 4-neighbourhood leaves `band`: where the sampled region meets the known region.
 cv::Mat band_rim(const cv::Mat& band) {
@@ -77,29 +74,53 @@ SlabMesh mesh_implicit_slab(const RbfInterpolant& surface, const cv::Mat& inside
     }
   }
 
-  // The slab as a dense block, one voxel layer past each key, copied into a sparse level set.
-  const openvdb::CoordBBox box(openvdb::Coord(-1, -1, -1), openvdb::Coord(cols, rows, levels + 1));
-  openvdb::tools::Dense<float, openvdb::tools::LayoutZYX> dense(box, kBackground);
-  for (int y = 0; y < rows; ++y) {
-    for (int x = 0; x < cols; ++x) {
-      const bool in_band = band.at<uchar>(y, x) != 0;
-      const float* v = values.ptr<float>(y * cols + x);
-      const float below = in_band ? v[0] : (a.at<uchar>(y, x) ? -kBackground : kBackground);
-      const float above = in_band ? v[levels] : (b.at<uchar>(y, x) ? -kBackground : kBackground);
-      for (int k = -1; k <= levels + 1; ++k) {
-        const float value = k <= 0 ? below : k >= levels ? above : (in_band ? v[k] : below);
-        dense.setValue(openvdb::Coord(x, y, k), value);
-      }
-    }
-  }
+  // The sparse level set, written leaf by leaf. The slab fits one leaf layer of z: index k = 0
+  // is one voxel below key A, k = 1 is key A, k = 1 + levels is key B, and the layers above
+  // repeat key B's values. An 8x8 footprint off the band, all inside, is one -background tile;
+  // all outside, it is left to the background; any other footprint is one leaf, filled directly.
   openvdb::initialize();
   auto grid = openvdb::FloatGrid::create(kBackground);
   grid->setGridClass(openvdb::GRID_LEVEL_SET);
-  openvdb::tools::copyFromDense(dense, grid->tree(), 0.0f);
-  openvdb::tools::deactivate(grid->tree(), -kBackground, 0.0f);
-  openvdb::tools::pruneLevelSet(grid->tree());
+  auto& tree = grid->tree();
+  using Leaf = openvdb::FloatTree::LeafNodeType;
+  constexpr int kLeaf = static_cast<int>(Leaf::DIM);
+  for (int by = -1; by * kLeaf < rows + 1; ++by) {
+    for (int bx = -1; bx * kLeaf < cols + 1; ++bx) {
+      const cv::Rect block = cv::Rect(bx * kLeaf, by * kLeaf, kLeaf, kLeaf) & cv::Rect(0, 0, cols, rows);
+      const openvdb::Coord origin(bx * kLeaf, by * kLeaf, 0);
+      if (block.empty()) continue;  // outside the frame: background (outside)
+      const bool full = block.width == kLeaf && block.height == kLeaf;
+      if (full && cv::countNonZero(band(block)) == 0) {
+        const int inside = cv::countNonZero(a(block));
+        if (inside == 0) continue;
+        if (inside == kLeaf * kLeaf) {
+          tree.addTile(1, origin, -kBackground, false);
+          continue;
+        }
+      }
+      Leaf* leaf = tree.touchLeaf(origin);
+      for (int ly = 0; ly < kLeaf; ++ly) {
+        for (int lx = 0; lx < kLeaf; ++lx) {
+          const int x = bx * kLeaf + lx, y = by * kLeaf + ly;
+          const bool in_frame = x >= 0 && y >= 0 && x < cols && y < rows;
+          const bool in_band = in_frame && band.at<uchar>(y, x);
+          const float* v = in_band ? values.ptr<float>(y * cols + x) : nullptr;
+          const float key_a = in_frame && a.at<uchar>(y, x) ? -kBackground : kBackground;
+          const float key_b = in_frame && b.at<uchar>(y, x) ? -kBackground : kBackground;
+          for (int k = 0; k < kLeaf; ++k) {
+            const int level = std::clamp(k - 1, 0, levels);
+            const float value = in_band ? v[level] : (k - 1 < levels ? key_a : key_b);
+            const openvdb::Index offset = Leaf::coordToOffset(origin.offsetBy(lx, ly, k));
+            leaf->setValueOnly(offset, value);
+            leaf->setActiveState(offset, in_band);
+          }
+        }
+      }
+    }
+  }
   auto transform = openvdb::math::Transform::createLinearTransform(1.0);
-  transform->postScale(openvdb::Vec3d(1.0, 1.0, dz));  // voxel (i, j, k) at (i, j, k dz)
+  transform->postScale(openvdb::Vec3d(1.0, 1.0, dz));      // voxel (i, j, k) at (i, j, k dz) ...
+  transform->postTranslate(openvdb::Vec3d(0.0, 0.0, -dz));  // ... less one layer: key A at z = 0
   grid->setTransform(transform);
 
   std::vector<openvdb::Vec3s> points;
