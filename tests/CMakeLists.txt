@@ -13,11 +13,12 @@ function(celkit_test NAME)
 endfunction()
 
 celkit_test(core_tests core/image_io_test.cpp core/atomic_write_test.cpp core/frame_sequence_test.cpp
-            core/timing_test.cpp)
+            core/timing_test.cpp core/chamfer_test.cpp)
 celkit_test(segment_tests segment/morphology_test.cpp segment/svm_training_test.cpp
             segment/decision_table_test.cpp segment/labels_test.cpp segment/lucas_kanade_test.cpp
             segment/kid_segmentation_test.cpp segment/drawings_segmentation_test.cpp)
-celkit_test(contour_tests contour/kid_contour_test.cpp)
+celkit_test(contour_tests contour/boundary_trace_test.cpp contour/rbf_interpolant_test.cpp contour/polygon_raster_test.cpp
+            contour/layer_inbetween_test.cpp contour/layer_partition_test.cpp contour/kid_contour_test.cpp)
 celkit_test(pipeline_tests pipeline/build_library_test.cpp)
 celkit_test(cli_tests cli/cli_errors_test.cpp cli/resume_test.cpp)
 add_dependencies(cli_tests celkit)

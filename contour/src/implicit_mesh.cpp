@@ -25,7 +25,7 @@ cv::Mat band_rim(const cv::Mat& band) {
 }  // namespace
 
 SlabMesh mesh_implicit_slab(const RbfInterpolant& surface, const cv::Mat& inside_a, const cv::Mat& inside_b,
-                            const SlabSampling& sampling) {
+                            const SlabSampling& sampling, const cv::Mat& also_sample) {
   if (inside_a.size() != inside_b.size()) throw InputError("slab meshing: the two key masks differ in size");
   const int levels = std::clamp(sampling.z_levels, 1, kMaxLevels);
   const double dz = sampling.key_spacing / levels;
@@ -38,6 +38,10 @@ SlabMesh mesh_implicit_slab(const RbfInterpolant& surface, const cv::Mat& inside
   cv::morphologyEx(a, edges_a, cv::MORPH_GRADIENT, disc);
   cv::morphologyEx(b, edges_b, cv::MORPH_GRADIENT, disc);
   band = edges_a | edges_b | (a ^ b);
+  if (!also_sample.empty()) {
+    if (also_sample.size() != a.size()) throw InputError("slab meshing: the extra band differs in size");
+    band |= also_sample != 0;
+  }
 
   cv::Mat values(rows * cols, levels + 1, CV_32F, cv::Scalar(0));  // per pixel, per level
   std::vector<int> todo;

@@ -14,6 +14,7 @@ namespace celkit::contour {
 namespace {
 
 constexpr int kFrameMargin = 12;  // pixels of working frame around both aligned keys
+constexpr double kConstraintSpacingPerPull = 2.0;
 
 bool inside(const cv::Mat& mask, cv::Point2d p) {
   const int x = static_cast<int>(std::lround(p.x)), y = static_cast<int>(std::lround(p.y));
@@ -52,16 +53,22 @@ void add_key_samples(const std::vector<Boundary>& boundaries, const cv::Mat& mas
   }
 }
 
-// The normal of the nearest contour sample to p (working frame), or (0, 0) if there is none.
-cv::Point2d nearest_normal(const std::vector<Boundary>& boundaries, cv::Point2d p) {
+// The contour sample nearest to p (a user's constraint point; a brute-force search is plenty).
+const BoundarySample& nearest_sample(const std::vector<Boundary>& boundaries, cv::Point2d p) {
   double best = std::numeric_limits<double>::infinity();
-  cv::Point2d normal(0, 0);
+  const BoundarySample* nearest = &boundaries.front().samples.front();
   for (const auto& b : boundaries)
-    for (const auto& s : b.samples) {
-      const double d = cv::norm(s.position - p);
-      if (d < best) best = d, normal = s.normal;
-    }
-  return normal;
+    for (const auto& s : b.samples)
+      if (const double d = cv::norm(s.position - p); d < best) best = d, nearest = &s;
+  return *nearest;
+}
+
+cv::Point2d nearest_normal(const std::vector<Boundary>& boundaries, cv::Point2d p) {
+  return nearest_sample(boundaries, p).normal;
+}
+
+double nearest_distance(const std::vector<Boundary>& boundaries, cv::Point2d p) {
+  return cv::norm(nearest_sample(boundaries, p).position - p);
 }
 
 cv::Rect bounds(const std::vector<cv::Point2d>& points) {
@@ -127,7 +134,15 @@ LayerSurface fit_layer_surface(const cv::Mat& mask_a, const cv::Mat& mask_b, con
                  cv::BORDER_CONSTANT, 0);
 
   if (!(options.key_spacing > 0)) throw InputError("contour: the key spacing must be positive");
-  layer.key_spacing = options.key_spacing;
+  // A constraint point pulls the contour away from where the keys put it. The surface can lean
+  // over only so far between the key planes: thinner than twice the pull, it closes into a
+  // bubble around the point instead of bending out to it. So the slab grows with the pull.
+  double pull = 0;
+  for (const auto& c : edits.constraints) {
+    const cv::Point2d p = layer.motion.inverse_at(c.t, c.position);
+    pull = std::max(pull, std::min(nearest_distance(boundaries_a, p), nearest_distance(boundaries_b, layer.motion.at(1.0, p))));
+  }
+  layer.key_spacing = std::max(options.key_spacing, kConstraintSpacingPerPull * pull);
   add_key_samples(boundaries_a, mask_a, 0.0, options, 0.0, [&](cv::Point2d p) { return p - origin; }, layer.samples);
   add_key_samples(boundaries_b, mask_b, layer.key_spacing, options, -layer.motion.angle,
                   [&](cv::Point2d p) { return layer.motion.inverse_at(1.0, p) - origin; }, layer.samples);
@@ -142,6 +157,10 @@ LayerSurface fit_layer_surface(const cv::Mat& mask_a, const cv::Mat& mask_b, con
     const double z = c.t * layer.key_spacing, eps = options.normal_offset;
     const cv::Point2d q = p - origin;
     layer.samples.push_back({q.x, q.y, z, 0.0});
+    // The surface bends out to the point: sample the disc from it back to the keys' contours.
+    if (layer.guided.empty()) layer.guided = cv::Mat(frame.size(), CV_8U, cv::Scalar(0));
+    const double reach = std::min(nearest_distance(boundaries_a, p), nearest_distance(boundaries_b, layer.motion.at(1.0, p)));
+    cv::circle(layer.guided, cv::Point(cvRound(q.x), cvRound(q.y)), static_cast<int>(std::ceil(reach)) + 2, 255, cv::FILLED);
     if (const double len = cv::norm(n); len > 1e-9) {
       n *= 1.0 / len;
       layer.samples.push_back({q.x + eps * n.x, q.y + eps * n.y, z, eps});
@@ -155,7 +174,7 @@ LayerSurface fit_layer_surface(const cv::Mat& mask_a, const cv::Mat& mask_b, con
 LayerMesh mesh_layer_surface(const LayerSurface& layer, const SlabSampling& sampling) {
   SlabSampling s = sampling;
   s.key_spacing = layer.key_spacing;
-  SlabMesh slab = mesh_implicit_slab(*layer.surface, layer.inside_a, layer.inside_b, s);
+  SlabMesh slab = mesh_implicit_slab(*layer.surface, layer.inside_a, layer.inside_b, s, layer.guided);
   MeshSlicer slicer(slab.mesh);
   return {std::move(slab), std::move(slicer)};
 }

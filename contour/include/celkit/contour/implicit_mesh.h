@@ -29,8 +29,10 @@ struct SlabMesh {
 };
 
 // inside_a and inside_b: CV_8U masks of the same size (nonzero = inside) of the aligned keys; the
-// voxel (i, j) sits at pixel (i, j). Throws InputError if the sizes differ.
+// voxel (i, j) sits at pixel (i, j). `also_sample` (optional, the same size) adds pixels to the
+// band, e.g. where user constraint points pull the surface away from both keys. Throws
+// InputError if the sizes differ.
 SlabMesh mesh_implicit_slab(const RbfInterpolant& surface, const cv::Mat& inside_a, const cv::Mat& inside_b,
-                            const SlabSampling& sampling);
+                            const SlabSampling& sampling, const cv::Mat& also_sample = {});
 
 }  // namespace celkit::contour

@@ -63,6 +63,7 @@ struct LayerSurface {
   RigidMotion motion;         // key A -> key B (image coordinates)
   cv::Point origin;           // image position of the working frame's (0, 0)
   cv::Mat inside_a, inside_b;  // the aligned keys in the working frame
+  cv::Mat guided;              // where constraint points pull the surface (CV_8U), or empty
   double key_spacing = 0;
   double area_a = 0, area_b = 0;
   cv::Point2d centroid_a, centroid_b;

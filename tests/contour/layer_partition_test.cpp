@@ -1,0 +1,88 @@
+#include "celkit/contour/layer_partition.h"
+
+#include <fstream>
+#include <map>
+
+#include <gtest/gtest.h>
+#include <opencv2/core.hpp>
+
+#include "celkit/contour/character_inbetween.h"
+#include "celkit/core/error.h"
+#include "celkit/core/image_io.h"
+#include "contour/shapes.h"
+#include "support/test_support.h"
+
+namespace celkit::contour {
+namespace {
+
+// One scratch folder per test (scratch_dir empties the folder it returns).
+const std::filesystem::path& scratch() {
+  static std::map<std::string, std::filesystem::path> dirs;
+  const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  if (!dirs.count(test)) dirs[test] = test::scratch_dir("layer_partition");
+  return dirs[test];
+}
+
+std::filesystem::path write_labels(const std::string& name, const cv::Mat& labels) {
+  const auto path = scratch() / name;
+  write_image(path, labels);
+  return path;
+}
+
+std::filesystem::path write_text(const std::string& name, const std::string& text) {
+  const auto path = scratch() / name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+cv::Mat two_layers(cv::Point offset = {0, 0}) {
+  cv::Mat labels(100, 120, CV_8U, cv::Scalar(0));
+  labels.setTo(2, shapes::disc(labels.size(), cv::Point2d(40, 50) + cv::Point2d(offset), 25));
+  labels.setTo(1, shapes::disc(labels.size(), cv::Point2d(75, 45) + cv::Point2d(offset), 18));
+  return labels;
+}
+
+TEST(LayerPartition, NamesAndPaintOrder) {
+  const auto png = write_labels("a.png", two_layers());
+  const auto p = read_layer_partition(png, write_text("a.json", R"({"0": "none", "1": "head", "2": "body"})"));
+  ASSERT_EQ(p.layers.size(), 2u);
+  EXPECT_EQ(p.layers[0].id, 2);  // default: lower ids in front, so 2 is painted first
+  EXPECT_EQ(p.layers[1].name, "head");
+  EXPECT_EQ(p.depth, CV_8U);
+  const auto ordered = read_layer_partition(png, write_text("b.json", R"({"1": "head", "2": "body", "paint_order": [1, 2]})"));
+  EXPECT_EQ(ordered.layers[0].id, 1);
+  const auto unnamed = read_layer_partition(png);
+  EXPECT_EQ(unnamed.layers[1].name, "layer 1");
+  EXPECT_EQ(cv::countNonZero(layer_mask(p, 1)), cv::countNonZero(two_layers() == 1));
+}
+
+TEST(LayerPartition, BadFilesNameTheFault) {
+  const auto png = write_labels("c.png", two_layers());
+  EXPECT_THROW(read_layer_partition(write_labels("rgb.png", cv::Mat(10, 10, CV_8UC3, cv::Scalar(1, 2, 3)))), InputError);
+  EXPECT_THROW(read_layer_partition(png, write_text("d.json", R"({"1": "head"})")), InputError);  // layer 2 unnamed
+  EXPECT_THROW(read_layer_partition(png, write_text("e.json", R"({"1": "a", "2": "b", "paint_order": [1]})")), InputError);
+  EXPECT_THROW(read_layer_partition(png, write_text("f.json", "[1, 2]")), InputError);
+  EXPECT_THROW(read_layer_partition(scratch() / "missing.png"), InputError);
+}
+
+TEST(CharacterInbetween, ComposesLayersInPaintOrderAndRefusesOneSidedLayers) {
+  const auto a = read_layer_partition(write_labels("k0.png", two_layers()));
+  const auto b = read_layer_partition(write_labels("k1.png", two_layers({6, 3})));
+  const CharacterInbetween character(a, b);
+  const CharacterFrame frame = character.at(0.5);
+  EXPECT_EQ(frame.labels.type(), CV_8U);
+  EXPECT_EQ(frame.layers.size(), 2u);
+  // The head (1) overlaps the body (2) and is painted last, so it wins the overlap.
+  EXPECT_GT(cv::countNonZero(frame.labels == 1), 0.98 * cv::countNonZero(two_layers() == 1));
+
+  cv::Mat only_body = two_layers();
+  only_body.setTo(0, only_body == 1);
+  const auto c = read_layer_partition(write_labels("k2.png", only_body));
+  EXPECT_THROW(CharacterInbetween(a, c), InputError);
+  EXPECT_THROW(CharacterInbetween(c, a), InputError);
+  const auto small = read_layer_partition(write_labels("k3.png", cv::Mat(50, 50, CV_8U, cv::Scalar(1))));
+  EXPECT_THROW(CharacterInbetween(a, small), InputError);
+}
+
+}  // namespace
+}  // namespace celkit::contour
