@@ -2,7 +2,7 @@
 celkit_module(NAME contour
   SOURCES src/boundary_trace.cpp src/layer_alignment.cpp src/rbf_interpolant.cpp src/implicit_mesh.cpp
           src/polygon_raster.cpp src/layer_inbetween.cpp src/layer_partition.cpp src/signed_distance.cpp
-          src/character_inbetween.cpp
+          src/character_inbetween.cpp src/layer_edits.cpp
   PUBLIC_DEPS celkit::core opencv_core
   PRIVATE_DEPS nlohmann_json::nlohmann_json opencv_imgproc Eigen3::Eigen TBB::tbb OpenVDB::openvdb)
 

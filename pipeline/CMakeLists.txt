@@ -1,4 +1,4 @@
 celkit_module(NAME pipeline
-  SOURCES src/preview.cpp src/library_manifest.cpp src/build_library.cpp src/evaluate_segmentation.cpp
-  PUBLIC_DEPS celkit::core celkit::segment
+  SOURCES src/preview.cpp src/library_manifest.cpp src/build_library.cpp src/evaluate_segmentation.cpp src/layer_preview.cpp src/contour_job.cpp
+  PUBLIC_DEPS celkit::core celkit::segment celkit::contour
   PRIVATE_DEPS opencv_imgproc nlohmann_json::nlohmann_json Threads::Threads)

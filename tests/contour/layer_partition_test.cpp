@@ -7,6 +7,7 @@
 #include <opencv2/core.hpp>
 
 #include "celkit/contour/character_inbetween.h"
+#include "celkit/contour/layer_edits.h"
 #include "celkit/core/error.h"
 #include "celkit/core/image_io.h"
 #include "contour/shapes.h"
@@ -82,6 +83,24 @@ TEST(CharacterInbetween, ComposesLayersInPaintOrderAndRefusesOneSidedLayers) {
   EXPECT_THROW(CharacterInbetween(c, a), InputError);
   const auto small = read_layer_partition(write_labels("k3.png", cv::Mat(50, 50, CV_8U, cv::Scalar(1))));
   EXPECT_THROW(CharacterInbetween(a, small), InputError);
+}
+
+TEST(LayerEdits, PairsAndConstraintsPerLayer) {
+  const auto edits = read_layer_edits(write_text("edits.json", R"({"tween": {}, "layers": {"2": {
+      "icp_pairs": [[[1, 2], [3, 4]], [[5, 6], [7, 8.5]]],
+      "constraints": [{"t": 0.25, "point": [10, 20]}]}}})"));
+  ASSERT_EQ(edits.size(), 1u);
+  const LayerEdits& e = edits.at(2);
+  ASSERT_EQ(e.pairs_a.size(), 2u);
+  EXPECT_EQ(e.pairs_b[1], cv::Point2d(7, 8.5));
+  ASSERT_EQ(e.constraints.size(), 1u);
+  EXPECT_EQ(e.constraints[0].t, 0.25);
+  EXPECT_EQ(e.constraints[0].position, cv::Point2d(10, 20));
+  for (const char* bad : {R"({"layers": {"x": {}}})", R"({"layers": {"1": {"icp_pairs": [[[1, 2], [3, 4]]]}}})",
+                          R"({"layers": {"1": {"constraints": [{"t": 1.0, "point": [1, 2]}]}}})",
+                          R"({"layers": {"1": {"constraints": [{"t": 0.5, "point": [1]}]}}})"}) {
+    EXPECT_THROW(read_layer_edits(write_text("bad.json", bad)), InputError) << bad;
+  }
 }
 
 }  // namespace

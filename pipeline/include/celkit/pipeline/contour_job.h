@@ -1,0 +1,40 @@
+#pragma once
+// `celkit contour`: two keys of a character and their layer partitions in, per inbetween time a
+// label image of all layers, the contour polylines (JSON and SVG), and one overlay sheet out.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "celkit/contour/layer_inbetween.h"
+#include "celkit/core/progress.h"
+
+namespace celkit::pipeline {
+
+struct ContourJobOptions {
+  std::filesystem::path key_a, key_b;        // the key images (cutouts), for the overlay
+  std::filesystem::path layers_a, layers_b;  // label PNGs
+  std::filesystem::path layer_names;         // optional JSON: names and paint order
+  std::filesystem::path edits;               // optional JSON: ICP pairs, constraint points
+  std::string timing = "even:3";
+  std::filesystem::path output;
+  contour::ContourOptions contour;
+  Progress progress;
+};
+
+struct ContourJobSummary {
+  std::vector<double> ts;
+  std::size_t layers = 0;
+  double fit_seconds = 0, slice_seconds = 0;
+  std::filesystem::path overlay;
+};
+
+// Writes into `output`, every file atomically:
+//   labels_NN.png    the inbetween at t_NN, value = layer id (the partitions' depth)
+//   contours_NN.json the layers' closed polylines in image coordinates, with t and the scale
+//   contours_NN.svg  the same, filled by the even-odd rule, one colour per layer
+//   overlay.png      keys and inbetweens side by side, and an onion skin of every contour
+//   contour.json     what was run: inputs, timing, per-layer fit figures, the outputs
+// Throws InputError for bad input (naming the file), NumericError if a fit fails.
+ContourJobSummary run_contour_job(const ContourJobOptions& options);
+
+}  // namespace celkit::pipeline

@@ -1,0 +1,20 @@
+#pragma once
+// Pictures of layered shapes: label images in colour, and contours drawn over them.
+#include <vector>
+
+#include <opencv2/core/mat.hpp>
+#include <opencv2/core/types.hpp>
+
+namespace celkit::pipeline {
+
+// A distinct colour per layer id (8-bit RGB), the same in every picture celkit draws.
+cv::Scalar layer_colour(int id);
+
+// A label image (value = layer id) as 8-bit RGB: each layer in its colour, 0 as white.
+cv::Mat colour_labels(const cv::Mat& labels);
+
+// Closed polylines drawn onto an 8-bit RGB image, anti-aliased, at sub-pixel precision.
+void draw_polygons(cv::Mat& rgb, const std::vector<std::vector<cv::Point2d>>& polygons, cv::Scalar colour,
+                   int thickness = 1);
+
+}  // namespace celkit::pipeline

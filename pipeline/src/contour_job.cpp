@@ -1,0 +1,196 @@
+#include "celkit/pipeline/contour_job.h"
+
+#include <chrono>
+#include <cstdio>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "celkit/contour/character_inbetween.h"
+#include "celkit/contour/layer_edits.h"
+#include "celkit/core/atomic_write.h"
+#include "celkit/core/error.h"
+#include "celkit/core/image_io.h"
+#include "celkit/core/json_io.h"
+#include "celkit/core/timing.h"
+#include "celkit/pipeline/layer_preview.h"
+#include "celkit/pipeline/preview.h"
+
+namespace celkit::pipeline {
+namespace fs = std::filesystem;
+namespace {
+
+constexpr int kSheetHeight = 360;
+constexpr int kSheetColumns = 6;
+
+std::string numbered(const std::string& stem, std::size_t i, const std::string& ext) {
+  char name[64];
+  std::snprintf(name, sizeof name, "%s_%02zu.%s", stem.c_str(), i + 1, ext.c_str());
+  return name;
+}
+
+std::string hex(cv::Scalar c) {
+  char s[8];
+  std::snprintf(s, sizeof s, "#%02x%02x%02x", static_cast<int>(c[0]), static_cast<int>(c[1]), static_cast<int>(c[2]));
+  return s;
+}
+
+nlohmann::json polygons_json(const std::vector<contour::Polygon>& polygons) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& polygon : polygons) {
+    nlohmann::json p = nlohmann::json::array();
+    for (const auto& q : polygon) p.push_back({std::round(q.x * 1000) / 1000, std::round(q.y * 1000) / 1000});
+    out.push_back(std::move(p));
+  }
+  return out;
+}
+
+std::string frame_svg(const contour::CharacterFrame& frame, const std::vector<contour::LayerInfo>& layers, cv::Size size) {
+  std::ostringstream svg;
+  svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << size.width << "\" height=\"" << size.height
+      << "\" viewBox=\"-0.5 -0.5 " << size.width << " " << size.height << "\">\n";
+  svg << "<title>celkit contour inbetween, t = " << frame.t << "</title>\n";
+  for (std::size_t i = 0; i < frame.layers.size(); ++i) {
+    const auto& [id, slice] = frame.layers[i];
+    const std::string colour = hex(layer_colour(id));
+    svg << "<path id=\"layer-" << id << "\" data-name=\"" << layers[i].name << "\" fill=\"" << colour
+        << "\" fill-opacity=\"0.6\" fill-rule=\"evenodd\" stroke=\"" << colour << "\" stroke-width=\"1\" d=\"";
+    svg.precision(6);
+    for (const auto& polygon : slice.polygons) {
+      for (std::size_t k = 0; k < polygon.size(); ++k) svg << (k ? " L" : "M") << polygon[k].x << " " << polygon[k].y;
+      svg << " Z ";
+    }
+    svg << "\"/>\n";
+  }
+  svg << "</svg>\n";
+  return svg.str();
+}
+
+// The picture to look at: key A, every inbetween, key B (each layer in its colour with its
+// outline), then an onion skin with the keys filled faintly and every contour drawn in a colour
+// running from key A's blue to key B's red.
+cv::Mat overlay_sheet(const cv::Mat& key_a, const cv::Mat& key_b, const std::vector<contour::CharacterFrame>& frames,
+                      const contour::CharacterInbetween& character) {
+  std::vector<SheetTile> tiles;
+  const auto key_tile = [&](const cv::Mat& key, double t, const char* caption) {
+    cv::Mat picture = over_checkerboard(key);
+    const contour::CharacterFrame frame = character.at(t);
+    for (const auto& [id, slice] : frame.layers) draw_polygons(picture, slice.polygons, layer_colour(id), 2);
+    tiles.push_back({{picture}, caption});
+  };
+  key_tile(key_a, 0.0, "key A");
+  cv::Mat onion(key_a.size(), CV_8UC3, cv::Scalar(255, 255, 255));
+  const auto tint = [&](double t, cv::Scalar colour) {
+    cv::Mat fill(onion.size(), CV_8UC3, colour);
+    const cv::Mat mask = character.at(t).labels != 0;
+    cv::addWeighted(onion, 0.8, fill, 0.2, 0, fill);
+    fill.copyTo(onion, mask);
+  };
+  tint(0.0, {40, 90, 220});
+  tint(1.0, {220, 50, 40});
+  for (const auto& frame : frames) {
+    cv::Mat picture = colour_labels(frame.labels);
+    for (const auto& [id, slice] : frame.layers) draw_polygons(picture, slice.polygons, {30, 30, 30}, 1);
+    char caption[32];
+    std::snprintf(caption, sizeof caption, "t = %.3g", frame.t);
+    tiles.push_back({{picture}, caption});
+  }
+  key_tile(key_b, 1.0, "key B");
+  for (double t : {0.0, 1.0}) {
+    for (const auto& [id, slice] : character.at(t).layers) {
+      draw_polygons(onion, slice.polygons, t == 0 ? cv::Scalar(40, 90, 220) : cv::Scalar(220, 50, 40), 1);
+    }
+  }
+  for (const auto& frame : frames) {
+    const cv::Scalar colour(40 + 180 * frame.t, 90 - 40 * frame.t, 220 - 180 * frame.t);
+    for (const auto& [id, slice] : frame.layers) draw_polygons(onion, slice.polygons, colour, 1);
+  }
+  tiles.push_back({{onion}, "onion skin"});
+  return contact_sheet(tiles, std::min<int>(kSheetColumns, static_cast<int>(tiles.size())), kSheetHeight);
+}
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace
+
+ContourJobSummary run_contour_job(const ContourJobOptions& o) {
+  ContourJobSummary summary;
+  summary.ts = parse_timing(o.timing);
+  const cv::Mat key_a = read_image(o.key_a), key_b = read_image(o.key_b);
+  const contour::LayerPartition a = contour::read_layer_partition(o.layers_a, o.layer_names);
+  const contour::LayerPartition b = contour::read_layer_partition(o.layers_b, o.layer_names);
+  const auto same_size = [](const cv::Mat& image, const cv::Mat& labels, const fs::path& file, const fs::path& other) {
+    if (image.size() != labels.size()) {
+      throw InputError(file.string() + ": " + std::to_string(image.cols) + "x" + std::to_string(image.rows) +
+                       ", but its layer image " + other.string() + " is " + std::to_string(labels.cols) + "x" +
+                       std::to_string(labels.rows));
+    }
+  };
+  same_size(key_a, a.labels, o.key_a, o.layers_a);
+  same_size(key_b, b.labels, o.key_b, o.layers_b);
+  const auto edits = o.edits.empty() ? std::map<int, contour::LayerEdits>{} : contour::read_layer_edits(o.edits);
+
+  auto start = std::chrono::steady_clock::now();
+  const contour::CharacterInbetween character(a, b, o.contour, edits, o.progress);
+  summary.fit_seconds = seconds_since(start);
+  summary.layers = character.layers().size();
+
+  start = std::chrono::steady_clock::now();
+  std::vector<contour::CharacterFrame> frames;
+  for (double t : summary.ts) frames.push_back(character.at(t));
+  summary.slice_seconds = seconds_since(start);
+
+  fs::create_directories(o.output);
+  nlohmann::json outputs = nlohmann::json::array();
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    const auto& frame = frames[i];
+    write_image(o.output / numbered("labels", i, "png"), frame.labels);
+    nlohmann::json layers = nlohmann::json::array();
+    for (std::size_t k = 0; k < frame.layers.size(); ++k) {
+      const auto& [id, slice] = frame.layers[k];
+      layers.push_back({{"id", id},
+                        {"name", character.layers()[k].name},
+                        {"scale", slice.scale},
+                        {"area", cv::countNonZero(slice.mask)},
+                        {"polygons", polygons_json(slice.polygons)}});
+    }
+    write_json(o.output / numbered("contours", i, "json"),
+               {{"format", "celkit-contours"}, {"t", frame.t}, {"width", frame.labels.cols},
+                {"height", frame.labels.rows}, {"layers", layers}});
+    write_text_atomically(o.output / numbered("contours", i, "svg"), frame_svg(frame, character.layers(), frame.labels.size()));
+    outputs.push_back({{"t", frame.t},
+                       {"labels", numbered("labels", i, "png")},
+                       {"contours", numbered("contours", i, "json")},
+                       {"svg", numbered("contours", i, "svg")}});
+  }
+  summary.overlay = o.output / "overlay.png";
+  write_image(summary.overlay, overlay_sheet(key_a, key_b, frames, character));
+
+  nlohmann::json fits = nlohmann::json::array();
+  for (std::size_t k = 0; k < character.layers().size(); ++k) {
+    const auto& layer = character.layer(k);
+    const auto& motion = layer.surface().motion;
+    fits.push_back({{"id", character.layers()[k].id},
+                    {"name", character.layers()[k].name},
+                    {"rotation_degrees", motion.angle * 180 / CV_PI},
+                    {"translation", {motion.shift.x, motion.shift.y}},
+                    {"key_spacing", layer.surface().key_spacing},
+                    {"samples", layer.surface().samples.size()},
+                    {"tiles", layer.surface().surface->tile_count()},
+                    {"triangles", layer.mesh().slab.mesh.triangles.size()},
+                    {"band_pixels_clamped", layer.mesh().slab.clamped_rim_pixels}});
+  }
+  write_json(o.output / "contour.json",
+             {{"format", "celkit-contour-run"},
+              {"key_a", o.key_a.string()}, {"key_b", o.key_b.string()},
+              {"layers_a", o.layers_a.string()}, {"layers_b", o.layers_b.string()},
+              {"timing", o.timing}, {"t", summary.ts},
+              {"fit_seconds", summary.fit_seconds}, {"slice_seconds", summary.slice_seconds},
+              {"layers", fits}, {"frames", outputs}, {"overlay", "overlay.png"}});
+  return summary;
+}
+
+}  // namespace celkit::pipeline
