@@ -78,6 +78,28 @@ cv::Rect bounds(const std::vector<cv::Point2d>& points) {
                   cv::Point(static_cast<int>(std::ceil(x1)) + 1, static_cast<int>(std::ceil(y1)) + 1));
 }
 
+// Sec. 4.2's alignment: the user's feature pairs if given, else the chosen method.
+RigidMotion align_keys(const cv::Mat& mask_a, const cv::Mat& mask_b, const std::vector<Boundary>& boundaries_a,
+                       const std::vector<Boundary>& boundaries_b, Alignment alignment, const LayerEdits& edits) {
+  const RigidMotion centroids = centroid_alignment(mask_a, mask_b);
+  if (!edits.pairs_a.empty() || !edits.pairs_b.empty()) return fit_rigid_motion(edits.pairs_a, edits.pairs_b, centroids.pivot);
+  RigidMotion still = centroids;
+  still.shift = {0, 0};
+  switch (alignment) {
+    case Alignment::None: return still;
+    case Alignment::Centroid: return centroids;
+    case Alignment::Icp: return icp_alignment(boundaries_a, boundaries_b, centroids);
+    case Alignment::BestOverlap: break;
+  }
+  RigidMotion best_motion = still;
+  double best = -1;
+  for (const RigidMotion& candidate : {still, centroids, icp_alignment(boundaries_a, boundaries_b, centroids)}) {
+    const double overlap = aligned_overlap(mask_a, mask_b, candidate);
+    if (overlap > best + 1e-9) best = overlap, best_motion = candidate;
+  }
+  return best_motion;
+}
+
 }  // namespace
 
 LayerSurface fit_layer_surface(const cv::Mat& mask_a, const cv::Mat& mask_b, const ContourOptions& options,
@@ -92,23 +114,7 @@ LayerSurface fit_layer_surface(const cv::Mat& mask_a, const cv::Mat& mask_b, con
   layer.centroid_a = mask_centroid(mask_a), layer.centroid_b = mask_centroid(mask_b);
 
   // Alignment (Sec. 4.2): centroids, or ICP from the user's pairs or from the contours.
-  layer.motion = centroid_alignment(mask_a, mask_b);
-  if (!edits.pairs_a.empty() || !edits.pairs_b.empty()) {
-    layer.motion = fit_rigid_motion(edits.pairs_a, edits.pairs_b, layer.motion.pivot);
-  } else if (options.alignment == Alignment::None) {
-    layer.motion.shift = {0, 0};
-  } else if (options.alignment == Alignment::Icp) {
-    layer.motion = icp_alignment(boundaries_a, boundaries_b, layer.motion);
-  } else if (options.alignment == Alignment::BestOverlap) {
-    RigidMotion still = layer.motion;
-    still.shift = {0, 0};
-    const RigidMotion icp = icp_alignment(boundaries_a, boundaries_b, layer.motion);
-    double best = -1;
-    for (const RigidMotion& candidate : {still, layer.motion, icp}) {
-      const double overlap = aligned_overlap(mask_a, mask_b, candidate);
-      if (overlap > best + 1e-9) best = overlap, layer.motion = candidate;
-    }
-  }
+  layer.motion = align_keys(mask_a, mask_b, boundaries_a, boundaries_b, options.alignment, edits);
 
   // Working frame: a crop of key A's image coordinates around A and the aligned B.
   std::vector<cv::Point2d> extent;
@@ -137,10 +143,14 @@ LayerSurface fit_layer_surface(const cv::Mat& mask_a, const cv::Mat& mask_b, con
   // A constraint point pulls the contour away from where the keys put it. The surface can lean
   // over only so far between the key planes: thinner than twice the pull, it closes into a
   // bubble around the point instead of bending out to it. So the slab grows with the pull.
+  // Each constraint point in key A's frame, and how far it lies from both keys' contours.
+  std::vector<std::pair<cv::Point2d, double>> pulls;
   double pull = 0;
   for (const auto& c : edits.constraints) {
+    if (!(c.t > 0 && c.t < 1)) throw InputError("contour: a constraint point's t must lie in (0, 1)");
     const cv::Point2d p = layer.motion.inverse_at(c.t, c.position);
-    pull = std::max(pull, std::min(nearest_distance(boundaries_a, p), nearest_distance(boundaries_b, layer.motion.at(1.0, p))));
+    pulls.emplace_back(p, std::min(nearest_distance(boundaries_a, p), nearest_distance(boundaries_b, layer.motion.at(1.0, p))));
+    pull = std::max(pull, pulls.back().second);
   }
   layer.key_spacing = std::max(options.key_spacing, kConstraintSpacingPerPull * pull);
   add_key_samples(boundaries_a, mask_a, 0.0, options, 0.0, [&](cv::Point2d p) { return p - origin; }, layer.samples);
@@ -148,9 +158,9 @@ LayerSurface fit_layer_surface(const cv::Mat& mask_a, const cv::Mat& mask_b, con
                   [&](cv::Point2d p) { return layer.motion.inverse_at(1.0, p) - origin; }, layer.samples);
 
   // User constraint points: on the surface at z = t D, with a normal blended from the keys'.
-  for (const auto& c : edits.constraints) {
-    if (!(c.t > 0 && c.t < 1)) throw InputError("contour: a constraint point's t must lie in (0, 1)");
-    const cv::Point2d p = layer.motion.inverse_at(c.t, c.position);
+  for (std::size_t i = 0; i < edits.constraints.size(); ++i) {
+    const auto& c = edits.constraints[i];
+    const auto& [p, reach] = pulls[i];
     const cv::Point2d na = nearest_normal(boundaries_a, p);
     const cv::Point2d nb = rotate(-layer.motion.angle, nearest_normal(boundaries_b, layer.motion.at(1.0, p)));
     cv::Point2d n = (1 - c.t) * na + c.t * nb;
@@ -159,7 +169,6 @@ LayerSurface fit_layer_surface(const cv::Mat& mask_a, const cv::Mat& mask_b, con
     layer.samples.push_back({q.x, q.y, z, 0.0});
     // The surface bends out to the point: sample the disc from it back to the keys' contours.
     if (layer.guided.empty()) layer.guided = cv::Mat(frame.size(), CV_8U, cv::Scalar(0));
-    const double reach = std::min(nearest_distance(boundaries_a, p), nearest_distance(boundaries_b, layer.motion.at(1.0, p)));
     cv::circle(layer.guided, cv::Point(cvRound(q.x), cvRound(q.y)), static_cast<int>(std::ceil(reach)) + 2, 255, cv::FILLED);
     if (const double len = cv::norm(n); len > 1e-9) {
       n *= 1.0 / len;

@@ -172,7 +172,6 @@ void RbfInterpolant::fit_tile(Tile& tile, std::span<const RbfSample> samples, co
       throw NumericError("RBF fit: the local system near (" + std::to_string(tile.cx) + ", " +
                          std::to_string(tile.cy) + ") is singular (duplicate or degenerate samples)");
     }
-    ++fallbacks_;
   }
   tile.zc = zc;
   tile.px.resize(static_cast<std::size_t>(n)), tile.py.resize(tile.px.size()), tile.pz.resize(tile.px.size());
@@ -182,20 +181,6 @@ void RbfInterpolant::fit_tile(Tile& tile, std::span<const RbfSample> samples, co
     tile.px[i] = pts(k, 0), tile.py[i] = pts(k, 1), tile.pz[i] = pts(k, 2), tile.weights[i] = x(k);
   }
   tile.a0 = x(n), tile.ax = x(n + 1), tile.ay = x(n + 2), tile.az = terms == 4 ? x(n + 3) : 0.0;
-}
-
-double RbfInterpolant::tile_value(const Tile& tile, double x, double y, double z) const {
-  const double u = (x - tile.cx) / tile.scale, v = (y - tile.cy) / tile.scale, w = (z - tile.zc) / tile.scale;
-  const double polynomial = tile.a0 + tile.ax * u + tile.ay * v + tile.az * w;
-  const std::size_t n = tile.weights.size();
-  const double *px = tile.px.data(), *py = tile.py.data(), *pz = tile.pz.data(), *wt = tile.weights.data();
-  double sum = 0;
-  for (std::size_t k = 0; k < n; ++k) {
-    const double dx = u - px[k], dy = v - py[k], dz = w - pz[k];
-    const double r2 = dx * dx + dy * dy + dz * dz;
-    sum += wt[k] * r2 * std::sqrt(r2);
-  }
-  return polynomial + sum;
 }
 
 void RbfInterpolant::covering_tiles(double x, double y, std::vector<std::pair<int, double>>& out) const {
@@ -232,7 +217,7 @@ double RbfInterpolant::operator()(double x, double y, double z) const {
   std::vector<std::pair<int, double>> tiles;
   covering_tiles(x, y, tiles);
   double sum = 0;
-  for (const auto& [t, w] : tiles) sum += w * tile_value(tiles_[static_cast<std::size_t>(t)], x, y, z);
+  for (const auto& [t, w] : tiles) add_tile_column(tiles_[static_cast<std::size_t>(t)], w, x, y, {&z, 1}, &sum);
   return sum;
 }
 

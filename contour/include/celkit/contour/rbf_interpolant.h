@@ -8,10 +8,10 @@
 // whole): each tile solves its own dense system over the samples within its support radius, and
 // the local fits are blended by a partition of unity with Wendland weights (Wendland 1995;
 // Ohtake et al. 2003, "multi-level partition of unity implicits"). Every sample is still
-// interpolated exactly, up to the blend of neighbouring exact local fits. A tile grows its support
+// interpolated, up to a tiny ridge that keeps the local systems stable (see the .cpp) and the
+// blend of neighbouring local fits. A tile grows its support
 // until it holds samples of both ends of the z range, so the surface between two keys is fitted
 // from both. `tile_size <= 0` makes one global tile: the dense direct solve, kept as the reference.
-#include <atomic>
 #include <cstddef>
 #include <span>
 #include <vector>
@@ -47,8 +47,6 @@ class RbfInterpolant {
   std::size_t tile_count() const { return tiles_.size(); }
   // Sum over tiles of the samples each solved for (the work of the fit).
   std::size_t solved_samples() const;
-  // Tiles whose system needed full pivoting.
-  std::size_t regularised_tiles() const { return fallbacks_; }
 
  private:
   struct Tile {
@@ -62,7 +60,6 @@ class RbfInterpolant {
     double a0 = 0, ax = 0, ay = 0, az = 0;       // the linear polynomial
   };
 
-  double tile_value(const Tile& tile, double x, double y, double z) const;
   // Adds weight * the tile's value at (x, y, zs[k]) to out[k].
   void add_tile_column(const Tile& tile, double weight, double x, double y, std::span<const double> zs, double* out) const;
   // The tiles covering (x, y) with their partition-of-unity weights (normalised), or the nearest
@@ -71,7 +68,6 @@ class RbfInterpolant {
   void fit_tile(Tile& tile, std::span<const RbfSample> samples, const std::vector<std::size_t>& ids);
 
   std::vector<Tile> tiles_;
-  std::atomic<std::size_t> fallbacks_{0};
   // Tiles whose support meets each cell of the lookup grid.
   double cell_ = 1, x0_ = 0, y0_ = 0;
   int cols_ = 1, rows_ = 1;
