@@ -44,6 +44,26 @@ TEST(LayerInbetween, TranslatedShapeMovesWithT) {
   }
 }
 
+TEST(LayerInbetween, RotatedShapeTurnsHalfWayAtTheMiddle) {
+  // Key B is key A turned by 20 degrees about its centroid. Aligned by ICP (which the best-overlap
+  // choice picks here), the inbetween at t is key A turned by 20 t degrees.
+  const cv::Mat a = shapes::blob(kSize);
+  const cv::Point2d c = mask_centroid(a);
+  const auto turned = [&](double degrees) {
+    cv::Mat m;
+    cv::warpAffine(a, m, cv::getRotationMatrix2D(c, -degrees, 1.0), kSize, cv::INTER_LINEAR);
+    return cv::Mat(m > 127);
+  };
+  for (Alignment alignment : {Alignment::Icp, Alignment::BestOverlap}) {
+    ContourOptions options;
+    options.alignment = alignment;
+    const LayerInbetween layer(a, turned(20), options);
+    EXPECT_NEAR(layer.surface().motion.angle * 180 / std::numbers::pi, 20, 0.5);
+    EXPECT_GE(iou(layer.at(0.5).mask, turned(10)), 0.97);
+    EXPECT_LT(iou(layer.at(0.5).mask, turned(0)), 0.95);  // it really turned
+  }
+}
+
 TEST(LayerInbetween, GrowingDiscPassesTheIntermediateRadius) {
   // Radii 30 -> 50 about one centre. The surface is a cone: its slice at t has radius
   // 30 + 20 t. Sec. 4.1's reassembly then scales to the interpolated area,
