@@ -72,23 +72,15 @@ std::string frame_svg(const contour::CharacterFrame& frame, const std::vector<co
 // running from key A's blue to key B's red.
 cv::Mat overlay_sheet(const cv::Mat& key_a, const cv::Mat& key_b, const std::vector<contour::CharacterFrame>& frames,
                       const contour::CharacterInbetween& character) {
+  const contour::CharacterFrame at_a = character.at(0.0), at_b = character.at(1.0);
+  const cv::Scalar blue(40, 90, 220), red(220, 50, 40);
   std::vector<SheetTile> tiles;
-  const auto key_tile = [&](const cv::Mat& key, double t, const char* caption) {
+  const auto key_tile = [&](const cv::Mat& key, const contour::CharacterFrame& frame, const char* caption) {
     cv::Mat picture = over_checkerboard(key);
-    const contour::CharacterFrame frame = character.at(t);
     for (const auto& [id, slice] : frame.layers) draw_polygons(picture, slice.polygons, layer_colour(id), 2);
     tiles.push_back({{picture}, caption});
   };
-  key_tile(key_a, 0.0, "key A");
-  cv::Mat onion(key_a.size(), CV_8UC3, cv::Scalar(255, 255, 255));
-  const auto tint = [&](double t, cv::Scalar colour) {
-    cv::Mat fill(onion.size(), CV_8UC3, colour);
-    const cv::Mat mask = character.at(t).labels != 0;
-    cv::addWeighted(onion, 0.8, fill, 0.2, 0, fill);
-    fill.copyTo(onion, mask);
-  };
-  tint(0.0, {40, 90, 220});
-  tint(1.0, {220, 50, 40});
+  key_tile(key_a, at_a, "key A");
   for (const auto& frame : frames) {
     cv::Mat picture = colour_labels(frame.labels);
     for (const auto& [id, slice] : frame.layers) draw_polygons(picture, slice.polygons, {30, 30, 30}, 1);
@@ -96,14 +88,18 @@ cv::Mat overlay_sheet(const cv::Mat& key_a, const cv::Mat& key_b, const std::vec
     std::snprintf(caption, sizeof caption, "t = %.3g", frame.t);
     tiles.push_back({{picture}, caption});
   }
-  key_tile(key_b, 1.0, "key B");
-  for (double t : {0.0, 1.0}) {
-    for (const auto& [id, slice] : character.at(t).layers) {
-      draw_polygons(onion, slice.polygons, t == 0 ? cv::Scalar(40, 90, 220) : cv::Scalar(220, 50, 40), 1);
-    }
+  key_tile(key_b, at_b, "key B");
+
+  cv::Mat onion(key_a.size(), CV_8UC3, cv::Scalar(255, 255, 255));
+  for (const auto* key : {&at_a, &at_b}) {
+    cv::Mat fill(onion.size(), CV_8UC3, key == &at_a ? blue : red);
+    cv::addWeighted(onion, 0.8, fill, 0.2, 0, fill);
+    fill.copyTo(onion, key->labels != 0);
   }
+  for (const auto* key : {&at_a, &at_b})
+    for (const auto& [id, slice] : key->layers) draw_polygons(onion, slice.polygons, key == &at_a ? blue : red, 1);
   for (const auto& frame : frames) {
-    const cv::Scalar colour(40 + 180 * frame.t, 90 - 40 * frame.t, 220 - 180 * frame.t);
+    const cv::Scalar colour = (1 - frame.t) * blue + frame.t * red;
     for (const auto& [id, slice] : frame.layers) draw_polygons(onion, slice.polygons, colour, 1);
   }
   tiles.push_back({{onion}, "onion skin"});
