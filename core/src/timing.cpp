@@ -53,7 +53,8 @@ std::vector<double> parse_timing(std::string_view chart) {
       if (kind == "even") {
         ts.push_back(u);
       } else if (kind == "slow-in-out") {
-        ts.push_back(0.5 * (1.0 - std::cos(std::numbers::pi * u)));
+        // Rounded to 12 decimals, so the middle of an odd count is 0.5 and not 0.49999999999999994.
+        ts.push_back(std::round(0.5e12 * (1.0 - std::cos(std::numbers::pi * u))) / 1e12);
       } else {
         bad_chart(chart, "unknown spacing");
       }

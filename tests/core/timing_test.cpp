@@ -21,9 +21,9 @@ TEST(Timing, EvenSpacing) {
 TEST(Timing, SlowInOutIsSymmetricAndDenserNearTheKeys) {
   const auto ts = parse_timing("slow-in-out:3");
   ASSERT_EQ(ts.size(), 3u);
-  EXPECT_NEAR(ts[0], 0.5 * (1.0 - std::cos(std::numbers::pi / 4)), 1e-15);
-  EXPECT_NEAR(ts[1], 0.5, 1e-15);
-  EXPECT_NEAR(ts[0] + ts[2], 1.0, 1e-15);
+  EXPECT_NEAR(ts[0], 0.5 * (1.0 - std::cos(std::numbers::pi / 4)), 1e-12);
+  EXPECT_EQ(ts[1], 0.5);
+  EXPECT_NEAR(ts[0] + ts[2], 1.0, 1e-12);
   EXPECT_LT(ts[0], 0.25);  // closer to key A than even spacing
 }
 
