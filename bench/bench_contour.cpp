@@ -85,11 +85,7 @@ double chamfer_to_dense(int id, double t) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  benchmark::Initialize(&argc, argv);
-  MedianReporter reporter;
-  benchmark::RunSpecifiedBenchmarks(&reporter);
-  auto& m = reporter.median_ms;
-  std::printf("\n");
+  auto m = run_benchmarks_for_medians(argc, argv);
   const char* names[] = {"", "head", "near arm", "body"};
   for (int id : {1, 2, 3}) {
     const std::string tiled = "/" + std::to_string(id) + "/0", dense = "/" + std::to_string(id) + "/1";

@@ -114,11 +114,7 @@ double label_agreement(const segment::SegmentationModel& model) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  benchmark::Initialize(&argc, argv);
-  MedianReporter reporter;
-  benchmark::RunSpecifiedBenchmarks(&reporter);
-  auto& m = reporter.median_ms;
-  std::printf("\n");
+  auto m = run_benchmarks_for_medians(argc, argv);
   for (int which : {0, 1}) {
     const std::string arg = "/" + std::to_string(which);
     const segment::SegmentationModel& model = model_for(which);

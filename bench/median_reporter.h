@@ -1,6 +1,7 @@
 #pragma once
 // Console output plus each benchmark's median in milliseconds, keyed "function/args", for the
 // ratios a benchmark prints at the end (the machine is shared: medians and ratios, not means).
+#include <cstdio>
 #include <map>
 #include <string>
 #include <vector>
@@ -19,3 +20,12 @@ class MedianReporter : public benchmark::ConsoleReporter {
     ConsoleReporter::ReportRuns(runs);
   }
 };
+
+// Runs the registered benchmarks (command-line filters apply) and returns their medians in ms.
+inline std::map<std::string, double> run_benchmarks_for_medians(int& argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  MedianReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  std::printf("\n");
+  return reporter.median_ms;
+}
