@@ -13,7 +13,8 @@ function(celkit_test NAME)
 endfunction()
 
 celkit_test(core_tests core/image_io_test.cpp core/atomic_write_test.cpp core/frame_sequence_test.cpp
-            core/timing_test.cpp core/chamfer_test.cpp)
+            core/timing_test.cpp core/chamfer_test.cpp
+            core/stroke_graph_test.cpp)
 celkit_test(segment_tests segment/morphology_test.cpp segment/svm_training_test.cpp
             segment/decision_table_test.cpp segment/labels_test.cpp segment/lucas_kanade_test.cpp
             segment/kid_segmentation_test.cpp segment/drawings_segmentation_test.cpp)

@@ -1,0 +1,60 @@
+#pragma once
+// A drawing as a graph of strokes (BetweenIT Sec. 3.1; DESIGN.md "Stroke graph"): the nodes are
+// the salient points where strokes meet or end, the edges are the strokes, piecewise-linear
+// curves with a thickness at every vertex. Each node lists its incident strokes in
+// counter-clockwise order as seen on screen. vectorize/ produces it, tween/ consumes it.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <opencv2/core/types.hpp>
+
+namespace celkit {
+
+struct StrokeVertex {
+  cv::Point2d position;  // pixels of the source image, x right, y down
+  double thickness = 1;  // full width of the line there, pixels
+};
+
+struct Stroke {
+  int id = 0;
+  int from = 0, to = 0;               // node ids: points.front() is at `from`, points.back() at `to`
+  std::vector<StrokeVertex> points;  // at least 2
+};
+
+struct StrokeNode {
+  int id = 0;
+  cv::Point2d position;
+  std::vector<int> strokes;  // incident stroke ids, counter-clockwise on screen; a loop appears twice
+};
+
+struct StrokeGraph {
+  int width = 0, height = 0;
+  std::vector<StrokeNode> nodes;
+  std::vector<Stroke> strokes;
+
+  const StrokeNode& node(int id) const;    // throws InputError for an unknown id
+  const Stroke& stroke(int id) const;      // throws InputError for an unknown id
+
+  // Rebuilds every node's incident list from the strokes' ends and sorts it counter-clockwise on
+  // screen by the direction in which each stroke leaves the node (its first segment longer than
+  // a pixel, so a jagged start does not decide).
+  void order_strokes_ccw();
+
+  // Throws InputError naming the fault: duplicate or unknown ids, a stroke with fewer than 2
+  // points, a non-finite or negative value, a node list that does not match the strokes' ends.
+  void validate() const;
+};
+
+// The stroke-graph JSON of DESIGN.md:
+//   {"width": W, "height": H, "nodes": [{"id", "x", "y", "strokes": [...]}],
+//    "strokes": [{"id", "from", "to", "points": [[x, y, thickness], ...]}]}
+// read_stroke_graph validates (InputError naming the file); write_stroke_graph writes atomically.
+StrokeGraph read_stroke_graph(const std::filesystem::path& path);
+void write_stroke_graph(const std::filesystem::path& path, const StrokeGraph& graph);
+
+// SVG of the graph: each stroke as a filled outline of its variable width (the centreline offset
+// by half the thickness on both sides, with round ends), dark on transparent, in the image's size.
+std::string stroke_graph_svg(const StrokeGraph& graph);
+
+}  // namespace celkit

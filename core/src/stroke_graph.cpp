@@ -1,0 +1,164 @@
+#include "celkit/core/stroke_graph.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "celkit/core/error.h"
+#include "celkit/core/json_io.h"
+
+namespace celkit {
+namespace {
+
+constexpr double kMinLeavingLength = 1.0;  // pixels along a stroke that set its leaving direction
+
+// The direction in which `stroke` leaves the node at its start (at_start) or at its end.
+cv::Point2d leaving_direction(const Stroke& stroke, bool at_start) {
+  const auto& p = stroke.points;
+  const cv::Point2d origin = at_start ? p.front().position : p.back().position;
+  cv::Point2d direction(0, 0);
+  for (std::size_t k = 1; k < p.size(); ++k) {
+    direction = (at_start ? p[k].position : p[p.size() - 1 - k].position) - origin;
+    if (cv::norm(direction) >= kMinLeavingLength) break;
+  }
+  return direction;
+}
+
+// Angle counter-clockwise on screen: y points down, so it is negated.
+double screen_angle(cv::Point2d d) { return std::atan2(-d.y, d.x); }
+
+bool finite(cv::Point2d p) { return std::isfinite(p.x) && std::isfinite(p.y); }
+
+}  // namespace
+
+const StrokeNode& StrokeGraph::node(int id) const {
+  for (const auto& n : nodes)
+    if (n.id == id) return n;
+  throw InputError("stroke graph: no node " + std::to_string(id));
+}
+
+const Stroke& StrokeGraph::stroke(int id) const {
+  for (const auto& s : strokes)
+    if (s.id == id) return s;
+  throw InputError("stroke graph: no stroke " + std::to_string(id));
+}
+
+void StrokeGraph::order_strokes_ccw() {
+  std::map<int, std::vector<std::pair<double, int>>> around;
+  for (const auto& n : nodes) around[n.id];
+  for (const auto& s : strokes) {
+    if (s.points.size() < 2) continue;
+    around[s.from].emplace_back(screen_angle(leaving_direction(s, true)), s.id);
+    around[s.to].emplace_back(screen_angle(leaving_direction(s, false)), s.id);
+  }
+  for (auto& n : nodes) {
+    auto& incident = around[n.id];
+    std::stable_sort(incident.begin(), incident.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    n.strokes.clear();
+    for (const auto& [angle, id] : incident) n.strokes.push_back(id);
+  }
+}
+
+void StrokeGraph::validate() const {
+  if (width <= 0 || height <= 0) throw InputError("stroke graph: width and height must be positive");
+  std::set<int> node_ids, stroke_ids;
+  for (const auto& n : nodes) {
+    if (!node_ids.insert(n.id).second) throw InputError("stroke graph: node " + std::to_string(n.id) + " appears twice");
+    if (!finite(n.position)) throw InputError("stroke graph: node " + std::to_string(n.id) + " is not finite");
+  }
+  std::map<int, std::multiset<int>> ends;
+  for (const auto& s : strokes) {
+    const std::string name = "stroke graph: stroke " + std::to_string(s.id);
+    if (!stroke_ids.insert(s.id).second) throw InputError(name + " appears twice");
+    if (!node_ids.count(s.from) || !node_ids.count(s.to)) throw InputError(name + " ends at an unknown node");
+    if (s.points.size() < 2) throw InputError(name + " has fewer than 2 points");
+    for (const auto& v : s.points) {
+      if (!finite(v.position) || !std::isfinite(v.thickness) || v.thickness < 0) {
+        throw InputError(name + " has a non-finite point or a negative thickness");
+      }
+    }
+    ends[s.from].insert(s.id);
+    ends[s.to].insert(s.id);
+  }
+  for (const auto& n : nodes) {
+    if (std::multiset<int>(n.strokes.begin(), n.strokes.end()) != ends[n.id]) {
+      throw InputError("stroke graph: node " + std::to_string(n.id) + " does not list the strokes that end at it");
+    }
+  }
+}
+
+StrokeGraph read_stroke_graph(const std::filesystem::path& path) {
+  const nlohmann::json doc = read_json(path);
+  StrokeGraph graph;
+  try {
+    graph.width = doc.at("width").get<int>();
+    graph.height = doc.at("height").get<int>();
+    for (const auto& n : doc.at("nodes")) {
+      graph.nodes.push_back({n.at("id").get<int>(), {n.at("x").get<double>(), n.at("y").get<double>()},
+                             n.at("strokes").get<std::vector<int>>()});
+    }
+    for (const auto& s : doc.at("strokes")) {
+      Stroke stroke{s.at("id").get<int>(), s.at("from").get<int>(), s.at("to").get<int>(), {}};
+      for (const auto& p : s.at("points")) {
+        if (p.size() != 3) throw InputError("a point is not [x, y, thickness]");
+        stroke.points.push_back({{p[0].get<double>(), p[1].get<double>()}, p[2].get<double>()});
+      }
+      graph.strokes.push_back(std::move(stroke));
+    }
+    graph.validate();
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(path.string() + ": not a stroke graph (" + e.what() + ")");
+  } catch (const InputError& e) {
+    throw InputError(path.string() + ": " + e.what());
+  }
+  return graph;
+}
+
+void write_stroke_graph(const std::filesystem::path& path, const StrokeGraph& graph) {
+  graph.validate();
+  nlohmann::json nodes = nlohmann::json::array(), strokes = nlohmann::json::array();
+  for (const auto& n : graph.nodes) {
+    nodes.push_back({{"id", n.id}, {"x", n.position.x}, {"y", n.position.y}, {"strokes", n.strokes}});
+  }
+  for (const auto& s : graph.strokes) {
+    nlohmann::json points = nlohmann::json::array();
+    for (const auto& v : s.points) points.push_back({v.position.x, v.position.y, v.thickness});
+    strokes.push_back({{"id", s.id}, {"from", s.from}, {"to", s.to}, {"points", points}});
+  }
+  write_json(path, {{"width", graph.width}, {"height", graph.height}, {"nodes", nodes}, {"strokes", strokes}});
+}
+
+std::string stroke_graph_svg(const StrokeGraph& graph) {
+  std::ostringstream svg;
+  svg.precision(6);
+  svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << graph.width << "\" height=\"" << graph.height
+      << "\" viewBox=\"-0.5 -0.5 " << graph.width << " " << graph.height << "\">\n<g fill=\"#1a1a1a\">\n";
+  for (const auto& s : graph.strokes) {
+    const auto& p = s.points;
+    // Offset each vertex along the normal of its neighbouring chord, half the width each side.
+    std::vector<cv::Point2d> side_a, side_b;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const cv::Point2d chord = p[std::min(i + 1, p.size() - 1)].position - p[i == 0 ? 0 : i - 1].position;
+      const double length = cv::norm(chord);
+      const cv::Point2d normal = length > 0 ? cv::Point2d(-chord.y, chord.x) * (1.0 / length) : cv::Point2d(0, 0);
+      side_a.push_back(p[i].position + 0.5 * p[i].thickness * normal);
+      side_b.push_back(p[i].position - 0.5 * p[i].thickness * normal);
+    }
+    svg << "<path id=\"stroke-" << s.id << "\" d=\"M" << side_a[0].x << " " << side_a[0].y;
+    for (std::size_t i = 1; i < side_a.size(); ++i) svg << " L" << side_a[i].x << " " << side_a[i].y;
+    for (std::size_t i = side_b.size(); i-- > 0;) svg << " L" << side_b[i].x << " " << side_b[i].y;
+    svg << " Z\"/>\n";
+    for (const auto* end : {&p.front(), &p.back()}) {
+      svg << "<circle cx=\"" << end->position.x << "\" cy=\"" << end->position.y << "\" r=\"" << 0.5 * end->thickness
+          << "\"/>\n";
+    }
+  }
+  svg << "</g>\n</svg>\n";
+  return svg.str();
+}
+
+}  // namespace celkit
