@@ -21,6 +21,7 @@ set(CELKIT_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
 add_subdirectory(core)
 add_subdirectory(segment)
 add_subdirectory(contour)
+add_subdirectory(vectorize)
 add_subdirectory(pipeline)
 add_subdirectory(cli)
 

@@ -1,0 +1,154 @@
+#include "celkit/vectorize/vectorizer.h"
+
+#include <cmath>
+#include <tuple>
+
+#include <gtest/gtest.h>
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "celkit/core/chamfer.h"
+#include "celkit/core/error.h"
+#include "celkit/vectorize/ink_mask.h"
+
+namespace celkit::vectorize {
+namespace {
+
+std::vector<cv::Point2d> stroke_points(const StrokeGraph& g) {
+  std::vector<cv::Point2d> points;
+  for (const auto& s : g.strokes) {
+    for (std::size_t i = 1; i < s.points.size(); ++i) {
+      const cv::Point2d a = s.points[i - 1].position, b = s.points[i].position;
+      const int n = std::max(1, static_cast<int>(std::ceil(cv::norm(b - a) / 0.25)));
+      for (int k = 0; k <= n; ++k) points.push_back(a + (b - a) * (static_cast<double>(k) / n));
+    }
+  }
+  return points;
+}
+
+std::vector<cv::Point2d> segment(cv::Point2d a, cv::Point2d b) {
+  std::vector<cv::Point2d> p;
+  for (int k = 0; k <= 400; ++k) p.push_back(a + (b - a) * (k / 400.0));
+  return p;
+}
+
+// Nodes where at least three strokes meet.
+std::vector<const StrokeNode*> junctions(const StrokeGraph& g) {
+  std::vector<const StrokeNode*> j;
+  for (const auto& n : g.nodes)
+    if (n.strokes.size() >= 3) j.push_back(&n);
+  return j;
+}
+
+TEST(Vectorize, StraightStrokeGivesItsCentrelineAndWidth) {
+  for (int width : {3, 5, 9}) {
+    cv::Mat ink(120, 200, CV_8U, cv::Scalar(0));
+    const cv::Point2d a(30, 40), b(170, 85);
+    cv::line(ink, cv::Point(a), cv::Point(b), 255, width, cv::LINE_8);
+    const StrokeGraph g = vectorize_ink(ink);
+    ASSERT_EQ(g.strokes.size(), 1u) << "width " << width;
+    // Away from the round-off at the ends, the centreline lies on the drawn segment.
+    const cv::Point2d inset = (b - a) * (static_cast<double>(width) / cv::norm(b - a));
+    const auto truth = segment(a + inset, b - inset);
+    EXPECT_LT(chamfer_distance(truth, stroke_points(g)).a_to_b, 0.5) << "width " << width;
+    // The raster's own width (cv::line draws wider than its nominal thickness): the ink between
+    // the cuts across the segment at a quarter and three quarters, per unit length.
+    int middle = 0;
+    for (int y = 0; y < ink.rows; ++y)
+      for (int x = 0; x < ink.cols; ++x) {
+        const double along = (cv::Point2d(x, y) - a).dot(b - a) / (b - a).dot(b - a);
+        middle += ink.at<uchar>(y, x) && along >= 0.25 && along <= 0.75;
+      }
+    const double drawn = middle / (0.5 * cv::norm(b - a));
+    // celkit's width, interpolated along the stroke, over the middle half.
+    const auto& p = g.strokes[0].points;
+    for (std::size_t i = 1; i < p.size(); ++i) {
+      for (double s : {0.0, 0.5}) {
+        const cv::Point2d at = p[i - 1].position + s * (p[i].position - p[i - 1].position);
+        const double along = (at - a).dot(b - a) / ((b - a).dot(b - a));
+        if (along < 0.25 || along > 0.75) continue;
+        EXPECT_NEAR((1 - s) * p[i - 1].thickness + s * p[i].thickness, drawn, 0.1 * drawn) << "width " << width;
+      }
+    }
+  }
+}
+
+TEST(Vectorize, CrossingIsOneFourWayNodeAndATeeOneThreeWayNode) {
+  cv::Mat x(160, 160, CV_8U, cv::Scalar(0));
+  cv::line(x, {20, 30}, {140, 130}, 255, 5);
+  cv::line(x, {20, 130}, {140, 30}, 255, 5);
+  const StrokeGraph gx = vectorize_ink(x);
+  auto jx = junctions(gx);
+  ASSERT_EQ(jx.size(), 1u);
+  EXPECT_EQ(jx[0]->strokes.size(), 4u);
+  EXPECT_LT(cv::norm(jx[0]->position - cv::Point2d(80, 80)), 2.0);
+  // Counter-clockwise on screen from the stroke to the lower right: upper right, upper left, lower left.
+  std::vector<double> angles;
+  for (int id : jx[0]->strokes) {
+    const auto& s = gx.stroke(id);
+    const cv::Point2d far = s.from == jx[0]->id ? s.points.back().position : s.points.front().position;
+    angles.push_back(std::atan2(-(far.y - 80), far.x - 80));
+  }
+  for (std::size_t k = 1; k < angles.size(); ++k) EXPECT_GT(angles[k], angles[k - 1]);
+
+  cv::Mat t(160, 160, CV_8U, cv::Scalar(0));
+  cv::line(t, {20, 40}, {140, 40}, 255, 5);
+  cv::line(t, {80, 40}, {80, 140}, 255, 5);
+  const StrokeGraph gt = vectorize_ink(t);
+  auto jt = junctions(gt);
+  ASSERT_EQ(jt.size(), 1u);
+  EXPECT_EQ(jt[0]->strokes.size(), 3u);
+  EXPECT_LT(cv::norm(jt[0]->position - cv::Point2d(80, 40)), 2.5);
+  // Lines of unequal width crossing at 20 and 57 degrees: the plain skeleton splits each crossing
+  // into two 3-way nodes, celkit keeps one 4-way node.
+  for (const auto& [w1, w2, dy] : std::vector<std::tuple<int, int, int>>{{9, 5, 20}, {5, 5, 60}, {13, 3, 20}}) {
+    cv::Mat narrow(200, 240, CV_8U, cv::Scalar(0));
+    cv::line(narrow, {10, 100 - dy}, {230, 100 + dy}, 255, w1);
+    cv::line(narrow, {10, 100 + dy}, {230, 100 - dy}, 255, w2);
+    EXPECT_EQ(junctions(plain_skeleton(narrow)).size(), 2u) << w1 << "/" << w2 << "/" << dy;
+    const auto jn = junctions(vectorize_ink(narrow));
+    ASSERT_EQ(jn.size(), 1u) << w1 << "/" << w2 << "/" << dy;
+    EXPECT_EQ(jn[0]->strokes.size(), 4u);
+    EXPECT_LT(cv::norm(jn[0]->position - cv::Point2d(120, 100)), 3.0);
+  }
+}
+
+TEST(Vectorize, SharpCornerIsASalientPoint) {
+  cv::Mat v(140, 160, CV_8U, cv::Scalar(0));
+  cv::line(v, {20, 20}, {80, 120}, 255, 3);
+  cv::line(v, {80, 120}, {140, 20}, 255, 3);
+  const StrokeGraph g = vectorize_ink(v);
+  ASSERT_EQ(g.strokes.size(), 2u);
+  bool corner = false;
+  for (const auto& n : g.nodes) corner |= n.strokes.size() == 2 && cv::norm(n.position - cv::Point2d(80, 120)) < 3;
+  EXPECT_TRUE(corner);
+}
+
+TEST(Vectorize, SmallGapIsClosedAndSpursArePruned) {
+  cv::Mat ink(100, 200, CV_8U, cv::Scalar(0));
+  cv::line(ink, {20, 50}, {97, 50}, 255, 3);
+  cv::line(ink, {101, 50}, {180, 50}, 255, 3);  // a 3 px break
+  cv::line(ink, {60, 50}, {60, 47}, 255, 3);    // a bump, shorter than the line is wide
+  const StrokeGraph g = vectorize_ink(ink);
+  EXPECT_EQ(g.strokes.size(), 1u);
+  EXPECT_TRUE(junctions(g).empty());
+}
+
+TEST(InkMask, ColouredInkOnUnevenPaperBlankAndBlack) {
+  cv::Mat page(200, 300, CV_8UC3);
+  for (int y = 0; y < page.rows; ++y)
+    for (int x = 0; x < page.cols; ++x) page.at<cv::Vec3b>(y, x) = cv::Vec3b(230 - x / 6, 220 - x / 6, 200 - y / 8);  // a shadow
+  EXPECT_EQ(cv::countNonZero(ink_mask(page)), 0);  // blank paper: no ink
+  EXPECT_TRUE(vectorize_image(page).strokes.empty());
+  cv::line(page, {30, 100}, {270, 100}, cv::Scalar(200, 40, 40), 4);   // red ink
+  cv::line(page, {150, 20}, {150, 180}, cv::Scalar(60, 60, 200), 4);  // blue ink
+  const cv::Mat ink = ink_mask(page);
+  cv::Mat expected(page.size(), CV_8U, cv::Scalar(0));
+  cv::line(expected, {30, 100}, {270, 100}, 255, 4);
+  cv::line(expected, {150, 20}, {150, 180}, 255, 4);
+  EXPECT_EQ(cv::countNonZero(ink != expected), 0);
+  EXPECT_THROW(ink_mask(cv::Mat(50, 50, CV_8UC3, cv::Scalar(0, 0, 0))), InputError);
+}
+
+}  // namespace
+}  // namespace celkit::vectorize

@@ -1,0 +1,30 @@
+#pragma once
+// Cleaning a traced skeleton graph into the graph a person would draw:
+//  - merge_junctions: a plain skeleton splits an X crossing into two 3-way nodes joined by a
+//    chain about w / sin(phi / 2) long (w the line width, phi the crossing angle), and a T into
+//    a node off the bar's centre: such nodes are one junction;
+//  - prune_spurs: short chains from a branch node to a free end are thinning artefacts of a
+//    thick line's corners or bumps, not strokes;
+//  - close_gaps: two free ends a few pixels apart, facing each other, are one broken line;
+//  - dissolve_passing_nodes: a node where exactly two chains meet is no node (it joins them),
+//    unless it is a sharp corner (the fitting step marks those).
+#include <opencv2/core/mat.hpp>
+
+#include "celkit/vectorize/line_width.h"
+#include "celkit/vectorize/pixel_graph.h"
+
+namespace celkit::vectorize {
+
+struct CleanupOptions {
+  double junction_merge_widths = 1.5;  // merge branch nodes closer than this many w / sin(phi / 2)
+  double spur_widths = 2.0;            // prune end chains shorter than this many line widths ...
+  double spur_min_px = 3.0;            // ... or than this many pixels
+  double gap_px = 4.0;                 // close gaps between free ends up to this long
+};
+
+void merge_junctions(PixelGraph& graph, const LineWidth& width, const CleanupOptions& options);
+void prune_spurs(PixelGraph& graph, const LineWidth& width, const CleanupOptions& options);
+void close_gaps(PixelGraph& graph, const CleanupOptions& options);
+void dissolve_passing_nodes(PixelGraph& graph);
+
+}  // namespace celkit::vectorize

@@ -1,0 +1,31 @@
+#pragma once
+// Line art to a stroke graph (BetweenIT Sec. 3.1's representation): ink -> a one-pixel skeleton
+// (Guo-Hall thinning) -> a graph of pixel chains -> cleanup (junctions merged, spurs pruned,
+// gaps closed) -> strokes smoothed and simplified, with the line's thickness at every vertex from
+// the distance transform, and split at sharp corners, which become salient points too.
+#include <opencv2/core/mat.hpp>
+
+#include "celkit/core/stroke_graph.h"
+#include "celkit/vectorize/graph_cleanup.h"
+
+namespace celkit::vectorize {
+
+struct VectorizeOptions {
+  CleanupOptions cleanup;
+  double smoothing_px = 1.5;     // Gaussian along each stroke (sigma, pixels of arc length)
+  double simplify_px = 0.25;     // Douglas-Peucker tolerance after smoothing, on the position ...
+  double simplify_width_px = 0.5;  // ... and on the thickness
+  double corner_degrees = 60;    // a turn sharper than this, over a line width, splits a stroke
+};
+
+// From an ink mask (CV_8U, nonzero = ink). An empty mask gives an empty graph of its size.
+StrokeGraph vectorize_ink(const cv::Mat& ink, const VectorizeOptions& options = {});
+
+// From a scan or photograph: ink_mask() then vectorize_ink().
+StrokeGraph vectorize_image(const cv::Mat& image, const VectorizeOptions& options = {});
+
+// The plain baseline: the same thinning traced into polylines, node to node, with the same
+// thickness measure, and nothing else (no merging, pruning, gap closing, smoothing).
+StrokeGraph plain_skeleton(const cv::Mat& ink);
+
+}  // namespace celkit::vectorize

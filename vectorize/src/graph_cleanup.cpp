@@ -1,0 +1,163 @@
+#include "celkit/vectorize/graph_cleanup.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <opencv2/imgproc.hpp>
+
+namespace celkit::vectorize {
+namespace {
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::nth_element(v.begin(), v.begin() + static_cast<long>(v.size() / 2), v.end());
+  return v[v.size() / 2];
+}
+
+// The median width of a chain, over its middle half (its ends sit in the junctions).
+double chain_width(const PixelChain& c, const LineWidth& width) {
+  const auto w = width.along(c.pixels);
+  return median(std::vector<double>(w.begin() + static_cast<long>(w.size() / 4), w.end() - static_cast<long>(w.size() / 4)));
+}
+
+// The chain's pixels oriented to start at `node`.
+std::vector<cv::Point> from_node(const PixelChain& c, int node) {
+  std::vector<cv::Point> p = c.pixels;
+  if (c.from != node) std::reverse(p.begin(), p.end());
+  return p;
+}
+
+}  // namespace
+
+// The direction in which a chain leaves `node`, taken `reach` pixels along it.
+cv::Point2d leaving(const PixelChain& c, int node, double reach) {
+  const auto p = from_node(c, node);
+  std::size_t k = 1;
+  double along = 0;
+  for (; k < p.size() && along < reach; ++k) along += cv::norm(p[k] - p[k - 1]);
+  return cv::Point2d(p[k - 1] - p[0]);
+}
+
+// Half the smallest angle between the chains at `node` other than `skip`, as its sine: 1 for the
+// bar of a T, small where two lines cross at a narrow angle.
+double half_angle_sine(const PixelGraph& g, int node, const PixelChain& skip, double reach) {
+  std::vector<cv::Point2d> dirs;
+  for (const auto& c : g.chains)
+    if (c.alive && &c != &skip && (c.from == node || c.to == node)) dirs.push_back(leaving(c, node, reach));
+  double smallest = CV_PI;
+  for (std::size_t i = 0; i < dirs.size(); ++i)
+    for (std::size_t j = i + 1; j < dirs.size(); ++j) {
+      const double c = dirs[i].dot(dirs[j]) / std::max(1e-9, cv::norm(dirs[i]) * cv::norm(dirs[j]));
+      smallest = std::min(smallest, std::acos(std::clamp(c, -1.0, 1.0)));
+    }
+  return std::max(0.1, std::sin(0.5 * smallest));
+}
+
+void merge_junctions(PixelGraph& g, const LineWidth& width, const CleanupOptions& o) {
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (auto& c : g.chains) {
+      if (!c.alive || c.from == c.to || g.degree(c.from) < 3 || g.degree(c.to) < 3) continue;
+      // Two lines of width w crossing at angle phi leave the skeleton's two branch points about
+      // w / sin(phi / 2) apart: the length rule of a T, stretched for narrow crossings.
+      const double w = chain_width(c, width), reach = std::max(5.0, 3 * w);
+      const double sine = std::max(half_angle_sine(g, c.from, c, reach), half_angle_sine(g, c.to, c, reach));
+      if (g.length(c) >= o.junction_merge_widths * w / sine) continue;
+      const int keep = c.from, gone = c.to;
+      c.alive = false;
+      g.nodes[static_cast<std::size_t>(keep)].position =
+          0.5 * (g.nodes[static_cast<std::size_t>(keep)].position + g.nodes[static_cast<std::size_t>(gone)].position);
+      g.nodes[static_cast<std::size_t>(gone)].alive = false;
+      for (auto& other : g.chains) {
+        if (other.from == gone) other.from = keep;
+        if (other.to == gone) other.to = keep;
+      }
+      changed = true;
+    }
+  }
+}
+
+void prune_spurs(PixelGraph& g, const LineWidth& width, const CleanupOptions& o) {
+  for (int pass = 0; pass < 2; ++pass) {
+    for (auto& c : g.chains) {
+      if (!c.alive || c.from == c.to) continue;
+      const int da = g.degree(c.from), db = g.degree(c.to);
+      const double length = g.length(c);
+      if (da == 1 && db == 1) {  // an isolated speck of skeleton
+        if (length < o.spur_min_px) c.alive = false, g.nodes[static_cast<std::size_t>(c.from)].alive = false,
+                                    g.nodes[static_cast<std::size_t>(c.to)].alive = false;
+        continue;
+      }
+      if ((da == 1) == (db == 1)) continue;
+      const int branch = da == 1 ? c.to : c.from, end = da == 1 ? c.from : c.to;
+      const double limit = std::max(o.spur_min_px, o.spur_widths * width.at(g.nodes[static_cast<std::size_t>(branch)].position));
+      if (length < limit) c.alive = false, g.nodes[static_cast<std::size_t>(end)].alive = false;
+    }
+  }
+}
+
+void close_gaps(PixelGraph& g, const CleanupOptions& o) {
+  // Free ends, with the direction pointing out of their chain.
+  struct End {
+    int node;
+    cv::Point2d outward;
+  };
+  std::vector<End> ends;
+  for (const auto& c : g.chains) {
+    if (!c.alive || c.from == c.to) continue;
+    for (int node : {c.from, c.to}) {
+      if (g.degree(node) != 1) continue;
+      const auto p = from_node(c, node);
+      const cv::Point2d back = p[std::min<std::size_t>(p.size() - 1, 4)];
+      ends.push_back({node, g.nodes[static_cast<std::size_t>(node)].position - back});
+    }
+  }
+  std::vector<bool> used(ends.size(), false);
+  for (std::size_t i = 0; i < ends.size(); ++i) {
+    if (used[i]) continue;
+    const cv::Point2d pi = g.nodes[static_cast<std::size_t>(ends[i].node)].position;
+    std::size_t best = ends.size();
+    double best_d = o.gap_px;
+    for (std::size_t j = 0; j < ends.size(); ++j) {
+      if (j == i || used[j]) continue;
+      const cv::Point2d d = g.nodes[static_cast<std::size_t>(ends[j].node)].position - pi;
+      const double dist = cv::norm(d);
+      if (dist > best_d || dist == 0) continue;
+      if (d.dot(ends[i].outward) <= 0 || (-d).dot(ends[j].outward) <= 0) continue;  // not facing
+      best = j, best_d = dist;
+    }
+    if (best == ends.size()) continue;
+    used[i] = used[best] = true;
+    PixelChain bridge{ends[i].node, ends[best].node, {}};
+    cv::LineIterator line(cv::Point(pi), cv::Point(g.nodes[static_cast<std::size_t>(ends[best].node)].position), 8);
+    for (int k = 0; k < line.count; ++k, ++line) bridge.pixels.push_back(line.pos());
+    g.chains.push_back(std::move(bridge));
+  }
+}
+
+void dissolve_passing_nodes(PixelGraph& g) {
+  for (std::size_t n = 0; n < g.nodes.size(); ++n) {
+    const int node = static_cast<int>(n);
+    if (!g.nodes[n].alive || g.degree(node) != 2) continue;
+    int first = -1, second = -1;
+    for (std::size_t k = 0; k < g.chains.size(); ++k) {
+      const auto& c = g.chains[k];
+      if (!c.alive || (c.from != node && c.to != node)) continue;
+      (first < 0 ? first : second) = static_cast<int>(k);
+    }
+    if (first < 0 || second < 0) continue;  // a loop through its own node stays as it is
+    PixelChain& a = g.chains[static_cast<std::size_t>(first)];
+    PixelChain& b = g.chains[static_cast<std::size_t>(second)];
+    auto pa = from_node(a, node);
+    std::reverse(pa.begin(), pa.end());  // ... ending at the node
+    const auto pb = from_node(b, node);
+    pa.insert(pa.end(), pb.begin() + 1, pb.end());
+    const int start = a.from == node ? a.to : a.from, end = b.from == node ? b.to : b.from;
+    a = {start, end, std::move(pa)};
+    b.alive = false;
+    g.nodes[n].alive = false;
+  }
+}
+
+}  // namespace celkit::vectorize

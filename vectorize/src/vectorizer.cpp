@@ -1,0 +1,170 @@
+#include "celkit/vectorize/vectorizer.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <opencv2/imgproc.hpp>
+#include <opencv2/ximgproc.hpp>
+
+#include "celkit/vectorize/ink_mask.h"
+#include "celkit/vectorize/line_width.h"
+#include "celkit/vectorize/pixel_graph.h"
+
+namespace celkit::vectorize {
+namespace {
+
+struct Traced {
+  PixelGraph graph;
+  LineWidth width;
+};
+
+Traced trace(const cv::Mat& ink) {
+  Traced t{{}, LineWidth(ink)};
+  const cv::Mat binary = ink != 0;
+  cv::Mat skeleton;
+  cv::ximgproc::thinning(binary, skeleton, cv::ximgproc::THINNING_GUOHALL);
+  t.graph = trace_skeleton(skeleton);
+  return t;
+}
+
+// Gaussian smoothing of an open polyline with its ends held.
+std::vector<StrokeVertex> smooth(const std::vector<StrokeVertex>& v, double sigma) {
+  if (sigma <= 0 || v.size() < 3) return v;
+  const int reach = static_cast<int>(std::ceil(3 * sigma));
+  std::vector<StrokeVertex> out = v;
+  for (std::size_t i = 1; i + 1 < v.size(); ++i) {
+    // A window symmetric about i, shrunk near the ends so they pull nothing off its place.
+    const int half = std::min<int>(reach, static_cast<int>(std::min(i, v.size() - 1 - i)));
+    cv::Point2d sum(0, 0);
+    double thick = 0, total = 0;
+    for (int k = -half; k <= half; ++k) {
+      const double w = std::exp(-0.5 * k * k / (sigma * sigma));
+      sum += w * v[static_cast<std::size_t>(static_cast<int>(i) + k)].position;
+      thick += w * v[static_cast<std::size_t>(static_cast<int>(i) + k)].thickness;
+      total += w;
+    }
+    out[i] = {sum * (1.0 / total), thick / total};
+  }
+  return out;
+}
+
+// Douglas-Peucker on position and thickness together: a vertex stays if leaving it out moves
+// the line by more than `tolerance` or its width by more than `width_tolerance`.
+void simplify(const std::vector<StrokeVertex>& v, std::size_t a, std::size_t b, double tolerance, double width_tolerance,
+              std::vector<bool>& keep) {
+  if (b <= a + 1) return;
+  const cv::Point2d p = v[a].position, q = v[b].position, d = q - p;
+  const double len2 = d.dot(d);
+  double worst = 0;
+  std::size_t at = a;
+  for (std::size_t i = a + 1; i < b; ++i) {
+    const cv::Point2d r = v[i].position - p;
+    const double s = len2 > 0 ? std::clamp(r.dot(d) / len2, 0.0, 1.0) : 0.0;
+    const double off = cv::norm(r - s * d) / tolerance;
+    const double width = std::abs(v[i].thickness - ((1 - s) * v[a].thickness + s * v[b].thickness)) / width_tolerance;
+    if (std::max(off, width) > worst) worst = std::max(off, width), at = i;
+  }
+  if (worst <= 1.0) return;
+  keep[at] = true;
+  simplify(v, a, at, tolerance, width_tolerance, keep);
+  simplify(v, at, b, tolerance, width_tolerance, keep);
+}
+
+// Indices where the polyline turns sharper than `degrees` over `reach` vertices each side, one
+// per corner (the sharpest of a run).
+std::vector<std::size_t> corners(const std::vector<StrokeVertex>& v, int reach, double degrees) {
+  std::vector<double> turn(v.size(), 0);
+  for (std::size_t i = static_cast<std::size_t>(reach); i + static_cast<std::size_t>(reach) < v.size(); ++i) {
+    const cv::Point2d a = v[i].position - v[i - static_cast<std::size_t>(reach)].position;
+    const cv::Point2d b = v[i + static_cast<std::size_t>(reach)].position - v[i].position;
+    const double c = a.dot(b) / std::max(1e-12, cv::norm(a) * cv::norm(b));
+    turn[i] = std::acos(std::clamp(c, -1.0, 1.0)) * 180 / CV_PI;
+  }
+  std::vector<std::size_t> found;
+  for (std::size_t i = 1; i + 1 < v.size(); ++i) {
+    if (turn[i] < degrees) continue;
+    std::size_t best = i;
+    while (i + 1 < v.size() && turn[i + 1] >= degrees) {
+      ++i;
+      if (turn[i] > turn[best]) best = i;
+    }
+    found.push_back(best);
+  }
+  return found;
+}
+
+// The graph's live chains as strokes, each chain's ends moved onto its nodes.
+StrokeGraph to_strokes(const PixelGraph& g, const Traced& t, cv::Size size, const VectorizeOptions* fit) {
+  StrokeGraph out;
+  out.width = size.width, out.height = size.height;
+  std::vector<int> id(g.nodes.size(), -1);
+  const auto node_id = [&](int n, cv::Point2d at) {
+    if (id[static_cast<std::size_t>(n)] < 0) {
+      id[static_cast<std::size_t>(n)] = static_cast<int>(out.nodes.size());
+      out.nodes.push_back({static_cast<int>(out.nodes.size()), at, {}});
+    }
+    return id[static_cast<std::size_t>(n)];
+  };
+  for (const auto& c : g.chains) {
+    if (!c.alive || c.pixels.size() < 2) continue;
+    std::vector<StrokeVertex> v;
+    const auto w = t.width.along(c.pixels);
+    for (std::size_t i = 0; i < c.pixels.size(); ++i) v.push_back({cv::Point2d(c.pixels[i]), w[i]});
+    v.front().position = g.nodes[static_cast<std::size_t>(c.from)].position;
+    v.back().position = g.nodes[static_cast<std::size_t>(c.to)].position;
+    int from = node_id(c.from, v.front().position);
+    const int to = node_id(c.to, v.back().position);
+    std::vector<std::vector<StrokeVertex>> pieces{v};
+    if (fit) {
+      v = smooth(v, fit->smoothing_px);
+      const double width = v[v.size() / 2].thickness;
+      pieces.clear();
+      std::size_t start = 0;
+      for (std::size_t at : corners(v, std::max(3, static_cast<int>(std::lround(width))), fit->corner_degrees)) {
+        pieces.emplace_back(v.begin() + static_cast<long>(start), v.begin() + static_cast<long>(at) + 1);
+        start = at;
+      }
+      pieces.emplace_back(v.begin() + static_cast<long>(start), v.end());
+    }
+    for (std::size_t k = 0; k < pieces.size(); ++k) {
+      auto& piece = pieces[k];
+      if (fit) {
+        std::vector<bool> keep(piece.size(), false);
+        keep.front() = keep.back() = true;
+        simplify(piece, 0, piece.size() - 1, fit->simplify_px, fit->simplify_width_px, keep);
+        std::vector<StrokeVertex> kept;
+        for (std::size_t i = 0; i < piece.size(); ++i)
+          if (keep[i]) kept.push_back(piece[i]);
+        piece = std::move(kept);
+      }
+      const int end = k + 1 == pieces.size() ? to : static_cast<int>(out.nodes.size());
+      if (k + 1 < pieces.size()) out.nodes.push_back({end, piece.back().position, {}});  // a corner
+      out.strokes.push_back({static_cast<int>(out.strokes.size()), from, end, std::move(piece)});
+      from = end;
+    }
+  }
+  out.order_strokes_ccw();
+  return out;
+}
+
+}  // namespace
+
+StrokeGraph vectorize_ink(const cv::Mat& ink, const VectorizeOptions& options) {
+  Traced t = trace(ink);
+  merge_junctions(t.graph, t.width, options.cleanup);
+  prune_spurs(t.graph, t.width, options.cleanup);
+  close_gaps(t.graph, options.cleanup);
+  dissolve_passing_nodes(t.graph);
+  return to_strokes(t.graph, t, ink.size(), &options);
+}
+
+StrokeGraph vectorize_image(const cv::Mat& image, const VectorizeOptions& options) {
+  return vectorize_ink(ink_mask(image), options);
+}
+
+StrokeGraph plain_skeleton(const cv::Mat& ink) {
+  const Traced t = trace(ink);
+  return to_strokes(t.graph, t, ink.size(), nullptr);
+}
+
+}  // namespace celkit::vectorize
