@@ -36,7 +36,7 @@ void run_contour(const ContourArguments& a) {
   const pipeline::ContourJobSummary s = pipeline::run_contour_job(options);
   std::printf("%zu layers fitted in %.3f s; %zu inbetweens sliced in %.3f s\n", s.layers, s.fit_seconds, s.ts.size(),
               s.slice_seconds);
-  std::printf("outputs in %s (labels_NN.png, contours_NN.json/.svg, contour.json); look at %s\n", a.output.c_str(),
+  std::printf("outputs in %s (labels_NN.png, contours_NN.json/.svg, manifest.json); look at %s\n", a.output.c_str(),
               s.overlay.c_str());
 }
 

@@ -79,7 +79,7 @@ nlohmann::json contour_demo(const fs::path& data, const fs::path& out) {
   const pipeline::ContourJobSummary s = pipeline::run_contour_job(options);
   std::printf("      %zu layers fitted in %.2f s, %zu inbetweens sliced in %.2f s\n", s.layers, s.fit_seconds, s.ts.size(),
               s.slice_seconds);
-  return {{{"path", "kid_contour/contour.json"}, {"kind", "contour inbetweens"}},
+  return {{{"path", "kid_contour/manifest.json"}, {"kind", "contour inbetweens"}},
           {{"path", "kid_contour/overlay.png"}, {"kind", "preview"}}};
 }
 

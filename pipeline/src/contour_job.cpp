@@ -157,13 +157,13 @@ ContourJobSummary run_contour_job(const ContourJobOptions& o) {
                {{"format", "celkit-contours"}, {"t", frame.t}, {"width", frame.labels.cols},
                 {"height", frame.labels.rows}, {"layers", layers}});
     write_text_atomically(o.output / numbered("contours", i, "svg"), frame_svg(frame, character.layers(), frame.labels.size()));
-    outputs.push_back({{"t", frame.t},
-                       {"labels", numbered("labels", i, "png")},
-                       {"contours", numbered("contours", i, "json")},
-                       {"svg", numbered("contours", i, "svg")}});
+    outputs.push_back({{"path", numbered("labels", i, "png")}, {"kind", "labels"}, {"t", frame.t}});
+    outputs.push_back({{"path", numbered("contours", i, "json")}, {"kind", "contours"}, {"t", frame.t}});
+    outputs.push_back({{"path", numbered("contours", i, "svg")}, {"kind", "contours svg"}, {"t", frame.t}});
   }
   summary.overlay = o.output / "overlay.png";
   write_image(summary.overlay, overlay_sheet(key_a, key_b, frames, character));
+  outputs.push_back({{"path", "overlay.png"}, {"kind", "preview"}});
 
   nlohmann::json fits = nlohmann::json::array();
   for (std::size_t k = 0; k < character.layers().size(); ++k) {
@@ -179,13 +179,13 @@ ContourJobSummary run_contour_job(const ContourJobOptions& o) {
                     {"triangles", layer.mesh().slab.mesh.triangles.size()},
                     {"band_pixels_clamped", layer.mesh().slab.clamped_rim_pixels}});
   }
-  write_json(o.output / "contour.json",
+  write_json(o.output / "manifest.json",
              {{"format", "celkit-contour-run"},
               {"key_a", o.key_a.string()}, {"key_b", o.key_b.string()},
               {"layers_a", o.layers_a.string()}, {"layers_b", o.layers_b.string()},
               {"timing", o.timing}, {"t", summary.ts},
               {"fit_seconds", summary.fit_seconds}, {"slice_seconds", summary.slice_seconds},
-              {"layers", fits}, {"frames", outputs}, {"overlay", "overlay.png"}});
+              {"layers", fits}, {"outputs", outputs}});
   return summary;
 }
 

@@ -31,7 +31,7 @@ TEST(ContourCli, WritesLabelsContoursAndOverlay) {
   const auto dir = test::scratch_dir("contour");
   const auto r = run_celkit(contour_args(kid("layers/frame_0060.png"), "0.25,0.5", dir / "out"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  for (const char* f : {"labels_01.png", "labels_02.png", "contours_01.json", "contours_02.svg", "overlay.png", "contour.json"})
+  for (const char* f : {"labels_01.png", "labels_02.png", "contours_01.json", "contours_02.svg", "overlay.png", "manifest.json"})
     EXPECT_TRUE(fs::exists(dir / "out" / f)) << f;
   const cv::Mat labels = read_image(dir / "out" / "labels_02.png");
   const cv::Mat truth = read_image(kid("layers/frame_0030.png"));
@@ -41,6 +41,10 @@ TEST(ContourCli, WritesLabelsContoursAndOverlay) {
   cv::minMaxLoc(labels, &lo, &hi);
   EXPECT_EQ(hi, 3);  // layer ids as in the partitions
   EXPECT_GE(iou(labels != 0, truth != 0), 0.992);  // measured 0.9932 (tests/contour/kid_contour_test.cpp)
+  const auto manifest = read_json(dir / "out" / "manifest.json");
+  bool listed = false;
+  for (const auto& o : manifest["outputs"]) listed |= o["path"] == "labels_02.png" && o["t"].get<double>() == 0.5;
+  EXPECT_TRUE(listed);
   const auto doc = read_json(dir / "out" / "contours_02.json");
   EXPECT_EQ(doc["t"].get<double>(), 0.5);
   ASSERT_EQ(doc["layers"].size(), 3u);

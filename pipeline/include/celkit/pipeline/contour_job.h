@@ -33,7 +33,8 @@ struct ContourJobSummary {
 //   contours_NN.json the layers' closed polylines in image coordinates, with t and the scale
 //   contours_NN.svg  the same, filled by the even-odd rule, one colour per layer
 //   overlay.png      keys and inbetweens side by side, and an onion skin of every contour
-//   contour.json     what was run: inputs, timing, per-layer fit figures, the outputs
+//   manifest.json    what was run: inputs, timing, per-layer fit figures, and the outputs (path,
+//                    kind and, for inbetweens, t)
 // Throws InputError for bad input (naming the file), NumericError if a fit fails.
 ContourJobSummary run_contour_job(const ContourJobOptions& options);
 
