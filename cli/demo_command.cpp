@@ -11,6 +11,7 @@
 #include <celkit/core/json_io.h>
 #include <celkit/pipeline/build_library.h>
 #include <celkit/pipeline/contour_job.h>
+#include <celkit/pipeline/vectorize_job.h>
 #include <celkit/pipeline/evaluate_segmentation.h>
 #include <celkit/segment/train_model.h>
 
@@ -36,13 +37,13 @@ nlohmann::json character_library_demo(const fs::path& data, const fs::path& out,
   for (const char* n : {"0000", "0030", "0060"})
     training.push_back({kid / "frames" / ("frame_" + std::string(n) + ".jpg"),
                         kid / "scribbles" / ("frame_" + std::string(n) + ".png")});
-  std::printf("[1/4] training the SVM colour model on scribbles of frames 0, 30, 60\n");
+  std::printf("[1/5] training the SVM colour model on scribbles of frames 0, 30, 60\n");
   const segment::SegmentationModel model = segment::train_model(training);
   segment::save_model(out / "kid_model.json", model);
   std::printf("      C = 2^%g, gamma = 2^%g, CV accuracy %.4f, %d support vectors\n", std::log2(model.svm.c),
               std::log2(model.svm.gamma), model.svm.cv_accuracy, model.svm.support_vectors);
 
-  std::printf("[2/4] building the character library of %s\n", (kid / "frames").c_str());
+  std::printf("[2/5] building the character library of %s\n", (kid / "frames").c_str());
   pipeline::LibraryBuildOptions options;
   options.model = out / "kid_model.json";
   options.output = out / "kid_library";
@@ -54,7 +55,7 @@ nlohmann::json character_library_demo(const fs::path& data, const fs::path& out,
   std::printf("      %zu frames in %.2f s (%.1f frames/s), %zu flagged for a look\n", s.frames, s.seconds,
               s.frames / s.seconds, s.flagged);
 
-  std::printf("[3/4] scoring the masks against the true masks\n");
+  std::printf("[3/5] scoring the masks against the true masks\n");
   const pipeline::SegmentationScores scores = pipeline::evaluate_segmentation(options.output, kid / "truth", 0.95);
   write_json(out / "kid_eval.json", pipeline::to_json(scores));
   std::printf("      mean IoU %.4f, min IoU %.4f (%s)\n", scores.mean_iou, scores.min_iou, scores.min_frame.c_str());
@@ -67,7 +68,7 @@ nlohmann::json character_library_demo(const fs::path& data, const fs::path& out,
 // Contour inbetweens of the kid's layers between keys 0 and 60 (the partitions a user paints).
 nlohmann::json contour_demo(const fs::path& data, const fs::path& out) {
   const fs::path kid = data / "kid";
-  std::printf("[4/4] contour inbetweens of the kid's layers between keys 0 and 60, t = 0.25, 0.5, 0.75\n");
+  std::printf("[4/5] contour inbetweens of the kid's layers between keys 0 and 60, t = 0.25, 0.5, 0.75\n");
   pipeline::ContourJobOptions options;
   options.key_a = kid / "rgba" / "frame_0000.png";
   options.key_b = kid / "rgba" / "frame_0060.png";
@@ -83,15 +84,29 @@ nlohmann::json contour_demo(const fs::path& data, const fs::path& out) {
           {{"path", "kid_contour/overlay.png"}, {"kind", "preview"}}};
 }
 
+// The kid's key 0 line art as a stroke graph.
+nlohmann::json vectorize_demo(const fs::path& data, const fs::path& out) {
+  std::printf("[5/5] vectorizing the kid's key 0 line art into a stroke graph\n");
+  pipeline::VectorizeJobOptions options;
+  options.scans = {data / "kid" / "lineart" / "frame_0000.png"};
+  options.output = out / "kid_vector";
+  const auto done = pipeline::run_vectorize_job(options);
+  std::printf("      %zu strokes, %zu junctions, %zu ends in %.2f s\n", done[0].strokes, done[0].junctions, done[0].ends,
+              done[0].seconds);
+  return {{{"path", "kid_vector/manifest.json"}, {"kind", "stroke graphs"}},
+          {{"path", "kid_vector/frame_0000_overlay.png"}, {"kind", "preview"}}};
+}
+
 void run_demo(const DemoArguments& a) {
   const fs::path out = a.output;
   nlohmann::json outputs = character_library_demo(a.data, out, a.jobs);
   for (auto& o : contour_demo(a.data, out)) outputs.push_back(std::move(o));
+  for (auto& o : vectorize_demo(a.data, out)) outputs.push_back(std::move(o));
   write_json(out / "manifest.json", {{"format", "celkit-demo"}, {"outputs", outputs}});
-  std::printf("done. Look at %s (frame | mask overlay | cutout) and %s (keys, inbetweens, onion skin);\n"
-              "everything is listed in %s\n",
+  std::printf("done. Look at %s (frame | mask overlay | cutout), %s (keys, inbetweens, onion skin) and %s\n"
+              "(strokes on the line art: junctions red, ends blue, corners green); everything is listed in %s\n",
               (out / "kid_library" / "contact_sheet.png").c_str(), (out / "kid_contour" / "overlay.png").c_str(),
-              (out / "manifest.json").c_str());
+              (out / "kid_vector" / "frame_0000_overlay.png").c_str(), (out / "manifest.json").c_str());
 }
 
 }  // namespace

@@ -89,9 +89,11 @@ void prune_spurs(PixelGraph& g, const LineWidth& width, const CleanupOptions& o)
                                     g.nodes[static_cast<std::size_t>(c.to)].alive = false;
         continue;
       }
-      if ((da == 1) == (db == 1)) continue;
-      const int branch = da == 1 ? c.to : c.from, end = da == 1 ? c.from : c.to;
-      const double limit = std::max(o.spur_min_px, o.spur_widths * width.at(g.nodes[static_cast<std::size_t>(branch)].position));
+      // A spur hangs from a branch node (3 or more chains) and ends free.
+      if (!((da == 1 && db >= 3) || (db == 1 && da >= 3))) continue;
+      const int end = da == 1 ? c.from : c.to;
+      // The spur's own width: at the junction the ink blob would overstate it.
+      const double limit = std::max(o.spur_min_px, o.spur_widths * chain_width(c, width));
       if (length < limit) c.alive = false, g.nodes[static_cast<std::size_t>(end)].alive = false;
     }
   }

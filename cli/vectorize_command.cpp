@@ -1,0 +1,47 @@
+// celkit vectorize SCAN... -o OUT   (OUT a .json file for one scan, else a folder) [--svg]
+#include <cstdio>
+#include <memory>
+
+#include <CLI/CLI.hpp>
+
+#include <celkit/core/frame_sequence.h>
+#include <celkit/pipeline/vectorize_job.h>
+
+#include "commands.h"
+#include "progress_bar.h"
+
+namespace celkit::cli {
+namespace {
+
+struct VectorizeArguments {
+  std::vector<std::string> scans;
+  std::string output;
+  bool svg = true;
+};
+
+void run_vectorize(const VectorizeArguments& a) {
+  pipeline::VectorizeJobOptions options;
+  options.scans = expand_frame_arguments(a.scans);
+  options.output = a.output;
+  options.progress = terminal_progress("scans");
+  for (const auto& r : pipeline::run_vectorize_job(options)) {
+    std::printf("%s: %zu strokes, %zu junctions, %zu ends, %zu corners in %.3f s -> %s\n", r.scan.c_str(), r.strokes,
+                r.junctions, r.ends, r.corners, r.seconds, r.graph.c_str());
+  }
+}
+
+}  // namespace
+
+void add_vectorize_command(CLI::App& app) {
+  CLI::App* cmd = app.add_subcommand(
+      "vectorize",
+      "Scanned line art to stroke graphs (BetweenIT Sec. 3.1): centrelines with thickness, junctions and ends as "
+      "salient points; per scan the graph JSON, an SVG and an overlay on the scan");
+  auto args = std::make_shared<VectorizeArguments>();
+  cmd->add_option("scans", args->scans, "Scans: files, folders, or quoted glob patterns")->required();
+  cmd->add_option("-o,--output", args->output, "A .json file (one scan), or a folder")->required();
+  cmd->add_flag("--svg", args->svg, "Write the SVG beside the JSON (always on; kept for the documented form)");
+  cmd->callback([args] { run_vectorize(*args); });
+}
+
+}  // namespace celkit::cli

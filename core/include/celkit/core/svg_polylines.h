@@ -1,0 +1,23 @@
+#pragma once
+// Reading the centrelines of an SVG drawing (the ground truth of the vectorization data sets):
+// every <path> as a polyline, cubic Béziers flattened. This reads the subset such files use -
+// path commands M, L, C, H, V, Z in absolute or relative form, and a translate() or matrix()
+// transform on the path - not SVG in general (no groups' transforms, arcs or styles).
+#include <filesystem>
+#include <vector>
+
+#include <opencv2/core/types.hpp>
+
+namespace celkit {
+
+struct SvgPolylines {
+  cv::Size2d view_box;                              // the viewBox's width and height
+  std::vector<std::vector<cv::Point2d>> polylines;  // one per subpath, in viewBox units
+  std::vector<bool> closed;                         // whether each subpath ended with Z
+};
+
+// Béziers are flattened to segments of at most `step` viewBox units. Throws InputError naming the
+// file for a missing file, no viewBox, or a path command outside the subset.
+SvgPolylines read_svg_polylines(const std::filesystem::path& path, double step = 0.5);
+
+}  // namespace celkit

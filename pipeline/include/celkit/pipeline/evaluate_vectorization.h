@@ -1,0 +1,40 @@
+#pragma once
+// Scoring a stroke graph against vector ground truth (issue 5's evaluation): centreline Chamfer
+// distance both ways, precision and recall of junctions and of free ends within a radius, and
+// the stroke count against the truth's.
+#include <filesystem>
+#include <vector>
+
+#include <opencv2/core/mat.hpp>
+#include <opencv2/core/types.hpp>
+
+#include "celkit/core/stroke_graph.h"
+
+namespace celkit::pipeline {
+
+struct VectorTruth {
+  std::vector<std::vector<cv::Point2d>> polylines;  // raster pixels
+  std::vector<cv::Point2d> junctions, ends;
+  std::size_t strokes = 0;  // the SVG's paths (before any splitting into visible runs)
+};
+
+// The centrelines of an SVG, its viewBox scaled onto a raster of `size`. With `visible_ink`
+// (the line art, CV_8U nonzero = ink), only the parts within 2 px of ink are kept: ground truth
+// that includes strokes hidden behind fills (kid/vector_gt) is then compared like with like.
+// Ends are the ends of open polylines; junctions are ends that touch another polyline (a T) and
+// crossings between polylines (an X), merged within 2 px.
+VectorTruth read_vector_truth(const std::filesystem::path& svg, cv::Size size, const cv::Mat& visible_ink = {});
+
+struct VectorScores {
+  double chamfer_to_truth = 0, chamfer_from_truth = 0;  // px: mean distance of each curve's points to the other
+  double junction_precision = 0, junction_recall = 0;
+  double end_precision = 0, end_recall = 0;
+  std::size_t strokes = 0, truth_strokes = 0;
+  double stroke_ratio() const { return truth_strokes ? static_cast<double>(strokes) / truth_strokes : 0; }
+};
+
+// Junctions are nodes with 3 or more strokes, ends nodes with one; a prediction matches a truth
+// point within `radius` px, one to one, nearest first.
+VectorScores score_vectorization(const StrokeGraph& graph, const VectorTruth& truth, double radius = 3.0);
+
+}  // namespace celkit::pipeline

@@ -1,0 +1,187 @@
+#include "celkit/pipeline/evaluate_vectorization.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <optional>
+
+#include <opencv2/imgproc.hpp>
+
+#include "celkit/core/chamfer.h"
+#include "celkit/core/error.h"
+#include "celkit/core/nearest_points.h"
+#include "celkit/core/svg_polylines.h"
+
+namespace celkit::pipeline {
+namespace {
+
+constexpr double kVisibleReach = 2.0;  // px from ink that counts as visible
+constexpr double kTouch = 2.0;         // px: an end this close to another line makes a T
+constexpr double kSample = 0.5;        // px between curve samples
+
+std::vector<cv::Point2d> resample(const std::vector<cv::Point2d>& line) {
+  std::vector<cv::Point2d> out;
+  for (std::size_t i = 1; i < line.size(); ++i) {
+    const cv::Point2d a = line[i - 1], b = line[i];
+    const int n = std::max(1, static_cast<int>(std::ceil(cv::norm(b - a) / kSample)));
+    for (int k = 0; k < n; ++k) out.push_back(a + (b - a) * (static_cast<double>(k) / n));
+  }
+  if (!line.empty()) out.push_back(line.back());
+  return out;
+}
+
+std::optional<cv::Point2d> cross(cv::Point2d p, cv::Point2d p2, cv::Point2d q, cv::Point2d q2) {
+  const cv::Point2d r = p2 - p, s = q2 - q;
+  const double d = r.x * s.y - r.y * s.x;
+  if (std::abs(d) < 1e-12) return std::nullopt;
+  const double t = ((q - p).x * s.y - (q - p).y * s.x) / d, u = ((q - p).x * r.y - (q - p).y * r.x) / d;
+  if (t < 0 || t > 1 || u < 0 || u > 1) return std::nullopt;
+  return p + t * r;
+}
+
+// Points closer than `radius` become one (their mean).
+std::vector<cv::Point2d> merge_close(const std::vector<cv::Point2d>& points, double radius) {
+  std::vector<cv::Point2d> out;
+  std::vector<int> count;
+  for (const auto& p : points) {
+    bool merged = false;
+    for (std::size_t k = 0; k < out.size() && !merged; ++k) {
+      if (cv::norm(out[k] - p) < radius) {
+        out[k] = (out[k] * count[k] + p) * (1.0 / (count[k] + 1)), ++count[k], merged = true;
+      }
+    }
+    if (!merged) out.push_back(p), count.push_back(1);
+  }
+  return out;
+}
+
+// Precision and recall of predicted against true points, matched one to one, nearest first.
+std::pair<double, double> match(const std::vector<cv::Point2d>& predicted, const std::vector<cv::Point2d>& truth, double radius) {
+  if (predicted.empty() || truth.empty()) return {predicted.empty() ? 1.0 : 0.0, truth.empty() ? 1.0 : 0.0};
+  std::vector<std::tuple<double, std::size_t, std::size_t>> pairs;
+  for (std::size_t i = 0; i < predicted.size(); ++i)
+    for (std::size_t j = 0; j < truth.size(); ++j)
+      if (const double d = cv::norm(predicted[i] - truth[j]); d <= radius) pairs.emplace_back(d, i, j);
+  std::sort(pairs.begin(), pairs.end());
+  std::vector<bool> used_p(predicted.size()), used_t(truth.size());
+  double matched = 0;
+  for (const auto& [d, i, j] : pairs)
+    if (!used_p[i] && !used_t[j]) used_p[i] = used_t[j] = true, ++matched;
+  return {matched / predicted.size(), matched / truth.size()};
+}
+
+}  // namespace
+
+VectorTruth read_vector_truth(const std::filesystem::path& svg, cv::Size size, const cv::Mat& visible_ink) {
+  const SvgPolylines drawing = read_svg_polylines(svg);
+  const double sx = size.width / drawing.view_box.width, sy = size.height / drawing.view_box.height;
+  cv::Mat near_ink;
+  if (!visible_ink.empty()) {
+    if (visible_ink.size() != size) throw InputError(svg.string() + ": the line art's size differs from the raster's");
+    cv::Mat paper_distance;
+    cv::distanceTransform(visible_ink == 0, paper_distance, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+    near_ink = paper_distance <= kVisibleReach;
+  }
+  VectorTruth truth;
+  truth.strokes = drawing.polylines.size();
+  std::vector<bool> closed;
+  for (std::size_t k = 0; k < drawing.polylines.size(); ++k) {
+    std::vector<cv::Point2d> scaled;
+    for (const auto& p : drawing.polylines[k]) scaled.emplace_back(p.x * sx, p.y * sy);
+    const auto samples = resample(scaled);
+    if (near_ink.empty()) {
+      truth.polylines.push_back(samples);
+      closed.push_back(drawing.closed[k]);
+      continue;
+    }
+    // Split into visible runs.
+    std::vector<cv::Point2d> run;
+    const auto flush = [&] {
+      if (run.size() >= 2) truth.polylines.push_back(run), closed.push_back(false);
+      run.clear();
+    };
+    for (const auto& p : samples) {
+      const cv::Point q(cvRound(p.x), cvRound(p.y));
+      const bool seen = q.x >= 0 && q.y >= 0 && q.x < size.width && q.y < size.height && near_ink.at<uchar>(q);
+      if (seen) run.push_back(p);
+      else flush();
+    }
+    const bool whole = run.size() == samples.size();
+    if (whole) {
+      truth.polylines.push_back(run), closed.push_back(drawing.closed[k]);
+      run.clear();
+    }
+    flush();
+  }
+  // Ends, and ends that touch another polyline (T junctions).
+  std::vector<cv::Point2d> junctions;
+  for (std::size_t k = 0; k < truth.polylines.size(); ++k) {
+    if (closed[k]) continue;
+    for (const auto& end : {truth.polylines[k].front(), truth.polylines[k].back()}) {
+      bool touches = false;
+      for (std::size_t m = 0; m < truth.polylines.size() && !touches; ++m) {
+        if (m == k) continue;
+        for (const auto& p : truth.polylines[m]) {
+          if (cv::norm(p - end) <= kTouch) {
+            touches = true;
+            break;
+          }
+        }
+      }
+      (touches ? junctions : truth.ends).push_back(end);
+    }
+  }
+  // Crossings (X junctions), found among segments binned in a coarse grid.
+  const double cell = 8;
+  std::map<std::pair<int, int>, std::vector<std::pair<std::size_t, std::size_t>>> grid;
+  for (std::size_t k = 0; k < truth.polylines.size(); ++k)
+    for (std::size_t i = 1; i < truth.polylines[k].size(); ++i) {
+      const cv::Point2d m = 0.5 * (truth.polylines[k][i] + truth.polylines[k][i - 1]);
+      grid[{static_cast<int>(m.x / cell), static_cast<int>(m.y / cell)}].emplace_back(k, i);
+    }
+  for (const auto& [key, segments] : grid) {
+    for (int dx = 0; dx <= 1; ++dx)
+      for (int dy = -1; dy <= 1; ++dy) {
+        if (dx == 0 && dy < 0) continue;
+        const auto it = grid.find({key.first + dx, key.second + dy});
+        if (it == grid.end()) continue;
+        for (const auto& [ka, ia] : segments)
+          for (const auto& [kb, ib] : it->second) {
+            if (ka == kb || (dx == 0 && dy == 0 && ka > kb)) continue;
+            const auto& a = truth.polylines[ka];
+            const auto& b = truth.polylines[kb];
+            if (const auto x = cross(a[ia - 1], a[ia], b[ib - 1], b[ib])) junctions.push_back(*x);
+          }
+      }
+  }
+  truth.junctions = merge_close(junctions, kTouch);
+  truth.ends = merge_close(truth.ends, kTouch);
+  return truth;
+}
+
+VectorScores score_vectorization(const StrokeGraph& graph, const VectorTruth& truth, double radius) {
+  VectorScores s;
+  std::vector<cv::Point2d> predicted, expected, junctions, ends;
+  for (const auto& stroke : graph.strokes) {
+    std::vector<cv::Point2d> line;
+    for (const auto& v : stroke.points) line.push_back(v.position);
+    const auto samples = resample(line);
+    predicted.insert(predicted.end(), samples.begin(), samples.end());
+  }
+  for (const auto& line : truth.polylines) expected.insert(expected.end(), line.begin(), line.end());
+  if (!predicted.empty() && !expected.empty()) {
+    const ChamferDistance d = chamfer_distance(predicted, expected);
+    s.chamfer_to_truth = d.a_to_b, s.chamfer_from_truth = d.b_to_a;
+  }
+  for (const auto& n : graph.nodes) {
+    if (n.strokes.size() >= 3) junctions.push_back(n.position);
+    if (n.strokes.size() == 1) ends.push_back(n.position);
+  }
+  std::tie(s.junction_precision, s.junction_recall) = match(junctions, truth.junctions, radius);
+  std::tie(s.end_precision, s.end_recall) = match(ends, truth.ends, radius);
+  s.strokes = graph.strokes.size();
+  s.truth_strokes = truth.strokes;
+  return s;
+}
+
+}  // namespace celkit::pipeline

@@ -1,0 +1,87 @@
+#include "celkit/pipeline/vectorize_job.h"
+
+#include <chrono>
+
+#include <nlohmann/json.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "celkit/core/atomic_write.h"
+#include "celkit/core/error.h"
+#include "celkit/core/image_io.h"
+#include "celkit/core/json_io.h"
+#include "celkit/pipeline/layer_preview.h"
+#include "celkit/pipeline/preview.h"
+
+namespace celkit::pipeline {
+namespace fs = std::filesystem;
+
+cv::Mat stroke_overlay(const cv::Mat& scan, const StrokeGraph& graph) {
+  cv::Mat picture = to_display(scan);
+  cv::addWeighted(picture, 0.35, cv::Mat(picture.size(), picture.type(), cv::Scalar(255, 255, 255)), 0.65, 0, picture);
+  for (const auto& s : graph.strokes) {
+    std::vector<cv::Point2d> line;
+    for (const auto& v : s.points) line.push_back(v.position);
+    std::vector<cv::Point> fixed;
+    for (const auto& p : line) fixed.emplace_back(cvRound(p.x * 16), cvRound(p.y * 16));
+    cv::polylines(picture, fixed, false, layer_colour(s.id + 1), 1, cv::LINE_AA, 4);
+  }
+  for (const auto& n : graph.nodes) {
+    const cv::Scalar colour = n.strokes.size() >= 3 ? cv::Scalar(220, 30, 30)
+                              : n.strokes.size() == 1 ? cv::Scalar(30, 80, 220)
+                                                      : cv::Scalar(20, 160, 60);
+    cv::circle(picture, cv::Point(cvRound(n.position.x * 16), cvRound(n.position.y * 16)), 3 * 16, colour, 1, cv::LINE_AA, 4);
+  }
+  return picture;
+}
+
+std::vector<VectorizedScan> run_vectorize_job(const VectorizeJobOptions& o) {
+  if (o.scans.empty()) throw InputError("vectorize: no scan given");
+  const bool single = o.output.extension() == ".json";
+  if (single && o.scans.size() != 1) {
+    throw InputError(o.output.string() + ": a .json output takes one scan, got " + std::to_string(o.scans.size()) +
+                     " (give a folder instead)");
+  }
+  std::vector<VectorizedScan> done;
+  nlohmann::json outputs = nlohmann::json::array();
+  for (std::size_t i = 0; i < o.scans.size(); ++i) {
+    const fs::path& scan = o.scans[i];
+    const auto start = std::chrono::steady_clock::now();
+    const cv::Mat image = read_image(scan);
+    if (static_cast<double>(image.total()) > kMaxVectorizePixels) {
+      throw InputError(scan.string() + ": " + std::to_string(image.cols) + "x" + std::to_string(image.rows) +
+                       " is over the 100-megapixel limit for vectorizing; scale it down first");
+    }
+    StrokeGraph graph;
+    try {
+      graph = vectorize::vectorize_image(image, o.vectorize);
+    } catch (const InputError& e) {
+      throw InputError(scan.string() + ": " + e.what());
+    }
+    VectorizedScan r;
+    r.scan = scan;
+    const fs::path base = single ? o.output.parent_path() / o.output.stem() : o.output / scan.stem();
+    r.graph = single ? o.output : fs::path(base.string() + ".json");
+    r.svg = base.string() + ".svg";
+    r.overlay = base.string() + "_overlay.png";
+    write_stroke_graph(r.graph, graph);
+    write_text_atomically(r.svg, stroke_graph_svg(graph));
+    write_image(r.overlay, stroke_overlay(image, graph));
+    r.strokes = graph.strokes.size();
+    for (const auto& n : graph.nodes) {
+      r.junctions += n.strokes.size() >= 3;
+      r.ends += n.strokes.size() == 1;
+      r.corners += n.strokes.size() == 2;
+    }
+    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    for (const auto& [path, kind] : {std::pair{r.graph, "stroke graph"}, {r.svg, "stroke graph svg"}, {r.overlay, "preview"}}) {
+      outputs.push_back({{"path", single ? path.filename().string() : fs::relative(path, o.output).string()},
+                         {"kind", kind}, {"scan", scan.string()}});
+    }
+    done.push_back(r);
+    o.progress(i + 1, o.scans.size());
+  }
+  if (!single) write_json(o.output / "manifest.json", {{"format", "celkit-vectorize-run"}, {"outputs", outputs}});
+  return done;
+}
+
+}  // namespace celkit::pipeline

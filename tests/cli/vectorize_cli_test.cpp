@@ -1,0 +1,56 @@
+// `celkit vectorize` on a file and on several, and its answers to bad input.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
+
+#include <celkit/core/image_io.h>
+#include <celkit/core/json_io.h>
+#include <celkit/core/stroke_graph.h>
+
+#include "support/test_support.h"
+
+namespace celkit {
+namespace fs = std::filesystem;
+namespace {
+
+using test::run_celkit;
+
+std::string data(const std::string& rest) { return (test::data_dir() / rest).string(); }
+
+TEST(VectorizeCli, OneScanToAJsonFileAndSeveralToAFolder) {
+  const auto dir = test::scratch_dir("vectorize");
+  auto r = run_celkit("vectorize " + data("kid/lineart/frame_0000.png") + " -o " + (dir / "k.json").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const StrokeGraph g = read_stroke_graph(dir / "k.json");  // validates
+  EXPECT_EQ(g.width, 576);
+  EXPECT_GT(g.strokes.size(), 123u);
+  EXPECT_TRUE(fs::exists(dir / "k.svg") && fs::exists(dir / "k_overlay.png"));
+
+  r = run_celkit("vectorize " + data("jostc/clean/raster/2-0.png") + " " + data("jostc/clean/raster/2-1.png") + " -o " +
+                 (dir / "set").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* f : {"2-0.json", "2-1.json", "2-1.svg", "2-0_overlay.png", "manifest.json"}) EXPECT_TRUE(fs::exists(dir / "set" / f)) << f;
+  EXPECT_EQ(read_json(dir / "set" / "manifest.json")["outputs"].size(), 6u);
+}
+
+TEST(VectorizeCli, BlankIsEmptyBlackAndMisuseAreErrors) {
+  const auto dir = test::scratch_dir("vectorize_errors");
+  write_image(dir / "blank.png", cv::Mat(60, 80, CV_8UC3, cv::Scalar(245, 240, 230)));
+  write_image(dir / "black.png", cv::Mat(60, 80, CV_8UC3, cv::Scalar(0, 0, 0)));
+  auto r = run_celkit("vectorize " + (dir / "blank.png").string() + " -o " + (dir / "blank.json").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(read_stroke_graph(dir / "blank.json").strokes.empty());
+
+  r = run_celkit("vectorize " + (dir / "black.png").string() + " -o " + (dir / "black.json").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("black.png"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir / "black.json"));
+
+  r = run_celkit("vectorize " + (dir / "blank.png").string() + " " + (dir / "blank.png").string() + " -o " +
+                 (dir / "two.json").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("one scan"), std::string::npos) << r.output;
+}
+
+}  // namespace
+}  // namespace celkit

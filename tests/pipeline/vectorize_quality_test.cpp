@@ -1,0 +1,55 @@
+// Vectorization of real line art against its vector ground truth, celkit and the plain thinning
+// skeleton in the same run: kid frame 0 (visible strokes of kid/vector_gt against kid/lineart),
+// jostc clean keys 2-0 and 4-0 (SVG centrelines, viewBox 675 onto the raster).
+#include <cstdio>
+
+#include <gtest/gtest.h>
+
+#include "celkit/core/image_io.h"
+#include "celkit/pipeline/evaluate_vectorization.h"
+#include "celkit/vectorize/ink_mask.h"
+#include "celkit/vectorize/vectorizer.h"
+#include "support/test_support.h"
+
+namespace celkit::pipeline {
+namespace {
+
+struct Case {
+  const char* scan;
+  const char* truth;
+  bool visible_only;
+  double chamfer_to, chamfer_from;  // celkit's measured figures (px), which must hold within 0.02
+};
+
+TEST(VectorizeQuality, RealLineArtAgainstGroundTruth) {
+  // Measured: kid celkit 0.438 / 1.013 px, junction P 0.798 R 0.233, end P 0.640 R 0.188, 290 strokes for 123;
+  //           plain skeleton 0.442 / 0.685 px, junction P 0.725 R 0.323, end P 0.437 R 0.298, 391 strokes.
+  // celkit's cleanup buys precision and fewer strokes; it loses the kid's hatch marks (short 1 px
+  // strokes in small grids, collapsed by junction merging) and tapered tips, so its coverage of
+  // the truth (the second Chamfer figure) is worse there.
+  for (const Case& c : {Case{"kid/lineart/frame_0000.png", "kid/vector_gt/frame_0000_centerlines.svg", true, 0.438, 1.013},
+                        Case{"jostc/clean/raster/2-0.png", "jostc/clean/svg/2-0.svg", false, 1.048, 0.684},
+                        Case{"jostc/clean/raster/4-0.png", "jostc/clean/svg/4-0.svg", false, 0.545, 0.557}}) {
+    const cv::Mat image = read_image(test::data_dir() / c.scan);
+    const cv::Mat ink = vectorize::ink_mask(image);
+    const VectorTruth truth = read_vector_truth(test::data_dir() / c.truth, image.size(), c.visible_only ? ink : cv::Mat());
+    VectorScores scores[2];
+    for (bool plain : {false, true}) {
+      const StrokeGraph g = plain ? vectorize::plain_skeleton(ink) : vectorize::vectorize_ink(ink);
+      const VectorScores s = scores[plain] = score_vectorization(g, truth);
+      std::printf("%-28s %-8s chamfer %.3f / %.3f px, junctions P %.3f R %.3f, ends P %.3f R %.3f, strokes %zu / %zu (%.2f)\n",
+                  c.scan, plain ? "skeleton" : "celkit", s.chamfer_to_truth, s.chamfer_from_truth, s.junction_precision,
+                  s.junction_recall, s.end_precision, s.end_recall, s.strokes, s.truth_strokes, s.stroke_ratio());
+    }
+    const VectorScores& ours = scores[0];
+    const VectorScores& plain = scores[1];
+    EXPECT_LE(ours.chamfer_to_truth, c.chamfer_to + 0.02) << c.scan;
+    EXPECT_LE(ours.chamfer_from_truth, c.chamfer_from + 0.02) << c.scan;
+    EXPECT_GE(ours.junction_precision, plain.junction_precision) << c.scan;
+    EXPECT_LT(ours.strokes, plain.strokes) << c.scan;  // closer to the truth's count, which both exceed
+    EXPECT_GT(ours.strokes, ours.truth_strokes) << c.scan;
+  }
+}
+
+}  // namespace
+}  // namespace celkit::pipeline
