@@ -9,3 +9,7 @@ target_compile_definitions(bench_segment PRIVATE CELKIT_DATA_DIR="${CELKIT_DATA_
 add_executable(bench_contour bench_contour.cpp)
 target_link_libraries(bench_contour PRIVATE celkit::contour celkit::core benchmark::benchmark)
 target_compile_definitions(bench_contour PRIVATE CELKIT_DATA_DIR="${CELKIT_DATA_DIR}")
+
+add_executable(bench_vectorize bench_vectorize.cpp)
+target_link_libraries(bench_vectorize PRIVATE celkit::vectorize celkit::core benchmark::benchmark)
+target_compile_definitions(bench_vectorize PRIVATE CELKIT_DATA_DIR="${CELKIT_DATA_DIR}")

@@ -1,11 +1,17 @@
 // celkit eval segment --masks DIR --truth DIR [--threshold X] [--json]
+// celkit eval vectorize --scan S --truth T.svg [--graph G.json] [--visible-only] [--json]
 #include <cstdio>
 #include <memory>
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include <celkit/core/image_io.h>
+#include <celkit/core/stroke_graph.h>
 #include <celkit/pipeline/evaluate_segmentation.h>
+#include <celkit/pipeline/evaluate_vectorization.h>
+#include <celkit/vectorize/ink_mask.h>
+#include <celkit/vectorize/vectorizer.h>
 
 #include "commands.h"
 
@@ -33,6 +39,48 @@ void run_segment_eval(const SegmentEvalArguments& a) {
   if (!s.unmatched.empty()) std::printf("masks without a true mask: %zu\n", s.unmatched.size());
 }
 
+struct VectorizeEvalArguments {
+  std::string scan, truth, graph;
+  double radius = 3.0;
+  bool visible_only = false, json = false;
+};
+
+nlohmann::json scores_json(const pipeline::VectorScores& s) {
+  return {{"chamfer_to_truth_px", s.chamfer_to_truth}, {"chamfer_from_truth_px", s.chamfer_from_truth},
+          {"junction_precision", s.junction_precision}, {"junction_recall", s.junction_recall},
+          {"end_precision", s.end_precision}, {"end_recall", s.end_recall},
+          {"strokes", s.strokes}, {"truth_strokes", s.truth_strokes}, {"stroke_ratio", s.stroke_ratio()}};
+}
+
+// celkit's graph (vectorized now, or the one given) and the plain thinning skeleton, scored in
+// the same run against the same truth.
+void run_vectorize_eval(const VectorizeEvalArguments& a) {
+  const cv::Mat image = read_image(a.scan);
+  const cv::Mat ink = vectorize::ink_mask(image);
+  const pipeline::VectorTruth truth =
+      pipeline::read_vector_truth(a.truth, image.size(), a.visible_only ? ink : cv::Mat());
+  const StrokeGraph ours = a.graph.empty() ? vectorize::vectorize_ink(ink) : read_stroke_graph(a.graph);
+  const std::pair<const char*, pipeline::VectorScores> rows[] = {
+      {"celkit", pipeline::score_vectorization(ours, truth, a.radius)},
+      {"plain skeleton", pipeline::score_vectorization(vectorize::plain_skeleton(ink), truth, a.radius)}};
+  if (a.json) {
+    nlohmann::json doc = {{"scan", a.scan}, {"truth", a.truth}, {"radius_px", a.radius}, {"visible_only", a.visible_only},
+                          {"truth_junctions", truth.junctions.size()}, {"truth_ends", truth.ends.size()}};
+    for (const auto& [method, s] : rows) doc["methods"].push_back({{"method", method}, {"scores", scores_json(s)}});
+    std::printf("%s\n", doc.dump().c_str());
+    return;
+  }
+  std::printf("%s against %s: %zu true strokes, %zu junctions, %zu ends; matches within %.1f px\n", a.scan.c_str(),
+              a.truth.c_str(), truth.strokes, truth.junctions.size(), truth.ends.size(), a.radius);
+  std::printf("%-15s %9s %9s %7s %7s %7s %7s %8s %6s\n", "method", "CD->true", "CD<-true", "junc P", "junc R", "end P",
+              "end R", "strokes", "ratio");
+  for (const auto& [method, s] : rows) {
+    std::printf("%-15s %9.3f %9.3f %7.3f %7.3f %7.3f %7.3f %8zu %6.2f\n", method, s.chamfer_to_truth,
+                s.chamfer_from_truth, s.junction_precision, s.junction_recall, s.end_precision, s.end_recall, s.strokes,
+                s.stroke_ratio());
+  }
+}
+
 }  // namespace
 
 void add_eval_command(CLI::App& app) {
@@ -45,6 +93,22 @@ void add_eval_command(CLI::App& app) {
   segment->add_option("--threshold", args->threshold, "List frames with IoU below this")->capture_default_str();
   segment->add_flag("--json", args->json, "Print one JSON object instead of text");
   segment->callback([args] { run_segment_eval(*args); });
+
+  CLI::App* vec = eval->add_subcommand(
+      "vectorize",
+      "A stroke graph against vector ground truth (SVG centrelines), with the plain thinning skeleton in the same "
+      "run: Chamfer distance both ways (px), junction and end precision and recall, stroke count ratio");
+  auto v = std::make_shared<VectorizeEvalArguments>();
+  vec->add_option("--scan", v->scan, "The line art")->required()->check(CLI::ExistingFile);
+  vec->add_option("--truth", v->truth, "SVG of the true centrelines (its viewBox is scaled onto the scan)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  vec->add_option("--graph", v->graph, "celkit's stroke graph (default: vectorize the scan now)")->check(CLI::ExistingFile);
+  vec->add_option("--radius", v->radius, "Match junctions and ends within this many px")->capture_default_str();
+  vec->add_flag("--visible-only", v->visible_only,
+                "Keep only the truth within 2 px of the scan's ink (truth that includes hidden strokes)");
+  vec->add_flag("--json", v->json, "Print one JSON object instead of text");
+  vec->callback([v] { run_vectorize_eval(*v); });
 }
 
 }  // namespace celkit::cli

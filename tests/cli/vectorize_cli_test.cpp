@@ -52,5 +52,18 @@ TEST(VectorizeCli, BlankIsEmptyBlackAndMisuseAreErrors) {
   EXPECT_NE(r.output.find("one scan"), std::string::npos) << r.output;
 }
 
+TEST(VectorizeCli, EvalScoresCelkitAndThePlainSkeletonInOneRun) {
+  const auto r = run_celkit("eval vectorize --scan " + data("jostc/clean/raster/4-0.png") + " --truth " +
+                            data("jostc/clean/svg/4-0.svg") + " --json");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto doc = nlohmann::json::parse(r.output);
+  ASSERT_EQ(doc["methods"].size(), 2u);
+  EXPECT_EQ(doc["methods"][0]["method"], "celkit");
+  EXPECT_EQ(doc["methods"][1]["method"], "plain skeleton");
+  // The same figures as tests/pipeline/vectorize_quality_test.cpp.
+  EXPECT_NEAR(doc["methods"][0]["scores"]["chamfer_to_truth_px"].get<double>(), 0.545, 0.02);
+  EXPECT_EQ(doc["methods"][0]["scores"]["truth_strokes"], 24);
+}
+
 }  // namespace
 }  // namespace celkit
