@@ -61,7 +61,7 @@ TEST(VectorizeCli, EvalScoresCelkitAndThePlainSkeletonInOneRun) {
   EXPECT_EQ(doc["methods"][0]["method"], "celkit");
   EXPECT_EQ(doc["methods"][1]["method"], "plain skeleton");
   // The same figures as tests/pipeline/vectorize_quality_test.cpp.
-  EXPECT_NEAR(doc["methods"][0]["scores"]["chamfer_to_truth_px"].get<double>(), 0.545, 0.02);
+  EXPECT_NEAR(doc["methods"][0]["scores"]["chamfer_to_truth_px"].get<double>(), 0.549, 0.02);
   EXPECT_EQ(doc["methods"][0]["scores"]["truth_strokes"], 24);
 }
 

@@ -92,8 +92,10 @@ void prune_spurs(PixelGraph& g, const LineWidth& width, const CleanupOptions& o)
       // A spur hangs from a branch node (3 or more chains) and ends free.
       if (!((da == 1 && db >= 3) || (db == 1 && da >= 3))) continue;
       const int end = da == 1 ? c.from : c.to;
-      // The spur's own width: at the junction the ink blob would overstate it.
-      const double limit = std::max(o.spur_min_px, o.spur_widths * chain_width(c, width));
+      // Thinning leaves spurs inside the blob of ink around a junction: a spur whose free end
+      // lies within the junction's inscribed disc (radius: the distance to paper there) goes.
+      const int branch = da == 1 ? c.to : c.from;
+      const double limit = std::max(o.spur_min_px, o.spur_radii * 0.5 * (width.at(g.nodes[static_cast<std::size_t>(branch)].position) + 1));
       if (length < limit) c.alive = false, g.nodes[static_cast<std::size_t>(end)].alive = false;
     }
   }

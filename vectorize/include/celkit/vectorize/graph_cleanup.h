@@ -3,8 +3,8 @@
 //  - merge_junctions: a plain skeleton splits an X crossing into two 3-way nodes joined by a
 //    chain about w / sin(phi / 2) long (w the line width, phi the crossing angle), and a T into
 //    a node off the bar's centre: such nodes are one junction;
-//  - prune_spurs: short chains from a branch node to a free end are thinning artefacts of a
-//    thick line's corners or bumps, not strokes;
+//  - prune_spurs: a chain from a branch node to a free end that stays within the junction's
+//    inscribed disc is a thinning artefact of a thick line's corner or bump, not a stroke;
 //  - close_gaps: two free ends a few pixels apart, facing each other, are one broken line;
 //  - dissolve_passing_nodes: a node where exactly two chains meet is no node (it joins them),
 //    unless it is a sharp corner (the fitting step marks those).
@@ -17,8 +17,8 @@ namespace celkit::vectorize {
 
 struct CleanupOptions {
   double junction_merge_widths = 1.5;  // merge branch nodes closer than this many w / sin(phi / 2)
-  double spur_widths = 2.0;            // prune end chains shorter than this many line widths ...
-  double spur_min_px = 3.0;            // ... or than this many pixels
+  double spur_radii = 1.5;             // prune end chains shorter than this many junction radii ...
+  double spur_min_px = 1.5;            // ... or than this many pixels
   double gap_px = 4.0;                 // close gaps between free ends up to this long
 };
 
