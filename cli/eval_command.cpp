@@ -10,7 +10,10 @@
 #include <celkit/core/stroke_graph.h>
 #include <celkit/pipeline/evaluate_segmentation.h>
 #include <celkit/pipeline/evaluate_vectorization.h>
+#include <celkit/contour/polygon_raster.h>
+#include <celkit/core/stroke_raster.h>
 #include <celkit/vectorize/ink_mask.h>
+#include <celkit/vectorize/potrace_outlines.h>
 #include <celkit/vectorize/vectorizer.h>
 
 #include "commands.h"
@@ -60,13 +63,21 @@ void run_vectorize_eval(const VectorizeEvalArguments& a) {
   const pipeline::VectorTruth truth =
       pipeline::read_vector_truth(a.truth, image.size(), a.visible_only ? ink : cv::Mat());
   const StrokeGraph ours = a.graph.empty() ? vectorize::vectorize_ink(ink) : read_stroke_graph(a.graph);
+  const StrokeGraph plain = vectorize::plain_skeleton(ink);
   const std::pair<const char*, pipeline::VectorScores> rows[] = {
       {"celkit", pipeline::score_vectorization(ours, truth, a.radius)},
-      {"plain skeleton", pipeline::score_vectorization(vectorize::plain_skeleton(ink), truth, a.radius)}};
+      {"plain skeleton", pipeline::score_vectorization(plain, truth, a.radius)}};
+  // Ink coverage, where potrace's outlines compare with the strokes drawn at their widths.
+  const std::pair<const char*, pipeline::InkScores> ink_rows[] = {
+      {"celkit", pipeline::score_ink(render_strokes(ours, ink.size()), ink)},
+      {"plain skeleton", pipeline::score_ink(render_strokes(plain, ink.size()), ink)},
+      {"potrace", pipeline::score_ink(contour::rasterize_polygons(vectorize::potrace_outlines(ink), ink.size()), ink)}};
   if (a.json) {
     nlohmann::json doc = {{"scan", a.scan}, {"truth", a.truth}, {"radius_px", a.radius}, {"visible_only", a.visible_only},
                           {"truth_junctions", truth.junctions.size()}, {"truth_ends", truth.ends.size()}};
     for (const auto& [method, s] : rows) doc["methods"].push_back({{"method", method}, {"scores", scores_json(s)}});
+    for (const auto& [method, s] : ink_rows)
+      doc["ink"].push_back({{"method", method}, {"iou", s.iou}, {"outline_chamfer_px", s.outline_chamfer}});
     std::printf("%s\n", doc.dump().c_str());
     return;
   }
@@ -79,6 +90,9 @@ void run_vectorize_eval(const VectorizeEvalArguments& a) {
                 s.chamfer_from_truth, s.junction_precision, s.junction_recall, s.end_precision, s.end_recall, s.strokes,
                 s.stroke_ratio());
   }
+  std::printf("ink coverage against the scan's ink (strokes drawn at their widths; potrace's outlines filled):\n");
+  std::printf("%-15s %9s %12s\n", "method", "IoU", "outline CD");
+  for (const auto& [method, s] : ink_rows) std::printf("%-15s %9.4f %12.3f\n", method, s.iou, s.outline_chamfer);
 }
 
 }  // namespace

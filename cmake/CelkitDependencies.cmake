@@ -23,3 +23,11 @@ unset(BUILD_SHARED_LIBS)
 
 # CGAL (contour/ mesh slicing). Its target adds -frounding-math: link it PRIVATE to contour only.
 find_package(CGAL CONFIG REQUIRED)
+
+# potrace (the outline-tracing reference of the vectorization evaluation): no CMake or
+# pkg-config files either.
+find_path(POTRACE_INCLUDE_DIR potracelib.h REQUIRED)
+find_library(POTRACE_LIBRARY NAMES potrace REQUIRED)
+add_library(celkit_potrace INTERFACE)
+target_include_directories(celkit_potrace SYSTEM INTERFACE "${POTRACE_INCLUDE_DIR}")
+target_link_libraries(celkit_potrace INTERFACE "${POTRACE_LIBRARY}")

@@ -10,6 +10,7 @@
 #include "celkit/core/chamfer.h"
 #include "celkit/core/error.h"
 #include "celkit/core/nearest_points.h"
+#include "celkit/core/mask_metrics.h"
 #include "celkit/core/svg_polylines.h"
 
 namespace celkit::pipeline {
@@ -157,6 +158,22 @@ VectorTruth read_vector_truth(const std::filesystem::path& svg, cv::Size size, c
   truth.junctions = merge_close(junctions, kTouch);
   truth.ends = merge_close(truth.ends, kTouch);
   return truth;
+}
+
+InkScores score_ink(const cv::Mat& drawn, const cv::Mat& ink) {
+  InkScores s;
+  s.iou = iou(drawn != 0, ink != 0);
+  const auto boundary = [](const cv::Mat& m) {
+    std::vector<std::vector<cv::Point>> contours;
+    cv::findContours(m != 0, contours, cv::RETR_LIST, cv::CHAIN_APPROX_NONE);
+    std::vector<cv::Point2d> points;
+    for (const auto& c : contours)
+      for (const auto& p : c) points.emplace_back(p);
+    return points;
+  };
+  const auto a = boundary(drawn), b = boundary(ink);
+  if (!a.empty() && !b.empty()) s.outline_chamfer = chamfer_distance(a, b).mean();
+  return s;
 }
 
 VectorScores score_vectorization(const StrokeGraph& graph, const VectorTruth& truth, double radius) {

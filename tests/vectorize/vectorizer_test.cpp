@@ -9,7 +9,10 @@
 
 #include "celkit/core/chamfer.h"
 #include "celkit/core/error.h"
+#include "celkit/contour/polygon_raster.h"
+#include "celkit/core/stroke_raster.h"
 #include "celkit/vectorize/ink_mask.h"
+#include "celkit/vectorize/potrace_outlines.h"
 
 namespace celkit::vectorize {
 namespace {
@@ -148,6 +151,35 @@ TEST(InkMask, ColouredInkOnUnevenPaperBlankAndBlack) {
   cv::line(expected, {150, 20}, {150, 180}, 255, 4);
   EXPECT_EQ(cv::countNonZero(ink != expected), 0);
   EXPECT_THROW(ink_mask(cv::Mat(50, 50, CV_8UC3, cv::Scalar(0, 0, 0))), InputError);
+}
+
+}  // namespace
+}  // namespace celkit::vectorize
+
+namespace celkit::vectorize {
+namespace {
+
+TEST(PotraceOutlines, ASquareWithAHoleFillsBackToItself) {
+  cv::Mat ink(80, 100, CV_8U, cv::Scalar(0));
+  ink(cv::Rect(20, 15, 50, 40)).setTo(255);
+  ink(cv::Rect(35, 25, 12, 10)).setTo(0);
+  const auto outlines = potrace_outlines(ink);
+  ASSERT_EQ(outlines.size(), 2u) << "outlines";  // the outer edge and the hole
+  // potrace rounds the corners a little; the filled outlines cover the same pixels otherwise.
+  const cv::Mat filled = contour::rasterize_polygons(outlines, ink.size());
+  EXPECT_LE(cv::countNonZero(filled != ink), 16);
+}
+
+TEST(RenderStrokes, AStrokeIsDrawnAtItsWidth) {
+  StrokeGraph g;
+  g.width = 60, g.height = 40;
+  g.nodes = {{0, {10, 20}, {0}}, {1, {50, 20}, {0}}};
+  g.strokes = {{0, 0, 1, {{{10, 20}, 5.0}, {{50, 20}, 5.0}}}};
+  const cv::Mat ink = render_strokes(g, {60, 40});
+  EXPECT_EQ(cv::countNonZero(ink.col(30)), 5);   // 5 px across the middle
+  EXPECT_EQ(ink.at<uchar>(20, 8), 255);   // a round end reaches past the last vertex ...
+  EXPECT_EQ(ink.at<uchar>(20, 54), 0);    // ... by half the width
+  EXPECT_EQ(ink.at<uchar>(17, 8), 0);     // and is round, not square
 }
 
 }  // namespace

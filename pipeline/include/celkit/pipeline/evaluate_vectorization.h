@@ -37,4 +37,12 @@ struct VectorScores {
 // point within `radius` px, one to one, nearest first.
 VectorScores score_vectorization(const StrokeGraph& graph, const VectorTruth& truth, double radius = 3.0);
 
+// What outline tracers (potrace) and stroke graphs both give: the ink they cover. IoU of the drawn
+// mask against the scan's ink, and the Chamfer distance (px, both ways averaged) between the two
+// masks' boundaries.
+struct InkScores {
+  double iou = 0, outline_chamfer = 0;
+};
+InkScores score_ink(const cv::Mat& drawn, const cv::Mat& ink);
+
 }  // namespace celkit::pipeline

@@ -1,0 +1,14 @@
+#pragma once
+// Drawing a stroke graph as ink: each segment a quadrilateral from one vertex's width to the
+// next, each vertex a disc of its width, so the line has round joins and ends.
+#include <opencv2/core/mat.hpp>
+
+#include "celkit/core/stroke_graph.h"
+
+namespace celkit {
+
+// CV_8U, 255 where ink is drawn, 0 elsewhere, the size given (pixel centres at integer
+// coordinates, as everywhere in celkit). Widths under a pixel are drawn a pixel wide.
+cv::Mat render_strokes(const StrokeGraph& graph, cv::Size size);
+
+}  // namespace celkit

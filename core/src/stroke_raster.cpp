@@ -1,0 +1,44 @@
+#include "celkit/core/stroke_raster.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <opencv2/imgproc.hpp>
+
+namespace celkit {
+namespace {
+
+constexpr int kShift = 4;  // sub-pixel bits of OpenCV's fixed point
+constexpr double kScale = 1 << kShift;
+
+cv::Point fixed(cv::Point2d p) { return {cvRound(p.x * kScale), cvRound(p.y * kScale)}; }
+
+// OpenCV's fills include every pixel their edges touch, which widens a shape by about a pixel:
+// the edges are drawn half a pixel inside, so a line of width w covers w pixels across.
+constexpr double kEdgeTie = 0.5;
+
+}  // namespace
+
+cv::Mat render_strokes(const StrokeGraph& graph, cv::Size size) {
+  cv::Mat ink(size, CV_8U, cv::Scalar(0));
+  for (const auto& s : graph.strokes) {
+    for (std::size_t i = 0; i < s.points.size(); ++i) {
+      const auto& v = s.points[i];
+      const double r = std::max(0.0, 0.5 * std::max(1.0, v.thickness) - kEdgeTie);
+      cv::circle(ink, fixed(v.position), cvRound(r * kScale), 255, cv::FILLED, cv::LINE_8, kShift);
+      if (i == 0) continue;
+      const auto& u = s.points[i - 1];
+      const cv::Point2d d = v.position - u.position;
+      const double length = cv::norm(d);
+      if (length <= 0) continue;
+      const cv::Point2d n(-d.y / length, d.x / length);
+      const double ru = std::max(0.0, 0.5 * std::max(1.0, u.thickness) - kEdgeTie);
+      const cv::Point quad[4] = {fixed(u.position + ru * n), fixed(v.position + r * n), fixed(v.position - r * n),
+                                 fixed(u.position - ru * n)};
+      cv::fillConvexPoly(ink, quad, 4, 255, cv::LINE_8, kShift);
+    }
+  }
+  return ink;
+}
+
+}  // namespace celkit
