@@ -35,4 +35,15 @@ std::vector<cv::Point2d> sample_closed_polylines(const std::vector<std::vector<c
   return points;
 }
 
+std::vector<cv::Point2d> sample_polyline(const std::vector<cv::Point2d>& line, double spacing) {
+  std::vector<cv::Point2d> points;
+  for (std::size_t i = 1; i < line.size(); ++i) {
+    const cv::Point2d a = line[i - 1], b = line[i];
+    const int steps = std::max(1, static_cast<int>(std::ceil(cv::norm(b - a) / spacing)));
+    for (int k = 0; k < steps; ++k) points.push_back(a + (b - a) * (static_cast<double>(k) / steps));
+  }
+  if (!line.empty()) points.push_back(line.back());
+  return points;
+}
+
 }  // namespace celkit

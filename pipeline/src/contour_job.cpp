@@ -77,13 +77,13 @@ cv::Mat overlay_sheet(const cv::Mat& key_a, const cv::Mat& key_b, const std::vec
   std::vector<SheetTile> tiles;
   const auto key_tile = [&](const cv::Mat& key, const contour::CharacterFrame& frame, const char* caption) {
     cv::Mat picture = over_checkerboard(key);
-    for (const auto& [id, slice] : frame.layers) draw_polygons(picture, slice.polygons, layer_colour(id), 2);
+    for (const auto& [id, slice] : frame.layers) draw_polylines(picture, slice.polygons, layer_colour(id), 2);
     tiles.push_back({{picture}, caption});
   };
   key_tile(key_a, at_a, "key A");
   for (const auto& frame : frames) {
     cv::Mat picture = colour_labels(frame.labels);
-    for (const auto& [id, slice] : frame.layers) draw_polygons(picture, slice.polygons, {30, 30, 30}, 1);
+    for (const auto& [id, slice] : frame.layers) draw_polylines(picture, slice.polygons, {30, 30, 30}, 1);
     char caption[32];
     std::snprintf(caption, sizeof caption, "t = %.3g", frame.t);
     tiles.push_back({{picture}, caption});
@@ -97,10 +97,10 @@ cv::Mat overlay_sheet(const cv::Mat& key_a, const cv::Mat& key_b, const std::vec
     fill.copyTo(onion, key->labels != 0);
   }
   for (const auto* key : {&at_a, &at_b})
-    for (const auto& [id, slice] : key->layers) draw_polygons(onion, slice.polygons, key == &at_a ? blue : red, 1);
+    for (const auto& [id, slice] : key->layers) draw_polylines(onion, slice.polygons, key == &at_a ? blue : red, 1);
   for (const auto& frame : frames) {
     const cv::Scalar colour = (1 - frame.t) * blue + frame.t * red;
-    for (const auto& [id, slice] : frame.layers) draw_polygons(onion, slice.polygons, colour, 1);
+    for (const auto& [id, slice] : frame.layers) draw_polylines(onion, slice.polygons, colour, 1);
   }
   tiles.push_back({{onion}, "onion skin"});
   return contact_sheet(tiles, std::min<int>(kSheetColumns, static_cast<int>(tiles.size())), kSheetHeight);

@@ -20,17 +20,6 @@ constexpr double kVisibleReach = 2.0;  // px from ink that counts as visible
 constexpr double kTouch = 2.0;         // px: an end this close to another line makes a T
 constexpr double kSample = 0.5;        // px between curve samples
 
-std::vector<cv::Point2d> resample(const std::vector<cv::Point2d>& line) {
-  std::vector<cv::Point2d> out;
-  for (std::size_t i = 1; i < line.size(); ++i) {
-    const cv::Point2d a = line[i - 1], b = line[i];
-    const int n = std::max(1, static_cast<int>(std::ceil(cv::norm(b - a) / kSample)));
-    for (int k = 0; k < n; ++k) out.push_back(a + (b - a) * (static_cast<double>(k) / n));
-  }
-  if (!line.empty()) out.push_back(line.back());
-  return out;
-}
-
 std::optional<cv::Point2d> cross(cv::Point2d p, cv::Point2d p2, cv::Point2d q, cv::Point2d q2) {
   const cv::Point2d r = p2 - p, s = q2 - q;
   const double d = r.x * s.y - r.y * s.x;
@@ -89,7 +78,7 @@ VectorTruth read_vector_truth(const std::filesystem::path& svg, cv::Size size, c
   for (std::size_t k = 0; k < drawing.polylines.size(); ++k) {
     std::vector<cv::Point2d> scaled;
     for (const auto& p : drawing.polylines[k]) scaled.emplace_back(p.x * sx, p.y * sy);
-    const auto samples = resample(scaled);
+    const auto samples = sample_polyline(scaled, kSample);
     if (near_ink.empty()) {
       truth.polylines.push_back(samples);
       closed.push_back(drawing.closed[k]);
@@ -182,7 +171,7 @@ VectorScores score_vectorization(const StrokeGraph& graph, const VectorTruth& tr
   for (const auto& stroke : graph.strokes) {
     std::vector<cv::Point2d> line;
     for (const auto& v : stroke.points) line.push_back(v.position);
-    const auto samples = resample(line);
+    const auto samples = sample_polyline(line, kSample);
     predicted.insert(predicted.end(), samples.begin(), samples.end());
   }
   for (const auto& line : truth.polylines) expected.insert(expected.end(), line.begin(), line.end());

@@ -32,15 +32,15 @@ cv::Mat colour_labels(const cv::Mat& labels) {
   return rgb;
 }
 
-void draw_polygons(cv::Mat& rgb, const std::vector<std::vector<cv::Point2d>>& polygons, cv::Scalar colour,
-                   int thickness) {
+void draw_polylines(cv::Mat& rgb, const std::vector<std::vector<cv::Point2d>>& lines, cv::Scalar colour, int thickness,
+                    bool closed) {
   std::vector<std::vector<cv::Point>> fixed;
-  for (const auto& polygon : polygons) {
+  for (const auto& line : lines) {
     std::vector<cv::Point> p;
-    for (const auto& q : polygon) p.emplace_back(cvRound(q.x * (1 << kSubpixelBits)), cvRound(q.y * (1 << kSubpixelBits)));
+    for (const auto& q : line) p.emplace_back(cvRound(q.x * (1 << kSubpixelBits)), cvRound(q.y * (1 << kSubpixelBits)));
     fixed.push_back(std::move(p));
   }
-  cv::polylines(rgb, fixed, true, colour, thickness, cv::LINE_AA, kSubpixelBits);
+  cv::polylines(rgb, fixed, closed, colour, thickness, cv::LINE_AA, kSubpixelBits);
 }
 
 }  // namespace celkit::pipeline

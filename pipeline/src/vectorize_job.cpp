@@ -21,15 +21,13 @@ cv::Mat stroke_overlay(const cv::Mat& scan, const StrokeGraph& graph) {
   for (const auto& s : graph.strokes) {
     std::vector<cv::Point2d> line;
     for (const auto& v : s.points) line.push_back(v.position);
-    std::vector<cv::Point> fixed;
-    for (const auto& p : line) fixed.emplace_back(cvRound(p.x * 16), cvRound(p.y * 16));
-    cv::polylines(picture, fixed, false, layer_colour(s.id + 1), 1, cv::LINE_AA, 4);
+    draw_polylines(picture, {line}, layer_colour(s.id + 1), 1, false);
   }
   for (const auto& n : graph.nodes) {
     const cv::Scalar colour = n.strokes.size() >= 3 ? cv::Scalar(220, 30, 30)
                               : n.strokes.size() == 1 ? cv::Scalar(30, 80, 220)
                                                       : cv::Scalar(20, 160, 60);
-    cv::circle(picture, cv::Point(cvRound(n.position.x * 16), cvRound(n.position.y * 16)), 3 * 16, colour, 1, cv::LINE_AA, 4);
+    cv::circle(picture, cv::Point(cvRound(n.position.x), cvRound(n.position.y)), 3, colour, 1, cv::LINE_AA);
   }
   return picture;
 }

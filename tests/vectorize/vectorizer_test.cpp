@@ -20,19 +20,12 @@ namespace {
 std::vector<cv::Point2d> stroke_points(const StrokeGraph& g) {
   std::vector<cv::Point2d> points;
   for (const auto& s : g.strokes) {
-    for (std::size_t i = 1; i < s.points.size(); ++i) {
-      const cv::Point2d a = s.points[i - 1].position, b = s.points[i].position;
-      const int n = std::max(1, static_cast<int>(std::ceil(cv::norm(b - a) / 0.25)));
-      for (int k = 0; k <= n; ++k) points.push_back(a + (b - a) * (static_cast<double>(k) / n));
-    }
+    std::vector<cv::Point2d> line;
+    for (const auto& v : s.points) line.push_back(v.position);
+    const auto samples = sample_polyline(line);
+    points.insert(points.end(), samples.begin(), samples.end());
   }
   return points;
-}
-
-std::vector<cv::Point2d> segment(cv::Point2d a, cv::Point2d b) {
-  std::vector<cv::Point2d> p;
-  for (int k = 0; k <= 400; ++k) p.push_back(a + (b - a) * (k / 400.0));
-  return p;
 }
 
 // Nodes where at least three strokes meet.
@@ -52,7 +45,7 @@ TEST(Vectorize, StraightStrokeGivesItsCentrelineAndWidth) {
     ASSERT_EQ(g.strokes.size(), 1u) << "width " << width;
     // Away from the round-off at the ends, the centreline lies on the drawn segment.
     const cv::Point2d inset = (b - a) * (static_cast<double>(width) / cv::norm(b - a));
-    const auto truth = segment(a + inset, b - inset);
+    const auto truth = sample_polyline({a + inset, b - inset});
     EXPECT_LT(chamfer_distance(truth, stroke_points(g)).a_to_b, 0.5) << "width " << width;
     // The raster's own width (cv::line draws wider than its nominal thickness): the ink between
     // the cuts across the segment at a quarter and three quarters, per unit length.

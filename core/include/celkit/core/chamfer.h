@@ -20,4 +20,7 @@ ChamferDistance chamfer_distance(const std::vector<cv::Point2d>& a, const std::v
 std::vector<cv::Point2d> sample_closed_polylines(const std::vector<std::vector<cv::Point2d>>& polylines,
                                                  double spacing = 0.25);
 
+// The points of one open polyline resampled every `spacing` pixels, both ends included.
+std::vector<cv::Point2d> sample_polyline(const std::vector<cv::Point2d>& line, double spacing = 0.25);
+
 }  // namespace celkit

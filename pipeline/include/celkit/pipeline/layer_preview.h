@@ -13,8 +13,8 @@ cv::Scalar layer_colour(int id);
 // A label image (value = layer id) as 8-bit RGB: each layer in its colour, 0 as white.
 cv::Mat colour_labels(const cv::Mat& labels);
 
-// Closed polylines drawn onto an 8-bit RGB image, anti-aliased, at sub-pixel precision.
-void draw_polygons(cv::Mat& rgb, const std::vector<std::vector<cv::Point2d>>& polygons, cv::Scalar colour,
-                   int thickness = 1);
+// Polylines (closed, or open) drawn onto an 8-bit RGB image, anti-aliased, at sub-pixel precision.
+void draw_polylines(cv::Mat& rgb, const std::vector<std::vector<cv::Point2d>>& lines, cv::Scalar colour,
+                    int thickness = 1, bool closed = true);
 
 }  // namespace celkit::pipeline
