@@ -23,16 +23,16 @@ struct Case {
 
 TEST(VectorizeQuality, RealLineArtAgainstGroundTruth) {
   // Measured (celkit / plain skeleton):
-  //   kid       Chamfer 0.438 / 0.441 to truth, 0.852 / 0.685 from it; junction P 0.717 / 0.725,
-  //             R 0.257 / 0.323; end P 0.558 / 0.437, R 0.229 / 0.298; strokes 332 / 391 for 123.
-  //   jostc 2-0 Chamfer 1.039 / 1.019 and 0.609 / 0.579; junction P 0.692 / 0.643; end P 0.375 / 0.375.
-  //   jostc 4-0 Chamfer 0.549 / 0.560 and 0.553 / 0.549; junction P 0.571 / 0.421; end P 0.750 / 0.706.
+  //   kid       Chamfer 0.433 / 0.441 to truth, 0.847 / 0.686 from it; junction P 0.725 / 0.725,
+  //             R 0.262 / 0.323; end P 0.558 / 0.437, R 0.229 / 0.298; strokes 331 / 391 for 123.
+  //   jostc 2-0 Chamfer 1.035 / 1.022 and 0.610 / 0.579; junction P 0.692 / 0.643; end P 0.375 / 0.375.
+  //   jostc 4-0 Chamfer 0.550 / 0.559 and 0.556 / 0.548; junction P 0.571 / 0.421; end P 0.750 / 0.706.
   // celkit's cleanup buys end (and on jostc junction) precision; it loses part of the kid's hatch
   // marks (short 1 px strokes in small grids, collapsed by junction merging), so its coverage of
   // the truth (the second Chamfer figure) is worse there.
-  for (const Case& c : {Case{"kid/lineart/frame_0000.png", "kid/vector_gt/frame_0000_centerlines.svg", true, 0.438, 0.852},
-                        Case{"jostc/clean/raster/2-0.png", "jostc/clean/svg/2-0.svg", false, 1.039, 0.609},
-                        Case{"jostc/clean/raster/4-0.png", "jostc/clean/svg/4-0.svg", false, 0.549, 0.553}}) {
+  for (const Case& c : {Case{"kid/lineart/frame_0000.png", "kid/vector_gt/frame_0000_centerlines.svg", true, 0.433, 0.847},
+                        Case{"jostc/clean/raster/2-0.png", "jostc/clean/svg/2-0.svg", false, 1.035, 0.610},
+                        Case{"jostc/clean/raster/4-0.png", "jostc/clean/svg/4-0.svg", false, 0.550, 0.556}}) {
     const cv::Mat image = read_image(test::data_dir() / c.scan);
     const cv::Mat ink = vectorize::ink_mask(image);
     const VectorTruth truth = read_vector_truth(test::data_dir() / c.truth, image.size(), c.visible_only ? ink : cv::Mat());

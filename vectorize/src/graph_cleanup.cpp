@@ -9,6 +9,8 @@
 namespace celkit::vectorize {
 namespace {
 
+constexpr double kContinuation = 25 * CV_PI / 180;  // a line continues if it turns less than this
+
 double median(std::vector<double> v) {
   if (v.empty()) return 0;
   std::nth_element(v.begin(), v.begin() + static_cast<long>(v.size() / 2), v.end());
@@ -39,35 +41,69 @@ cv::Point2d leaving(const PixelChain& c, int node, double reach) {
   return cv::Point2d(p[k - 1] - p[0]);
 }
 
-// Half the smallest angle between the chains at `node` other than `skip`, as its sine: 1 for the
-// bar of a T, small where two lines cross at a narrow angle.
-double half_angle_sine(const PixelGraph& g, int node, const PixelChain& skip, double reach) {
+// The directions in which the chains at `node`, other than `skip`, leave it.
+std::vector<cv::Point2d> other_directions(const PixelGraph& g, int node, const PixelChain& skip, double reach) {
   std::vector<cv::Point2d> dirs;
   for (const auto& c : g.chains)
     if (c.alive && &c != &skip && (c.from == node || c.to == node)) dirs.push_back(leaving(c, node, reach));
+  return dirs;
+}
+
+double angle_between(cv::Point2d a, cv::Point2d b) {
+  return std::acos(std::clamp(a.dot(b) / std::max(1e-9, cv::norm(a) * cv::norm(b)), -1.0, 1.0));
+}
+
+// Half the smallest angle between the given directions, as its sine: 1 for the bar of a T, small
+// where two lines cross at a narrow angle.
+double half_angle_sine(const std::vector<cv::Point2d>& dirs) {
   double smallest = CV_PI;
   for (std::size_t i = 0; i < dirs.size(); ++i)
-    for (std::size_t j = i + 1; j < dirs.size(); ++j) {
-      const double c = dirs[i].dot(dirs[j]) / std::max(1e-9, cv::norm(dirs[i]) * cv::norm(dirs[j]));
-      smallest = std::min(smallest, std::acos(std::clamp(c, -1.0, 1.0)));
-    }
+    for (std::size_t j = i + 1; j < dirs.size(); ++j) smallest = std::min(smallest, angle_between(dirs[i], dirs[j]));
   return std::max(0.1, std::sin(0.5 * smallest));
 }
 
+// Whether a line runs straight through from one node to the other: a chain leaving the first
+// in about the opposite direction of one leaving the second (what two crossing lines leave).
+bool passes_through(const std::vector<cv::Point2d>& at_a, const std::vector<cv::Point2d>& at_b) {
+  for (const auto& a : at_a)
+    for (const auto& b : at_b)
+      if (angle_between(a, -b) < kContinuation) return true;
+  return false;
+}
+
 void merge_junctions(PixelGraph& g, const LineWidth& width, const CleanupOptions& o) {
+  // The branch points each node stands for, so that merges cannot walk a node away from them.
+  std::vector<std::vector<cv::Point2d>> members(g.nodes.size());
+  for (std::size_t n = 0; n < g.nodes.size(); ++n) members[n] = {g.nodes[n].position};
   for (bool changed = true; changed;) {
     changed = false;
     for (auto& c : g.chains) {
       if (!c.alive || c.from == c.to || g.degree(c.from) < 3 || g.degree(c.to) < 3) continue;
       // Two lines of width w crossing at angle phi leave the skeleton's two branch points about
-      // w / sin(phi / 2) apart: the length rule of a T, stretched for narrow crossings.
-      const double w = chain_width(c, width), reach = std::max(5.0, 3 * w);
-      const double sine = std::max(half_angle_sine(g, c.from, c, reach), half_angle_sine(g, c.to, c, reach));
-      if (g.length(c) >= o.junction_merge_widths * w / sine) continue;
+      // w / sin(phi / 2) apart. Nodes closer than 1.5 w are one junction (a T's offset node);
+      // further apart, up to 1.5 w / sin(phi / 2), only if the lines pass straight through, as
+      // at an X: elsewhere (a scribble, a fan of strokes) a narrow angle is the drawing's own.
+      const double w = chain_width(c, width), reach = std::max(5.0, 3 * w), length = g.length(c);
+      double limit = o.junction_merge_widths * w;
+      if (length >= limit) {
+        const auto at_a = other_directions(g, c.from, c, reach), at_b = other_directions(g, c.to, c, reach);
+        limit /= std::max(half_angle_sine(at_a), half_angle_sine(at_b));
+        if (length >= limit || !passes_through(at_a, at_b)) continue;
+      }
+      // The merged junction must stay near every branch point it stands for: a run of merges
+      // through a dense scribble would otherwise walk it far from its strokes' ends.
       const int keep = c.from, gone = c.to;
+      auto joined = members[static_cast<std::size_t>(keep)];
+      joined.insert(joined.end(), members[static_cast<std::size_t>(gone)].begin(), members[static_cast<std::size_t>(gone)].end());
+      cv::Point2d centre(0, 0);
+      for (const auto& p : joined) centre += p;
+      centre *= 1.0 / static_cast<double>(joined.size());
+      bool compact = true;
+      for (const auto& p : joined) compact &= cv::norm(p - centre) <= 0.5 * limit + w;
+      if (!compact) continue;
       c.alive = false;
-      g.nodes[static_cast<std::size_t>(keep)].position =
-          0.5 * (g.nodes[static_cast<std::size_t>(keep)].position + g.nodes[static_cast<std::size_t>(gone)].position);
+      g.nodes[static_cast<std::size_t>(keep)].position = centre;
+      members[static_cast<std::size_t>(keep)] = std::move(joined);
       g.nodes[static_cast<std::size_t>(gone)].alive = false;
       for (auto& other : g.chains) {
         if (other.from == gone) other.from = keep;
