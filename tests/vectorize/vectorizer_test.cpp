@@ -69,20 +69,28 @@ TEST(Vectorize, StraightStrokeGivesItsCentrelineAndWidth) {
   }
 }
 
+// The graph's only junction, checked to have `degree` strokes within `tolerance` px of `at`.
+const StrokeNode* only_junction(const StrokeGraph& g, std::size_t degree, cv::Point2d at, double tolerance) {
+  const auto j = junctions(g);
+  EXPECT_EQ(j.size(), 1u);
+  if (j.size() != 1) return nullptr;
+  EXPECT_EQ(j[0]->strokes.size(), degree);
+  EXPECT_LT(cv::norm(j[0]->position - at), tolerance);
+  return j[0];
+}
+
 TEST(Vectorize, CrossingIsOneFourWayNodeAndATeeOneThreeWayNode) {
   cv::Mat x(160, 160, CV_8U, cv::Scalar(0));
   cv::line(x, {20, 30}, {140, 130}, 255, 5);
   cv::line(x, {20, 130}, {140, 30}, 255, 5);
   const StrokeGraph gx = vectorize_ink(x);
-  auto jx = junctions(gx);
-  ASSERT_EQ(jx.size(), 1u);
-  EXPECT_EQ(jx[0]->strokes.size(), 4u);
-  EXPECT_LT(cv::norm(jx[0]->position - cv::Point2d(80, 80)), 2.0);
+  const StrokeNode* jx = only_junction(gx, 4, {80, 80}, 2.0);
+  ASSERT_NE(jx, nullptr);
   // Counter-clockwise on screen from the stroke to the lower right: upper right, upper left, lower left.
   std::vector<double> angles;
-  for (int id : jx[0]->strokes) {
+  for (int id : jx->strokes) {
     const auto& s = gx.stroke(id);
-    const cv::Point2d far = s.from == jx[0]->id ? s.points.back().position : s.points.front().position;
+    const cv::Point2d far = s.from == jx->id ? s.points.back().position : s.points.front().position;
     angles.push_back(std::atan2(-(far.y - 80), far.x - 80));
   }
   for (std::size_t k = 1; k < angles.size(); ++k) EXPECT_GT(angles[k], angles[k - 1]);
@@ -90,22 +98,16 @@ TEST(Vectorize, CrossingIsOneFourWayNodeAndATeeOneThreeWayNode) {
   cv::Mat t(160, 160, CV_8U, cv::Scalar(0));
   cv::line(t, {20, 40}, {140, 40}, 255, 5);
   cv::line(t, {80, 40}, {80, 140}, 255, 5);
-  const StrokeGraph gt = vectorize_ink(t);
-  auto jt = junctions(gt);
-  ASSERT_EQ(jt.size(), 1u);
-  EXPECT_EQ(jt[0]->strokes.size(), 3u);
-  EXPECT_LT(cv::norm(jt[0]->position - cv::Point2d(80, 40)), 2.5);
+  only_junction(vectorize_ink(t), 3, {80, 40}, 2.5);
   // Lines of unequal width crossing at 20 and 57 degrees: the plain skeleton splits each crossing
   // into two 3-way nodes, celkit keeps one 4-way node.
   for (const auto& [w1, w2, dy] : std::vector<std::tuple<int, int, int>>{{9, 5, 20}, {5, 5, 60}, {13, 3, 20}}) {
     cv::Mat narrow(200, 240, CV_8U, cv::Scalar(0));
     cv::line(narrow, {10, 100 - dy}, {230, 100 + dy}, 255, w1);
     cv::line(narrow, {10, 100 + dy}, {230, 100 - dy}, 255, w2);
-    EXPECT_EQ(junctions(plain_skeleton(narrow)).size(), 2u) << w1 << "/" << w2 << "/" << dy;
-    const auto jn = junctions(vectorize_ink(narrow));
-    ASSERT_EQ(jn.size(), 1u) << w1 << "/" << w2 << "/" << dy;
-    EXPECT_EQ(jn[0]->strokes.size(), 4u);
-    EXPECT_LT(cv::norm(jn[0]->position - cv::Point2d(120, 100)), 3.0);
+    SCOPED_TRACE(std::to_string(w1) + "/" + std::to_string(w2) + "/" + std::to_string(dy));
+    EXPECT_EQ(junctions(plain_skeleton(narrow)).size(), 2u);
+    only_junction(vectorize_ink(narrow), 4, {120, 100}, 3.0);
   }
 }
 
