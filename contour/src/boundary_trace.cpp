@@ -15,11 +15,6 @@ cv::Point2d unit(cv::Point2d v) {
   return n > 1e-12 ? v * (1.0 / n) : cv::Point2d(0, 0);
 }
 
-bool inside(const cv::Mat& mask, cv::Point2d p) {
-  const int x = static_cast<int>(std::lround(p.x)), y = static_cast<int>(std::lround(p.y));
-  return x >= 0 && y >= 0 && x < mask.cols && y < mask.rows && mask.at<uchar>(y, x) != 0;
-}
-
 // Normals of a closed pixel chain: the chord tangent turned a quarter, flipped so that most
 // normals point out of the shape. At a one-pixel spike's tip the chord vanishes; there the
 // normal points from the mean of the neighbours to the tip.
@@ -40,7 +35,7 @@ std::vector<cv::Point2d> chain_normals(const std::vector<cv::Point>& chain, cons
   int agree = 0;
   for (int i = 0; i < n; ++i) {
     const cv::Point2d p = chain[static_cast<std::size_t>(i)];
-    agree += inside(mask, p + 1.5 * normals[static_cast<std::size_t>(i)]) ? -1 : 1;
+    agree += inside_mask(mask, p + 1.5 * normals[static_cast<std::size_t>(i)]) ? -1 : 1;
   }
   if (agree < 0) {
     for (auto& v : normals) v = -v;
@@ -57,6 +52,11 @@ double signed_area(const std::vector<cv::Point>& chain) {
 }
 
 }  // namespace
+
+bool inside_mask(const cv::Mat& mask, cv::Point2d p) {
+  const int x = static_cast<int>(std::lround(p.x)), y = static_cast<int>(std::lround(p.y));
+  return x >= 0 && y >= 0 && x < mask.cols && y < mask.rows && mask.at<uchar>(y, x) != 0;
+}
 
 std::vector<Boundary> trace_boundaries(const cv::Mat& mask) {
   cv::Mat binary = mask != 0;

@@ -17,11 +17,6 @@ constexpr double kIcpTrim = 3.0;
 constexpr std::size_t kIcpStride = 3;   // every third contour point of key A is matched
 constexpr double kIcpConverged = 1e-4;  // radians plus pixels moved in one step
 
-cv::Point2d rotate(double angle, cv::Point2d v) {
-  const double c = std::cos(angle), s = std::sin(angle);
-  return {c * v.x - s * v.y, s * v.x + c * v.y};
-}
-
 std::vector<cv::Point2d> positions(const std::vector<Boundary>& boundaries) {
   std::vector<cv::Point2d> points;
   for (const auto& b : boundaries)
@@ -30,6 +25,11 @@ std::vector<cv::Point2d> positions(const std::vector<Boundary>& boundaries) {
 }
 
 }  // namespace
+
+cv::Point2d rotate(double angle, cv::Point2d v) {
+  const double c = std::cos(angle), s = std::sin(angle);
+  return {c * v.x - s * v.y, s * v.x + c * v.y};
+}
 
 cv::Point2d RigidMotion::at(double t, cv::Point2d p) const {
   return rotate(t * angle, p - pivot) + pivot + t * shift;

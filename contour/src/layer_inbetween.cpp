@@ -16,16 +16,6 @@ namespace {
 constexpr int kFrameMargin = 12;  // pixels of working frame around both aligned keys
 constexpr double kConstraintSpacingPerPull = 2.0;
 
-bool inside(const cv::Mat& mask, cv::Point2d p) {
-  const int x = static_cast<int>(std::lround(p.x)), y = static_cast<int>(std::lround(p.y));
-  return x >= 0 && y >= 0 && x < mask.cols && y < mask.rows && mask.at<uchar>(y, x) != 0;
-}
-
-cv::Point2d rotate(double angle, cv::Point2d v) {
-  const double c = std::cos(angle), s = std::sin(angle);
-  return {c * v.x - s * v.y, s * v.x + c * v.y};
-}
-
 // Carr et al.'s constraints for one key: value 0 on every contour point, and +-epsilon at
 // +-epsilon along the normal at every stride-th point where that off-surface point is valid.
 // `to_frame` maps the key's image coordinates into the working frame (rotating normals by `turn`).
@@ -44,7 +34,7 @@ void add_key_samples(const std::vector<Boundary>& boundaries, const cv::Mat& mas
       // shape must keep its side for 2 epsilon (else it sits on the opposite edge of a thin part).
       const auto keeps_side = [&](double sign) {
         for (double d : {eps, 2 * eps})
-          if (inside(mask, s.position + sign * d * s.normal) != (sign < 0)) return false;
+          if (inside_mask(mask, s.position + sign * d * s.normal) != (sign < 0)) return false;
         return true;
       };
       if (keeps_side(+1)) samples.push_back({p.x + eps * n.x, p.y + eps * n.y, z, eps});

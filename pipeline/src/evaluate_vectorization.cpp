@@ -180,8 +180,8 @@ VectorScores score_vectorization(const StrokeGraph& graph, const VectorTruth& tr
     s.chamfer_to_truth = d.a_to_b, s.chamfer_from_truth = d.b_to_a;
   }
   for (const auto& n : graph.nodes) {
-    if (n.strokes.size() >= 3) junctions.push_back(n.position);
-    if (n.strokes.size() == 1) ends.push_back(n.position);
+    if (n.is_junction()) junctions.push_back(n.position);
+    if (n.is_end()) ends.push_back(n.position);
   }
   std::tie(s.junction_precision, s.junction_recall) = match(junctions, truth.junctions, radius);
   std::tie(s.end_precision, s.end_recall) = match(ends, truth.ends, radius);

@@ -24,9 +24,9 @@ cv::Mat stroke_overlay(const cv::Mat& scan, const StrokeGraph& graph) {
     draw_polylines(picture, {line}, layer_colour(s.id + 1), 1, false);
   }
   for (const auto& n : graph.nodes) {
-    const cv::Scalar colour = n.strokes.size() >= 3 ? cv::Scalar(220, 30, 30)
-                              : n.strokes.size() == 1 ? cv::Scalar(30, 80, 220)
-                                                      : cv::Scalar(20, 160, 60);
+    const cv::Scalar colour = n.is_junction() ? cv::Scalar(220, 30, 30)
+                              : n.is_end()    ? cv::Scalar(30, 80, 220)
+                                              : cv::Scalar(20, 160, 60);
     cv::circle(picture, cv::Point(cvRound(n.position.x), cvRound(n.position.y)), 3, colour, 1, cv::LINE_AA);
   }
   return picture;
@@ -66,9 +66,9 @@ std::vector<VectorizedScan> run_vectorize_job(const VectorizeJobOptions& o) {
     write_image(r.overlay, stroke_overlay(image, graph));
     r.strokes = graph.strokes.size();
     for (const auto& n : graph.nodes) {
-      r.junctions += n.strokes.size() >= 3;
-      r.ends += n.strokes.size() == 1;
-      r.corners += n.strokes.size() == 2;
+      r.junctions += n.is_junction();
+      r.ends += n.is_end();
+      r.corners += n.is_corner();
     }
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     for (const auto& [path, kind] : {std::pair{r.graph, "stroke graph"}, {r.svg, "stroke graph svg"}, {r.overlay, "preview"}}) {

@@ -32,7 +32,7 @@ std::vector<cv::Point2d> stroke_points(const StrokeGraph& g) {
 std::vector<const StrokeNode*> junctions(const StrokeGraph& g) {
   std::vector<const StrokeNode*> j;
   for (const auto& n : g.nodes)
-    if (n.strokes.size() >= 3) j.push_back(&n);
+    if (n.is_junction()) j.push_back(&n);
   return j;
 }
 
@@ -118,7 +118,7 @@ TEST(Vectorize, SharpCornerIsASalientPoint) {
   const StrokeGraph g = vectorize_ink(v);
   ASSERT_EQ(g.strokes.size(), 2u);
   bool corner = false;
-  for (const auto& n : g.nodes) corner |= n.strokes.size() == 2 && cv::norm(n.position - cv::Point2d(80, 120)) < 3;
+  for (const auto& n : g.nodes) corner |= n.is_corner() && cv::norm(n.position - cv::Point2d(80, 120)) < 3;
   EXPECT_TRUE(corner);
 }
 

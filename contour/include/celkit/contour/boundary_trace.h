@@ -27,6 +27,9 @@ struct Boundary {
 // Components (8-connected) smaller than this many pixels are noise, not shape, and are skipped.
 inline constexpr int kMinComponentArea = 4;
 
+// Whether the pixel nearest to p is inside the mask (false off the image).
+bool inside_mask(const cv::Mat& mask, cv::Point2d p);
+
 // The contours of a CV_8U mask (nonzero = inside). Empty if the mask is empty.
 std::vector<Boundary> trace_boundaries(const cv::Mat& mask);
 

@@ -24,6 +24,9 @@ struct RigidMotion {
   cv::Matx23d matrix_at(double t) const;                  // at(t, .) as an affine matrix
 };
 
+// v turned by `angle` radians from x towards y: clockwise on screen, since y points down.
+cv::Point2d rotate(double angle, cv::Point2d v);
+
 // Centroid of a CV_8U mask (nonzero = inside). Throws InputError if the mask is empty.
 cv::Point2d mask_centroid(const cv::Mat& mask);
 

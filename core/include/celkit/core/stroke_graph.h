@@ -26,6 +26,10 @@ struct StrokeNode {
   int id = 0;
   cv::Point2d position;
   std::vector<int> strokes;  // incident stroke ids, counter-clockwise on screen; a loop appears twice
+
+  bool is_junction() const { return strokes.size() >= 3; }  // where strokes meet
+  bool is_end() const { return strokes.size() == 1; }       // where a stroke ends free
+  bool is_corner() const { return strokes.size() == 2; }    // a salient point along a line
 };
 
 struct StrokeGraph {
