@@ -1,0 +1,65 @@
+#include "celkit/register/rigid_prealignment.h"
+
+#include <algorithm>
+#include <vector>
+
+#include <opencv2/imgproc.hpp>
+#include <opencv2/video/tracking.hpp>
+
+namespace celkit::registration {
+namespace {
+
+constexpr int kWorkingSide = 256;  // ECC runs on images no longer than this, px
+
+// The centroid of 1 - luminance; the image centre for a blank image.
+cv::Point2d ink_centroid(const cv::Mat& luminance) {
+  const cv::Moments m = cv::moments(1.0f - luminance);
+  if (m.m00 <= 1e-6) return {(luminance.cols - 1) / 2.0, (luminance.rows - 1) / 2.0};
+  return {m.m10 / m.m00, m.m01 / m.m00};
+}
+
+double half_ssd_after(const cv::Mat& source, const cv::Mat& destination, const cv::Matx23d& p) {
+  cv::Mat warped;
+  cv::warpAffine(source, warped, cv::Mat(p), destination.size(), cv::INTER_LINEAR | cv::WARP_INVERSE_MAP,
+                 cv::BORDER_REPLICATE);
+  const cv::Mat d = warped - destination;
+  return 0.5 * d.dot(d);
+}
+
+}  // namespace
+
+RigidAlignment rigid_prealignment(const cv::Mat& source, const cv::Mat& destination) {
+  RigidAlignment out;
+  out.pivot = ink_centroid(destination);
+  cv::Mat s = source, d = destination;
+  double scale = 1;
+  while (std::max(s.cols, s.rows) > kWorkingSide) {
+    cv::pyrDown(s, s), cv::pyrDown(d, d);
+    scale *= 2;
+  }
+  const cv::Point2d cs = ink_centroid(s), cd = ink_centroid(d);
+  std::vector<cv::Matx23d> candidates{{1, 0, 0, 0, 1, 0}, {1, 0, cs.x - cd.x, 0, 1, cs.y - cd.y}};
+  for (std::size_t start = 0, n = candidates.size(); start < n; ++start) {
+    cv::Mat warp(candidates[start]);
+    warp.convertTo(warp, CV_32F);
+    try {
+      cv::findTransformECC(d, s, warp, cv::MOTION_EUCLIDEAN,
+                           cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 60, 1e-5), cv::noArray(), 5);
+      const cv::Matx23f p = warp;
+      candidates.emplace_back(p(0, 0), p(0, 1), p(0, 2), p(1, 0), p(1, 1), p(1, 2));
+    } catch (const cv::Exception&) {
+      // ECC did not converge from this start (a flat image, or too far apart): not a candidate.
+    }
+  }
+  std::vector<double> costs;
+  for (const auto& p : candidates) costs.push_back(half_ssd_after(s, d, p));
+  const cv::Matx23d best = candidates[std::min_element(costs.begin(), costs.end()) - costs.begin()];
+  // From the working scale (pyrDown's pixel centres) back to full resolution.
+  const double e = (scale - 1) / 2;
+  const double tx = scale * best(0, 2) + e - (best(0, 0) + best(0, 1)) * e;
+  const double ty = scale * best(1, 2) + e - (best(1, 0) + best(1, 1)) * e;
+  out.destination_to_source = {best(0, 0), best(0, 1), tx, best(1, 0), best(1, 1), ty};
+  return out;
+}
+
+}  // namespace celkit::registration
