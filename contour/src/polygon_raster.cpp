@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <opencv2/imgproc.hpp>
+
 namespace celkit::contour {
 
 cv::Mat rasterize_polygons(const std::vector<Polygon>& polygons, cv::Size size) {
@@ -32,6 +34,17 @@ cv::Mat rasterize_polygons(const std::vector<Polygon>& polygons, cv::Size size) 
     }
   }
   return mask;
+}
+
+cv::Mat polygon_coverage(const std::vector<Polygon>& polygons, cv::Size size, int n) {
+  // Sub-pixel centres x - 1/2 + (i + 1/2) / n are the centres of a grid n times finer.
+  std::vector<Polygon> fine = polygons;
+  for (auto& polygon : fine)
+    for (auto& p : polygon) p = {(p.x + 0.5) * n - 0.5, (p.y + 0.5) * n - 0.5};
+  cv::Mat coverage;
+  cv::resize(rasterize_polygons(fine, {size.width * n, size.height * n}), coverage, size, 0, 0, cv::INTER_AREA);
+  coverage.convertTo(coverage, CV_32F, 1.0 / 255);
+  return coverage;
 }
 
 }  // namespace celkit::contour

@@ -14,4 +14,8 @@ namespace celkit::contour {
 // would bias every area outward by half a pixel of perimeter).
 cv::Mat rasterize_polygons(const std::vector<Polygon>& polygons, cv::Size size);
 
+// CV_32F in [0, 1]: the fraction of each pixel inside the polygons (even-odd), sampled at
+// n x n points per pixel - the antialiased silhouette.
+cv::Mat polygon_coverage(const std::vector<Polygon>& polygons, cv::Size size, int n = 4);
+
 }  // namespace celkit::contour

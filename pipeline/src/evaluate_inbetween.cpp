@@ -1,0 +1,82 @@
+#include "celkit/pipeline/evaluate_inbetween.h"
+
+#include <cmath>
+#include <vector>
+
+#include <opencv2/imgproc.hpp>
+
+#include "celkit/core/error.h"
+#include "celkit/core/mask_metrics.h"
+
+namespace celkit::pipeline {
+namespace {
+
+cv::Mat over_white(const cv::Mat& premultiplied) {
+  std::vector<cv::Mat> c;
+  cv::split(premultiplied, c);
+  cv::Mat rgb;
+  cv::merge(std::vector<cv::Mat>{c[0] + 1 - c[3], c[1] + 1 - c[3], c[2] + 1 - c[3]}, rgb);
+  return rgb;
+}
+
+cv::Mat luma(const cv::Mat& rgb) {
+  cv::Mat out;
+  cv::transform(rgb, out, cv::Matx13f(0.2126f, 0.7152f, 0.0722f));
+  return out;
+}
+
+// The SSIM map of Wang et al. 2004 (K1 = 0.01, K2 = 0.03, dynamic range 1).
+cv::Mat ssim_map(const cv::Mat& x, const cv::Mat& y) {
+  const double c1 = 0.01 * 0.01, c2 = 0.03 * 0.03;
+  const auto blur = [](const cv::Mat& m) {
+    cv::Mat out;
+    cv::GaussianBlur(m, out, {11, 11}, 1.5);
+    return out;
+  };
+  const cv::Mat mx = blur(x), my = blur(y);
+  const cv::Mat sxx = blur(x.mul(x)) - mx.mul(mx), syy = blur(y.mul(y)) - my.mul(my), sxy = blur(x.mul(y)) - mx.mul(my);
+  cv::Mat num = (2 * mx.mul(my) + c1).mul(2 * sxy + c2);
+  cv::Mat den = (mx.mul(mx) + my.mul(my) + c1).mul(sxx + syy + c2);
+  return num / den;
+}
+
+double mean_distance(const cv::Mat& from_edges, const cv::Mat& to_edges) {
+  if (cv::countNonZero(from_edges) == 0 || cv::countNonZero(to_edges) == 0) return std::hypot(from_edges.cols, from_edges.rows);
+  cv::Mat d;
+  cv::distanceTransform(~to_edges, d, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+  return cv::mean(d, from_edges)[0];
+}
+
+cv::Mat edges(const cv::Mat& luma_image) {
+  cv::Mat l8, e;
+  luma_image.convertTo(l8, CV_8U, 255);
+  cv::Canny(l8, e, 50, 150, 3, true);
+  return e;
+}
+
+}  // namespace
+
+InbetweenScores score_inbetween(const cv::Mat& predicted, const cv::Mat& truth) {
+  if (predicted.size() != truth.size() || predicted.type() != CV_32FC4 || truth.type() != CV_32FC4) {
+    throw InputError("inbetween scores: the inbetween and the true frame differ in size");
+  }
+  InbetweenScores s;
+  cv::Mat pa, ta;
+  cv::extractChannel(predicted, pa, 3), cv::extractChannel(truth, ta, 3);
+  const cv::Mat ps = pa >= 0.5f, ts = ta >= 0.5f, region = ps | ts;
+  s.iou = iou(ps, ts);
+  const cv::Mat p = over_white(predicted), q = over_white(truth);
+  const int n = cv::countNonZero(region);
+  cv::Mat d2;
+  cv::multiply(p - q, p - q, d2);
+  const cv::Scalar sum = cv::sum(d2.setTo(cv::Scalar::all(0), ~region));
+  const double mse = n ? (sum[0] + sum[1] + sum[2]) / (3.0 * n) : 0.0;
+  s.psnr = mse > 0 ? 10 * std::log10(1 / mse) : 99.0;
+  const cv::Mat lp = luma(p), lq = luma(q);
+  s.ssim = n ? cv::mean(ssim_map(lp, lq), region)[0] : 1.0;
+  const cv::Mat ep = edges(lp), eq = edges(lq);
+  s.edge_chamfer = 0.5 * (mean_distance(ep, eq) + mean_distance(eq, ep));
+  return s;
+}
+
+}  // namespace celkit::pipeline
