@@ -1,5 +1,6 @@
 // celkit eval segment --masks DIR --truth DIR [--threshold X] [--json]
 // celkit eval vectorize --scan S --truth T.svg [--graph G.json] [--visible-only] [--json]
+// celkit eval inbetween KEY_A KEY_B --layers-a LA --layers-b LB --truth T [--t 0.5] [--json]
 #include <cstdio>
 #include <memory>
 
@@ -10,6 +11,12 @@
 #include <celkit/core/stroke_graph.h>
 #include <celkit/pipeline/evaluate_segmentation.h>
 #include <celkit/pipeline/evaluate_vectorization.h>
+#include <celkit/contour/layer_edits.h>
+#include <celkit/core/error.h>
+#include <celkit/core/rgba.h>
+#include <celkit/pipeline/evaluate_inbetween.h>
+#include <celkit/pipeline/inbetween_baselines.h>
+#include <celkit/pipeline/raster_inbetween.h>
 #include <celkit/contour/polygon_raster.h>
 #include <celkit/core/stroke_raster.h>
 #include <celkit/vectorize/ink_mask.h>
@@ -95,6 +102,45 @@ void run_vectorize_eval(const VectorizeEvalArguments& a) {
   for (const auto& [method, s] : ink_rows) std::printf("%-15s %9.4f %12.3f\n", method, s.iou, s.outline_chamfer);
 }
 
+struct InbetweenEvalArguments {
+  std::string key_a, key_b, layers_a, layers_b, names, edits, truth;
+  double t = 0.5;
+  bool json = false;
+};
+
+// celkit's raster inbetween and the baselines a user already has, scored against the true frame.
+void run_inbetween_eval(const InbetweenEvalArguments& a) {
+  const cv::Mat key_a = read_image(a.key_a), key_b = read_image(a.key_b), truth_image = read_image(a.truth);
+  if (truth_image.size() != key_a.size()) {
+    throw InputError(a.truth + ": " + std::to_string(truth_image.cols) + "x" + std::to_string(truth_image.rows) +
+                     ", but the keys are " + std::to_string(key_a.cols) + "x" + std::to_string(key_a.rows));
+  }
+  const auto edits = a.edits.empty() ? std::map<int, contour::LayerEdits>{} : contour::read_layer_edits(a.edits);
+  const pipeline::RasterInbetween celkit(key_a, key_b, contour::read_layer_partition(a.layers_a, a.names),
+                                         contour::read_layer_partition(a.layers_b, a.names), {}, edits);
+  const cv::Mat truth = premultiply(straight_rgba(truth_image));
+  const std::pair<const char*, pipeline::InbetweenScores> rows[] = {
+      {"celkit", pipeline::score_inbetween(premultiply(straight_rgba(celkit.at(a.t).rgba)), truth)},
+      {"nearest key", pipeline::score_inbetween(pipeline::nearest_key(key_a, key_b, a.t), truth)},
+      {"cross-dissolve", pipeline::score_inbetween(pipeline::cross_dissolve(key_a, key_b, a.t), truth)},
+      {"SDF blend + dissolve", pipeline::score_inbetween(pipeline::sdf_blend_dissolve(key_a, key_b, a.t), truth)},
+      {"DIS flow midpoint", pipeline::score_inbetween(pipeline::flow_midpoint(key_a, key_b, a.t), truth)}};
+  if (a.json) {
+    nlohmann::json doc = {{"key_a", a.key_a}, {"key_b", a.key_b}, {"truth", a.truth}, {"t", a.t}};
+    for (const auto& [method, s] : rows) {
+      doc["methods"].push_back({{"method", method}, {"iou", s.iou}, {"psnr_db", s.psnr}, {"ssim", s.ssim},
+                                {"edge_chamfer_px", s.edge_chamfer}});
+    }
+    std::printf("%s\n", doc.dump().c_str());
+    return;
+  }
+  std::printf("%s at t = %.3g between %s and %s (PSNR and SSIM inside the union of the silhouettes)\n",
+              a.truth.c_str(), a.t, a.key_a.c_str(), a.key_b.c_str());
+  std::printf("%-22s %8s %9s %8s %10s\n", "method", "IoU", "PSNR dB", "SSIM", "edge CD px");
+  for (const auto& [method, s] : rows)
+    std::printf("%-22s %8.4f %9.2f %8.4f %10.3f\n", method, s.iou, s.psnr, s.ssim, s.edge_chamfer);
+}
+
 }  // namespace
 
 void add_eval_command(CLI::App& app) {
@@ -123,6 +169,27 @@ void add_eval_command(CLI::App& app) {
                 "Keep only the truth within 2 px of the scan's ink (truth that includes hidden strokes)");
   vec->add_flag("--json", v->json, "Print one JSON object instead of text");
   vec->callback([v] { run_vectorize_eval(*v); });
+
+  CLI::App* ib = eval->add_subcommand(
+      "inbetween",
+      "A raster inbetween against the true frame held out between the keys, with the baselines in the same run "
+      "(nearest key, cross-dissolve, SDF blend + dissolve, DIS optical-flow midpoint): silhouette IoU, PSNR and SSIM "
+      "inside the union of the silhouettes, Chamfer distance of the edges");
+  auto i = std::make_shared<InbetweenEvalArguments>();
+  ib->add_option("key_a", i->key_a, "Key A image (a cutout)")->required()->check(CLI::ExistingFile);
+  ib->add_option("key_b", i->key_b, "Key B image")->required()->check(CLI::ExistingFile);
+  ib->add_option("--layers-a", i->layers_a, "Key A's layer partition")->required()->check(CLI::ExistingFile);
+  ib->add_option("--layers-b", i->layers_b, "Key B's layer partition")->required()->check(CLI::ExistingFile);
+  ib->add_option("--layer-names", i->names, "JSON naming the layers, with an optional paint_order")
+      ->check(CLI::ExistingFile);
+  ib->add_option("--edits", i->edits, "Edits JSON: per layer ICP point pairs and constraint points")
+      ->check(CLI::ExistingFile);
+  ib->add_option("--truth", i->truth, "The true frame at t (a cutout)")->required()->check(CLI::ExistingFile);
+  ib->add_option("--t", i->t, "Where the true frame lies between the keys")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  ib->add_flag("--json", i->json, "Print one JSON object instead of text");
+  ib->callback([i] { run_inbetween_eval(*i); });
 }
 
 }  // namespace celkit::cli

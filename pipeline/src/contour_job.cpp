@@ -15,6 +15,7 @@
 #include "celkit/core/json_io.h"
 #include "celkit/core/timing.h"
 #include "celkit/pipeline/layer_preview.h"
+#include "celkit/pipeline/output_names.h"
 #include "celkit/pipeline/preview.h"
 
 namespace celkit::pipeline {
@@ -23,12 +24,6 @@ namespace {
 
 constexpr int kSheetHeight = 360;
 constexpr int kSheetColumns = 6;
-
-std::string numbered(const std::string& stem, std::size_t i, const std::string& ext) {
-  char name[64];
-  std::snprintf(name, sizeof name, "%s_%02zu.%s", stem.c_str(), i + 1, ext.c_str());
-  return name;
-}
 
 std::string hex(cv::Scalar c) {
   char s[8];

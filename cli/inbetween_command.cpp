@@ -1,0 +1,66 @@
+// celkit inbetween KEY_A KEY_B --layers-a LA.png --layers-b LB.png --timing T [--edits E.json] -o OUTDIR
+#include <cstdio>
+#include <map>
+#include <memory>
+
+#include <CLI/CLI.hpp>
+
+#include <celkit/pipeline/inbetween_job.h>
+
+#include "commands.h"
+#include "layer_inputs.h"
+#include "progress_bar.h"
+
+namespace celkit::cli {
+namespace {
+
+struct InbetweenArguments : LayerInputs {
+  std::string texture = "closer";
+  registration::ElasticOptions elastic;
+};
+
+void run_inbetween(const InbetweenArguments& a) {
+  pipeline::InbetweenJobOptions options;
+  options.key_a = a.key_a, options.key_b = a.key_b;
+  options.layers_a = a.layers_a, options.layers_b = a.layers_b;
+  options.layer_names = a.names, options.edits = a.edits;
+  options.timing = a.timing;
+  options.output = a.output;
+  options.inbetween.contour = a.contour_options();
+  options.inbetween.elastic = a.elastic;
+  const std::map<std::string, registration::TextureDirection> directions{
+      {"closer", registration::TextureDirection::Closer}, {"a-to-b", registration::TextureDirection::AToB},
+      {"b-to-a", registration::TextureDirection::BToA}, {"blend", registration::TextureDirection::Blend}};
+  options.inbetween.direction = directions.at(a.texture);
+  options.progress = terminal_progress("layers fitted and registered");
+  const pipeline::InbetweenJobSummary s = pipeline::run_inbetween_job(options);
+  std::printf("%zu layers fitted and registered both ways in %.3f s; %zu inbetweens in %.3f s\n", s.layers,
+              s.fit_seconds, s.ts.size(), s.render_seconds);
+  std::printf("outputs in %s (inbetween_NN.png, manifest.json); look at %s\n", a.output.c_str(), s.preview.c_str());
+}
+
+}  // namespace
+
+void add_inbetween_command(CLI::App& app) {
+  CLI::App* cmd = app.add_subcommand(
+      "inbetween",
+      "Raster inbetweens of a character between two keys (de Juan & Bodenheimer Sec. 4): per layer the RBF contour "
+      "and the texture of the elastic registration (Navier-Lame) of the keys, composited in paint order; per t an "
+      "RGBA image, and a preview strip with an onion skin");
+  auto args = std::make_shared<InbetweenArguments>();
+  add_layer_inputs(cmd, *args);
+  cmd->add_option("--texture", args->texture,
+                  "Which registration fills each contour: closer (by Hausdorff distance, the paper's rule), a-to-b "
+                  "(ER1), b-to-a (ER2) or blend (both, cross-dissolved)")
+      ->check(CLI::IsMember({"closer", "a-to-b", "b-to-a", "blend"}))
+      ->capture_default_str();
+  cmd->add_option("--mu", args->elastic.mu, "Lame's mu of the elastic registration")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_option("--lambda", args->elastic.lambda, "Lame's lambda of the elastic registration")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  cmd->callback([args] { run_inbetween(*args); });
+}
+
+}  // namespace celkit::cli

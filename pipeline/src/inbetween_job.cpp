@@ -1,0 +1,156 @@
+#include "celkit/pipeline/inbetween_job.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include <nlohmann/json.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "celkit/contour/layer_edits.h"
+#include "celkit/core/error.h"
+#include "celkit/core/image_io.h"
+#include "celkit/core/json_io.h"
+#include "celkit/core/rgba.h"
+#include "celkit/core/timing.h"
+#include "celkit/pipeline/output_names.h"
+#include "celkit/pipeline/preview.h"
+
+namespace celkit::pipeline {
+namespace fs = std::filesystem;
+namespace {
+
+constexpr int kSheetHeight = 360;
+constexpr int kSheetColumns = 6;
+constexpr double kOnionOpacity = 0.35;
+
+const char* direction_name(registration::TextureDirection d) {
+  switch (d) {
+    case registration::TextureDirection::AToB: return "A to B (ER1)";
+    case registration::TextureDirection::BToA: return "B to A (ER2)";
+    case registration::TextureDirection::Blend: return "blend";
+    default: return "closer";
+  }
+}
+
+// Every frame over white at a fixed opacity, key A tinted blue and key B red, in time order.
+cv::Mat onion_skin(const cv::Mat& key_a, const cv::Mat& key_b, const std::vector<RasterFrame>& frames) {
+  cv::Mat canvas(key_a.size(), CV_32FC3, cv::Scalar::all(1));
+  const auto lay = [&](const cv::Mat& image, cv::Vec3f tint) {
+    const cv::Mat p = premultiply(straight_rgba(image));
+    for (int y = 0; y < canvas.rows; ++y) {
+      const cv::Vec4f* s = p.ptr<cv::Vec4f>(y);
+      cv::Vec3f* c = canvas.ptr<cv::Vec3f>(y);
+      for (int x = 0; x < canvas.cols; ++x) {
+        const float a = static_cast<float>(kOnionOpacity) * s[x][3];
+        for (int k = 0; k < 3; ++k) c[x][k] = static_cast<float>(kOnionOpacity) * s[x][k] * tint[k] + (1 - a) * c[x][k];
+      }
+    }
+  };
+  lay(key_a, {0.45f, 0.6f, 1.0f});
+  for (const auto& frame : frames) lay(frame.rgba, {1, 1, 1});
+  lay(key_b, {1.0f, 0.5f, 0.45f});
+  cv::Mat out;
+  canvas.convertTo(out, CV_8U, 255);
+  return out;
+}
+
+cv::Mat preview_sheet(const cv::Mat& key_a, const cv::Mat& key_b, const std::vector<RasterFrame>& frames) {
+  std::vector<SheetTile> tiles{{{over_checkerboard(key_a)}, "key A"}};
+  for (const auto& frame : frames) {
+    char caption[32];
+    std::snprintf(caption, sizeof caption, "t = %.3g", frame.t);
+    tiles.push_back({{over_checkerboard(frame.rgba)}, caption});
+  }
+  tiles.push_back({{over_checkerboard(key_b)}, "key B"});
+  tiles.push_back({{onion_skin(key_a, key_b, frames)}, "onion skin"});
+  return contact_sheet(tiles, std::min<int>(kSheetColumns, static_cast<int>(tiles.size())), kSheetHeight);
+}
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+void check_same(const cv::Mat& x, const fs::path& fx, const cv::Mat& y, const fs::path& fy, const char* what) {
+  const auto dims = [](const cv::Mat& m) { return std::to_string(m.cols) + "x" + std::to_string(m.rows); };
+  if (x.size() != y.size()) {
+    throw InputError(fy.string() + ": " + dims(y) + ", but " + fx.string() + " is " + dims(x) + " (" + what + ")");
+  }
+}
+
+}  // namespace
+
+InbetweenJobSummary run_inbetween_job(const InbetweenJobOptions& o) {
+  InbetweenJobSummary summary;
+  summary.ts = parse_timing(o.timing);
+  const cv::Mat key_a = read_image(o.key_a), key_b = read_image(o.key_b);
+  check_same(key_a, o.key_a, key_b, o.key_b, "the keys must have one size");
+  if (key_a.channels() != key_b.channels() || key_a.depth() != key_b.depth()) {
+    throw InputError(o.key_b.string() + ": " + std::to_string(key_b.channels()) + " channels at " +
+                     std::to_string(8 * key_b.elemSize1()) + " bits, but " + o.key_a.string() + " has " +
+                     std::to_string(key_a.channels()) + " at " + std::to_string(8 * key_a.elemSize1()) +
+                     " (the keys must match)");
+  }
+  const contour::LayerPartition a = contour::read_layer_partition(o.layers_a, o.layer_names);
+  const contour::LayerPartition b = contour::read_layer_partition(o.layers_b, o.layer_names);
+  check_same(key_a, o.key_a, a.labels, o.layers_a, "a key and its layer image must have one size");
+  check_same(key_b, o.key_b, b.labels, o.layers_b, "a key and its layer image must have one size");
+  const auto edits = o.edits.empty() ? std::map<int, contour::LayerEdits>{} : contour::read_layer_edits(o.edits);
+
+  auto start = std::chrono::steady_clock::now();
+  const RasterInbetween inbetween(key_a, key_b, a, b, o.inbetween, edits, o.progress);
+  summary.fit_seconds = seconds_since(start);
+  summary.layers = inbetween.registrations().size();
+
+  start = std::chrono::steady_clock::now();
+  std::vector<RasterFrame> frames;
+  for (double t : summary.ts) frames.push_back(inbetween.at(t));
+  summary.render_seconds = seconds_since(start);
+
+  fs::create_directories(o.output);
+  const std::string ext = key_a.depth() == CV_32F ? "exr" : "png";
+  nlohmann::json outputs = nlohmann::json::array(), per_t = nlohmann::json::array();
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    write_image(o.output / numbered("inbetween", i, ext), frames[i].rgba);
+    outputs.push_back({{"path", numbered("inbetween", i, ext)}, {"kind", "inbetween"}, {"t", frames[i].t}});
+    nlohmann::json layers = nlohmann::json::array();
+    for (const auto& l : frames[i].layers) {
+      layers.push_back({{"id", l.id}, {"texture", direction_name(l.used)},
+                        {"hausdorff_er1_px", l.hausdorff_ab}, {"hausdorff_er2_px", l.hausdorff_ba}});
+    }
+    per_t.push_back({{"t", frames[i].t}, {"layers", layers}});
+  }
+  summary.preview = o.output / "preview.png";
+  write_image(summary.preview, preview_sheet(key_a, key_b, frames));
+  outputs.push_back({{"path", "preview.png"}, {"kind", "preview"}});
+
+  nlohmann::json registrations = nlohmann::json::array();
+  for (const auto& r : inbetween.registrations()) {
+    const auto record = [](const registration::Registration& g) {
+      return nlohmann::json{{"rotation_degrees", std::atan2(g.rigid(1, 0), g.rigid(0, 0)) * 180 / CV_PI},
+                            {"translation", {g.rigid(0, 2), g.rigid(1, 2)}},
+                            {"steps", g.iterations},
+                            {"distance_before", g.distance_before},
+                            {"distance_rigid", g.distance_rigid},
+                            {"distance_after", g.distance_after}};
+    };
+    registrations.push_back({{"id", r.id},
+                             {"crop", {r.crop.x, r.crop.y, r.crop.width, r.crop.height}},
+                             {"er1", record(r.a_to_b)},
+                             {"er2", record(r.b_to_a)},
+                             {"seconds", r.seconds}});
+  }
+  const auto& e = o.inbetween.elastic;
+  write_json(o.output / "manifest.json",
+             {{"format", "celkit-inbetween-run"},
+              {"key_a", o.key_a.string()}, {"key_b", o.key_b.string()},
+              {"layers_a", o.layers_a.string()}, {"layers_b", o.layers_b.string()},
+              {"timing", o.timing}, {"t", summary.ts},
+              {"elastic", {{"mu", e.mu}, {"lambda", e.lambda}, {"data_weight", e.data_weight}}},
+              {"texture", direction_name(o.inbetween.direction)},
+              {"fit_seconds", summary.fit_seconds}, {"render_seconds", summary.render_seconds},
+              {"registrations", registrations}, {"frames", per_t}, {"outputs", outputs}});
+  return summary;
+}
+
+}  // namespace celkit::pipeline
