@@ -11,6 +11,7 @@
 #include <celkit/core/json_io.h>
 #include <celkit/pipeline/build_library.h>
 #include <celkit/pipeline/contour_job.h>
+#include <celkit/pipeline/inbetween_job.h>
 #include <celkit/pipeline/vectorize_job.h>
 #include <celkit/pipeline/evaluate_segmentation.h>
 #include <celkit/segment/train_model.h>
@@ -37,13 +38,13 @@ nlohmann::json character_library_demo(const fs::path& data, const fs::path& out,
   for (const char* n : {"0000", "0030", "0060"})
     training.push_back({kid / "frames" / ("frame_" + std::string(n) + ".jpg"),
                         kid / "scribbles" / ("frame_" + std::string(n) + ".png")});
-  std::printf("[1/5] training the SVM colour model on scribbles of frames 0, 30, 60\n");
+  std::printf("[1/6] training the SVM colour model on scribbles of frames 0, 30, 60\n");
   const segment::SegmentationModel model = segment::train_model(training);
   segment::save_model(out / "kid_model.json", model);
   std::printf("      C = 2^%g, gamma = 2^%g, CV accuracy %.4f, %d support vectors\n", std::log2(model.svm.c),
               std::log2(model.svm.gamma), model.svm.cv_accuracy, model.svm.support_vectors);
 
-  std::printf("[2/5] building the character library of %s\n", (kid / "frames").c_str());
+  std::printf("[2/6] building the character library of %s\n", (kid / "frames").c_str());
   pipeline::LibraryBuildOptions options;
   options.model = out / "kid_model.json";
   options.output = out / "kid_library";
@@ -55,7 +56,7 @@ nlohmann::json character_library_demo(const fs::path& data, const fs::path& out,
   std::printf("      %zu frames in %.2f s (%.1f frames/s), %zu flagged for a look\n", s.frames, s.seconds,
               s.frames / s.seconds, s.flagged);
 
-  std::printf("[3/5] scoring the masks against the true masks\n");
+  std::printf("[3/6] scoring the masks against the true masks\n");
   const pipeline::SegmentationScores scores = pipeline::evaluate_segmentation(options.output, kid / "truth", 0.95);
   write_json(out / "kid_eval.json", pipeline::to_json(scores));
   std::printf("      mean IoU %.4f, min IoU %.4f (%s)\n", scores.mean_iou, scores.min_iou, scores.min_frame.c_str());
@@ -68,7 +69,7 @@ nlohmann::json character_library_demo(const fs::path& data, const fs::path& out,
 // Contour inbetweens of the kid's layers between keys 0 and 60 (the partitions a user paints).
 nlohmann::json contour_demo(const fs::path& data, const fs::path& out) {
   const fs::path kid = data / "kid";
-  std::printf("[4/5] contour inbetweens of the kid's layers between keys 0 and 60, t = 0.25, 0.5, 0.75\n");
+  std::printf("[4/6] contour inbetweens of the kid's layers between keys 0 and 60, t = 0.25, 0.5, 0.75\n");
   pipeline::ContourJobOptions options;
   options.key_a = kid / "rgba" / "frame_0000.png";
   options.key_b = kid / "rgba" / "frame_0060.png";
@@ -84,9 +85,29 @@ nlohmann::json contour_demo(const fs::path& data, const fs::path& out) {
           {{"path", "kid_contour/overlay.png"}, {"kind", "preview"}}};
 }
 
+// Raster inbetweens of the kid between keys 0 and 60: contours and elastic-registration textures.
+nlohmann::json inbetween_demo(const fs::path& data, const fs::path& out) {
+  const fs::path kid = data / "kid";
+  std::printf("[5/6] raster inbetweens of the kid between keys 0 and 60 (contours + elastic registration), t = 0.25, "
+              "0.5, 0.75\n");
+  pipeline::InbetweenJobOptions options;
+  options.key_a = kid / "rgba" / "frame_0000.png";
+  options.key_b = kid / "rgba" / "frame_0060.png";
+  options.layers_a = kid / "layers" / "frame_0000.png";
+  options.layers_b = kid / "layers" / "frame_0060.png";
+  options.layer_names = kid / "layers" / "layers.json";
+  options.timing = "0.25,0.5,0.75";
+  options.output = out / "kid_inbetween";
+  const pipeline::InbetweenJobSummary s = pipeline::run_inbetween_job(options);
+  std::printf("      %zu layers fitted and registered in %.2f s, %zu inbetweens in %.2f s\n", s.layers, s.fit_seconds,
+              s.ts.size(), s.render_seconds);
+  return {{{"path", "kid_inbetween/manifest.json"}, {"kind", "raster inbetweens"}},
+          {{"path", "kid_inbetween/preview.png"}, {"kind", "preview"}}};
+}
+
 // The kid's key 0 line art as a stroke graph.
 nlohmann::json vectorize_demo(const fs::path& data, const fs::path& out) {
-  std::printf("[5/5] vectorizing the kid's key 0 line art into a stroke graph\n");
+  std::printf("[6/6] vectorizing the kid's key 0 line art into a stroke graph\n");
   pipeline::VectorizeJobOptions options;
   options.scans = {data / "kid" / "lineart" / "frame_0000.png"};
   options.output = out / "kid_vector";
@@ -101,11 +122,14 @@ void run_demo(const DemoArguments& a) {
   const fs::path out = a.output;
   nlohmann::json outputs = character_library_demo(a.data, out, a.jobs);
   for (auto& o : contour_demo(a.data, out)) outputs.push_back(std::move(o));
+  for (auto& o : inbetween_demo(a.data, out)) outputs.push_back(std::move(o));
   for (auto& o : vectorize_demo(a.data, out)) outputs.push_back(std::move(o));
   write_json(out / "manifest.json", {{"format", "celkit-demo"}, {"outputs", outputs}});
-  std::printf("done. Look at %s (frame | mask overlay | cutout), %s (keys, inbetweens, onion skin) and %s\n"
-              "(strokes on the line art: junctions red, ends blue, corners green); everything is listed in %s\n",
+  std::printf("done. Look at %s (frame | mask overlay | cutout), %s (keys, inbetween contours, onion skin), %s\n"
+              "(keys, RGBA inbetweens, onion skin) and %s (strokes on the line art: junctions red, ends blue,\n"
+              "corners green); everything is listed in %s\n",
               (out / "kid_library" / "contact_sheet.png").c_str(), (out / "kid_contour" / "overlay.png").c_str(),
+              (out / "kid_inbetween" / "preview.png").c_str(),
               (out / "kid_vector" / "frame_0000_overlay.png").c_str(), (out / "manifest.json").c_str());
 }
 

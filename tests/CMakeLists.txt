@@ -23,5 +23,5 @@ celkit_test(contour_tests contour/boundary_trace_test.cpp contour/rbf_interpolan
 celkit_test(register_tests register/navier_lame_solver_test.cpp register/elastic_registration_test.cpp)
 celkit_test(vectorize_tests vectorize/vectorizer_test.cpp)
 celkit_test(pipeline_tests pipeline/build_library_test.cpp pipeline/vectorize_quality_test.cpp pipeline/kid_inbetween_test.cpp)
-celkit_test(cli_tests cli/cli_errors_test.cpp cli/resume_test.cpp cli/contour_cli_test.cpp cli/vectorize_cli_test.cpp)
+celkit_test(cli_tests cli/cli_errors_test.cpp cli/resume_test.cpp cli/contour_cli_test.cpp cli/inbetween_cli_test.cpp cli/vectorize_cli_test.cpp)
 add_dependencies(cli_tests celkit)
