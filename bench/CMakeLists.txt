@@ -13,3 +13,7 @@ target_compile_definitions(bench_contour PRIVATE CELKIT_DATA_DIR="${CELKIT_DATA_
 add_executable(bench_vectorize bench_vectorize.cpp)
 target_link_libraries(bench_vectorize PRIVATE celkit::vectorize celkit::core benchmark::benchmark)
 target_compile_definitions(bench_vectorize PRIVATE CELKIT_DATA_DIR="${CELKIT_DATA_DIR}")
+
+add_executable(bench_register bench_register.cpp)
+target_link_libraries(bench_register PRIVATE celkit::pipeline celkit::register celkit::core benchmark::benchmark opencv_video)
+target_compile_definitions(bench_register PRIVATE CELKIT_DATA_DIR="${CELKIT_DATA_DIR}")

@@ -76,7 +76,7 @@ TEST(ElasticRegistration, RecoversAKnownSmoothWarpOfARealFrame) {
   const auto [mean, worst] = endpoint_error(r.source_positions(), truth, mask);
   std::printf("known warp (up to 7.2 px): mean endpoint error %.3f px, worst %.3f px; SSD %.1f -> %.1f, %d steps\n",
               mean, worst, r.distance_before, r.distance_after, r.iterations);
-  EXPECT_LT(mean, 0.5);  // measured 0.447 px
+  EXPECT_LT(mean, 0.5);  // measured 0.451 px
   EXPECT_LT(r.distance_after, 0.05 * r.distance_before);  // measured 0.019
 }
 

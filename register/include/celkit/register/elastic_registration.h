@@ -25,7 +25,9 @@ struct ElasticOptions {
   int coarsest_side = 24;   // the pyramid stops when the shorter side would fall below this, px
   int finest_level = 1;     // 0: the field is solved up to full resolution; k: up to 1/2^k, then upsampled
   int max_iterations = 150;  // time steps per level at most
-  double relative_decrease = 1e-3;  // a level stops when a step lowers the energy by less than this fraction
+  // A level stops when a step lowers the energy by less than this fraction. 3e-3 against 1e-3:
+  // the kid pair in 27 steps instead of about 40, the same inbetween (21.36 dB on frame 30).
+  double relative_decrease = 3e-3;
 };
 
 struct Registration {
