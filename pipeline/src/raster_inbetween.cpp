@@ -39,17 +39,6 @@ cv::Mat layer_texture(const cv::Mat& premultiplied_key, const cv::Mat& mask, cv:
   return out;
 }
 
-// Rec. 709 luma of a premultiplied texture over white: what the registration compares.
-cv::Mat luminance_over_white(const cv::Mat& premultiplied) {
-  cv::Mat out(premultiplied.size(), CV_32F);
-  for (int y = 0; y < out.rows; ++y) {
-    const cv::Vec4f* p = premultiplied.ptr<cv::Vec4f>(y);
-    float* o = out.ptr<float>(y);
-    for (int x = 0; x < out.cols; ++x) o[x] = 0.2126f * p[x][0] + 0.7152f * p[x][1] + 0.0722f * p[x][2] + 1 - p[x][3];
-  }
-  return out;
-}
-
 void check_keys(const cv::Mat& a, const cv::Mat& b, const contour::LayerPartition& la) {
   const auto dims = [](const cv::Mat& m) { return std::to_string(m.cols) + "x" + std::to_string(m.rows); };
   if (a.size() != b.size()) throw InputError("inbetween: the keys differ in size (" + dims(a) + " and " + dims(b) + ")");
@@ -83,7 +72,8 @@ RasterInbetween::RasterInbetween(const cv::Mat& key_a, const cv::Mat& key_b, con
     r.crop = layer_crop(ma, mb);
     r.texture_a = layer_texture(pa, ma, r.crop);
     r.texture_b = layer_texture(pb, mb, r.crop);
-    const cv::Mat la = luminance_over_white(r.texture_a), lb = luminance_over_white(r.texture_b);
+    const cv::Mat la = registration::luminance_over_white(r.texture_a);
+    const cv::Mat lb = registration::luminance_over_white(r.texture_b);
     r.a_to_b = registration::register_elastic(la, lb, options_.elastic);
     r.b_to_a = registration::register_elastic(lb, la, options_.elastic);
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -8,7 +8,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "celkit/core/error.h"
-#include "celkit/core/image_io.h"
+#include "celkit/core/rgba.h"
 #include "celkit/register/navier_lame_solver.h"
 #include "celkit/register/rigid_prealignment.h"
 
@@ -252,18 +252,17 @@ Registration register_elastic(const cv::Mat& source, const cv::Mat& destination,
   return result;
 }
 
-cv::Mat registration_luminance(const cv::Mat& image) {
-  if (image.empty()) throw InputError("elastic registration: empty image");
-  cv::Mat f;
-  image.convertTo(f, CV_32F, 1.0 / full_scale(image.depth()));
-  std::vector<cv::Mat> c;
-  cv::split(f, c);
-  cv::Mat luma = c.size() >= 3 ? cv::Mat(0.2126f * c[0] + 0.7152f * c[1] + 0.0722f * c[2]) : c[0];
-  if (c.size() == 2 || c.size() == 4) {
-    const cv::Mat& alpha = c.back();
-    luma = luma.mul(alpha) + (1.0f - alpha);
+cv::Mat luminance_over_white(const cv::Mat& premultiplied) {
+  CV_Assert(premultiplied.type() == CV_32FC4);
+  cv::Mat out(premultiplied.size(), CV_32F);
+  for (int y = 0; y < out.rows; ++y) {
+    const cv::Vec4f* p = premultiplied.ptr<cv::Vec4f>(y);
+    float* o = out.ptr<float>(y);
+    for (int x = 0; x < out.cols; ++x) o[x] = 0.2126f * p[x][0] + 0.7152f * p[x][1] + 0.0722f * p[x][2] + 1 - p[x][3];
   }
-  return luma;
+  return out;
 }
+
+cv::Mat registration_luminance(const cv::Mat& image) { return luminance_over_white(premultiply(straight_rgba(image))); }
 
 }  // namespace celkit::registration

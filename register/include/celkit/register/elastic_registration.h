@@ -52,4 +52,7 @@ Registration register_elastic(const cv::Mat& source, const cv::Mat& destination,
 // registration works on: Rec. 709 luma in [0, 1], alpha composited over white.
 cv::Mat registration_luminance(const cv::Mat& image);
 
+// The same for a premultiplied RGBA CV_32FC4 texture.
+cv::Mat luminance_over_white(const cv::Mat& premultiplied);
+
 }  // namespace celkit::registration
