@@ -23,6 +23,7 @@ add_subdirectory(segment)
 add_subdirectory(contour)
 add_subdirectory(register)
 add_subdirectory(vectorize)
+add_subdirectory(tween)
 add_subdirectory(pipeline)
 add_subdirectory(cli)
 

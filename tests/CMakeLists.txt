@@ -4,7 +4,7 @@ include(GoogleTest)
 # One test executable per module; tests read data/ and, for CLI tests, run the celkit binary.
 function(celkit_test NAME)
   add_executable(${NAME} ${ARGN} support/test_support.cpp)
-  target_link_libraries(${NAME} PRIVATE celkit::pipeline celkit::contour celkit::register celkit::vectorize celkit::segment celkit::core GTest::gtest_main
+  target_link_libraries(${NAME} PRIVATE celkit::pipeline celkit::contour celkit::register celkit::tween celkit::vectorize celkit::segment celkit::core GTest::gtest_main
                         opencv_imgproc nlohmann_json::nlohmann_json Threads::Threads)
   target_include_directories(${NAME} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
   target_compile_definitions(${NAME} PRIVATE CELKIT_TEST_DATA_DIR="${CELKIT_DATA_DIR}"
@@ -21,6 +21,7 @@ celkit_test(segment_tests segment/morphology_test.cpp segment/svm_training_test.
 celkit_test(contour_tests contour/boundary_trace_test.cpp contour/rbf_interpolant_test.cpp contour/polygon_raster_test.cpp
             contour/layer_inbetween_test.cpp contour/layer_partition_test.cpp contour/kid_contour_test.cpp)
 celkit_test(register_tests register/navier_lame_solver_test.cpp register/elastic_registration_test.cpp)
+celkit_test(tween_tests tween/stroke_tween_test.cpp)
 celkit_test(vectorize_tests vectorize/vectorizer_test.cpp)
 celkit_test(pipeline_tests pipeline/build_library_test.cpp pipeline/vectorize_quality_test.cpp pipeline/kid_inbetween_test.cpp)
 celkit_test(cli_tests cli/cli_errors_test.cpp cli/resume_test.cpp cli/contour_cli_test.cpp cli/inbetween_cli_test.cpp cli/vectorize_cli_test.cpp)

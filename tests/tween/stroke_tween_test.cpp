@@ -1,0 +1,146 @@
+// BetweenIT's composite interpolation on cases with exact answers: a drawing moved by a similarity
+// is interpolated by the same similarity taken part way (the spiral), a pure translation moves
+// linearly, identical keys give the key back, the twister warp keeps the ends and sets the end
+// tangents, and correspondence tracing on two copies of a real graph matches every stroke.
+#include <cmath>
+#include <complex>
+
+#include <gtest/gtest.h>
+
+#include "celkit/core/image_io.h"
+#include "celkit/tween/stroke_deformation.h"
+#include "celkit/tween/stroke_similarity.h"
+#include "celkit/tween/stroke_tween.h"
+#include "celkit/vectorize/vectorizer.h"
+#include "support/test_support.h"
+
+namespace celkit::tween {
+namespace {
+
+using C = std::complex<double>;
+
+// A small drawing: a Y of three curved strokes meeting at a junction, and a closed loop. The
+// strokes differ in length, so that under scaling each is still most similar to its own image.
+StrokeGraph drawing(const std::function<cv::Point2d(cv::Point2d)>& f) {
+  StrokeGraph g;
+  g.width = 400, g.height = 400;
+  const cv::Point2d centre(200, 200);
+  const std::vector<cv::Point2d> ends{{200, 140}, {300, 260}, {70, 300}};  // 60, 117, 164 px: unlike
+  g.nodes.push_back({0, f(centre), {}});
+  for (int k = 0; k < 3; ++k) {
+    g.nodes.push_back({k + 1, f(ends[k]), {}});
+    Stroke s;
+    s.id = k, s.from = 0, s.to = k + 1;
+    for (int i = 0; i <= 12; ++i) {
+      const double u = i / 12.0;
+      const cv::Point2d bend(-(ends[k] - centre).y, (ends[k] - centre).x);
+      const cv::Point2d p = centre + u * (ends[k] - centre) + 0.25 * std::sin(CV_PI * u) * bend;
+      s.points.push_back({f(p), 2.0 + u});
+    }
+    g.strokes.push_back(s);
+  }
+  g.nodes.push_back({4, f({120, 120}), {}});
+  Stroke loop;
+  loop.id = 3, loop.from = 4, loop.to = 4;
+  for (int i = 0; i <= 16; ++i) {
+    const double a = 2 * CV_PI * i / 16;
+    loop.points.push_back({f(cv::Point2d(140 - 20 * std::cos(a), 120 + 15 * std::sin(a))), 1.5});
+  }
+  loop.points.back().position = loop.points.front().position;
+  g.strokes.push_back(loop);
+  g.order_strokes_ccw();
+  return g;
+}
+
+cv::Point2d apply(C m, C c, cv::Point2d p) {
+  const C q = m * C(p.x, p.y) + c;
+  return {q.real(), q.imag()};
+}
+
+double largest_gap(const StrokeGraph& x, const StrokeGraph& y, const std::function<cv::Point2d(cv::Point2d)>& f) {
+  EXPECT_EQ(x.strokes.size(), y.strokes.size());
+  double worst = 0;
+  for (std::size_t s = 0; s < x.strokes.size(); ++s) {
+    EXPECT_EQ(x.strokes[s].points.size(), y.strokes[s].points.size());
+    for (std::size_t i = 0; i < x.strokes[s].points.size(); ++i)
+      worst = std::max(worst, cv::norm(f(x.strokes[s].points[i].position) - y.strokes[s].points[i].position));
+  }
+  return worst;
+}
+
+TEST(StrokeTween, ASimilarityIsInterpolatedByThatSimilarityTakenPartWay) {
+  // Turn 0.6 rad, scale 1.1, shift. (E penalises the length change of a scaled copy, so a larger
+  // scale would make another stroke of this small drawing the more similar one.)
+  const C m = std::polar(1.1, 0.6), c(40, -25);
+  const auto identity = [](cv::Point2d p) { return p; };
+  const StrokeGraph a = drawing(identity), b = drawing([&](cv::Point2d p) { return apply(m, c, p); });
+  const StrokeTween tween(a, b);
+  ASSERT_EQ(tween.matching().matches().size(), 4u);
+  const StrokeGraph start = tween.at(0);
+  const C fixed = c / (1.0 - m);  // F: M(F) = F
+  for (const double t : {0.25, 0.5, 0.75, 1.0}) {
+    const C mt = std::pow(std::abs(m), t) * std::polar(1.0, t * std::arg(m));
+    const double gap = largest_gap(start, tween.at(t), [&](cv::Point2d p) { return apply(mt, fixed - mt * fixed, p); });
+    EXPECT_LT(gap, 1e-6) << "t = " << t;
+  }
+}
+
+TEST(StrokeTween, PureTranslationMovesLinearly) {
+  const cv::Point2d d(37, -12);
+  const StrokeGraph a = drawing([](cv::Point2d p) { return p; }), b = drawing([&](cv::Point2d p) { return p + d; });
+  const StrokeTween tween(a, b);
+  const StrokeGraph start = tween.at(0);
+  for (const double t : {0.3, 0.5, 0.9}) EXPECT_LT(largest_gap(start, tween.at(t), [&](cv::Point2d p) { return p + t * d; }), 1e-9);
+}
+
+TEST(StrokeTween, IdenticalKeysGiveTheKeyAtEveryTime) {
+  const StrokeGraph a = drawing([](cv::Point2d p) { return p; });
+  const StrokeTween tween(a, a);
+  for (const double t : {0.0, 0.4, 1.0}) EXPECT_LT(largest_gap(tween.at(0), tween.at(t), [](cv::Point2d p) { return p; }), 1e-9);
+  // and at t = 0 the strokes are the smooth versions of the key's own: within a pixel of them
+  const StrokeGraph start = tween.at(0);
+  for (const auto& s : start.strokes) {
+    const Polyline key = stroke_polyline(a.stroke(s.id));
+    for (const auto& v : s.points) {
+      double nearest = 1e9;
+      for (std::size_t i = 0; i + 1 < key.size(); ++i) {
+        const cv::Point2d e = key[i + 1] - key[i];
+        const double u = std::clamp((v.position - key[i]).dot(e) / e.dot(e), 0.0, 1.0);
+        nearest = std::min(nearest, cv::norm(v.position - (key[i] + u * e)));
+      }
+      EXPECT_LT(nearest, 1.0);
+    }
+  }
+}
+
+TEST(TangentWarp, KeepsTheEndsAndSetsTheEndTangents) {
+  Polyline curve;
+  for (int i = 0; i <= 1000; ++i) curve.push_back({i * 0.1, 10 * std::sin(i * 0.004)});
+  const double start = direction(curve[0], curve[1]) + 0.4, end = direction(curve[999], curve[1000]) - 0.3;
+  const Polyline warped = tangent_warp(curve, start, end);
+  EXPECT_LT(cv::norm(warped.front() - curve.front()), 1e-12);
+  EXPECT_LT(cv::norm(warped.back() - curve.back()), 1e-12);
+  // Exact in the limit of fine sampling: the first edge errs by about b pi^2 e / 4L (0.0007 here).
+  EXPECT_NEAR(angle_difference(direction(warped[0], warped[1]), start), 0.0, 1e-3);
+  EXPECT_NEAR(angle_difference(direction(warped[999], warped[1000]), end), 0.0, 1e-3);
+}
+
+TEST(StrokeSimilarity, IsZeroForACopyAndGrowsWithTheDifference) {
+  Polyline a;
+  for (int i = 0; i <= 20; ++i) a.push_back({i * 5.0, 0.02 * (i * 5.0) * (i * 5.0)});
+  EXPECT_NEAR(stroke_similarity(a, a), 0.0, 1e-12);
+  Polyline moved = a;
+  for (auto& p : moved) p = 0.5 * p + cv::Point2d(7, 3);  // a similar copy: endpoint alignment undoes it
+  const double el = arc_length(a) - arc_length(moved);
+  EXPECT_NEAR(stroke_similarity(a, moved), el * el / std::pow(arc_length(a) + arc_length(moved), 2), 1e-9);
+}
+
+TEST(CorrespondenceTracing, TwoCopiesOfARealGraphMatchEveryStroke) {
+  const StrokeGraph g = vectorize::vectorize_image(read_image(test::data_dir() / "kid/lineart/frame_0000.png"));
+  const StrokeMatching matching(g, g);
+  EXPECT_EQ(matching.matches().size(), g.strokes.size());
+  for (const auto& m : matching.matches()) EXPECT_EQ(m.a, m.b);
+}
+
+}  // namespace
+}  // namespace celkit::tween

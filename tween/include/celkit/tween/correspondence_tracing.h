@@ -1,0 +1,61 @@
+#pragma once
+// Stroke matching between two keys (BetweenIT Sec. 3.2): the correspondence tracing algorithm
+// (CTA) grows a seed pair of matched strokes over both stroke graphs at once, depth first,
+// pairing the strokes around corresponding nodes in their counter-clockwise order, and stops
+// where the connectivity differs (nodes of different degree) or the strokes are dissimilar
+// (E >= T_E). Automatic seeding takes the most similar pair among the strokes not yet matched,
+// traces from it, and repeats until no pair with E < T_E is left.
+#include <optional>
+#include <vector>
+
+#include <opencv2/core/types.hpp>
+
+#include "celkit/core/stroke_graph.h"
+#include "celkit/tween/polyline.h"
+#include "celkit/tween/stroke_similarity.h"
+
+namespace celkit::tween {
+
+struct StrokeMatch {
+  int a = 0, b = 0;       // stroke ids in key A and key B
+  bool reversed = false;  // B's stroke runs the other way: its `to` end matches A's `from`
+  double error = 0;       // E
+};
+
+struct MatchingOptions {
+  double threshold = kSimilarityThreshold;  // T_E
+  std::vector<std::pair<int, int>> seeds;   // user seeds (stroke ids in A, B), traced first, in order
+  std::vector<int> removed_a, removed_b;    // strokes never to be matched (removed matches)
+  std::vector<cv::Point2d> lasso;           // if 3 or more points: only strokes inside this polygon
+                                            // (half their points or more, in either key) take part
+  bool automatic = true;                    // after the seeds, seed automatically until none is left
+};
+
+class StrokeMatching {
+ public:
+  // Throws InputError for a seed naming an unknown stroke.
+  StrokeMatching(const StrokeGraph& a, const StrokeGraph& b, const MatchingOptions& options = {});
+
+  const std::vector<StrokeMatch>& matches() const { return matches_; }
+  std::optional<StrokeMatch> match_of_a(int stroke_a) const;
+  std::optional<StrokeMatch> match_of_b(int stroke_b) const;
+  int traversals() const { return traversals_; }  // CTA runs (seeds, given or automatic)
+
+ private:
+  void trace(int seed_a, int seed_b);
+  bool try_match(int sa, int sb, bool reversed);
+  double error(int sa, int sb, bool reversed) const;
+
+  const StrokeGraph& a_;
+  const StrokeGraph& b_;
+  MatchingOptions options_;
+  std::vector<int> match_a_, match_b_;  // by stroke index: index of the match, or -1
+  std::vector<bool> allowed_a_, allowed_b_;
+  std::vector<StrokeMatch> matches_;
+  int traversals_ = 0;
+};
+
+// A stroke's vertices as a polyline, from its `from` end to its `to` end.
+Polyline stroke_polyline(const Stroke& stroke);
+
+}  // namespace celkit::tween

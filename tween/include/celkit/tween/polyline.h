@@ -1,0 +1,26 @@
+#pragma once
+// Polylines as the stroke interpolation handles them: arc length, uniform resampling, the smooth
+// (subdivided) version of BetweenIT Sec. 3.3. Points in pixels, y down.
+#include <vector>
+
+#include <opencv2/core/types.hpp>
+
+namespace celkit::tween {
+
+using Polyline = std::vector<cv::Point2d>;
+
+double arc_length(const Polyline& line);
+
+// Cumulative arc length at every vertex (0 at the first).
+std::vector<double> arc_lengths(const Polyline& line);
+
+// `count` >= 2 points evenly spaced in arc length along the line, both ends kept. `values`, if
+// given, are per-vertex scalars (thickness) resampled alongside into `resampled_values`.
+Polyline resample(const Polyline& line, int count, const std::vector<double>* values = nullptr,
+                  std::vector<double>* resampled_values = nullptr);
+
+// Chaikin corner cutting, `rounds` times, the two ends held: the smooth version of a stroke.
+// Commutes with every similarity transform. Values per vertex are subdivided alongside.
+Polyline subdivide(const Polyline& line, int rounds, std::vector<double>* values = nullptr);
+
+}  // namespace celkit::tween

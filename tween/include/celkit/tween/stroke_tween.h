@@ -1,0 +1,64 @@
+#pragma once
+// Two vector keys to vector inbetweens (BetweenIT Sec. 3): the strokes matched by correspondence
+// tracing (Sec. 3.2), their smooth versions resampled to equal vertex counts (Sec. 3.3), and per
+// inbetween the composite interpolation of Sec. 3.4 - the endpoints moved along logarithmic
+// spirals, each stroke rebuilt from its interpolated intrinsic shape, fitted between its moved
+// endpoints and warped to the interpolated end tangents.
+//
+// Strokes without a match are held from the nearer key: key A's up to t < 1/2, key B's from
+// t >= 1/2 (so every stroke of the drawing is in the inbetween, and a pop shows where matching
+// failed). Hidden strokes (occlusion guide substrokes, Sec. 4) take part but are not drawn.
+#include <map>
+#include <set>
+#include <vector>
+
+#include "celkit/core/stroke_graph.h"
+#include "celkit/tween/correspondence_tracing.h"
+#include "celkit/tween/spiral_motion.h"
+
+namespace celkit::tween {
+
+struct TweenOptions {
+  MatchingOptions matching;
+  double vertex_spacing = 2.0;  // px between corresponding vertices (Sec. 3.3), at most
+  int subdivision = 2;          // Chaikin rounds for the smooth version of each stroke
+  bool linear = false;          // the baseline: every vertex on a straight line, same correspondence
+  // Trajectory guides (Sec. 4): the node of key A nearest the guide's first point follows the
+  // guide, retrofit to its two key positions.
+  std::vector<Polyline> trajectories;
+  std::set<int> hidden_a, hidden_b;  // stroke ids present for matching but never drawn
+};
+
+class StrokeTween {
+ public:
+  // Throws InputError if a graph is invalid or the keys differ in size.
+  StrokeTween(const StrokeGraph& a, const StrokeGraph& b, const TweenOptions& options = {});
+
+  // The inbetween at t in [0, 1] as a stroke graph of the keys' size.
+  StrokeGraph at(double t) const;
+
+  // The paths of every moving node and of every matched stroke's middle vertex, sampled at
+  // `samples` times from 0 to 1 (BetweenIT Fig. 7, right).
+  std::vector<Polyline> trajectories(int samples = 24) const;
+
+  const StrokeMatching& matching() const { return matching_; }
+
+ private:
+  struct Pair {
+    int a = 0, b = 0;              // stroke ids
+    Polyline pa, pb;                // resampled smooth versions, pb oriented like pa
+    std::vector<double> ta, tb;     // thickness per vertex
+    int motion_from = 0, motion_to = 0;  // indices into motions_
+    bool visible_a = true, visible_b = true;
+  };
+  Polyline inbetween(const Pair& pair, double t) const;
+
+  StrokeGraph a_, b_;
+  TweenOptions options_;
+  StrokeMatching matching_;
+  std::vector<Pair> pairs_;
+  std::vector<SpiralMotion> motions_;
+  std::map<std::pair<int, int>, int> motion_of_nodes_;  // (node in A, node in B) -> motions_ index
+};
+
+}  // namespace celkit::tween

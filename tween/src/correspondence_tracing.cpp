@@ -1,0 +1,153 @@
+#include "celkit/tween/correspondence_tracing.h"
+
+#include <algorithm>
+#include <limits>
+#include <map>
+#include <stack>
+#include <string>
+
+#include <opencv2/imgproc.hpp>
+
+#include "celkit/core/error.h"
+
+namespace celkit::tween {
+namespace {
+
+std::map<int, std::size_t> index_of_strokes(const StrokeGraph& g) {
+  std::map<int, std::size_t> out;
+  for (std::size_t i = 0; i < g.strokes.size(); ++i) out[g.strokes[i].id] = i;
+  return out;
+}
+
+bool inside_lasso(const Stroke& s, const std::vector<cv::Point2f>& lasso) {
+  std::size_t in = 0;
+  for (const auto& p : s.points) in += cv::pointPolygonTest(lasso, cv::Point2f(p.position), false) >= 0;
+  return 2 * in >= s.points.size();
+}
+
+}  // namespace
+
+Polyline stroke_polyline(const Stroke& stroke) {
+  Polyline line;
+  for (const auto& v : stroke.points) line.push_back(v.position);
+  return line;
+}
+
+StrokeMatching::StrokeMatching(const StrokeGraph& a, const StrokeGraph& b, const MatchingOptions& options)
+    : a_(a), b_(b), options_(options) {
+  match_a_.assign(a.strokes.size(), -1), match_b_.assign(b.strokes.size(), -1);
+  allowed_a_.assign(a.strokes.size(), true), allowed_b_.assign(b.strokes.size(), true);
+  const auto ia = index_of_strokes(a), ib = index_of_strokes(b);
+  for (int id : options.removed_a)
+    if (ia.count(id)) allowed_a_[ia.at(id)] = false;
+  for (int id : options.removed_b)
+    if (ib.count(id)) allowed_b_[ib.at(id)] = false;
+  if (options.lasso.size() >= 3) {
+    std::vector<cv::Point2f> lasso(options.lasso.begin(), options.lasso.end());
+    for (std::size_t i = 0; i < a.strokes.size(); ++i) allowed_a_[i] = allowed_a_[i] && inside_lasso(a.strokes[i], lasso);
+    for (std::size_t i = 0; i < b.strokes.size(); ++i) allowed_b_[i] = allowed_b_[i] && inside_lasso(b.strokes[i], lasso);
+  }
+  for (const auto& [sa, sb] : options.seeds) {
+    if (!ia.count(sa)) throw InputError("tween: seed stroke " + std::to_string(sa) + " is not in key A");
+    if (!ib.count(sb)) throw InputError("tween: seed stroke " + std::to_string(sb) + " is not in key B");
+    trace(static_cast<int>(ia.at(sa)), static_cast<int>(ib.at(sb)));
+  }
+  if (!options.automatic) return;
+  // Every allowed pair's error once, in both directions; then the best unmatched pair seeds a
+  // traversal, until no pair below the threshold is left.
+  struct Candidate {
+    double error, apart;  // E, and the distance between the strokes' middles (ties: nearer first)
+    int a, b;
+  };
+  std::vector<Candidate> candidates;
+  for (std::size_t i = 0; i < a.strokes.size(); ++i) {
+    if (!allowed_a_[i]) continue;
+    const Polyline pa = stroke_polyline(a.strokes[i]);
+    const double la = arc_length(pa);
+    for (std::size_t j = 0; j < b.strokes.size(); ++j) {
+      if (!allowed_b_[j]) continue;
+      // E >= (E_L / (La + Lb))^2: skip pairs whose lengths alone rule them out.
+      const double lb = arc_length(stroke_polyline(b.strokes[j]));
+      const double el = (la - lb) / (la + lb);
+      if (el * el >= options.threshold) continue;
+      const double e = std::min(error(static_cast<int>(i), static_cast<int>(j), false),
+                                error(static_cast<int>(i), static_cast<int>(j), true));
+      const Polyline pb = stroke_polyline(b.strokes[j]);
+      const double apart = cv::norm(pa[pa.size() / 2] - pb[pb.size() / 2]);
+      if (e < options.threshold) candidates.push_back({e, apart, static_cast<int>(i), static_cast<int>(j)});
+    }
+  }
+  std::sort(candidates.begin(), candidates.end(), [](const Candidate& x, const Candidate& y) {
+    return x.error != y.error ? x.error < y.error : x.apart < y.apart;
+  });
+  for (const Candidate& c : candidates)
+    if (match_a_[c.a] < 0 && match_b_[c.b] < 0) trace(c.a, c.b);
+}
+
+double StrokeMatching::error(int sa, int sb, bool reversed) const {
+  Polyline pb = stroke_polyline(b_.strokes[sb]);
+  if (reversed) std::reverse(pb.begin(), pb.end());
+  return stroke_similarity(stroke_polyline(a_.strokes[sa]), pb);
+}
+
+bool StrokeMatching::try_match(int sa, int sb, bool reversed) {
+  if (match_a_[sa] >= 0 || match_b_[sb] >= 0 || !allowed_a_[sa] || !allowed_b_[sb]) return false;
+  const double e = error(sa, sb, reversed);
+  if (e >= options_.threshold) return false;
+  match_a_[sa] = match_b_[sb] = static_cast<int>(matches_.size());
+  matches_.push_back({a_.strokes[sa].id, b_.strokes[sb].id, reversed, e});
+  return true;
+}
+
+// Depth first from the seed: a matched pair makes its ends corresponding nodes; around each pair
+// of corresponding nodes of equal degree, the strokes are paired in ccw order starting from the
+// pair that led there.
+void StrokeMatching::trace(int seed_a, int seed_b) {
+  const bool forward = error(seed_a, seed_b, false) <= error(seed_a, seed_b, true);
+  if (!try_match(seed_a, seed_b, !forward)) return;
+  ++traversals_;
+  const auto sa_index = index_of_strokes(a_), sb_index = index_of_strokes(b_);
+  struct Visit {
+    int node_a, node_b, via_a, via_b;  // node ids, stroke indices
+  };
+  std::stack<Visit> todo;
+  const auto push_ends = [&](int sa, int sb, bool reversed) {
+    const Stroke &x = a_.strokes[sa], &y = b_.strokes[sb];
+    todo.push({x.from, reversed ? y.to : y.from, sa, sb});
+    todo.push({x.to, reversed ? y.from : y.to, sa, sb});
+  };
+  push_ends(seed_a, seed_b, !forward);
+  while (!todo.empty()) {
+    const Visit v = todo.top();
+    todo.pop();
+    const StrokeNode &na = a_.node(v.node_a), &nb = b_.node(v.node_b);
+    if (na.strokes.size() != nb.strokes.size() || na.strokes.size() < 2) continue;  // incompatible, or an end
+    const int d = static_cast<int>(na.strokes.size());
+    const auto pos_a = std::find(na.strokes.begin(), na.strokes.end(), a_.strokes[v.via_a].id);
+    const auto pos_b = std::find(nb.strokes.begin(), nb.strokes.end(), b_.strokes[v.via_b].id);
+    if (pos_a == na.strokes.end() || pos_b == nb.strokes.end()) continue;
+    const int ia = static_cast<int>(pos_a - na.strokes.begin()), ib = static_cast<int>(pos_b - nb.strokes.begin());
+    for (int k = 1; k < d; ++k) {
+      const int ca = static_cast<int>(sa_index.at(na.strokes[(ia + k) % d]));
+      const int cb = static_cast<int>(sb_index.at(nb.strokes[(ib + k) % d]));
+      // Orientation: the stroke leaving na must correspond to the one leaving nb.
+      const bool a_leaves = a_.strokes[ca].from == na.id, b_leaves = b_.strokes[cb].from == nb.id;
+      const bool reversed = a_leaves != b_leaves;
+      if (try_match(ca, cb, reversed)) push_ends(ca, cb, reversed);
+    }
+  }
+}
+
+std::optional<StrokeMatch> StrokeMatching::match_of_a(int stroke_a) const {
+  for (const auto& m : matches_)
+    if (m.a == stroke_a) return m;
+  return std::nullopt;
+}
+
+std::optional<StrokeMatch> StrokeMatching::match_of_b(int stroke_b) const {
+  for (const auto& m : matches_)
+    if (m.b == stroke_b) return m;
+  return std::nullopt;
+}
+
+}  // namespace celkit::tween

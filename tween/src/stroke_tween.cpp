@@ -1,0 +1,184 @@
+#include "celkit/tween/stroke_tween.h"
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <limits>
+
+#include <opencv2/core.hpp>
+
+#include "celkit/core/error.h"
+#include "celkit/tween/stroke_deformation.h"
+
+namespace celkit::tween {
+namespace {
+
+// The smooth version of a stroke resampled to `count` vertices, with its thickness.
+void correspondence_chain(const Stroke& s, bool reversed, int subdivision, int count, Polyline& line,
+                          std::vector<double>& thickness) {
+  Polyline p = stroke_polyline(s);
+  std::vector<double> w;
+  for (const auto& v : s.points) w.push_back(v.thickness);
+  if (reversed) std::reverse(p.begin(), p.end()), std::reverse(w.begin(), w.end());
+  p = subdivide(p, subdivision, &w);
+  line = resample(p, count, &w, &thickness);
+}
+
+StrokeGraph validated(const StrokeGraph& g) {
+  g.validate();
+  return g;
+}
+
+}  // namespace
+
+StrokeTween::StrokeTween(const StrokeGraph& a, const StrokeGraph& b, const TweenOptions& options)
+    : a_(validated(a)), b_(validated(b)), options_(options), matching_(a_, b_, options.matching) {
+  if (a_.width != b_.width || a_.height != b_.height) {
+    throw InputError("tween: the keys differ in size (" + std::to_string(a_.width) + "x" + std::to_string(a_.height) +
+                     " and " + std::to_string(b_.width) + "x" + std::to_string(b_.height) + ")");
+  }
+  // Sec. 3.3: equal vertex counts, spacing at most vertex_spacing on the longer stroke.
+  for (const StrokeMatch& m : matching_.matches()) {
+    Pair p;
+    p.a = m.a, p.b = m.b;
+    const Stroke &sa = a_.stroke(m.a), &sb = b_.stroke(m.b);
+    const double longest = std::max(arc_length(stroke_polyline(sa)), arc_length(stroke_polyline(sb)));
+    const int count = std::max(3, static_cast<int>(std::ceil(longest / options.vertex_spacing)) + 1);
+    correspondence_chain(sa, false, options.subdivision, count, p.pa, p.ta);
+    correspondence_chain(sb, m.reversed, options.subdivision, count, p.pb, p.tb);
+    p.visible_a = !options.hidden_a.count(m.a), p.visible_b = !options.hidden_b.count(m.b);
+    // The nodes each end moves between, in key A and key B.
+    const int b_from = m.reversed ? sb.to : sb.from, b_to = m.reversed ? sb.from : sb.to;
+    for (const auto& [na, nb] : {std::pair{sa.from, b_from}, std::pair{sa.to, b_to}}) {
+      if (!motion_of_nodes_.count({na, nb})) {
+        motion_of_nodes_[{na, nb}] = static_cast<int>(motions_.size());
+        motions_.emplace_back();
+      }
+    }
+    p.motion_from = motion_of_nodes_.at({sa.from, b_from});
+    p.motion_to = motion_of_nodes_.at({sa.to, b_to});
+    pairs_.push_back(std::move(p));
+  }
+  // Sec. 3.4.1: per pair of corresponding nodes, its matched strokes (eq. 1) give the spiral.
+  std::vector<std::vector<IncidentStroke>> incident(motions_.size());
+  // A closed stroke's far end is its own start; its middle vertex gives the direction instead.
+  for (const Pair& p : pairs_) {
+    const double la = arc_length(p.pa), lb = arc_length(p.pb);
+    const std::size_t mid = p.pa.size() / 2;
+    if (p.motion_from == p.motion_to) {
+      incident[p.motion_from].push_back({p.pa[mid], p.pb[mid], la, lb});
+      continue;
+    }
+    incident[p.motion_from].push_back({p.pa.back(), p.pb.back(), la, lb});
+    incident[p.motion_to].push_back({p.pa.front(), p.pb.front(), la, lb});
+  }
+  for (const auto& [nodes, index] : motion_of_nodes_) {
+    const cv::Point2d start = a_.node(nodes.first).position, end = b_.node(nodes.second).position;
+    motions_[index] = spiral_motion(start, end, incident[index]);
+    if (options.linear) motions_[index].linear = true;
+  }
+  for (const Polyline& guide : options.trajectories) {
+    if (guide.size() < 2 || motions_.empty()) continue;
+    std::size_t nearest = 0;
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < motions_.size(); ++i) {
+      const double d = cv::norm(motions_[i].start - guide.front());
+      if (d < best) best = d, nearest = i;
+    }
+    motions_[nearest].path = retrofit_trajectory(guide, motions_[nearest].start, motions_[nearest].end);
+  }
+}
+
+// Sec. 3.4.2 on one pair: intrinsic shape from A_t, fitted onto B_t, twisted to the tangents.
+Polyline StrokeTween::inbetween(const Pair& p, double t) const {
+  const cv::Point2d start = motions_[p.motion_from].at(t), end = motions_[p.motion_to].at(t);
+  if (options_.linear) {
+    Polyline out(p.pa.size());
+    for (std::size_t i = 0; i < out.size(); ++i) out[i] = (1 - t) * p.pa[i] + t * p.pb[i];
+    out.front() = start, out.back() = end;
+    return out;
+  }
+  const std::size_t n = p.pa.size();
+  const auto tangent = [&](std::size_t i, std::size_t j) {
+    const double da = direction(p.pa[i], p.pa[j]);
+    return da + t * angle_difference(direction(p.pb[i], p.pb[j]), da);
+  };
+  const Polyline shape = intrinsic_interpolation(p.pa, p.pb, t, start);
+  Polyline fitted;
+  if (p.motion_from == p.motion_to) {
+    // A closed stroke: its middle vertex turns and scales about the node along its own spiral,
+    // from where it is in key A to where it is in key B.
+    using C = std::complex<double>;
+    const std::size_t mid = n / 2;
+    const cv::Point2d a0 = motions_[p.motion_from].start, a1 = motions_[p.motion_from].end;
+    const C v0(p.pa[mid].x - a0.x, p.pa[mid].y - a0.y), v1(p.pb[mid].x - a1.x, p.pb[mid].y - a1.y);
+    C vt = v0 + t * (v1 - v0);
+    if (std::abs(v0) > 1e-9 && std::abs(v1) > 1e-9) {
+      const C m = v1 / v0;
+      vt = std::pow(std::abs(m), t) * std::polar(1.0, t * std::arg(m)) * v0;
+    }
+    fitted = closed_curve_fit(shape, start + cv::Point2d(vt.real(), vt.imag()));
+  } else {
+    fitted = curve_fit(shape, end);
+  }
+  return tangent_warp(fitted, tangent(0, 1), tangent(n - 2, n - 1));
+}
+
+StrokeGraph StrokeTween::at(double t) const {
+  if (!(t >= 0 && t <= 1)) throw InputError("tween: time " + std::to_string(t) + " is outside [0, 1]");
+  StrokeGraph out;
+  out.width = a_.width, out.height = a_.height;
+  // Node and stroke ids: key A's for matched and held-A strokes, key B's shifted past them.
+  int shift = 0, stroke_shift = 0;
+  for (const auto& n : a_.nodes) shift = std::max(shift, n.id + 1);
+  for (const auto& s : a_.strokes) stroke_shift = std::max(stroke_shift, s.id + 1);
+  std::map<int, cv::Point2d> nodes;
+  const auto add = [&](int id, int from, int to, const Polyline& line, const std::vector<double>& w) {
+    Stroke s;
+    s.id = id, s.from = from, s.to = to;
+    for (std::size_t i = 0; i < line.size(); ++i) s.points.push_back({line[i], w[i]});
+    out.strokes.push_back(std::move(s));
+  };
+  for (const Pair& p : pairs_) {
+    if (!(t < 0.5 ? p.visible_a : p.visible_b)) continue;
+    const Polyline line = inbetween(p, t);
+    std::vector<double> w(line.size());
+    for (std::size_t i = 0; i < w.size(); ++i) w[i] = (1 - t) * p.ta[i] + t * p.tb[i];
+    const Stroke& sa = a_.stroke(p.a);
+    nodes[sa.from] = line.front(), nodes[sa.to] = line.back();
+    add(sa.id, sa.from, sa.to, line, w);
+  }
+  const StrokeGraph& held = t < 0.5 ? a_ : b_;
+  const std::set<int>& hidden = t < 0.5 ? options_.hidden_a : options_.hidden_b;
+  const int offset = t < 0.5 ? 0 : shift;
+  for (const Stroke& s : held.strokes) {
+    if ((t < 0.5 ? matching_.match_of_a(s.id) : matching_.match_of_b(s.id)) || hidden.count(s.id)) continue;
+    const Polyline line = stroke_polyline(s);
+    std::vector<double> w;
+    for (const auto& v : s.points) w.push_back(v.thickness);
+    for (int id : {s.from, s.to})
+      if (!nodes.count(id + offset)) nodes[id + offset] = held.node(id).position;
+    add(s.id + (t < 0.5 ? 0 : stroke_shift), s.from + offset, s.to + offset, line, w);
+  }
+  for (const auto& [id, position] : nodes) out.nodes.push_back({id, position, {}});
+  out.order_strokes_ccw();
+  return out;
+}
+
+std::vector<Polyline> StrokeTween::trajectories(int samples) const {
+  std::vector<Polyline> out;
+  for (const SpiralMotion& m : motions_) {
+    if (cv::norm(m.end - m.start) < 0.5) continue;
+    Polyline path;
+    for (int i = 0; i < samples; ++i) path.push_back(m.at(static_cast<double>(i) / (samples - 1)));
+    out.push_back(std::move(path));
+  }
+  for (const Pair& p : pairs_) {
+    Polyline path;
+    for (int i = 0; i < samples; ++i) path.push_back(inbetween(p, static_cast<double>(i) / (samples - 1))[p.pa.size() / 2]);
+    if (cv::norm(path.back() - path.front()) >= 0.5) out.push_back(std::move(path));
+  }
+  return out;
+}
+
+}  // namespace celkit::tween
