@@ -1,10 +1,13 @@
 // celkit eval segment --masks DIR --truth DIR [--threshold X] [--json]
 // celkit eval vectorize --scan S --truth T.svg [--graph G.json] [--visible-only] [--json]
 // celkit eval inbetween KEY_A KEY_B --layers-a LA --layers-b LB --truth T [--t 0.5] [--json]
+// celkit eval tween KEY_A KEY_B --truth T [--t 0.5] [--edits E] [--json]
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 
 #include <CLI/CLI.hpp>
+#include <opencv2/core.hpp>
 #include <nlohmann/json.hpp>
 
 #include <celkit/core/image_io.h>
@@ -17,6 +20,9 @@
 #include <celkit/pipeline/evaluate_inbetween.h>
 #include <celkit/pipeline/inbetween_baselines.h>
 #include <celkit/pipeline/raster_inbetween.h>
+#include <celkit/pipeline/evaluate_tween.h>
+#include <celkit/pipeline/tween_keys.h>
+#include <celkit/tween/segmented_tween.h>
 #include <celkit/contour/polygon_raster.h>
 #include <celkit/core/stroke_raster.h>
 #include <celkit/vectorize/ink_mask.h>
@@ -141,6 +147,59 @@ void run_inbetween_eval(const InbetweenEvalArguments& a) {
     std::printf("%-22s %8.4f %9.2f %8.4f %10.3f\n", method, s.iou, s.psnr, s.ssim, s.edge_chamfer);
 }
 
+struct TweenEvalArguments {
+  std::string key_a, key_b, edits, truth;
+  double t = 0.5;
+  bool json = false;
+};
+
+// A key as line art for the raster baselines: the scan itself, or the vector key drawn.
+cv::Mat key_raster(const std::string& path, const StrokeGraph& graph) {
+  const std::string ext = std::filesystem::path(path).extension().string();
+  if (ext == ".json" || ext == ".svg") return [&] {
+    cv::Mat unit;
+    pipeline::render_line_art(graph).convertTo(unit, CV_32F, 1.0 / 255);
+    return unit;
+  }();
+  return pipeline::line_art_grey(read_image(path));
+}
+
+void run_tween_eval(const TweenEvalArguments& a) {
+  const StrokeGraph ka = pipeline::read_tween_key(a.key_a), kb = pipeline::read_tween_key(a.key_b);
+  const cv::Mat truth = read_image(a.truth);
+  if (truth.cols != ka.width || truth.rows != ka.height) {
+    throw InputError(a.truth + ": " + std::to_string(truth.cols) + "x" + std::to_string(truth.rows) + ", but the keys are " +
+                     std::to_string(ka.width) + "x" + std::to_string(ka.height));
+  }
+  const tween::TweenEdits edits = a.edits.empty() ? tween::TweenEdits{} : tween::read_tween_edits(a.edits);
+  const StrokeGraph breakdown = edits.breakdown_key.empty() ? StrokeGraph{} : pipeline::read_tween_key(edits.breakdown_key);
+  const StrokeGraph* bd = edits.breakdown_key.empty() ? nullptr : &breakdown;
+  tween::TweenOptions options, linear;
+  linear = options;
+  linear.linear = true;
+  const tween::SegmentedTween ours(ka, kb, options, edits, bd), straight(ka, kb, linear, edits, bd);
+  const cv::Mat ra = key_raster(a.key_a, ka), rb = key_raster(a.key_b, kb);
+  cv::Mat dissolve;
+  cv::addWeighted(ra, 1 - a.t, rb, a.t, 0, dissolve);
+  const std::pair<const char*, double> rows[] = {
+      {"celkit (spirals)", pipeline::animeinbet_chamfer(pipeline::render_line_art(ours.at(a.t)), truth)},
+      {"linear trajectories", pipeline::animeinbet_chamfer(pipeline::render_line_art(straight.at(a.t)), truth)},
+      {"cross-dissolve", pipeline::animeinbet_chamfer(dissolve, truth)},
+      {"nearest key", pipeline::animeinbet_chamfer(a.t < 0.5 ? ra : rb, truth)}};
+  const std::size_t matched = ours.direct().matching().matches().size();
+  if (a.json) {
+    nlohmann::json doc = {{"key_a", a.key_a}, {"key_b", a.key_b}, {"truth", a.truth}, {"t", a.t},
+                          {"strokes_a", ka.strokes.size()}, {"strokes_b", kb.strokes.size()}, {"matched", matched}};
+    for (const auto& [method, cd] : rows) doc["methods"].push_back({{"method", method}, {"chamfer_x1e5", cd}});
+    std::printf("%s\n", doc.dump().c_str());
+    return;
+  }
+  std::printf("%s at t = %.3g between %s (%zu strokes) and %s (%zu); %zu matched\n", a.truth.c_str(), a.t,
+              a.key_a.c_str(), ka.strokes.size(), a.key_b.c_str(), kb.strokes.size(), matched);
+  std::printf("%-22s %14s\n", "method", "CD (x1e5)");
+  for (const auto& [method, cd] : rows) std::printf("%-22s %14.2f\n", method, cd);
+}
+
 }  // namespace
 
 void add_eval_command(CLI::App& app) {
@@ -190,6 +249,20 @@ void add_eval_command(CLI::App& app) {
       ->capture_default_str();
   ib->add_flag("--json", i->json, "Print one JSON object instead of text");
   ib->callback([i] { run_inbetween_eval(*i); });
+
+  CLI::App* tw = eval->add_subcommand(
+      "tween",
+      "A vector inbetween against the line art held out between the keys, with the baselines in the same run (linear "
+      "trajectories on the same correspondence, cross-dissolve of the key rasters, nearest key): AnimeInbet's "
+      "Chamfer distance x 1e5");
+  auto w = std::make_shared<TweenEvalArguments>();
+  tw->add_option("key_a", w->key_a, "Key A: .json stroke graph, .svg centrelines, or a scan")->required()->check(CLI::ExistingFile);
+  tw->add_option("key_b", w->key_b, "Key B")->required()->check(CLI::ExistingFile);
+  tw->add_option("--truth", w->truth, "The true line art at t")->required()->check(CLI::ExistingFile);
+  tw->add_option("--t", w->t, "Where the true drawing lies between the keys")->check(CLI::Range(0.0, 1.0))->capture_default_str();
+  tw->add_option("--edits", w->edits, "Edits JSON, as for celkit tween")->check(CLI::ExistingFile);
+  tw->add_flag("--json", w->json, "Print one JSON object instead of text");
+  tw->callback([w] { run_tween_eval(*w); });
 }
 
 }  // namespace celkit::cli

@@ -1,5 +1,6 @@
 celkit_module(NAME tween
   SOURCES src/polyline.cpp src/stroke_similarity.cpp src/correspondence_tracing.cpp src/spiral_motion.cpp
-          src/stroke_deformation.cpp src/stroke_tween.cpp
+          src/stroke_deformation.cpp src/stroke_tween.cpp src/tween_edits.cpp src/graph_edits.cpp
+          src/segmented_tween.cpp
   PUBLIC_DEPS celkit::core opencv_core
-  PRIVATE_DEPS opencv_imgproc)
+  PRIVATE_DEPS opencv_imgproc nlohmann_json::nlohmann_json)

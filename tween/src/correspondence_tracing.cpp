@@ -36,6 +36,8 @@ Polyline stroke_polyline(const Stroke& stroke) {
 StrokeMatching::StrokeMatching(const StrokeGraph& a, const StrokeGraph& b, const MatchingOptions& options)
     : a_(a), b_(b), options_(options) {
   match_a_.assign(a.strokes.size(), -1), match_b_.assign(b.strokes.size(), -1);
+  for (const auto& s : a.strokes) shapes_a_.push_back(stroke_shape(stroke_polyline(s)));
+  for (const auto& s : b.strokes) shapes_b_.push_back(stroke_shape(stroke_polyline(s)));
   allowed_a_.assign(a.strokes.size(), true), allowed_b_.assign(b.strokes.size(), true);
   const auto ia = index_of_strokes(a), ib = index_of_strokes(b);
   for (int id : options.removed_a)
@@ -62,18 +64,17 @@ StrokeMatching::StrokeMatching(const StrokeGraph& a, const StrokeGraph& b, const
   std::vector<Candidate> candidates;
   for (std::size_t i = 0; i < a.strokes.size(); ++i) {
     if (!allowed_a_[i]) continue;
-    const Polyline pa = stroke_polyline(a.strokes[i]);
-    const double la = arc_length(pa);
+    const double la = shapes_a_[i].length;
     for (std::size_t j = 0; j < b.strokes.size(); ++j) {
       if (!allowed_b_[j]) continue;
       // E >= (E_L / (La + Lb))^2: skip pairs whose lengths alone rule them out.
-      const double lb = arc_length(stroke_polyline(b.strokes[j]));
+      const double lb = shapes_b_[j].length;
       const double el = (la - lb) / (la + lb);
       if (el * el >= options.threshold) continue;
       const double e = std::min(error(static_cast<int>(i), static_cast<int>(j), false),
                                 error(static_cast<int>(i), static_cast<int>(j), true));
-      const Polyline pb = stroke_polyline(b.strokes[j]);
-      const double apart = cv::norm(pa[pa.size() / 2] - pb[pb.size() / 2]);
+      const int mid = kShapeSamples / 2;
+      const double apart = cv::norm(shapes_a_[i].samples[mid] - shapes_b_[j].samples[mid]);
       if (e < options.threshold) candidates.push_back({e, apart, static_cast<int>(i), static_cast<int>(j)});
     }
   }
@@ -85,9 +86,9 @@ StrokeMatching::StrokeMatching(const StrokeGraph& a, const StrokeGraph& b, const
 }
 
 double StrokeMatching::error(int sa, int sb, bool reversed) const {
-  Polyline pb = stroke_polyline(b_.strokes[sb]);
-  if (reversed) std::reverse(pb.begin(), pb.end());
-  return stroke_similarity(stroke_polyline(a_.strokes[sa]), pb);
+  const StrokeShape &x = shapes_a_[sa], &y = shapes_b_[sb];
+  const double e = stroke_similarity(x, y, reversed);
+  return options_.proximity > 0 ? e + options_.proximity * stroke_displacement(x, y, reversed) : e;
 }
 
 bool StrokeMatching::try_match(int sa, int sb, bool reversed) {

@@ -124,7 +124,7 @@ Polyline StrokeTween::inbetween(const Pair& p, double t) const {
   return tangent_warp(fitted, tangent(0, 1), tangent(n - 2, n - 1));
 }
 
-StrokeGraph StrokeTween::at(double t) const {
+StrokeGraph StrokeTween::at(double t, bool held_strokes) const {
   if (!(t >= 0 && t <= 1)) throw InputError("tween: time " + std::to_string(t) + " is outside [0, 1]");
   StrokeGraph out;
   out.width = a_.width, out.height = a_.height;
@@ -152,6 +152,7 @@ StrokeGraph StrokeTween::at(double t) const {
   const std::set<int>& hidden = t < 0.5 ? options_.hidden_a : options_.hidden_b;
   const int offset = t < 0.5 ? 0 : shift;
   for (const Stroke& s : held.strokes) {
+    if (!held_strokes) break;
     if ((t < 0.5 ? matching_.match_of_a(s.id) : matching_.match_of_b(s.id)) || hidden.count(s.id)) continue;
     const Polyline line = stroke_polyline(s);
     std::vector<double> w;

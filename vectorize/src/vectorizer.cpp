@@ -13,6 +13,8 @@
 namespace celkit::vectorize {
 namespace {
 
+constexpr double kWidestOverMedian = 1.5;
+
 struct Traced {
   PixelGraph graph;
   LineWidth width;
@@ -108,7 +110,13 @@ StrokeGraph to_strokes(const PixelGraph& g, const Traced& t, cv::Size size, cons
   for (const auto& c : g.chains) {
     if (!c.alive || c.pixels.size() < 2) continue;
     std::vector<StrokeVertex> v;
-    const auto w = t.width.along(c.pixels);
+    auto w = t.width.along(c.pixels);
+    // Where strokes meet, the ink of all of them falls in the measuring window: no vertex of a
+    // chain is taken wider than 1.5 times the chain's median width.
+    std::vector<double> sorted = w;
+    std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(sorted.size() / 2), sorted.end());
+    const double widest = kWidestOverMedian * sorted[sorted.size() / 2];
+    for (auto& x : w) x = std::min(x, widest);
     for (std::size_t i = 0; i < c.pixels.size(); ++i) v.push_back({cv::Point2d(c.pixels[i]), w[i]});
     v.front().position = g.nodes[static_cast<std::size_t>(c.from)].position;
     v.back().position = g.nodes[static_cast<std::size_t>(c.to)].position;

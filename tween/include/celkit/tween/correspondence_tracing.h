@@ -19,11 +19,14 @@ namespace celkit::tween {
 struct StrokeMatch {
   int a = 0, b = 0;       // stroke ids in key A and key B
   bool reversed = false;  // B's stroke runs the other way: its `to` end matches A's `from`
-  double error = 0;       // E
+  double error = 0;       // E, plus the proximity term
 };
 
 struct MatchingOptions {
   double threshold = kSimilarityThreshold;  // T_E
+  // Weight of stroke_displacement added to E. 0 is the paper's E alone, which ignores where the
+  // strokes are: on real scans it matched nearly every stroke to some far-away look-alike.
+  double proximity = 1.0;
   std::vector<std::pair<int, int>> seeds;   // user seeds (stroke ids in A, B), traced first, in order
   std::vector<int> removed_a, removed_b;    // strokes never to be matched (removed matches)
   std::vector<cv::Point2d> lasso;           // if 3 or more points: only strokes inside this polygon
@@ -51,6 +54,7 @@ class StrokeMatching {
   MatchingOptions options_;
   std::vector<int> match_a_, match_b_;  // by stroke index: index of the match, or -1
   std::vector<bool> allowed_a_, allowed_b_;
+  std::vector<StrokeShape> shapes_a_, shapes_b_;
   std::vector<StrokeMatch> matches_;
   int traversals_ = 0;
 };

@@ -8,10 +8,24 @@
 namespace celkit::tween {
 
 inline constexpr double kSimilarityThreshold = 1.0;  // T_E, the paper's value for all examples
+inline constexpr int kShapeSamples = 32;              // points along a stroke that E_A is measured on
 
-// E for A against B traversed as given (reverse B first to compare the other way round).
-// Both polylines need at least 2 points. The area is measured between 32 points evenly spaced
-// along each, as the sum of the quadrilaterals between consecutive pairs.
+// What E needs of a stroke, computed once: its arc length and kShapeSamples points evenly
+// spaced along it.
+struct StrokeShape {
+  Polyline samples;
+  double length = 0;
+};
+StrokeShape stroke_shape(const Polyline& line);
+
+// E for A against B, B traversed backwards if `reversed`. The area is the sum of the
+// quadrilaterals between consecutive pairs of samples.
+double stroke_similarity(const StrokeShape& a, const StrokeShape& b, bool reversed = false);
 double stroke_similarity(const Polyline& a, const Polyline& b);
+
+// The proximity term celkit adds for automatic matching (the paper allows similarity measures
+// that "take into account proximity"): (D / (L(A) + L(B)))^2, D the mean distance between the
+// samples of A and of B as they lie, before any alignment.
+double stroke_displacement(const StrokeShape& a, const StrokeShape& b, bool reversed = false);
 
 }  // namespace celkit::tween

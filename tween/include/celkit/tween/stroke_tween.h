@@ -34,14 +34,17 @@ class StrokeTween {
   // Throws InputError if a graph is invalid or the keys differ in size.
   StrokeTween(const StrokeGraph& a, const StrokeGraph& b, const TweenOptions& options = {});
 
-  // The inbetween at t in [0, 1] as a stroke graph of the keys' size.
-  StrokeGraph at(double t) const;
+  // The inbetween at t in [0, 1] as a stroke graph of the keys' size; with `held` false, only
+  // the matched strokes.
+  StrokeGraph at(double t, bool held = true) const;
 
   // The paths of every moving node and of every matched stroke's middle vertex, sampled at
   // `samples` times from 0 to 1 (BetweenIT Fig. 7, right).
   std::vector<Polyline> trajectories(int samples = 24) const;
 
   const StrokeMatching& matching() const { return matching_; }
+  const StrokeGraph& key_a() const { return a_; }
+  const StrokeGraph& key_b() const { return b_; }
 
  private:
   struct Pair {

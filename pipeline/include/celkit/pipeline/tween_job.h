@@ -1,0 +1,38 @@
+#pragma once
+// `celkit tween`: two vector keys (stroke-graph JSON, SVG centrelines or raster scans) to vector
+// inbetweens along natural arcs (BetweenIT Sec. 3-4).
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "celkit/tween/stroke_tween.h"
+
+namespace celkit::pipeline {
+
+struct TweenJobOptions {
+  std::filesystem::path key_a, key_b;
+  std::filesystem::path edits;   // optional edits JSON (tween/tween_edits.h)
+  std::string timing;            // empty: the edits' timing, else even:3
+  std::filesystem::path output;
+  tween::TweenOptions tween;
+};
+
+struct TweenJobSummary {
+  std::vector<double> ts;
+  std::size_t strokes_a = 0, strokes_b = 0, matched = 0;
+  int traversals = 0;
+  double match_seconds = 0, tween_seconds = 0;
+  std::filesystem::path sheet;
+};
+
+// Writes into `output`, every file atomically:
+//   tween_NN.json / .svg / .png   the inbetween at t_NN: stroke graph, variable-width SVG, and
+//                                 dark lines on white at the keys' size
+//   key_a.json, key_b.json        the keys as stroke graphs (vectorized if they were scans)
+//   onion.png                     keys (blue, red) and inbetweens (grey) over one another, with
+//                                 the vertex trajectories in green (BetweenIT Fig. 7, right)
+//   manifest.json                 inputs, timing, matching figures, outputs (path, kind, t)
+// Throws InputError for bad input (naming the file).
+TweenJobSummary run_tween_job(const TweenJobOptions& options);
+
+}  // namespace celkit::pipeline

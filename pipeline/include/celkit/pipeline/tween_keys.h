@@ -1,0 +1,24 @@
+#pragma once
+// A vector key for `celkit tween`, from any of the three forms a user has: a stroke-graph JSON
+// (celkit vectorize's output), an SVG of centrelines (each path a stroke, ends within 1.5 px one
+// node), or a raster scan of line art (vectorized on the way, BetweenIT Sec. 3.1).
+#include <filesystem>
+
+#include <opencv2/core/mat.hpp>
+
+#include "celkit/core/stroke_graph.h"
+
+namespace celkit::pipeline {
+
+inline constexpr double kSvgStrokeThickness = 2.0;  // px: SVG centrelines carry no width here
+
+// By extension: .json, .svg, anything else an image. Throws InputError naming the file.
+StrokeGraph read_tween_key(const std::filesystem::path& path);
+
+// SVG centrelines as a stroke graph of the viewBox's size (rounded).
+StrokeGraph stroke_graph_from_svg(const std::filesystem::path& path, double thickness = kSvgStrokeThickness);
+
+// The graph drawn as the keys are: dark lines (0) on white (255), CV_8U of the graph's size.
+cv::Mat render_line_art(const StrokeGraph& graph);
+
+}  // namespace celkit::pipeline

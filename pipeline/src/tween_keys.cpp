@@ -1,0 +1,62 @@
+#include "celkit/pipeline/tween_keys.h"
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "celkit/core/error.h"
+#include "celkit/core/image_io.h"
+#include "celkit/core/stroke_raster.h"
+#include "celkit/core/svg_polylines.h"
+#include "celkit/vectorize/vectorizer.h"
+
+namespace celkit::pipeline {
+namespace {
+
+constexpr double kEndMerge = 1.5;  // px: polyline ends this close are one node
+
+}  // namespace
+
+StrokeGraph stroke_graph_from_svg(const std::filesystem::path& path, double thickness) {
+  const SvgPolylines svg = read_svg_polylines(path);
+  StrokeGraph g;
+  g.width = static_cast<int>(std::lround(svg.view_box.width));
+  g.height = static_cast<int>(std::lround(svg.view_box.height));
+  const auto node_at = [&](cv::Point2d p) {
+    for (auto& n : g.nodes)
+      if (cv::norm(n.position - p) <= kEndMerge) return n.id;
+    g.nodes.push_back({static_cast<int>(g.nodes.size()), p, {}});
+    return g.nodes.back().id;
+  };
+  for (std::size_t i = 0; i < svg.polylines.size(); ++i) {
+    std::vector<cv::Point2d> line = svg.polylines[i];
+    if (svg.closed[i] && cv::norm(line.front() - line.back()) > 1e-9) line.push_back(line.front());
+    if (line.size() < 2) continue;
+    Stroke s;
+    s.id = static_cast<int>(g.strokes.size());
+    s.from = node_at(line.front());
+    s.to = svg.closed[i] ? s.from : node_at(line.back());
+    for (const auto& p : line) s.points.push_back({p, thickness});
+    g.strokes.push_back(std::move(s));
+  }
+  if (g.strokes.empty()) throw InputError(path.string() + ": no centrelines in this SVG");
+  g.order_strokes_ccw();
+  return g;
+}
+
+StrokeGraph read_tween_key(const std::filesystem::path& path) {
+  const std::string ext = path.extension().string();
+  if (ext == ".json") return read_stroke_graph(path);
+  if (ext == ".svg") return stroke_graph_from_svg(path);
+  StrokeGraph g = vectorize::vectorize_image(read_image(path));
+  if (g.strokes.empty()) throw InputError(path.string() + ": no line art found in this image");
+  return g;
+}
+
+cv::Mat render_line_art(const StrokeGraph& graph) {
+  return 255 - render_strokes(graph, {graph.width, graph.height});
+}
+
+}  // namespace celkit::pipeline

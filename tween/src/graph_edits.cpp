@@ -1,0 +1,131 @@
+#include "celkit/tween/graph_edits.h"
+
+#include <algorithm>
+#include <limits>
+#include <optional>
+#include <string>
+
+#include <opencv2/core.hpp>
+
+#include "celkit/core/error.h"
+
+namespace celkit::tween {
+namespace {
+
+int next_node_id(const StrokeGraph& g) {
+  int id = 0;
+  for (const auto& n : g.nodes) id = std::max(id, n.id + 1);
+  return id;
+}
+
+int next_stroke_id(const StrokeGraph& g) {
+  int id = 0;
+  for (const auto& s : g.strokes) id = std::max(id, s.id + 1);
+  return id;
+}
+
+// Where segments p-p2 and q-q2 cross: the fraction along p-p2, if they do.
+std::optional<double> crossing(cv::Point2d p, cv::Point2d p2, cv::Point2d q, cv::Point2d q2) {
+  const cv::Point2d r = p2 - p, s = q2 - q;
+  const double d = r.x * s.y - r.y * s.x;
+  if (std::abs(d) < 1e-12) return std::nullopt;
+  const double t = ((q - p).x * s.y - (q - p).y * s.x) / d, u = ((q - p).x * r.y - (q - p).y * r.x) / d;
+  if (t <= 1e-9 || t >= 1 - 1e-9 || u < 0 || u > 1) return std::nullopt;
+  return t;
+}
+
+}  // namespace
+
+int split_stroke(StrokeGraph& g, cv::Point2d point) {
+  double best = std::numeric_limits<double>::infinity();
+  std::size_t stroke = 0, vertex = 0;
+  for (std::size_t s = 0; s < g.strokes.size(); ++s)
+    for (std::size_t i = 1; i + 1 < g.strokes[s].points.size(); ++i)
+      if (const double d = cv::norm(g.strokes[s].points[i].position - point); d < best) best = d, stroke = s, vertex = i;
+  if (best > kSalientReach) {
+    throw InputError("tween: salient point (" + std::to_string(point.x) + ", " + std::to_string(point.y) +
+                     ") is not within " + std::to_string(kSalientReach) + " px of a stroke's inner vertex");
+  }
+  const int node = next_node_id(g);
+  Stroke second;
+  second.id = next_stroke_id(g);
+  Stroke& first = g.strokes[stroke];
+  second.from = node, second.to = first.to;
+  second.points.assign(first.points.begin() + static_cast<long>(vertex), first.points.end());
+  first.points.resize(vertex + 1);
+  first.to = node;
+  g.nodes.push_back({node, first.points.back().position, {}});
+  g.strokes.push_back(std::move(second));
+  g.order_strokes_ccw();
+  return node;
+}
+
+std::vector<int> add_occlusion_stroke(StrokeGraph& g, const Polyline& points, const std::vector<bool>& visible) {
+  CV_Assert(points.size() >= 2);
+  // Cut positions along the polyline: (segment, fraction), sorted.
+  std::vector<std::pair<std::size_t, double>> cuts;
+  for (std::size_t i = 0; i + 1 < points.size(); ++i) {
+    std::vector<double> here;
+    for (const auto& s : g.strokes)
+      for (std::size_t k = 0; k + 1 < s.points.size(); ++k)
+        if (auto f = crossing(points[i], points[i + 1], s.points[k].position, s.points[k + 1].position)) here.push_back(*f);
+    std::sort(here.begin(), here.end());
+    for (double f : here) cuts.emplace_back(i, f);
+  }
+  const auto end_node = [&](cv::Point2d p) {
+    for (const auto& n : g.nodes)
+      if (cv::norm(n.position - p) <= kSnapToNode) return n.id;
+    const int id = next_node_id(g);
+    g.nodes.push_back({id, p, {}});
+    return id;
+  };
+  const int first_node = end_node(points.front());
+  std::vector<Polyline> pieces{{points.front()}};
+  for (std::size_t i = 0, c = 0; i + 1 < points.size(); ++i) {
+    for (; c < cuts.size() && cuts[c].first == i; ++c) {
+      const cv::Point2d at = points[i] + cuts[c].second * (points[i + 1] - points[i]);
+      pieces.back().push_back(at);
+      pieces.push_back({at});
+    }
+    pieces.back().push_back(points[i + 1]);
+  }
+  const int last_node = end_node(points.back());
+  // The drawing's typical line width for the new pieces.
+  std::vector<double> widths;
+  for (const auto& s : g.strokes)
+    for (const auto& v : s.points) widths.push_back(v.thickness);
+  double width = 1.0;
+  if (!widths.empty()) {
+    std::nth_element(widths.begin(), widths.begin() + static_cast<long>(widths.size() / 2), widths.end());
+    width = widths[widths.size() / 2];
+  }
+  std::vector<int> hidden;
+  int from = first_node;
+  for (std::size_t k = 0; k < pieces.size(); ++k) {
+    int to = last_node;
+    if (k + 1 < pieces.size()) {
+      to = next_node_id(g);
+      g.nodes.push_back({to, pieces[k].back(), {}});
+    }
+    Stroke s;
+    s.id = next_stroke_id(g), s.from = from, s.to = to;
+    for (const auto& p : pieces[k]) s.points.push_back({p, width});
+    const bool shown = k < visible.size() ? visible[k] : (k % 2 == 1);
+    if (!shown) hidden.push_back(s.id);
+    g.strokes.push_back(std::move(s));
+    from = to;
+  }
+  g.order_strokes_ccw();
+  return hidden;
+}
+
+StrokeGraph merge_graphs(const StrokeGraph& a, const StrokeGraph& b) {
+  StrokeGraph out = a;
+  const int node_shift = next_node_id(a), stroke_shift = next_stroke_id(a);
+  for (auto n : b.nodes) n.id += node_shift, n.strokes.clear(), out.nodes.push_back(n);
+  for (auto s : b.strokes) s.id += stroke_shift, s.from += node_shift, s.to += node_shift, out.strokes.push_back(s);
+  out.order_strokes_ccw();
+  return out;
+}
+
+}  // namespace celkit::tween
