@@ -17,3 +17,7 @@ target_compile_definitions(bench_vectorize PRIVATE CELKIT_DATA_DIR="${CELKIT_DAT
 add_executable(bench_register bench_register.cpp)
 target_link_libraries(bench_register PRIVATE celkit::pipeline celkit::register celkit::core benchmark::benchmark opencv_video)
 target_compile_definitions(bench_register PRIVATE CELKIT_DATA_DIR="${CELKIT_DATA_DIR}")
+
+add_executable(bench_tween bench_tween.cpp)
+target_link_libraries(bench_tween PRIVATE celkit::pipeline celkit::tween celkit::core benchmark::benchmark)
+target_compile_definitions(bench_tween PRIVATE CELKIT_DATA_DIR="${CELKIT_DATA_DIR}")

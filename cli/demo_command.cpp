@@ -12,6 +12,7 @@
 #include <celkit/pipeline/build_library.h>
 #include <celkit/pipeline/contour_job.h>
 #include <celkit/pipeline/inbetween_job.h>
+#include <celkit/pipeline/tween_job.h>
 #include <celkit/pipeline/vectorize_job.h>
 #include <celkit/pipeline/evaluate_segmentation.h>
 #include <celkit/segment/train_model.h>
@@ -38,13 +39,13 @@ nlohmann::json character_library_demo(const fs::path& data, const fs::path& out,
   for (const char* n : {"0000", "0030", "0060"})
     training.push_back({kid / "frames" / ("frame_" + std::string(n) + ".jpg"),
                         kid / "scribbles" / ("frame_" + std::string(n) + ".png")});
-  std::printf("[1/6] training the SVM colour model on scribbles of frames 0, 30, 60\n");
+  std::printf("[1/7] training the SVM colour model on scribbles of frames 0, 30, 60\n");
   const segment::SegmentationModel model = segment::train_model(training);
   segment::save_model(out / "kid_model.json", model);
   std::printf("      C = 2^%g, gamma = 2^%g, CV accuracy %.4f, %d support vectors\n", std::log2(model.svm.c),
               std::log2(model.svm.gamma), model.svm.cv_accuracy, model.svm.support_vectors);
 
-  std::printf("[2/6] building the character library of %s\n", (kid / "frames").c_str());
+  std::printf("[2/7] building the character library of %s\n", (kid / "frames").c_str());
   pipeline::LibraryBuildOptions options;
   options.model = out / "kid_model.json";
   options.output = out / "kid_library";
@@ -56,7 +57,7 @@ nlohmann::json character_library_demo(const fs::path& data, const fs::path& out,
   std::printf("      %zu frames in %.2f s (%.1f frames/s), %zu flagged for a look\n", s.frames, s.seconds,
               s.frames / s.seconds, s.flagged);
 
-  std::printf("[3/6] scoring the masks against the true masks\n");
+  std::printf("[3/7] scoring the masks against the true masks\n");
   const pipeline::SegmentationScores scores = pipeline::evaluate_segmentation(options.output, kid / "truth", 0.95);
   write_json(out / "kid_eval.json", pipeline::to_json(scores));
   std::printf("      mean IoU %.4f, min IoU %.4f (%s)\n", scores.mean_iou, scores.min_iou, scores.min_frame.c_str());
@@ -69,7 +70,7 @@ nlohmann::json character_library_demo(const fs::path& data, const fs::path& out,
 // Contour inbetweens of the kid's layers between keys 0 and 60 (the partitions a user paints).
 nlohmann::json contour_demo(const fs::path& data, const fs::path& out) {
   const fs::path kid = data / "kid";
-  std::printf("[4/6] contour inbetweens of the kid's layers between keys 0 and 60, t = 0.25, 0.5, 0.75\n");
+  std::printf("[4/7] contour inbetweens of the kid's layers between keys 0 and 60, t = 0.25, 0.5, 0.75\n");
   pipeline::ContourJobOptions options;
   options.key_a = kid / "rgba" / "frame_0000.png";
   options.key_b = kid / "rgba" / "frame_0060.png";
@@ -88,7 +89,7 @@ nlohmann::json contour_demo(const fs::path& data, const fs::path& out) {
 // Raster inbetweens of the kid between keys 0 and 60: contours and elastic-registration textures.
 nlohmann::json inbetween_demo(const fs::path& data, const fs::path& out) {
   const fs::path kid = data / "kid";
-  std::printf("[5/6] raster inbetweens of the kid between keys 0 and 60 (contours + elastic registration), t = 0.25, "
+  std::printf("[5/7] raster inbetweens of the kid between keys 0 and 60 (contours + elastic registration), t = 0.25, "
               "0.5, 0.75\n");
   pipeline::InbetweenJobOptions options;
   options.key_a = kid / "rgba" / "frame_0000.png";
@@ -107,7 +108,7 @@ nlohmann::json inbetween_demo(const fs::path& data, const fs::path& out) {
 
 // The kid's key 0 line art as a stroke graph.
 nlohmann::json vectorize_demo(const fs::path& data, const fs::path& out) {
-  std::printf("[6/6] vectorizing the kid's key 0 line art into a stroke graph\n");
+  std::printf("[6/7] vectorizing the kid's key 0 line art into a stroke graph\n");
   pipeline::VectorizeJobOptions options;
   options.scans = {data / "kid" / "lineart" / "frame_0000.png"};
   options.output = out / "kid_vector";
@@ -118,19 +119,38 @@ nlohmann::json vectorize_demo(const fs::path& data, const fs::path& out) {
           {{"path", "kid_vector/frame_0000_overlay.png"}, {"kind", "preview"}}};
 }
 
+// Vector inbetweens of the kid's line art between keys 0 and 60 (scans, vectorized on the way).
+nlohmann::json tween_demo(const fs::path& data, const fs::path& out) {
+  std::printf("[7/7] vector inbetweens of the kid's line art between keys 0 and 60 along spirals, t = 0.25, 0.5, "
+              "0.75\n");
+  pipeline::TweenJobOptions options;
+  options.key_a = data / "kid" / "lineart" / "frame_0000.png";
+  options.key_b = data / "kid" / "lineart" / "frame_0060.png";
+  options.timing = "0.25,0.5,0.75";
+  options.output = out / "kid_tween";
+  const pipeline::TweenJobSummary s = pipeline::run_tween_job(options);
+  std::printf("      %zu of %zu strokes matched in %.2f s, %zu inbetweens in %.3f s\n", s.matched, s.strokes_a,
+              s.match_seconds, s.ts.size(), s.tween_seconds);
+  return {{{"path", "kid_tween/manifest.json"}, {"kind", "vector inbetweens"}},
+          {{"path", "kid_tween/onion.png"}, {"kind", "preview"}}};
+}
+
 void run_demo(const DemoArguments& a) {
   const fs::path out = a.output;
   nlohmann::json outputs = character_library_demo(a.data, out, a.jobs);
   for (auto& o : contour_demo(a.data, out)) outputs.push_back(std::move(o));
   for (auto& o : inbetween_demo(a.data, out)) outputs.push_back(std::move(o));
   for (auto& o : vectorize_demo(a.data, out)) outputs.push_back(std::move(o));
+  for (auto& o : tween_demo(a.data, out)) outputs.push_back(std::move(o));
   write_json(out / "manifest.json", {{"format", "celkit-demo"}, {"outputs", outputs}});
   std::printf("done. Look at %s (frame | mask overlay | cutout), %s (keys, inbetween contours, onion skin), %s\n"
-              "(keys, RGBA inbetweens, onion skin) and %s (strokes on the line art: junctions red, ends blue,\n"
-              "corners green); everything is listed in %s\n",
+              "(keys, RGBA inbetweens, onion skin), %s (strokes on the line art: junctions red, ends blue,\n"
+              "corners green) and %s (vector inbetweens over the keys, trajectories in green); everything is\n"
+              "listed in %s\n",
               (out / "kid_library" / "contact_sheet.png").c_str(), (out / "kid_contour" / "overlay.png").c_str(),
               (out / "kid_inbetween" / "preview.png").c_str(),
-              (out / "kid_vector" / "frame_0000_overlay.png").c_str(), (out / "manifest.json").c_str());
+              (out / "kid_vector" / "frame_0000_overlay.png").c_str(), (out / "kid_tween" / "onion.png").c_str(),
+              (out / "manifest.json").c_str());
 }
 
 }  // namespace

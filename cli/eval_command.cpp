@@ -21,8 +21,6 @@
 #include <celkit/pipeline/inbetween_baselines.h>
 #include <celkit/pipeline/raster_inbetween.h>
 #include <celkit/pipeline/evaluate_tween.h>
-#include <celkit/pipeline/tween_keys.h>
-#include <celkit/tween/segmented_tween.h>
 #include <celkit/contour/polygon_raster.h>
 #include <celkit/core/stroke_raster.h>
 #include <celkit/vectorize/ink_mask.h>
@@ -153,49 +151,21 @@ struct TweenEvalArguments {
   bool json = false;
 };
 
-// A key as line art for the raster baselines: the scan itself, or the vector key drawn.
-cv::Mat key_raster(const std::string& path, const StrokeGraph& graph) {
-  const std::string ext = std::filesystem::path(path).extension().string();
-  if (ext == ".json" || ext == ".svg") return [&] {
-    cv::Mat unit;
-    pipeline::render_line_art(graph).convertTo(unit, CV_32F, 1.0 / 255);
-    return unit;
-  }();
-  return pipeline::line_art_grey(read_image(path));
-}
-
 void run_tween_eval(const TweenEvalArguments& a) {
-  const StrokeGraph ka = pipeline::read_tween_key(a.key_a), kb = pipeline::read_tween_key(a.key_b);
-  const cv::Mat truth = read_image(a.truth);
-  if (truth.cols != ka.width || truth.rows != ka.height) {
-    throw InputError(a.truth + ": " + std::to_string(truth.cols) + "x" + std::to_string(truth.rows) + ", but the keys are " +
-                     std::to_string(ka.width) + "x" + std::to_string(ka.height));
-  }
-  const tween::TweenEdits edits = a.edits.empty() ? tween::TweenEdits{} : tween::read_tween_edits(a.edits);
-  const StrokeGraph breakdown = edits.breakdown_key.empty() ? StrokeGraph{} : pipeline::read_tween_key(edits.breakdown_key);
-  const StrokeGraph* bd = edits.breakdown_key.empty() ? nullptr : &breakdown;
-  tween::TweenOptions options, linear;
-  linear = options;
-  linear.linear = true;
-  const tween::SegmentedTween ours(ka, kb, options, edits, bd), straight(ka, kb, linear, edits, bd);
-  const cv::Mat ra = key_raster(a.key_a, ka), rb = key_raster(a.key_b, kb);
-  cv::Mat dissolve;
-  cv::addWeighted(ra, 1 - a.t, rb, a.t, 0, dissolve);
-  const std::pair<const char*, double> rows[] = {
-      {"celkit (spirals)", pipeline::animeinbet_chamfer(pipeline::render_line_art(ours.at(a.t)), truth)},
-      {"linear trajectories", pipeline::animeinbet_chamfer(pipeline::render_line_art(straight.at(a.t)), truth)},
-      {"cross-dissolve", pipeline::animeinbet_chamfer(dissolve, truth)},
-      {"nearest key", pipeline::animeinbet_chamfer(a.t < 0.5 ? ra : rb, truth)}};
-  const std::size_t matched = ours.direct().matching().matches().size();
+  const pipeline::TweenComparison c = pipeline::compare_tween(a.key_a, a.key_b, a.truth, a.t, a.edits);
+  const std::pair<const char*, double> rows[] = {{"celkit (spirals)", c.celkit},
+                                                 {"linear trajectories", c.linear},
+                                                 {"cross-dissolve", c.dissolve},
+                                                 {"nearest key", c.nearest}};
   if (a.json) {
     nlohmann::json doc = {{"key_a", a.key_a}, {"key_b", a.key_b}, {"truth", a.truth}, {"t", a.t},
-                          {"strokes_a", ka.strokes.size()}, {"strokes_b", kb.strokes.size()}, {"matched", matched}};
+                          {"strokes_a", c.strokes_a}, {"strokes_b", c.strokes_b}, {"matched", c.matched}};
     for (const auto& [method, cd] : rows) doc["methods"].push_back({{"method", method}, {"chamfer_x1e5", cd}});
     std::printf("%s\n", doc.dump().c_str());
     return;
   }
   std::printf("%s at t = %.3g between %s (%zu strokes) and %s (%zu); %zu matched\n", a.truth.c_str(), a.t,
-              a.key_a.c_str(), ka.strokes.size(), a.key_b.c_str(), kb.strokes.size(), matched);
+              a.key_a.c_str(), c.strokes_a, a.key_b.c_str(), c.strokes_b, c.matched);
   std::printf("%-22s %14s\n", "method", "CD (x1e5)");
   for (const auto& [method, cd] : rows) std::printf("%-22s %14.2f\n", method, cd);
 }

@@ -21,8 +21,8 @@ celkit_test(segment_tests segment/morphology_test.cpp segment/svm_training_test.
 celkit_test(contour_tests contour/boundary_trace_test.cpp contour/rbf_interpolant_test.cpp contour/polygon_raster_test.cpp
             contour/layer_inbetween_test.cpp contour/layer_partition_test.cpp contour/kid_contour_test.cpp)
 celkit_test(register_tests register/navier_lame_solver_test.cpp register/elastic_registration_test.cpp)
-celkit_test(tween_tests tween/stroke_tween_test.cpp)
+celkit_test(tween_tests tween/stroke_tween_test.cpp tween/tween_edits_test.cpp)
 celkit_test(vectorize_tests vectorize/vectorizer_test.cpp)
-celkit_test(pipeline_tests pipeline/build_library_test.cpp pipeline/vectorize_quality_test.cpp pipeline/kid_inbetween_test.cpp)
-celkit_test(cli_tests cli/cli_errors_test.cpp cli/resume_test.cpp cli/contour_cli_test.cpp cli/inbetween_cli_test.cpp cli/vectorize_cli_test.cpp)
+celkit_test(pipeline_tests pipeline/build_library_test.cpp pipeline/vectorize_quality_test.cpp pipeline/kid_inbetween_test.cpp pipeline/tween_quality_test.cpp)
+celkit_test(cli_tests cli/cli_errors_test.cpp cli/resume_test.cpp cli/contour_cli_test.cpp cli/inbetween_cli_test.cpp cli/vectorize_cli_test.cpp cli/tween_cli_test.cpp)
 add_dependencies(cli_tests celkit)

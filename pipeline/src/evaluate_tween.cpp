@@ -6,7 +6,10 @@
 #include <opencv2/imgproc.hpp>
 
 #include "celkit/core/error.h"
+#include "celkit/core/image_io.h"
 #include "celkit/core/rgba.h"
+#include "celkit/pipeline/tween_keys.h"
+#include "celkit/tween/segmented_tween.h"
 
 namespace celkit::pipeline {
 namespace {
@@ -19,6 +22,12 @@ double summed_distance(const cv::Mat& from, const cv::Mat& to) {
   cv::Mat d;
   cv::distanceTransform(~to, d, cv::DIST_L2, cv::DIST_MASK_PRECISE);
   return cv::sum(d.setTo(0, ~from))[0];
+}
+
+// A key as line art for the raster baselines: the scan itself, or the vector key drawn.
+cv::Mat key_raster(const std::filesystem::path& path, const StrokeGraph& graph) {
+  const std::string ext = path.extension().string();
+  return line_art_grey(ext == ".json" || ext == ".svg" ? render_line_art(graph) : read_image(path));
 }
 
 }  // namespace
@@ -41,6 +50,34 @@ double animeinbet_chamfer(const cv::Mat& predicted, const cv::Mat& truth) {
   const double truth_to_predicted = summed_distance(q, p) / pixels / diagonal;
   const double predicted_to_truth = summed_distance(p, q) / pixels / diagonal;
   return 0.5 * (truth_to_predicted + predicted_to_truth) * 1e5;
+}
+
+TweenComparison compare_tween(const std::filesystem::path& key_a, const std::filesystem::path& key_b,
+                              const std::filesystem::path& truth_path, double t, const std::filesystem::path& edits_path) {
+  const StrokeGraph ka = read_tween_key(key_a), kb = read_tween_key(key_b);
+  const cv::Mat truth = read_image(truth_path);
+  if (truth.cols != ka.width || truth.rows != ka.height || kb.width != ka.width || kb.height != ka.height) {
+    throw InputError(truth_path.string() + ": " + std::to_string(truth.cols) + "x" + std::to_string(truth.rows) +
+                     ", but the keys are " + std::to_string(ka.width) + "x" + std::to_string(ka.height) + " and " +
+                     std::to_string(kb.width) + "x" + std::to_string(kb.height));
+  }
+  const tween::TweenEdits edits = edits_path.empty() ? tween::TweenEdits{} : tween::read_tween_edits(edits_path);
+  const StrokeGraph breakdown = edits.breakdown_key.empty() ? StrokeGraph{} : read_tween_key(edits.breakdown_key);
+  const StrokeGraph* bd = edits.breakdown_key.empty() ? nullptr : &breakdown;
+  tween::TweenOptions linear;
+  linear.linear = true;
+  const tween::SegmentedTween ours(ka, kb, {}, edits, bd), straight(ka, kb, linear, edits, bd);
+  const cv::Mat ra = key_raster(key_a, ka), rb = key_raster(key_b, kb);
+  cv::Mat dissolve;
+  cv::addWeighted(ra, 1 - t, rb, t, 0, dissolve);
+  TweenComparison c;
+  c.strokes_a = ka.strokes.size(), c.strokes_b = kb.strokes.size();
+  c.matched = ours.direct().matching().matches().size();
+  c.celkit = animeinbet_chamfer(render_line_art(ours.at(t)), truth);
+  c.linear = animeinbet_chamfer(render_line_art(straight.at(t)), truth);
+  c.dissolve = animeinbet_chamfer(dissolve, truth);
+  c.nearest = animeinbet_chamfer(t < 0.5 ? ra : rb, truth);
+  return c;
 }
 
 }  // namespace celkit::pipeline

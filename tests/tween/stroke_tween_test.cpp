@@ -13,44 +13,12 @@
 #include "celkit/tween/stroke_tween.h"
 #include "celkit/vectorize/vectorizer.h"
 #include "support/test_support.h"
+#include "tween/drawings.h"
 
 namespace celkit::tween {
 namespace {
 
 using C = std::complex<double>;
-
-// A small drawing: a Y of three curved strokes meeting at a junction, and a closed loop. The
-// strokes differ in length, so that under scaling each is still most similar to its own image.
-StrokeGraph drawing(const std::function<cv::Point2d(cv::Point2d)>& f) {
-  StrokeGraph g;
-  g.width = 400, g.height = 400;
-  const cv::Point2d centre(200, 200);
-  const std::vector<cv::Point2d> ends{{200, 140}, {300, 260}, {70, 300}};  // 60, 117, 164 px: unlike
-  g.nodes.push_back({0, f(centre), {}});
-  for (int k = 0; k < 3; ++k) {
-    g.nodes.push_back({k + 1, f(ends[k]), {}});
-    Stroke s;
-    s.id = k, s.from = 0, s.to = k + 1;
-    for (int i = 0; i <= 12; ++i) {
-      const double u = i / 12.0;
-      const cv::Point2d bend(-(ends[k] - centre).y, (ends[k] - centre).x);
-      const cv::Point2d p = centre + u * (ends[k] - centre) + 0.25 * std::sin(CV_PI * u) * bend;
-      s.points.push_back({f(p), 2.0 + u});
-    }
-    g.strokes.push_back(s);
-  }
-  g.nodes.push_back({4, f({120, 120}), {}});
-  Stroke loop;
-  loop.id = 3, loop.from = 4, loop.to = 4;
-  for (int i = 0; i <= 16; ++i) {
-    const double a = 2 * CV_PI * i / 16;
-    loop.points.push_back({f(cv::Point2d(140 - 20 * std::cos(a), 120 + 15 * std::sin(a))), 1.5});
-  }
-  loop.points.back().position = loop.points.front().position;
-  g.strokes.push_back(loop);
-  g.order_strokes_ccw();
-  return g;
-}
 
 cv::Point2d apply(C m, C c, cv::Point2d p) {
   const C q = m * C(p.x, p.y) + c;
@@ -73,7 +41,7 @@ TEST(StrokeTween, ASimilarityIsInterpolatedByThatSimilarityTakenPartWay) {
   // scale would make another stroke of this small drawing the more similar one.)
   const C m = std::polar(1.1, 0.6), c(40, -25);
   const auto identity = [](cv::Point2d p) { return p; };
-  const StrokeGraph a = drawing(identity), b = drawing([&](cv::Point2d p) { return apply(m, c, p); });
+  const StrokeGraph a = shapes::drawing(identity), b = shapes::drawing([&](cv::Point2d p) { return apply(m, c, p); });
   const StrokeTween tween(a, b);
   ASSERT_EQ(tween.matching().matches().size(), 4u);
   const StrokeGraph start = tween.at(0);
@@ -87,14 +55,14 @@ TEST(StrokeTween, ASimilarityIsInterpolatedByThatSimilarityTakenPartWay) {
 
 TEST(StrokeTween, PureTranslationMovesLinearly) {
   const cv::Point2d d(37, -12);
-  const StrokeGraph a = drawing([](cv::Point2d p) { return p; }), b = drawing([&](cv::Point2d p) { return p + d; });
+  const StrokeGraph a = shapes::drawing([](cv::Point2d p) { return p; }), b = shapes::drawing([&](cv::Point2d p) { return p + d; });
   const StrokeTween tween(a, b);
   const StrokeGraph start = tween.at(0);
   for (const double t : {0.3, 0.5, 0.9}) EXPECT_LT(largest_gap(start, tween.at(t), [&](cv::Point2d p) { return p + t * d; }), 1e-9);
 }
 
 TEST(StrokeTween, IdenticalKeysGiveTheKeyAtEveryTime) {
-  const StrokeGraph a = drawing([](cv::Point2d p) { return p; });
+  const StrokeGraph a = shapes::drawing([](cv::Point2d p) { return p; });
   const StrokeTween tween(a, a);
   for (const double t : {0.0, 0.4, 1.0}) EXPECT_LT(largest_gap(tween.at(0), tween.at(t), [](cv::Point2d p) { return p; }), 1e-9);
   // and at t = 0 the strokes are the smooth versions of the key's own: within a pixel of them

@@ -4,6 +4,8 @@
 // pixels of true ink times the distance to the nearest predicted ink, and of predicted ink times
 // the distance to the nearest true ink, each divided by the image diagonal, the two averaged and
 // reported times 1e5.
+#include <filesystem>
+
 #include <opencv2/core/mat.hpp>
 
 namespace celkit::pipeline {
@@ -15,5 +17,15 @@ double animeinbet_chamfer(const cv::Mat& predicted, const cv::Mat& truth);
 
 // The grey (0 = black, 1 = white) of any celkit line-art image, alpha composited over white.
 cv::Mat line_art_grey(const cv::Mat& image);
+
+// celkit's inbetween of two keys (any form read_tween_key takes) at t, and in the same run the
+// baselines: linear vertex trajectories on the same correspondence, the cross-dissolve of the key
+// rasters (the scans, or the vector keys drawn), the nearest key; each scored against `truth`.
+struct TweenComparison {
+  std::size_t strokes_a = 0, strokes_b = 0, matched = 0;
+  double celkit = 0, linear = 0, dissolve = 0, nearest = 0;  // animeinbet_chamfer
+};
+TweenComparison compare_tween(const std::filesystem::path& key_a, const std::filesystem::path& key_b,
+                              const std::filesystem::path& truth, double t, const std::filesystem::path& edits = {});
 
 }  // namespace celkit::pipeline

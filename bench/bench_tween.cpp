@@ -1,0 +1,56 @@
+// Stroke inbetweening speed (issue 6: "matching and one inbetween for the kid (123 strokes);
+// targets <= 50 ms matching, <= 5 ms per inbetween (the paper: about 1 s per automated result)").
+// Keys: the kid's true centrelines at frames 0 and 60. Matching is compared with the paper's E
+// alone (no proximity term) in the same run; the spiral inbetween with linear trajectories.
+#include <celkit/pipeline/tween_keys.h>
+#include <celkit/tween/stroke_tween.h>
+
+#include <cstdio>
+#include <filesystem>
+
+#include <benchmark/benchmark.h>
+
+#include "median_reporter.h"
+
+namespace {
+namespace fs = std::filesystem;
+using namespace celkit;
+
+const StrokeGraph& key(int frame) {
+  static const StrokeGraph a = pipeline::stroke_graph_from_svg(fs::path(CELKIT_DATA_DIR) / "kid/vector_gt/frame_0000_centerlines.svg");
+  static const StrokeGraph b = pipeline::stroke_graph_from_svg(fs::path(CELKIT_DATA_DIR) / "kid/vector_gt/frame_0060_centerlines.svg");
+  return frame == 0 ? a : b;
+}
+
+void BM_Matching(benchmark::State& state) {
+  tween::MatchingOptions o;
+  o.proximity = state.range(0) ? o.proximity : 0.0;
+  std::size_t matched = 0;
+  for (auto _ : state) matched = tween::StrokeMatching(key(0), key(60), o).matches().size();
+  state.counters["matched"] = static_cast<double>(matched);
+}
+
+void BM_Inbetween(benchmark::State& state) {
+  tween::TweenOptions o;
+  o.linear = state.range(0) == 0;
+  const tween::StrokeTween tween(key(0), key(60), o);
+  for (auto _ : state) benchmark::DoNotOptimize(tween.at(0.5).strokes.data());
+}
+
+BENCHMARK(BM_Matching)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_Inbetween)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  auto m = run_benchmarks_for_medians(argc, argv);
+  if (m.count("BM_Matching/1") && m.count("BM_Matching/0")) {
+    std::printf("matching, kid 123 strokes: %.2f ms with the proximity term, %.2f ms with the paper's E alone: %.2fx "
+                "(target <= 50 ms)\n", m["BM_Matching/1"], m["BM_Matching/0"], m["BM_Matching/1"] / m["BM_Matching/0"]);
+  }
+  if (m.count("BM_Inbetween/1") && m.count("BM_Inbetween/0")) {
+    std::printf("one inbetween: %.3f ms along spirals, %.3f ms linear: %.2fx (target <= 5 ms)\n", m["BM_Inbetween/1"],
+                m["BM_Inbetween/0"], m["BM_Inbetween/1"] / m["BM_Inbetween/0"]);
+  }
+  return 0;
+}
