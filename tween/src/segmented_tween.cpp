@@ -32,6 +32,7 @@ SegmentedTween::SegmentedTween(StrokeGraph a, StrokeGraph b, const TweenOptions&
     if (const auto n = second.matching().match_of_a(m.b)) chain_a.insert(m.a), chain_d.insert(m.b), chain_b.insert(n->b);
   }
   TweenOptions to = plain, from = plain;
+  to.hidden_a = o.hidden_a, from.hidden_b = o.hidden_b;  // occlusion pieces stay hidden on their way
   for (const auto& s : breakdown->strokes) {
     if (!chain_d.count(s.id)) to.matching.removed_b.push_back(s.id), from.matching.removed_a.push_back(s.id);
   }
