@@ -15,11 +15,7 @@ namespace {
 
 void run_contour(const LayerInputs& a) {
   pipeline::ContourJobOptions options;
-  options.key_a = a.key_a, options.key_b = a.key_b;
-  options.layers_a = a.layers_a, options.layers_b = a.layers_b;
-  options.layer_names = a.names, options.edits = a.edits;
-  options.timing = a.timing;
-  options.output = a.output;
+  a.fill(options);
   options.contour = a.contour_options();
   options.progress = terminal_progress("layers fitted");
   const pipeline::ContourJobSummary s = pipeline::run_contour_job(options);

@@ -67,17 +67,24 @@ nlohmann::json character_library_demo(const fs::path& data, const fs::path& out,
           {{"path", "kid_eval.json"}, {"kind", "evaluation"}}};
 }
 
-// Contour inbetweens of the kid's layers between keys 0 and 60 (the partitions a user paints).
-nlohmann::json contour_demo(const fs::path& data, const fs::path& out) {
-  const fs::path kid = data / "kid";
-  std::printf("[4/7] contour inbetweens of the kid's layers between keys 0 and 60, t = 0.25, 0.5, 0.75\n");
-  pipeline::ContourJobOptions options;
+// The kid's keys 0 and 60 with their layer partitions (the partitions a user paints), at t =
+// 0.25, 0.5, 0.75: the inputs of the contour and the raster inbetween stages.
+template <class JobOptions>
+void kid_keys(const fs::path& kid, JobOptions& options) {
   options.key_a = kid / "rgba" / "frame_0000.png";
   options.key_b = kid / "rgba" / "frame_0060.png";
   options.layers_a = kid / "layers" / "frame_0000.png";
   options.layers_b = kid / "layers" / "frame_0060.png";
   options.layer_names = kid / "layers" / "layers.json";
   options.timing = "0.25,0.5,0.75";
+}
+
+// Contour inbetweens of the kid's layers between keys 0 and 60 (the partitions a user paints).
+nlohmann::json contour_demo(const fs::path& data, const fs::path& out) {
+  const fs::path kid = data / "kid";
+  std::printf("[4/7] contour inbetweens of the kid's layers between keys 0 and 60, t = 0.25, 0.5, 0.75\n");
+  pipeline::ContourJobOptions options;
+  kid_keys(kid, options);
   options.output = out / "kid_contour";
   const pipeline::ContourJobSummary s = pipeline::run_contour_job(options);
   std::printf("      %zu layers fitted in %.2f s, %zu inbetweens sliced in %.2f s\n", s.layers, s.fit_seconds, s.ts.size(),
@@ -92,12 +99,7 @@ nlohmann::json inbetween_demo(const fs::path& data, const fs::path& out) {
   std::printf("[5/7] raster inbetweens of the kid between keys 0 and 60 (contours + elastic registration), t = 0.25, "
               "0.5, 0.75\n");
   pipeline::InbetweenJobOptions options;
-  options.key_a = kid / "rgba" / "frame_0000.png";
-  options.key_b = kid / "rgba" / "frame_0060.png";
-  options.layers_a = kid / "layers" / "frame_0000.png";
-  options.layers_b = kid / "layers" / "frame_0060.png";
-  options.layer_names = kid / "layers" / "layers.json";
-  options.timing = "0.25,0.5,0.75";
+  kid_keys(kid, options);
   options.output = out / "kid_inbetween";
   const pipeline::InbetweenJobSummary s = pipeline::run_inbetween_job(options);
   std::printf("      %zu layers fitted and registered in %.2f s, %zu inbetweens in %.2f s\n", s.layers, s.fit_seconds,

@@ -21,11 +21,7 @@ struct InbetweenArguments : LayerInputs {
 
 void run_inbetween(const InbetweenArguments& a) {
   pipeline::InbetweenJobOptions options;
-  options.key_a = a.key_a, options.key_b = a.key_b;
-  options.layers_a = a.layers_a, options.layers_b = a.layers_b;
-  options.layer_names = a.names, options.edits = a.edits;
-  options.timing = a.timing;
-  options.output = a.output;
+  a.fill(options);
   options.inbetween.contour = a.contour_options();
   options.inbetween.elastic = a.elastic;
   const std::map<std::string, registration::TextureDirection> directions{

@@ -17,6 +17,16 @@ struct LayerInputs {
   double key_spacing = contour::kDefaultKeySpacing;
 
   contour::ContourOptions contour_options() const;
+
+  // The inputs every layer job takes (ContourJobOptions, InbetweenJobOptions).
+  template <class JobOptions>
+  void fill(JobOptions& options) const {
+    options.key_a = key_a, options.key_b = key_b;
+    options.layers_a = layers_a, options.layers_b = layers_b;
+    options.layer_names = names, options.edits = edits;
+    options.timing = timing;
+    options.output = output;
+  }
 };
 
 // Adds the positional keys and --layers-a/-b, --layer-names, --timing, --edits, --align,

@@ -25,7 +25,6 @@ std::string contour_args(const std::string& layers_b, const std::string& timing,
          " --timing " + timing + " -o " + out.string();
 }
 
-int count_lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
 
 TEST(ContourCli, WritesLabelsContoursAndOverlay) {
   const auto dir = test::scratch_dir("contour");
@@ -67,11 +66,7 @@ TEST(ContourCli, BadInputIsOneLineAndWritesNothing) {
   for (const Case& c : {Case{kid("layers/frame_0060.png"), "1.5", "timing"}, Case{(dir / "small.png").string(), "0.5", "small.png"},
                         Case{(dir / "no_arm.png").string(), "0.5", "near arm"}}) {
     const auto r = run_celkit(contour_args(c.layers_b, c.timing, dir / "out"));
-    EXPECT_EQ(r.exit_code, 2) << r.output;
-    EXPECT_NE(r.output.find("celkit: error: "), std::string::npos) << r.output;
-    EXPECT_NE(r.output.find(c.expect), std::string::npos) << r.output;
-    EXPECT_EQ(count_lines(r.output), 1) << r.output;
-    EXPECT_FALSE(fs::exists(dir / "out"));
+    test::expect_input_error(r, c.expect, dir / "out");
   }
 }
 

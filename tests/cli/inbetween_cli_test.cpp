@@ -61,11 +61,7 @@ TEST(InbetweenCli, BadInputIsOneLineAndWritesNothing) {
   for (const Case& c : {Case{kid("rgba/frame_0060.png"), "0", "timing"}, Case{(dir / "smaller.png").string(), "0.5", "smaller.png"},
                         Case{(dir / "rgb.png").string(), "0.5", "rgb.png"}}) {
     const auto r = run_celkit(inbetween_args(c.key_b, c.timing, dir / "out"));
-    EXPECT_EQ(r.exit_code, 2) << r.output;
-    EXPECT_NE(r.output.find("celkit: error: "), std::string::npos) << r.output;
-    EXPECT_NE(r.output.find(c.expect), std::string::npos) << r.output;
-    EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
-    EXPECT_FALSE(fs::exists(dir / "out"));
+    test::expect_input_error(r, c.expect, dir / "out");
   }
 }
 

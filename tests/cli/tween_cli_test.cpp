@@ -51,11 +51,7 @@ TEST(TweenCli, BadInputIsOneLineAndWritesNothing) {
                         Case{kid("lineart/frame_0060.png"), "--edits " + (dir / "bad_edits.json").string(), "bad_edits.json"}}) {
     const auto r = run_celkit("tween " + kid("lineart/frame_0000.png") + " " + c.key_b + " " + c.extra + " -o " +
                               (dir / "out").string());
-    EXPECT_EQ(r.exit_code, 2) << r.output;
-    EXPECT_NE(r.output.find("celkit: error: "), std::string::npos) << r.output;
-    EXPECT_NE(r.output.find(c.expect), std::string::npos) << r.output;
-    EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
-    EXPECT_FALSE(fs::exists(dir / "out"));
+    test::expect_input_error(r, c.expect, dir / "out");
   }
 }
 

@@ -1,5 +1,6 @@
 #include "support/test_support.h"
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <sys/wait.h>
@@ -29,6 +30,14 @@ CommandResult run_celkit(const std::string& arguments) {
   const int status = ::pclose(pipe);
   result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return result;
+}
+
+void expect_input_error(const CommandResult& r, const std::string& expect, const std::filesystem::path& output) {
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("celkit: error: "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(expect), std::string::npos) << r.output;
+  EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(output)) << output;
 }
 
 }  // namespace celkit::test

@@ -19,4 +19,8 @@ struct CommandResult {
 // Runs `celkit <arguments>` through the shell and captures its output.
 CommandResult run_celkit(const std::string& arguments);
 
+// Bad input's contract (DESIGN.md, "Errors"): exit 2, one line `celkit: error: ...` that
+// mentions `expect`, and `output` not created.
+void expect_input_error(const CommandResult& result, const std::string& expect, const std::filesystem::path& output);
+
 }  // namespace celkit::test
