@@ -75,8 +75,8 @@ class LevelSolver {
 
   // The force f = -(S(phi) - D) d S(phi)/du at the positions of the last distance() call:
   // the chain rule through the rigid map turns the image gradient by R^T.
-  void force(cv::Mat& fx, cv::Mat& fy) const {
-    cv::Mat gx, gy;
+  void force(cv::Mat& fx, cv::Mat& fy) {
+    cv::Mat &gx = gx_, &gy = gy_;
     cv::remap(level_.gx, gx, px_, py_, cv::INTER_LINEAR, cv::BORDER_REPLICATE);
     cv::remap(level_.gy, gy, px_, py_, cv::INTER_LINEAR, cv::BORDER_REPLICATE);
     const auto& r = rigid_;
@@ -100,22 +100,24 @@ class LevelSolver {
   // next one grow.
   int solve(cv::Mat& ux, cv::Mat& uy, const ElasticOptions& o) {
     double tau = kInitialTimeStep / o.data_weight;
-    NavierLameSolver::Spectrum u = solver_.forward(ux, uy);
+    NavierLameSolver::Spectrum u, f, next;
+    solver_.forward(ux, uy, u);
     double energy = distance(ux, uy) + solver_.energy(u);
     cv::Mat fx, fy, nx, ny;
     int steps = 0;
     while (steps < o.max_iterations && energy > 0) {
       force(fx, fy);
-      const NavierLameSolver::Spectrum f = solver_.forward(fx, fy);
+      solver_.forward(fx, fy, f);
       const double before = energy;
       bool accepted = false, shortened = false;
       for (int retry = 0; retry < kMaxStepRetries && !accepted; ++retry) {
-        NavierLameSolver::Spectrum next = solver_.implicit_step(u, f, tau);
+        solver_.implicit_step(u, f, tau, next);
         solver_.inverse(next, nx, ny);
         const double e = distance(nx, ny) + solver_.energy(next);
         if (!std::isfinite(e)) throw NumericError("elastic registration: the displacement field is not finite");
         if (e < energy) {
-          energy = e, u = std::move(next), accepted = true;
+          energy = e, accepted = true;
+          std::swap(u, next);
           std::swap(ux, nx), std::swap(uy, ny);
         } else {
           tau /= 4, shortened = true;
@@ -137,7 +139,7 @@ class LevelSolver {
   const Level& level_;
   cv::Matx23d rigid_;
   NavierLameSolver solver_;
-  cv::Mat px_, py_, warped_, residual_;
+  cv::Mat px_, py_, warped_, residual_, gx_, gy_;  // reused from step to step
 };
 
 cv::Mat gradient(const cv::Mat& image, bool along_x) {

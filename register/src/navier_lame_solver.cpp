@@ -35,25 +35,22 @@ NavierLameSolver::NavierLameSolver(cv::Size size, double mu, double lambda) : si
   }
   const int n = size.width, m = size.height;
   const auto symbol = [](int k, int count) { return 2.0 * std::sin(CV_PI * k / (2.0 * count)); };
-  ax_.create(m, n, CV_64F), bx_.create(m, n, CV_64F), ay_.create(m, n, CV_64F), by_.create(m, n, CV_64F);
-  for (int r = 0; r < m; ++r) {
-    for (int c = 0; c < n; ++c) {
-      // x-component: sine in x with k = n - c, cosine in y with l = r.
-      ax_.at<double>(r, c) = symbol(n - c, n), bx_.at<double>(r, c) = symbol(r, m);
-      // y-component: cosine in x with k = c, sine in y with l = m - r.
-      ay_.at<double>(r, c) = symbol(c, n), by_.at<double>(r, c) = symbol(m - r, m);
-    }
-  }
+  for (int c = 0; c < n; ++c) ax_.push_back(symbol(n - c, n)), ay_.push_back(symbol(c, n));
+  for (int r = 0; r < m; ++r) bx_.push_back(symbol(r, m)), by_.push_back(symbol(m - r, m));
+}
+
+void NavierLameSolver::forward(const cv::Mat& ux, const cv::Mat& uy, Spectrum& s) const {
+  CV_Assert(ux.size() == size_ && uy.size() == size_ && ux.type() == CV_32F && uy.type() == CV_32F);
+  ux.copyTo(scratch_x_), uy.copyTo(scratch_y_);
+  alternate_signs(scratch_x_, true);
+  alternate_signs(scratch_y_, false);
+  cv::dct(scratch_x_, s.x);
+  cv::dct(scratch_y_, s.y);
 }
 
 NavierLameSolver::Spectrum NavierLameSolver::forward(const cv::Mat& ux, const cv::Mat& uy) const {
-  CV_Assert(ux.size() == size_ && uy.size() == size_ && ux.type() == CV_32F && uy.type() == CV_32F);
   Spectrum s;
-  cv::Mat x = ux.clone(), y = uy.clone();
-  alternate_signs(x, true);
-  alternate_signs(y, false);
-  cv::dct(x, s.x);
-  cv::dct(y, s.y);
+  forward(ux, uy, s);
   return s;
 }
 
@@ -67,12 +64,11 @@ void NavierLameSolver::inverse(const Spectrum& s, cv::Mat& ux, cv::Mat& uy) cons
 // The x-coefficient at (r, c) with r, c >= 1 has frequency (n - c, r); its y-partner with the
 // same frequency sits at (m - r, n - c). Row 0 or column 0 of x, and row 0 or column 0 of y,
 // have no partner (the partner's basis vector vanishes on the grid).
-NavierLameSolver::Spectrum NavierLameSolver::implicit_step(const Spectrum& u, const Spectrum& f, double tau) const {
+void NavierLameSolver::implicit_step(const Spectrum& u, const Spectrum& f, double tau, Spectrum& out) const {
   const int n = size_.width, m = size_.height;
-  Spectrum out{cv::Mat(m, n, CV_32F), cv::Mat(m, n, CV_32F)};
+  out.x.create(m, n, CV_32F), out.y.create(m, n, CV_32F);
   for (int r = 0; r < m; ++r) {
-    const double* ax = ax_.ptr<double>(r);
-    const double* bx = bx_.ptr<double>(r);
+    const double b = bx_[r];
     const float* ux = u.x.ptr<float>(r);
     const float* fx = f.x.ptr<float>(r);
     float* ox = out.x.ptr<float>(r);
@@ -81,7 +77,7 @@ NavierLameSolver::Spectrum NavierLameSolver::implicit_step(const Spectrum& u, co
     const float* fy = f.y.ptr<float>(rp);
     float* oy = out.y.ptr<float>(rp);
     for (int c = 0; c < n; ++c) {
-      const double a = ax[c], b = bx[c], s = a * a + b * b;
+      const double a = ax_[c], s = a * a + b * b;
       const double rhs_x = ux[c] + tau * fx[c];
       if (r == 0 || c == 0) {
         ox[c] = static_cast<float>(rhs_x / (1 + tau * (mu_ * s + nu_ * a * a)));
@@ -97,12 +93,17 @@ NavierLameSolver::Spectrum NavierLameSolver::implicit_step(const Spectrum& u, co
   }
   // The unpartnered y-coefficients: row 0 (l = m) and column 0 (k = 0).
   const auto lone_y = [&](int r, int c) {
-    const double a = ay_.at<double>(r, c), b = by_.at<double>(r, c), s = a * a + b * b;
+    const double a = ay_[c], b = by_[r], s = a * a + b * b;
     out.y.at<float>(r, c) =
         static_cast<float>((u.y.at<float>(r, c) + tau * f.y.at<float>(r, c)) / (1 + tau * (mu_ * s + nu_ * b * b)));
   };
   for (int c = 0; c < n; ++c) lone_y(0, c);
   for (int r = 1; r < m; ++r) lone_y(r, 0);
+}
+
+NavierLameSolver::Spectrum NavierLameSolver::implicit_step(const Spectrum& u, const Spectrum& f, double tau) const {
+  Spectrum out;
+  implicit_step(u, f, tau, out);
   return out;
 }
 
@@ -110,13 +111,12 @@ double NavierLameSolver::energy(const Spectrum& u) const {
   const int n = size_.width, m = size_.height;
   double e = 0;
   for (int r = 0; r < m; ++r) {
-    const double* ax = ax_.ptr<double>(r);
-    const double* bx = bx_.ptr<double>(r);
+    const double b = bx_[r];
     const float* ux = u.x.ptr<float>(r);
     const int rp = (m - r) % m;
     const float* uy = u.y.ptr<float>(rp);
     for (int c = 0; c < n; ++c) {
-      const double a = ax[c], b = bx[c], s = a * a + b * b, x = ux[c];
+      const double a = ax_[c], s = a * a + b * b, x = ux[c];
       if (r == 0 || c == 0) {
         e += (mu_ * s + nu_ * a * a) * x * x;
         continue;
@@ -126,7 +126,7 @@ double NavierLameSolver::energy(const Spectrum& u) const {
     }
   }
   const auto lone_y = [&](int r, int c) {
-    const double a = ay_.at<double>(r, c), b = by_.at<double>(r, c), y = u.y.at<float>(r, c);
+    const double a = ay_[c], b = by_[r], y = u.y.at<float>(r, c);
     e += (mu_ * (a * a + b * b) + nu_ * b * b) * y * y;
   };
   for (int c = 0; c < n; ++c) lone_y(0, c);

@@ -12,10 +12,13 @@
 // OpenCV DCTs per component do all the work.
 //
 // Grids are in pixels (spacing 1), y down; a field is two CV_32F planes of the grid's size.
+#include <vector>
+
 #include <opencv2/core/mat.hpp>
 
 namespace celkit::registration {
 
+// Not thread-safe: one solver per thread (it keeps scratch buffers).
 class NavierLameSolver {
  public:
   // Throws InputError unless both sides are even and at least 2 (OpenCV's DCT), or if
@@ -26,12 +29,15 @@ class NavierLameSolver {
   struct Spectrum {
     cv::Mat x, y;
   };
+  // The outputs are reused when they already have the grid's size (no allocation per step).
+  void forward(const cv::Mat& ux, const cv::Mat& uy, Spectrum& out) const;
   Spectrum forward(const cv::Mat& ux, const cv::Mat& uy) const;
   void inverse(const Spectrum& s, cv::Mat& ux, cv::Mat& uy) const;
 
   // One semi-implicit time step of the gradient flow du/dt = -L u + f:
   //     (I + tau L) u_new = u + tau f,
   // given the spectra of u and f; returns the spectrum of u_new.
+  void implicit_step(const Spectrum& u, const Spectrum& f, double tau, Spectrum& out) const;
   Spectrum implicit_step(const Spectrum& u, const Spectrum& f, double tau) const;
 
   // The elastic potential 1/2 <u, L u> of a field given by its spectrum.
@@ -42,7 +48,10 @@ class NavierLameSolver {
  private:
   cv::Size size_;
   double mu_, nu_;  // mu and lambda + mu
-  cv::Mat ax_, bx_, ay_, by_;  // per coefficient of each component: the symbols a and b (CV_64F)
+  // The symbols by column (a, x direction) and by row (b, y direction), for the x-component
+  // (sine in x: k = n - c; cosine in y: l = r) and the y-component (k = c; l = m - r).
+  std::vector<double> ax_, bx_, ay_, by_;
+  mutable cv::Mat scratch_x_, scratch_y_;  // sign-alternated copies for the transforms
 };
 
 }  // namespace celkit::registration
