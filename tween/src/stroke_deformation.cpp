@@ -33,7 +33,7 @@ Polyline intrinsic_interpolation(const Polyline& a, const Polyline& b, double t,
     if (i > 0) {
       const double turn_a = angle_difference(direction(a[i], a[i + 1]), direction(a[i - 1], a[i]));
       const double turn_b = angle_difference(direction(b[i], b[i + 1]), direction(b[i - 1], b[i]));
-      heading += (1 - t) * turn_a + t * turn_b;
+      heading += turn_a + t * angle_difference(turn_b, turn_a);
     }
     const double length = (1 - t) * cv::norm(a[i + 1] - a[i]) + t * cv::norm(b[i + 1] - b[i]);
     out.push_back(out.back() + length * cv::Point2d(std::cos(heading), std::sin(heading)));
