@@ -1,7 +1,8 @@
 #pragma once
 // Stroke deformation (BetweenIT Sec. 3.4.2), the three steps after the endpoints have moved:
-//   intrinsic_interpolation  edge lengths, vertex angles and thicknesses interpolated linearly
-//                            (Sederberg et al. 1993), the curve built from A_t; it ends at some I_t;
+//   intrinsic_interpolation  edge lengths, vertex (turning) angles and thicknesses interpolated
+//                            linearly, angles the short way round (Sederberg et al. 1993), the
+//                            curve built from A_t; it ends at some I_t;
 //   curve_fit                rotated and scaled about A_t so that its end lands on B_t;
 //   tangent_warp             the twister warp of eq. (4), so that the end tangents take the
 //                            directions interpolated between the keys' (polar, linear in angle).
