@@ -1,8 +1,11 @@
-// The kid keys 0 and 60 with their layer partitions, the true frame 30 held out at t = 0.5:
-// celkit's raster inbetween against the baselines a user already has, scored in the same run.
+// Raster inbetweens against the true middle frame, with the baselines a user already has scored
+// in the same run: the kid keys 0 and 60 with their layer partitions (frame 30 held out), and a
+// real character turned by a known rigid motion.
 #include <cstdio>
 
 #include <gtest/gtest.h>
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "celkit/core/image_io.h"
 #include "celkit/core/rgba.h"
@@ -63,6 +66,46 @@ TEST(KidInbetween, BeatsTheShapeAndDissolveBaselinesOnTheHeldOutMiddleFrame) {
   EXPECT_GT(ours.psnr, 21.0);
   EXPECT_GT(ours.ssim, 0.875);
   EXPECT_LT(ours.edge_chamfer, 0.45);
+}
+
+// A real character (morevna's Sita, CC0) turned by 0, 8 and 16 degrees about the picture's centre
+// and shifted by 0, (15, 6) and (30, 12) px: keys at 0 and 16 degrees, the truth at 8. A motion
+// larger than the kid's, one layer (the matte).
+TEST(RigidInbetween, ALargerTurnOfARealCharacterBeatsEveryBaseline) {
+  const cv::Mat sita = read_image(test::data_dir() / "morevna/sita_front_rgba.png");
+  cv::Mat canvas;
+  cv::copyMakeBorder(sita, canvas, 60, 60, 60, 60, cv::BORDER_CONSTANT, cv::Scalar::all(0));
+  const auto turned = [&](int k) {
+    cv::Mat r = cv::getRotationMatrix2D(cv::Point2f(canvas.cols / 2.0f, canvas.rows / 2.0f), 8.0 * k, 1.0), out;
+    r.at<double>(0, 2) += 15 * k, r.at<double>(1, 2) += 6 * k;
+    cv::warpAffine(canvas, out, r, canvas.size(), cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar::all(0));
+    return out;
+  };
+  const auto layers = [](const cv::Mat& rgba) {
+    contour::LayerPartition p;
+    cv::Mat alpha;
+    cv::extractChannel(rgba, alpha, 3);
+    cv::Mat(alpha > 127).convertTo(p.labels, CV_16U, 1.0 / 255);
+    p.depth = CV_8U;
+    p.layers = {{1, "character"}};
+    return p;
+  };
+  const cv::Mat a = turned(0), b = turned(2), truth = premultiply(straight_rgba(turned(1)));
+  const RasterFrame frame = RasterInbetween(a, b, layers(a), layers(b)).at(0.5);
+  const InbetweenScores ours = score_inbetween(premultiply(straight_rgba(frame.rgba)), truth);
+  print("celkit", ours);
+  const std::pair<const char*, InbetweenScores> baselines[] = {
+      {"nearest key", score_inbetween(nearest_key(a, b, 0.5), truth)},
+      {"cross-dissolve", score_inbetween(cross_dissolve(a, b, 0.5), truth)},
+      {"SDF blend + dissolve", score_inbetween(sdf_blend_dissolve(a, b, 0.5), truth)},
+      {"DIS flow midpoint", score_inbetween(flow_midpoint(a, b, 0.5), truth)}};
+  for (const auto& [name, s] : baselines) {
+    print(name, s);
+    EXPECT_GT(ours.iou, s.iou) << name;
+    EXPECT_GT(ours.psnr, s.psnr) << name;
+  }
+  EXPECT_GT(ours.iou, 0.996);  // measured 0.9969; DIS 0.952
+  EXPECT_GT(ours.psnr, 27.0);  // measured 27.54 dB; DIS 15.2 dB
 }
 
 }  // namespace
