@@ -1,6 +1,6 @@
 # Every dependency comes from a Debian 12 package (see scripts/setup.sh and README.md).
 find_package(Threads REQUIRED)
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc video flann ximgproc)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc video flann ximgproc calib3d)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(OpenImageIO CONFIG REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)

@@ -3,4 +3,4 @@ celkit_module(NAME tween
           src/stroke_deformation.cpp src/stroke_tween.cpp src/tween_edits.cpp src/graph_edits.cpp
           src/segmented_tween.cpp
   PUBLIC_DEPS celkit::core opencv_core
-  PRIVATE_DEPS opencv_imgproc nlohmann_json::nlohmann_json)
+  PRIVATE_DEPS opencv_imgproc opencv_calib3d nlohmann_json::nlohmann_json)

@@ -32,7 +32,7 @@ TEST(TweenCli, WritesGraphsSvgPngOnionSheetAndManifest) {
   EXPECT_GT(g.strokes.size(), 300u);
   const cv::Mat png = read_image(dir / "out" / "tween_02.png");
   EXPECT_EQ(png.size(), cv::Size(576, 1008));
-  EXPECT_LT(pipeline::animeinbet_chamfer(png, read_image(kid("lineart/frame_0030.png"))), 2.23);  // measured 2.18
+  EXPECT_LT(pipeline::animeinbet_chamfer(png, read_image(kid("lineart/frame_0030.png"))), 2.03);  // measured 1.99
   const auto manifest = read_json(dir / "out" / "manifest.json");
   bool listed = false;
   for (const auto& o : manifest["outputs"]) listed |= o["path"] == "tween_02.png" && o["t"].get<double>() == 0.5;

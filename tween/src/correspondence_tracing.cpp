@@ -6,6 +6,7 @@
 #include <stack>
 #include <string>
 
+#include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "celkit/core/error.h"
@@ -38,6 +39,7 @@ StrokeMatching::StrokeMatching(const StrokeGraph& a, const StrokeGraph& b, const
   match_a_.assign(a.strokes.size(), -1), match_b_.assign(b.strokes.size(), -1);
   for (const auto& s : a.strokes) shapes_a_.push_back(stroke_shape(stroke_polyline(s)));
   for (const auto& s : b.strokes) shapes_b_.push_back(stroke_shape(stroke_polyline(s)));
+  placed_a_ = shapes_a_;
   allowed_a_.assign(a.strokes.size(), true), allowed_b_.assign(b.strokes.size(), true);
   const auto ia = index_of_strokes(a), ib = index_of_strokes(b);
   for (int id : options.removed_a)
@@ -49,6 +51,7 @@ StrokeMatching::StrokeMatching(const StrokeGraph& a, const StrokeGraph& b, const
     for (std::size_t i = 0; i < a.strokes.size(); ++i) allowed_a_[i] = allowed_a_[i] && inside_lasso(a.strokes[i], lasso);
     for (std::size_t i = 0; i < b.strokes.size(); ++i) allowed_b_[i] = allowed_b_[i] && inside_lasso(b.strokes[i], lasso);
   }
+  if (options.proximity > 0) estimate_global_motion();
   for (const auto& [sa, sb] : options.seeds) {
     if (!ia.count(sa)) throw InputError("tween: seed stroke " + std::to_string(sa) + " is not in key A");
     if (!ib.count(sb)) throw InputError("tween: seed stroke " + std::to_string(sb) + " is not in key B");
@@ -85,10 +88,50 @@ StrokeMatching::StrokeMatching(const StrokeGraph& a, const StrokeGraph& b, const
     if (match_a_[c.a] < 0 && match_b_[c.b] < 0) trace(c.a, c.b);
 }
 
+// Pairs that are each other's most similar stroke by the paper's E, and clearly similar
+// (E < T_E / 4), vote with their samples for the similarity transform from A to B; RANSAC keeps
+// the consistent ones. With fewer than two such pairs the keys are taken as unmoved.
+void StrokeMatching::estimate_global_motion() {
+  const std::size_t na = shapes_a_.size(), nb = shapes_b_.size();
+  std::vector<int> best_b(na, -1), best_a(nb, -1);
+  std::vector<double> e_b(na, 1e300), e_a(nb, 1e300);
+  std::vector<bool> flip(na, false);
+  for (std::size_t i = 0; i < na; ++i) {
+    if (!allowed_a_[i]) continue;
+    for (std::size_t j = 0; j < nb; ++j) {
+      if (!allowed_b_[j]) continue;
+      const double el = (shapes_a_[i].length - shapes_b_[j].length) / (shapes_a_[i].length + shapes_b_[j].length);
+      if (el * el >= options_.threshold / 4) continue;
+      const double forward = stroke_similarity(shapes_a_[i], shapes_b_[j], false);
+      const double backward = stroke_similarity(shapes_a_[i], shapes_b_[j], true);
+      const double e = std::min(forward, backward);
+      if (e < e_b[i]) e_b[i] = e, best_b[i] = static_cast<int>(j), flip[i] = backward < forward;
+      if (e < e_a[j]) e_a[j] = e, best_a[j] = static_cast<int>(i);
+    }
+  }
+  std::vector<cv::Point2f> from, to;
+  int pairs = 0;
+  for (std::size_t i = 0; i < na; ++i) {
+    const int j = best_b[i];
+    if (j < 0 || best_a[j] != static_cast<int>(i) || e_b[i] >= options_.threshold / 4) continue;
+    ++pairs;
+    for (int k = 0; k < kShapeSamples; ++k) {
+      from.emplace_back(shapes_a_[i].samples[k]);
+      to.emplace_back(shapes_b_[j].samples[flip[i] ? kShapeSamples - 1 - k : k]);
+    }
+  }
+  if (pairs < 2) return;
+  const double reach = std::max(3.0, 0.01 * std::hypot(a_.width, a_.height));  // px, an inlier's residual
+  const cv::Mat m = cv::estimateAffinePartial2D(from, to, cv::noArray(), cv::RANSAC, reach);
+  if (m.empty()) return;
+  global_motion_ = cv::Matx23d(m);
+  for (auto& shape : placed_a_)
+    for (auto& p : shape.samples) p = global_motion_ * cv::Vec3d(p.x, p.y, 1);
+}
+
 double StrokeMatching::error(int sa, int sb, bool reversed) const {
-  const StrokeShape &x = shapes_a_[sa], &y = shapes_b_[sb];
-  const double e = stroke_similarity(x, y, reversed);
-  return options_.proximity > 0 ? e + options_.proximity * stroke_displacement(x, y, reversed) : e;
+  const double e = stroke_similarity(shapes_a_[sa], shapes_b_[sb], reversed);
+  return options_.proximity > 0 ? e + options_.proximity * stroke_displacement(placed_a_[sa], shapes_b_[sb], reversed) : e;
 }
 
 bool StrokeMatching::try_match(int sa, int sb, bool reversed) {

@@ -25,7 +25,9 @@ struct StrokeMatch {
 struct MatchingOptions {
   double threshold = kSimilarityThreshold;  // T_E
   // Weight of stroke_displacement added to E. 0 is the paper's E alone, which ignores where the
-  // strokes are: on real scans it matched nearly every stroke to some far-away look-alike.
+  // strokes are: on real scans it matched nearly every stroke to some far-away look-alike. The
+  // displacement is measured after the keys' global motion: the similarity transform (RANSAC)
+  // that carries the mutually most similar, distinctive stroke pairs of A onto B.
   double proximity = 1.0;
   std::vector<std::pair<int, int>> seeds;   // user seeds (stroke ids in A, B), traced first, in order
   std::vector<int> removed_a, removed_b;    // strokes never to be matched (removed matches)
@@ -43,11 +45,13 @@ class StrokeMatching {
   std::optional<StrokeMatch> match_of_a(int stroke_a) const;
   std::optional<StrokeMatch> match_of_b(int stroke_b) const;
   int traversals() const { return traversals_; }  // CTA runs (seeds, given or automatic)
+  const cv::Matx23d& global_motion() const { return global_motion_; }  // A -> B, pixels
 
  private:
   void trace(int seed_a, int seed_b);
   bool try_match(int sa, int sb, bool reversed);
   double error(int sa, int sb, bool reversed) const;
+  void estimate_global_motion();
 
   const StrokeGraph& a_;
   const StrokeGraph& b_;
@@ -55,8 +59,10 @@ class StrokeMatching {
   std::vector<int> match_a_, match_b_;  // by stroke index: index of the match, or -1
   std::vector<bool> allowed_a_, allowed_b_;
   std::vector<StrokeShape> shapes_a_, shapes_b_;
+  std::vector<StrokeShape> placed_a_;  // A's shapes carried by the global motion, for the proximity term
   std::vector<StrokeMatch> matches_;
   int traversals_ = 0;
+  cv::Matx23d global_motion_ = cv::Matx23d(1, 0, 0, 0, 1, 0);
 };
 
 // A stroke's vertices as a polyline, from its `from` end to its `to` end.
