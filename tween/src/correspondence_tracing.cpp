@@ -1,6 +1,7 @@
 #include "celkit/tween/correspondence_tracing.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <map>
 #include <stack>
@@ -41,7 +42,8 @@ StrokeMatching::StrokeMatching(const StrokeGraph& a, const StrokeGraph& b, const
   for (const auto& s : b.strokes) shapes_b_.push_back(stroke_shape(stroke_polyline(s)));
   placed_a_ = shapes_a_;
   allowed_a_.assign(a.strokes.size(), true), allowed_b_.assign(b.strokes.size(), true);
-  const auto ia = index_of_strokes(a), ib = index_of_strokes(b);
+  index_a_ = index_of_strokes(a), index_b_ = index_of_strokes(b);
+  const auto &ia = index_a_, &ib = index_b_;
   for (int id : options.removed_a)
     if (ia.count(id)) allowed_a_[ia.at(id)] = false;
   for (int id : options.removed_b)
@@ -51,6 +53,7 @@ StrokeMatching::StrokeMatching(const StrokeGraph& a, const StrokeGraph& b, const
     for (std::size_t i = 0; i < a.strokes.size(); ++i) allowed_a_[i] = allowed_a_[i] && inside_lasso(a.strokes[i], lasso);
     for (std::size_t i = 0; i < b.strokes.size(); ++i) allowed_b_[i] = allowed_b_[i] && inside_lasso(b.strokes[i], lasso);
   }
+  compute_similarities();
   if (options.proximity > 0) estimate_global_motion();
   for (const auto& [sa, sb] : options.seeds) {
     if (!ia.count(sa)) throw InputError("tween: seed stroke " + std::to_string(sa) + " is not in key A");
@@ -67,13 +70,8 @@ StrokeMatching::StrokeMatching(const StrokeGraph& a, const StrokeGraph& b, const
   std::vector<Candidate> candidates;
   for (std::size_t i = 0; i < a.strokes.size(); ++i) {
     if (!allowed_a_[i]) continue;
-    const double la = shapes_a_[i].length;
     for (std::size_t j = 0; j < b.strokes.size(); ++j) {
       if (!allowed_b_[j]) continue;
-      // E >= (E_L / (La + Lb))^2: skip pairs whose lengths alone rule them out.
-      const double lb = shapes_b_[j].length;
-      const double el = (la - lb) / (la + lb);
-      if (el * el >= options.threshold) continue;
       const double e = std::min(error(static_cast<int>(i), static_cast<int>(j), false),
                                 error(static_cast<int>(i), static_cast<int>(j), true));
       const int mid = kShapeSamples / 2;
@@ -86,6 +84,28 @@ StrokeMatching::StrokeMatching(const StrokeGraph& a, const StrokeGraph& b, const
   });
   for (const Candidate& c : candidates)
     if (match_a_[c.a] < 0 && match_b_[c.b] < 0) trace(c.a, c.b);
+}
+
+// The paper's E of every allowed pair, both ways, once: the global motion, the automatic seeds
+// and the tracing all read it. E >= (E_L / (La + Lb))^2, so pairs whose lengths alone rule
+// them out are left at infinity.
+void StrokeMatching::compute_similarities() {
+  const std::size_t na = shapes_a_.size(), nb = shapes_b_.size();
+  similarity_.assign(2 * na * nb, std::numeric_limits<double>::infinity());
+  for (std::size_t i = 0; i < na; ++i) {
+    if (!allowed_a_[i]) continue;
+    for (std::size_t j = 0; j < nb; ++j) {
+      if (!allowed_b_[j]) continue;
+      const double el = (shapes_a_[i].length - shapes_b_[j].length) / (shapes_a_[i].length + shapes_b_[j].length);
+      if (el * el >= options_.threshold) continue;
+      for (const bool reversed : {false, true})
+        similarity_[2 * (i * nb + j) + reversed] = stroke_similarity(shapes_a_[i], shapes_b_[j], reversed);
+    }
+  }
+}
+
+double StrokeMatching::similarity(int sa, int sb, bool reversed) const {
+  return similarity_[2 * (static_cast<std::size_t>(sa) * shapes_b_.size() + static_cast<std::size_t>(sb)) + reversed];
 }
 
 // Pairs that are each other's most similar stroke by the paper's E, and clearly similar
@@ -102,8 +122,8 @@ void StrokeMatching::estimate_global_motion() {
       if (!allowed_b_[j]) continue;
       const double el = (shapes_a_[i].length - shapes_b_[j].length) / (shapes_a_[i].length + shapes_b_[j].length);
       if (el * el >= options_.threshold / 4) continue;
-      const double forward = stroke_similarity(shapes_a_[i], shapes_b_[j], false);
-      const double backward = stroke_similarity(shapes_a_[i], shapes_b_[j], true);
+      const double forward = similarity(static_cast<int>(i), static_cast<int>(j), false);
+      const double backward = similarity(static_cast<int>(i), static_cast<int>(j), true);
       const double e = std::min(forward, backward);
       if (e < e_b[i]) e_b[i] = e, best_b[i] = static_cast<int>(j), flip[i] = backward < forward;
       if (e < e_a[j]) e_a[j] = e, best_a[j] = static_cast<int>(i);
@@ -130,7 +150,8 @@ void StrokeMatching::estimate_global_motion() {
 }
 
 double StrokeMatching::error(int sa, int sb, bool reversed) const {
-  const double e = stroke_similarity(shapes_a_[sa], shapes_b_[sb], reversed);
+  const double e = similarity(sa, sb, reversed);
+  if (!std::isfinite(e)) return e;
   return options_.proximity > 0 ? e + options_.proximity * stroke_displacement(placed_a_[sa], shapes_b_[sb], reversed) : e;
 }
 
@@ -150,7 +171,7 @@ void StrokeMatching::trace(int seed_a, int seed_b) {
   const bool forward = error(seed_a, seed_b, false) <= error(seed_a, seed_b, true);
   if (!try_match(seed_a, seed_b, !forward)) return;
   ++traversals_;
-  const auto sa_index = index_of_strokes(a_), sb_index = index_of_strokes(b_);
+  const auto &sa_index = index_a_, &sb_index = index_b_;
   struct Visit {
     int node_a, node_b, via_a, via_b;  // node ids, stroke indices
   };
@@ -183,15 +204,15 @@ void StrokeMatching::trace(int seed_a, int seed_b) {
 }
 
 std::optional<StrokeMatch> StrokeMatching::match_of_a(int stroke_a) const {
-  for (const auto& m : matches_)
-    if (m.a == stroke_a) return m;
-  return std::nullopt;
+  const auto it = index_a_.find(stroke_a);
+  if (it == index_a_.end() || match_a_[it->second] < 0) return std::nullopt;
+  return matches_[static_cast<std::size_t>(match_a_[it->second])];
 }
 
 std::optional<StrokeMatch> StrokeMatching::match_of_b(int stroke_b) const {
-  for (const auto& m : matches_)
-    if (m.b == stroke_b) return m;
-  return std::nullopt;
+  const auto it = index_b_.find(stroke_b);
+  if (it == index_b_.end() || match_b_[it->second] < 0) return std::nullopt;
+  return matches_[static_cast<std::size_t>(match_b_[it->second])];
 }
 
 }  // namespace celkit::tween

@@ -5,6 +5,7 @@
 // where the connectivity differs (nodes of different degree) or the strokes are dissimilar
 // (E >= T_E). Automatic seeding takes the most similar pair among the strokes not yet matched,
 // traces from it, and repeats until no pair with E < T_E is left.
+#include <map>
 #include <optional>
 #include <vector>
 
@@ -50,7 +51,9 @@ class StrokeMatching {
  private:
   void trace(int seed_a, int seed_b);
   bool try_match(int sa, int sb, bool reversed);
-  double error(int sa, int sb, bool reversed) const;
+  void compute_similarities();
+  double similarity(int sa, int sb, bool reversed) const;  // the paper's E, by stroke index
+  double error(int sa, int sb, bool reversed) const;       // E plus the proximity term
   void estimate_global_motion();
 
   const StrokeGraph& a_;
@@ -59,7 +62,9 @@ class StrokeMatching {
   std::vector<int> match_a_, match_b_;  // by stroke index: index of the match, or -1
   std::vector<bool> allowed_a_, allowed_b_;
   std::vector<StrokeShape> shapes_a_, shapes_b_;
-  std::vector<StrokeShape> placed_a_;  // A's shapes carried by the global motion, for the proximity term
+  std::vector<StrokeShape> placed_a_;
+  std::map<int, std::size_t> index_a_, index_b_;  // stroke id -> index
+  std::vector<double> similarity_;                // 2 (i nb + j) + reversed  // A's shapes carried by the global motion, for the proximity term
   std::vector<StrokeMatch> matches_;
   int traversals_ = 0;
   cv::Matx23d global_motion_ = cv::Matx23d(1, 0, 0, 0, 1, 0);
