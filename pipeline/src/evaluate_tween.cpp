@@ -62,8 +62,8 @@ TweenComparison compare_tween(const std::filesystem::path& key_a, const std::fil
                      std::to_string(kb.width) + "x" + std::to_string(kb.height));
   }
   const tween::TweenEdits edits = edits_path.empty() ? tween::TweenEdits{} : tween::read_tween_edits(edits_path);
-  const StrokeGraph breakdown = edits.breakdown_key.empty() ? StrokeGraph{} : read_tween_key(edits.breakdown_key);
-  const StrokeGraph* bd = edits.breakdown_key.empty() ? nullptr : &breakdown;
+  const std::optional<StrokeGraph> breakdown = read_breakdown_key(edits, ka);
+  const StrokeGraph* bd = breakdown ? &*breakdown : nullptr;
   tween::TweenOptions linear;
   linear.linear = true;
   const tween::SegmentedTween ours(ka, kb, {}, edits, bd), straight(ka, kb, linear, edits, bd);

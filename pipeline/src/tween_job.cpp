@@ -50,19 +50,14 @@ TweenJobSummary run_tween_job(const TweenJobOptions& o) {
   const std::string timing = !o.timing.empty() ? o.timing : !edits.timing.empty() ? edits.timing : "even:3";
   summary.ts = parse_timing(timing);
   const StrokeGraph a = read_tween_key(o.key_a), b = read_tween_key(o.key_b);
-  const StrokeGraph breakdown = edits.breakdown_key.empty() ? StrokeGraph{} : read_tween_key(edits.breakdown_key);
   if (a.width != b.width || a.height != b.height) {
     throw InputError(o.key_b.string() + ": " + std::to_string(b.width) + "x" + std::to_string(b.height) + ", but " +
                      o.key_a.string() + " is " + std::to_string(a.width) + "x" + std::to_string(a.height) +
                      " (the keys must have one size)");
   }
+  const std::optional<StrokeGraph> breakdown = read_breakdown_key(edits, a);
   auto start = std::chrono::steady_clock::now();
-  if (!edits.breakdown_key.empty() && (breakdown.width != a.width || breakdown.height != a.height)) {
-    throw InputError(edits.breakdown_key.string() + ": the breakdown key is " + std::to_string(breakdown.width) + "x" +
-                     std::to_string(breakdown.height) + ", the keys " + std::to_string(a.width) + "x" +
-                     std::to_string(a.height));
-  }
-  const tween::SegmentedTween tween(a, b, o.tween, edits, edits.breakdown_key.empty() ? nullptr : &breakdown);
+  const tween::SegmentedTween tween(a, b, o.tween, edits, breakdown ? &*breakdown : nullptr);
   summary.match_seconds = seconds_since(start);
   summary.strokes_a = a.strokes.size(), summary.strokes_b = b.strokes.size();
   summary.matched = tween.direct().matching().matches().size();

@@ -55,6 +55,17 @@ StrokeGraph read_tween_key(const std::filesystem::path& path) {
   return g;
 }
 
+std::optional<StrokeGraph> read_breakdown_key(const tween::TweenEdits& edits, const StrokeGraph& key) {
+  if (edits.breakdown_key.empty()) return std::nullopt;
+  StrokeGraph g = read_tween_key(edits.breakdown_key);
+  if (g.width != key.width || g.height != key.height) {
+    throw InputError(edits.breakdown_key.string() + ": the breakdown key is " + std::to_string(g.width) + "x" +
+                     std::to_string(g.height) + ", the keys " + std::to_string(key.width) + "x" +
+                     std::to_string(key.height));
+  }
+  return g;
+}
+
 cv::Mat render_line_art(const StrokeGraph& graph) {
   return 255 - render_strokes(graph, {graph.width, graph.height});
 }

@@ -3,10 +3,12 @@
 // (celkit vectorize's output), an SVG of centrelines (each path a stroke, ends within 1.5 px one
 // node), or a raster scan of line art (vectorized on the way, BetweenIT Sec. 3.1).
 #include <filesystem>
+#include <optional>
 
 #include <opencv2/core/mat.hpp>
 
 #include "celkit/core/stroke_graph.h"
+#include "celkit/tween/tween_edits.h"
 
 namespace celkit::pipeline {
 
@@ -14,6 +16,10 @@ inline constexpr double kSvgStrokeThickness = 2.0;  // px: SVG centrelines carry
 
 // By extension: .json, .svg, anything else an image. Throws InputError naming the file.
 StrokeGraph read_tween_key(const std::filesystem::path& path);
+
+// The edits' breakdown key, if they name one (read like the keys), else nullopt. Throws
+// InputError naming the file if it is not of the keys' size.
+std::optional<StrokeGraph> read_breakdown_key(const tween::TweenEdits& edits, const StrokeGraph& key);
 
 // SVG centrelines as a stroke graph of the viewBox's size (rounded).
 StrokeGraph stroke_graph_from_svg(const std::filesystem::path& path, double thickness = kSvgStrokeThickness);
