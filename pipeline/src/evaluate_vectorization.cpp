@@ -10,6 +10,7 @@
 #include "celkit/core/chamfer.h"
 #include "celkit/core/error.h"
 #include "celkit/core/nearest_points.h"
+#include "celkit/core/segment_crossing.h"
 #include "celkit/core/mask_metrics.h"
 #include "celkit/core/svg_polylines.h"
 
@@ -21,12 +22,8 @@ constexpr double kTouch = 2.0;         // px: an end this close to another line 
 constexpr double kSample = 0.5;        // px between curve samples
 
 std::optional<cv::Point2d> cross(cv::Point2d p, cv::Point2d p2, cv::Point2d q, cv::Point2d q2) {
-  const cv::Point2d r = p2 - p, s = q2 - q;
-  const double d = r.x * s.y - r.y * s.x;
-  if (std::abs(d) < 1e-12) return std::nullopt;
-  const double t = ((q - p).x * s.y - (q - p).y * s.x) / d, u = ((q - p).x * r.y - (q - p).y * r.x) / d;
-  if (t < 0 || t > 1 || u < 0 || u > 1) return std::nullopt;
-  return p + t * r;
+  if (const auto c = segment_crossing(p, p2, q, q2)) return p + c->along_first * (p2 - p);
+  return std::nullopt;
 }
 
 // Points closer than `radius` become one (their mean).

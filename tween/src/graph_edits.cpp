@@ -8,6 +8,7 @@
 #include <opencv2/core.hpp>
 
 #include "celkit/core/error.h"
+#include "celkit/core/segment_crossing.h"
 
 namespace celkit::tween {
 namespace {
@@ -24,14 +25,11 @@ int next_stroke_id(const StrokeGraph& g) {
   return id;
 }
 
-// Where segments p-p2 and q-q2 cross: the fraction along p-p2, if they do.
+// Where p-p2 crosses q-q2 inside p-p2 (not at its ends): the fraction along p-p2.
 std::optional<double> crossing(cv::Point2d p, cv::Point2d p2, cv::Point2d q, cv::Point2d q2) {
-  const cv::Point2d r = p2 - p, s = q2 - q;
-  const double d = r.x * s.y - r.y * s.x;
-  if (std::abs(d) < 1e-12) return std::nullopt;
-  const double t = ((q - p).x * s.y - (q - p).y * s.x) / d, u = ((q - p).x * r.y - (q - p).y * r.x) / d;
-  if (t <= 1e-9 || t >= 1 - 1e-9 || u < 0 || u > 1) return std::nullopt;
-  return t;
+  const auto c = segment_crossing(p, p2, q, q2);
+  if (!c || c->along_first <= 1e-9 || c->along_first >= 1 - 1e-9) return std::nullopt;
+  return c->along_first;
 }
 
 }  // namespace
