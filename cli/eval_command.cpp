@@ -18,7 +18,6 @@
 #include <celkit/core/error.h>
 #include <celkit/core/rgba.h>
 #include <celkit/pipeline/evaluate_inbetween.h>
-#include <celkit/pipeline/inbetween_baselines.h>
 #include <celkit/pipeline/raster_inbetween.h>
 #include <celkit/pipeline/evaluate_tween.h>
 #include <celkit/contour/polygon_raster.h>
@@ -123,12 +122,9 @@ void run_inbetween_eval(const InbetweenEvalArguments& a) {
   const pipeline::RasterInbetween celkit(key_a, key_b, contour::read_layer_partition(a.layers_a, a.names),
                                          contour::read_layer_partition(a.layers_b, a.names), {}, edits);
   const cv::Mat truth = premultiply(straight_rgba(truth_image));
-  const std::pair<const char*, pipeline::InbetweenScores> rows[] = {
-      {"celkit", pipeline::score_inbetween(premultiply(straight_rgba(celkit.at(a.t).rgba)), truth)},
-      {"nearest key", pipeline::score_inbetween(pipeline::nearest_key(key_a, key_b, a.t), truth)},
-      {"cross-dissolve", pipeline::score_inbetween(pipeline::cross_dissolve(key_a, key_b, a.t), truth)},
-      {"SDF blend + dissolve", pipeline::score_inbetween(pipeline::sdf_blend_dissolve(key_a, key_b, a.t), truth)},
-      {"DIS flow midpoint", pipeline::score_inbetween(pipeline::flow_midpoint(key_a, key_b, a.t), truth)}};
+  std::vector<pipeline::MethodScores> rows{
+      {"celkit", pipeline::score_inbetween(premultiply(straight_rgba(celkit.at(a.t).rgba)), truth)}};
+  for (auto& baseline : pipeline::score_baselines(key_a, key_b, truth, a.t)) rows.push_back(std::move(baseline));
   if (a.json) {
     nlohmann::json doc = {{"key_a", a.key_a}, {"key_b", a.key_b}, {"truth", a.truth}, {"t", a.t}};
     for (const auto& [method, s] : rows) {
@@ -142,7 +138,7 @@ void run_inbetween_eval(const InbetweenEvalArguments& a) {
               a.truth.c_str(), a.t, a.key_a.c_str(), a.key_b.c_str());
   std::printf("%-22s %8s %9s %8s %10s\n", "method", "IoU", "PSNR dB", "SSIM", "edge CD px");
   for (const auto& [method, s] : rows)
-    std::printf("%-22s %8.4f %9.2f %8.4f %10.3f\n", method, s.iou, s.psnr, s.ssim, s.edge_chamfer);
+    std::printf("%-22s %8.4f %9.2f %8.4f %10.3f\n", method.c_str(), s.iou, s.psnr, s.ssim, s.edge_chamfer);
 }
 
 struct TweenEvalArguments {

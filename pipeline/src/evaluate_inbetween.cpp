@@ -7,6 +7,8 @@
 
 #include "celkit/core/error.h"
 #include "celkit/core/mask_metrics.h"
+#include "celkit/pipeline/inbetween_baselines.h"
+#include "celkit/register/elastic_registration.h"
 
 namespace celkit::pipeline {
 namespace {
@@ -17,12 +19,6 @@ cv::Mat over_white(const cv::Mat& premultiplied) {
   cv::Mat rgb;
   cv::merge(std::vector<cv::Mat>{c[0] + 1 - c[3], c[1] + 1 - c[3], c[2] + 1 - c[3]}, rgb);
   return rgb;
-}
-
-cv::Mat luma(const cv::Mat& rgb) {
-  cv::Mat out;
-  cv::transform(rgb, out, cv::Matx13f(0.2126f, 0.7152f, 0.0722f));
-  return out;
 }
 
 // The SSIM map of Wang et al. 2004 (K1 = 0.01, K2 = 0.03, dynamic range 1).
@@ -72,11 +68,18 @@ InbetweenScores score_inbetween(const cv::Mat& predicted, const cv::Mat& truth) 
   const cv::Scalar sum = cv::sum(d2.setTo(cv::Scalar::all(0), ~region));
   const double mse = n ? (sum[0] + sum[1] + sum[2]) / (3.0 * n) : 0.0;
   s.psnr = mse > 0 ? 10 * std::log10(1 / mse) : 99.0;
-  const cv::Mat lp = luma(p), lq = luma(q);
+  const cv::Mat lp = registration::luminance_over_white(predicted), lq = registration::luminance_over_white(truth);
   s.ssim = n ? cv::mean(ssim_map(lp, lq), region)[0] : 1.0;
   const cv::Mat ep = edges(lp), eq = edges(lq);
   s.edge_chamfer = 0.5 * (mean_distance(ep, eq) + mean_distance(eq, ep));
   return s;
+}
+
+std::vector<MethodScores> score_baselines(const cv::Mat& a, const cv::Mat& b, const cv::Mat& truth, double t) {
+  return {{"nearest key", score_inbetween(nearest_key(a, b, t), truth)},
+          {"cross-dissolve", score_inbetween(cross_dissolve(a, b, t), truth)},
+          {"SDF blend + dissolve", score_inbetween(sdf_blend_dissolve(a, b, t), truth)},
+          {"DIS flow midpoint", score_inbetween(flow_midpoint(a, b, t), truth)}};
 }
 
 }  // namespace celkit::pipeline

@@ -2,6 +2,8 @@
 // in the same run: the kid keys 0 and 60 with their layer partitions (frame 30 held out), and a
 // real character turned by a known rigid motion.
 #include <cstdio>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>
@@ -10,7 +12,6 @@
 #include "celkit/core/image_io.h"
 #include "celkit/core/rgba.h"
 #include "celkit/pipeline/evaluate_inbetween.h"
-#include "celkit/pipeline/inbetween_baselines.h"
 #include "celkit/pipeline/raster_inbetween.h"
 #include "support/test_support.h"
 
@@ -31,6 +32,13 @@ void print(const char* method, const InbetweenScores& s) {
   std::printf("%-22s IoU %.4f  PSNR %.2f dB  SSIM %.4f  edge CD %.3f px\n", method, s.iou, s.psnr, s.ssim, s.edge_chamfer);
 }
 
+// The baselines a user already has, scored against the truth, and printed.
+std::vector<MethodScores> baselines(const cv::Mat& a, const cv::Mat& b, const cv::Mat& truth) {
+  auto out = score_baselines(a, b, truth, 0.5);
+  for (const auto& [name, s] : out) print(name.c_str(), s);
+  return out;
+}
+
 TEST(KidInbetween, IdenticalKeysGiveTheKeyBack) {
   const cv::Mat key = read_image(kid("rgba", 30));
   const auto layers = kid_layers(30);
@@ -48,20 +56,16 @@ TEST(KidInbetween, BeatsTheShapeAndDissolveBaselinesOnTheHeldOutMiddleFrame) {
   const RasterFrame frame = RasterInbetween(a, b, kid_layers(0), kid_layers(60)).at(0.5);
   const InbetweenScores ours = score_inbetween(premultiply(straight_rgba(frame.rgba)), truth);
   print("celkit", ours);
-  const std::pair<const char*, InbetweenScores> baselines[] = {
-      {"nearest key", score_inbetween(nearest_key(a, b, 0.5), truth)},
-      {"cross-dissolve", score_inbetween(cross_dissolve(a, b, 0.5), truth)},
-      {"SDF blend + dissolve", score_inbetween(sdf_blend_dissolve(a, b, 0.5), truth)}};
-  for (const auto& [name, s] : baselines) {
-    print(name, s);
+  for (const auto& [name, s] : baselines(a, b, truth)) {
+    if (name == "DIS flow midpoint") continue;  // ahead here: see below
     EXPECT_GT(ours.iou, s.iou) << name;
     EXPECT_GT(ours.psnr, s.psnr) << name;
     EXPECT_GT(ours.ssim, s.ssim) << name;
     EXPECT_LT(ours.edge_chamfer, s.edge_chamfer) << name;
   }
   // What celkit reaches, less a tolerance for floating-point drift (measured 0.9934, 21.36 dB,
-  // 0.885, 0.41 px). DIS optical-flow midpoint warping does better on PSNR and SSIM (22.6 dB,
-  // 0.918; printed by `celkit eval inbetween`): see the closing note of issue 4.
+  // 0.885, 0.41 px). DIS optical-flow midpoint warping does better on every figure here (22.6 dB,
+  // 0.918, printed above; IoU by 0.0003): see the closing note of issue 4.
   EXPECT_GT(ours.iou, 0.993);
   EXPECT_GT(ours.psnr, 21.0);
   EXPECT_GT(ours.ssim, 0.875);
@@ -94,13 +98,7 @@ TEST(RigidInbetween, ALargerTurnOfARealCharacterBeatsEveryBaseline) {
   const RasterFrame frame = RasterInbetween(a, b, layers(a), layers(b)).at(0.5);
   const InbetweenScores ours = score_inbetween(premultiply(straight_rgba(frame.rgba)), truth);
   print("celkit", ours);
-  const std::pair<const char*, InbetweenScores> baselines[] = {
-      {"nearest key", score_inbetween(nearest_key(a, b, 0.5), truth)},
-      {"cross-dissolve", score_inbetween(cross_dissolve(a, b, 0.5), truth)},
-      {"SDF blend + dissolve", score_inbetween(sdf_blend_dissolve(a, b, 0.5), truth)},
-      {"DIS flow midpoint", score_inbetween(flow_midpoint(a, b, 0.5), truth)}};
-  for (const auto& [name, s] : baselines) {
-    print(name, s);
+  for (const auto& [name, s] : baselines(a, b, truth)) {
     EXPECT_GT(ours.iou, s.iou) << name;
     EXPECT_GT(ours.psnr, s.psnr) << name;
   }
