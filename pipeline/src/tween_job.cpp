@@ -92,6 +92,10 @@ TweenJobSummary run_tween_job(const TweenJobOptions& o) {
               {"timing", timing}, {"t", summary.ts},
               {"strokes_a", summary.strokes_a}, {"strokes_b", summary.strokes_b}, {"matched", summary.matched},
               {"traversals", summary.traversals},
+              {"global_motion", [&] {
+                 const cv::Matx23d& g = tween.direct().matching().global_motion();
+                 return nlohmann::json{{g(0, 0), g(0, 1), g(0, 2)}, {g(1, 0), g(1, 1), g(1, 2)}};
+               }()},
               {"mean_similarity_error", summary.matched ? error / summary.matched : 0.0},
               {"unmatched", "held from the nearer key (key A's before t = 1/2, key B's from t = 1/2)"},
               {"match_seconds", summary.match_seconds}, {"tween_seconds", summary.tween_seconds},

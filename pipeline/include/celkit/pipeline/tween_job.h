@@ -31,7 +31,8 @@ struct TweenJobSummary {
 //   key_a.json, key_b.json        the keys as stroke graphs (vectorized if they were scans)
 //   onion.png                     keys (blue, red) and inbetweens (grey) over one another, with
 //                                 the vertex trajectories in green (BetweenIT Fig. 7, right)
-//   manifest.json                 inputs, timing, matching figures, outputs (path, kind, t)
+//   manifest.json                 inputs, timing, matching figures (with the keys' global motion,
+//                                 A -> B as a 2x3 matrix), outputs (path, kind, t)
 // Throws InputError for bad input (naming the file).
 TweenJobSummary run_tween_job(const TweenJobOptions& options);
 
