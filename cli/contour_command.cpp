@@ -7,22 +7,25 @@
 #include <celkit/pipeline/contour_job.h>
 
 #include "commands.h"
-#include "layer_inputs.h"
+#include "options.h"
 #include "progress_bar.h"
 
 namespace celkit::cli {
 namespace {
 
-void run_contour(const LayerInputs& a) {
-  pipeline::ContourJobOptions options;
-  a.fill(options);
-  options.contour = a.contour_options();
-  options.progress = terminal_progress("layers fitted");
-  const pipeline::ContourJobSummary s = pipeline::run_contour_job(options);
+struct ContourArguments {
+  pipeline::ContourJobOptions job;
+  ContourChoices contour;
+};
+
+void run_contour(ContourArguments& a) {
+  a.job.contour = a.contour.contour_options();
+  a.job.progress = terminal_progress("layers fitted");
+  const pipeline::ContourJobSummary s = pipeline::run_contour_job(a.job);
   std::printf("%zu layers fitted in %.3f s; %zu inbetweens sliced in %.3f s\n", s.layers, s.fit_seconds, s.ts.size(),
               s.slice_seconds);
-  std::printf("outputs in %s (labels_NN.png, contours_NN.json/.svg, manifest.json); look at %s\n", a.output.c_str(),
-              s.overlay.c_str());
+  std::printf("outputs in %s (labels_NN.png, contours_NN.json/.svg, manifest.json); look at %s\n",
+              a.job.output.c_str(), s.overlay.c_str());
 }
 
 }  // namespace
@@ -33,8 +36,10 @@ void add_contour_command(CLI::App& app) {
       "Inbetween the silhouettes of a character's layers between two keys (RBF implicit surface, marching cubes, "
       "slicing; de Juan & Bodenheimer Sec. 4.1-4.2): per t a label image, contour polylines (JSON, SVG) and an "
       "overlay sheet");
-  auto args = std::make_shared<LayerInputs>();
-  add_layer_inputs(cmd, *args);
+  auto args = std::make_shared<ContourArguments>();
+  add_layer_inputs(cmd, args->job.keys, args->contour);
+  add_timing(cmd, args->job.timing, args->job.timing);
+  add_output_folder(cmd, args->job.output);
   cmd->callback([args] { run_contour(*args); });
 }
 

@@ -8,31 +8,29 @@
 #include <celkit/pipeline/inbetween_job.h>
 
 #include "commands.h"
-#include "layer_inputs.h"
+#include "options.h"
 #include "progress_bar.h"
 
 namespace celkit::cli {
 namespace {
 
-struct InbetweenArguments : LayerInputs {
+struct InbetweenArguments {
+  pipeline::InbetweenJobOptions job;
+  ContourChoices contour;
   std::string texture = "closer";
-  registration::ElasticOptions elastic;
 };
 
-void run_inbetween(const InbetweenArguments& a) {
-  pipeline::InbetweenJobOptions options;
-  a.fill(options);
-  options.inbetween.contour = a.contour_options();
-  options.inbetween.elastic = a.elastic;
+void run_inbetween(InbetweenArguments& a) {
+  a.job.inbetween.contour = a.contour.contour_options();
   const std::map<std::string, registration::TextureDirection> directions{
       {"closer", registration::TextureDirection::Closer}, {"a-to-b", registration::TextureDirection::AToB},
       {"b-to-a", registration::TextureDirection::BToA}, {"blend", registration::TextureDirection::Blend}};
-  options.inbetween.direction = directions.at(a.texture);
-  options.progress = terminal_progress("layers fitted and registered");
-  const pipeline::InbetweenJobSummary s = pipeline::run_inbetween_job(options);
+  a.job.inbetween.direction = directions.at(a.texture);
+  a.job.progress = terminal_progress("layers fitted and registered");
+  const pipeline::InbetweenJobSummary s = pipeline::run_inbetween_job(a.job);
   std::printf("%zu layers fitted and registered both ways in %.3f s; %zu inbetweens in %.3f s\n", s.layers,
               s.fit_seconds, s.ts.size(), s.render_seconds);
-  std::printf("outputs in %s (inbetween_NN.png, manifest.json); look at %s\n", a.output.c_str(), s.preview.c_str());
+  std::printf("outputs in %s (inbetween_NN.png, manifest.json); look at %s\n", a.job.output.c_str(), s.preview.c_str());
 }
 
 }  // namespace
@@ -44,16 +42,19 @@ void add_inbetween_command(CLI::App& app) {
       "and the texture of the elastic registration (Navier-Lame) of the keys, composited in paint order; per t an "
       "RGBA image, and a preview strip with an onion skin");
   auto args = std::make_shared<InbetweenArguments>();
-  add_layer_inputs(cmd, *args);
+  add_layer_inputs(cmd, args->job.keys, args->contour);
+  add_timing(cmd, args->job.timing, args->job.timing);
+  add_output_folder(cmd, args->job.output);
   cmd->add_option("--texture", args->texture,
                   "Which registration fills each contour: closer (by Hausdorff distance, the paper's rule), a-to-b "
                   "(ER1), b-to-a (ER2) or blend (both, cross-dissolved)")
       ->check(CLI::IsMember({"closer", "a-to-b", "b-to-a", "blend"}))
       ->capture_default_str();
-  cmd->add_option("--mu", args->elastic.mu, "Lame's mu of the elastic registration")
+  registration::ElasticOptions& elastic = args->job.inbetween.elastic;
+  cmd->add_option("--mu", elastic.mu, "Lame's mu of the elastic registration")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  cmd->add_option("--lambda", args->elastic.lambda, "Lame's lambda of the elastic registration")
+  cmd->add_option("--lambda", elastic.lambda, "Lame's lambda of the elastic registration")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   cmd->callback([args] { run_inbetween(*args); });

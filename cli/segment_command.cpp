@@ -1,5 +1,4 @@
 // celkit segment train --frame F --labels L [--frame F --labels L ...] [--features rgb|rgb+flow] -o MODEL.json
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -7,7 +6,7 @@
 #include <CLI/CLI.hpp>
 
 #include <celkit/core/error.h>
-#include <celkit/segment/train_model.h>
+#include <celkit/pipeline/train_job.h>
 
 #include "commands.h"
 
@@ -24,23 +23,21 @@ struct TrainArguments {
 };
 
 void run_train(const TrainArguments& a) {
-  std::vector<segment::TrainingFrame> training;
+  pipeline::TrainJobOptions job;
   if (!a.frames.empty() && a.frames.size() != a.labels.size())
     throw InputError("give one --labels per --frame (" + std::to_string(a.frames.size()) + " frames, " +
                      std::to_string(a.labels.size()) + " label files)");
   for (std::size_t i = 0; i < a.labels.size(); ++i)
-    training.push_back({a.frames.empty() ? std::filesystem::path() : std::filesystem::path(a.frames[i]), a.labels[i]});
-  segment::TrainOptions options;
-  options.features = segment::parse_feature_set(a.features);
-  options.flow_scale = a.flow_scale;
-  options.grid.folds = a.folds;
-  options.grid.max_samples_per_class = a.max_samples;
-  const auto start = std::chrono::steady_clock::now();
-  const segment::SegmentationModel model = segment::train_model(training, options);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  segment::save_model(a.output, model);
+    job.frames.push_back({a.frames.empty() ? std::filesystem::path() : std::filesystem::path(a.frames[i]), a.labels[i]});
+  job.train.features = segment::parse_feature_set(a.features);
+  job.train.flow_scale = a.flow_scale;
+  job.train.grid.folds = a.folds;
+  job.train.grid.max_samples_per_class = a.max_samples;
+  job.output = a.output;
+  const pipeline::TrainJobSummary s = pipeline::run_train_job(job);
+  const segment::SegmentationModel& model = s.model;
   std::printf("trained %s model on %d character + %d background samples from %zu frame(s) in %.2f s\n",
-              a.features.c_str(), model.svm.character_samples, model.svm.background_samples, training.size(), seconds);
+              a.features.c_str(), model.svm.character_samples, model.svm.background_samples, job.frames.size(), s.seconds);
   std::printf("C = 2^%g, gamma = 2^%g, %d-fold CV accuracy %.4f, %d support vectors -> %s\n", std::log2(model.svm.c),
               std::log2(model.svm.gamma), model.svm.folds, model.svm.cv_accuracy, model.svm.support_vectors,
               a.output.c_str());

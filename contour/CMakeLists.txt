@@ -1,8 +1,16 @@
 # OpenVDB and CGAL stay inside this module's sources (DESIGN.md, module boundaries).
 celkit_module(NAME contour
-  SOURCES src/boundary_trace.cpp src/layer_alignment.cpp src/rbf_interpolant.cpp src/implicit_mesh.cpp
-          src/polygon_raster.cpp src/layer_inbetween.cpp src/layer_partition.cpp src/signed_distance.cpp
-          src/character_inbetween.cpp src/layer_edits.cpp
+  SOURCES
+    src/boundary_trace.cpp
+    src/character_inbetween.cpp
+    src/implicit_mesh.cpp
+    src/layer_alignment.cpp
+    src/layer_edits.cpp
+    src/layer_inbetween.cpp
+    src/layer_partition.cpp
+    src/polygon_raster.cpp
+    src/rbf_interpolant.cpp
+    src/signed_distance.cpp
   PUBLIC_DEPS celkit::core opencv_core
   PRIVATE_DEPS nlohmann_json::nlohmann_json opencv_imgproc Eigen3::Eigen TBB::tbb OpenVDB::openvdb)
 

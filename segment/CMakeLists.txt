@@ -1,6 +1,15 @@
 celkit_module(NAME segment
-  SOURCES src/labels.cpp src/features.cpp src/lucas_kanade.cpp src/svm_training.cpp src/svm_classifier.cpp
-          src/libsvm_text.cpp src/decision_table.cpp src/morphology.cpp src/segmentation_model.cpp
-          src/segmenter.cpp src/train_model.cpp
+  SOURCES
+    src/decision_table.cpp
+    src/features.cpp
+    src/labels.cpp
+    src/libsvm_text.cpp
+    src/lucas_kanade.cpp
+    src/morphology.cpp
+    src/segmentation_model.cpp
+    src/segmenter.cpp
+    src/svm_classifier.cpp
+    src/svm_training.cpp
+    src/train_model.cpp
   PUBLIC_DEPS celkit::core opencv_core
   PRIVATE_DEPS opencv_imgproc celkit_libsvm nlohmann_json::nlohmann_json Threads::Threads)

@@ -1,6 +1,12 @@
 celkit_module(NAME tween
-  SOURCES src/polyline.cpp src/stroke_similarity.cpp src/correspondence_tracing.cpp src/spiral_motion.cpp
-          src/stroke_deformation.cpp src/stroke_tween.cpp src/tween_edits.cpp src/graph_edits.cpp
-          src/segmented_tween.cpp
+  SOURCES
+    src/correspondence_tracing.cpp
+    src/graph_edits.cpp
+    src/segmented_tween.cpp
+    src/spiral_motion.cpp
+    src/stroke_deformation.cpp
+    src/stroke_similarity.cpp
+    src/stroke_tween.cpp
+    src/tween_edits.cpp
   PUBLIC_DEPS celkit::core opencv_core
   PRIVATE_DEPS opencv_imgproc opencv_calib3d nlohmann_json::nlohmann_json)

@@ -1,4 +1,4 @@
-#include "celkit/contour/boundary_trace.h"
+#include <celkit/contour/boundary_trace.h>
 
 #include <cmath>
 #include <unordered_set>

@@ -1,4 +1,4 @@
-#include "celkit/contour/character_inbetween.h"
+#include <celkit/contour/character_inbetween.h>
 
 #include <algorithm>
 #include <atomic>
@@ -6,7 +6,7 @@
 #include <opencv2/core.hpp>
 #include <tbb/parallel_for.h>
 
-#include "celkit/core/error.h"
+#include <celkit/core/error.h>
 
 namespace celkit::contour {
 

@@ -1,4 +1,4 @@
-#include "celkit/contour/implicit_mesh.h"
+#include <celkit/contour/implicit_mesh.h>
 
 #include <algorithm>
 
@@ -6,7 +6,7 @@
 #include <openvdb/openvdb.h>
 #include <openvdb/tools/VolumeToMesh.h>
 
-#include "celkit/core/error.h"
+#include <celkit/core/error.h>
 
 namespace celkit::contour {
 namespace {

@@ -1,13 +1,13 @@
-#include "celkit/contour/layer_alignment.h"
+#include <celkit/contour/layer_alignment.h>
 
 #include <algorithm>
 #include <cmath>
 
 #include <opencv2/imgproc.hpp>
 
-#include "celkit/core/error.h"
-#include "celkit/core/mask_metrics.h"
-#include "celkit/core/nearest_points.h"
+#include <celkit/core/error.h>
+#include <celkit/core/mask_metrics.h>
+#include <celkit/core/nearest_points.h>
 
 namespace celkit::contour {
 namespace {

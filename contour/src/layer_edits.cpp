@@ -1,12 +1,12 @@
-#include "celkit/contour/layer_edits.h"
+#include <celkit/contour/layer_edits.h>
 
 #include <charconv>
 #include <cmath>
 
 #include <nlohmann/json.hpp>
 
-#include "celkit/core/error.h"
-#include "celkit/core/json_io.h"
+#include <celkit/core/error.h>
+#include <celkit/core/json_io.h>
 
 namespace celkit::contour {
 namespace {

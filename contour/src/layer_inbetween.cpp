@@ -1,4 +1,4 @@
-#include "celkit/contour/layer_inbetween.h"
+#include <celkit/contour/layer_inbetween.h>
 
 #include <algorithm>
 #include <cmath>
@@ -6,9 +6,9 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "celkit/contour/boundary_trace.h"
-#include "celkit/contour/polygon_raster.h"
-#include "celkit/core/error.h"
+#include <celkit/contour/boundary_trace.h>
+#include <celkit/contour/polygon_raster.h>
+#include <celkit/core/error.h>
 
 namespace celkit::contour {
 namespace {

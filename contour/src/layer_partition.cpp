@@ -1,4 +1,4 @@
-#include "celkit/contour/layer_partition.h"
+#include <celkit/contour/layer_partition.h>
 
 #include <algorithm>
 #include <charconv>
@@ -6,9 +6,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "celkit/core/error.h"
-#include "celkit/core/image_io.h"
-#include "celkit/core/json_io.h"
+#include <celkit/core/error.h>
+#include <celkit/core/image_io.h>
+#include <celkit/core/json_io.h>
 
 namespace celkit::contour {
 namespace {

@@ -1,4 +1,4 @@
-#include "celkit/contour/mesh_slicer.h"
+#include <celkit/contour/mesh_slicer.h>
 
 #include <array>
 
@@ -7,7 +7,7 @@
 #include <CGAL/Polygon_mesh_slicer.h>
 #include <CGAL/Surface_mesh.h>
 
-#include "celkit/core/error.h"
+#include <celkit/core/error.h>
 
 namespace celkit::contour {
 namespace {

@@ -1,4 +1,4 @@
-#include "celkit/contour/polygon_raster.h"
+#include <celkit/contour/polygon_raster.h>
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "celkit/contour/rbf_interpolant.h"
+#include <celkit/contour/rbf_interpolant.h>
 
 #include <algorithm>
 #include <cmath>
@@ -9,7 +9,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
-#include "celkit/core/error.h"
+#include <celkit/core/error.h>
 
 namespace celkit::contour {
 namespace {

@@ -1,8 +1,8 @@
-#include "celkit/contour/signed_distance.h"
+#include <celkit/contour/signed_distance.h>
 
 #include <opencv2/imgproc.hpp>
 
-#include "celkit/core/error.h"
+#include <celkit/core/error.h>
 
 namespace celkit::contour {
 

@@ -1,10 +1,10 @@
-#include "celkit/core/chamfer.h"
+#include <celkit/core/chamfer.h>
 
 #include <cmath>
 
 
-#include "celkit/core/error.h"
-#include "celkit/core/nearest_points.h"
+#include <celkit/core/error.h>
+#include <celkit/core/nearest_points.h>
 
 namespace celkit {
 namespace {

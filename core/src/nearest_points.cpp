@@ -1,11 +1,11 @@
-#include "celkit/core/nearest_points.h"
+#include <celkit/core/nearest_points.h>
 
 #include <cmath>
 
 #include <opencv2/core/mat.hpp>
 #include <opencv2/flann.hpp>
 
-#include "celkit/core/error.h"
+#include <celkit/core/error.h>
 
 namespace celkit {
 namespace {

@@ -1,12 +1,12 @@
-#include "celkit/core/rgba.h"
+#include <celkit/core/rgba.h>
 
 #include <algorithm>
 #include <vector>
 
 #include <opencv2/core.hpp>
 
-#include "celkit/core/error.h"
-#include "celkit/core/image_io.h"
+#include <celkit/core/error.h>
+#include <celkit/core/image_io.h>
 
 namespace celkit {
 

@@ -1,4 +1,4 @@
-#include "celkit/core/segment_crossing.h"
+#include <celkit/core/segment_crossing.h>
 
 #include <cmath>
 

@@ -1,4 +1,4 @@
-#include "celkit/core/stroke_graph.h"
+#include <celkit/core/stroke_graph.h>
 
 #include <algorithm>
 #include <cmath>
@@ -8,8 +8,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "celkit/core/error.h"
-#include "celkit/core/json_io.h"
+#include <celkit/core/error.h>
+#include <celkit/core/json_io.h>
 
 namespace celkit {
 namespace {
@@ -34,6 +34,12 @@ double screen_angle(cv::Point2d d) { return std::atan2(-d.y, d.x); }
 bool finite(cv::Point2d p) { return std::isfinite(p.x) && std::isfinite(p.y); }
 
 }  // namespace
+
+Polyline stroke_polyline(const Stroke& stroke) {
+  Polyline line;
+  for (const auto& v : stroke.points) line.push_back(v.position);
+  return line;
+}
 
 const StrokeNode& StrokeGraph::node(int id) const {
   for (const auto& n : nodes)

@@ -1,4 +1,4 @@
-#include "celkit/core/stroke_raster.h"
+#include <celkit/core/stroke_raster.h>
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "celkit/core/svg_polylines.h"
+#include <celkit/core/svg_polylines.h>
 
 #include <cctype>
 #include <cmath>
@@ -7,7 +7,7 @@
 #include <regex>
 #include <sstream>
 
-#include "celkit/core/error.h"
+#include <celkit/core/error.h>
 
 namespace celkit {
 namespace {

@@ -1,4 +1,4 @@
-#include "celkit/core/timing.h"
+#include <celkit/core/timing.h>
 
 #include <algorithm>
 #include <charconv>
@@ -6,7 +6,7 @@
 #include <numbers>
 #include <string>
 
-#include "celkit/core/error.h"
+#include <celkit/core/error.h>
 
 namespace celkit {
 namespace {

@@ -1,22 +1,20 @@
-#include "celkit/pipeline/contour_job.h"
+#include <celkit/pipeline/contour_job.h>
 
-#include <chrono>
 #include <cstdio>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "celkit/contour/character_inbetween.h"
-#include "celkit/contour/layer_edits.h"
-#include "celkit/core/atomic_write.h"
-#include "celkit/core/error.h"
-#include "celkit/core/image_io.h"
-#include "celkit/core/json_io.h"
-#include "celkit/core/timing.h"
-#include "celkit/pipeline/layer_preview.h"
-#include "celkit/pipeline/output_names.h"
-#include "celkit/pipeline/preview.h"
+#include <celkit/contour/character_inbetween.h>
+#include <celkit/core/atomic_write.h>
+#include <celkit/core/image_io.h>
+#include <celkit/core/json_io.h>
+#include <celkit/core/stopwatch.h>
+#include <celkit/core/timing.h>
+#include <celkit/pipeline/layer_preview.h>
+#include <celkit/pipeline/output_names.h>
+#include <celkit/pipeline/preview.h>
 
 namespace celkit::pipeline {
 namespace fs = std::filesystem;
@@ -101,35 +99,19 @@ cv::Mat overlay_sheet(const cv::Mat& key_a, const cv::Mat& key_b, const std::vec
   return contact_sheet(tiles, std::min<int>(kSheetColumns, static_cast<int>(tiles.size())), kSheetHeight);
 }
 
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
 }  // namespace
 
 ContourJobSummary run_contour_job(const ContourJobOptions& o) {
   ContourJobSummary summary;
   summary.ts = parse_timing(o.timing);
-  const cv::Mat key_a = read_image(o.key_a), key_b = read_image(o.key_b);
-  const contour::LayerPartition a = contour::read_layer_partition(o.layers_a, o.layer_names);
-  const contour::LayerPartition b = contour::read_layer_partition(o.layers_b, o.layer_names);
-  const auto same_size = [](const cv::Mat& image, const cv::Mat& labels, const fs::path& file, const fs::path& other) {
-    if (image.size() != labels.size()) {
-      throw InputError(file.string() + ": " + std::to_string(image.cols) + "x" + std::to_string(image.rows) +
-                       ", but its layer image " + other.string() + " is " + std::to_string(labels.cols) + "x" +
-                       std::to_string(labels.rows));
-    }
-  };
-  same_size(key_a, a.labels, o.key_a, o.layers_a);
-  same_size(key_b, b.labels, o.key_b, o.layers_b);
-  const auto edits = o.edits.empty() ? std::map<int, contour::LayerEdits>{} : contour::read_layer_edits(o.edits);
+  const LayerKeys keys = read_layer_keys(o.keys);
 
-  auto start = std::chrono::steady_clock::now();
-  const contour::CharacterInbetween character(a, b, o.contour, edits, o.progress);
+  auto start = SteadyClock::now();
+  const contour::CharacterInbetween character(keys.layers_a, keys.layers_b, o.contour, keys.edits, o.progress);
   summary.fit_seconds = seconds_since(start);
   summary.layers = character.layers().size();
 
-  start = std::chrono::steady_clock::now();
+  start = SteadyClock::now();
   std::vector<contour::CharacterFrame> frames;
   for (double t : summary.ts) frames.push_back(character.at(t));
   summary.slice_seconds = seconds_since(start);
@@ -157,7 +139,7 @@ ContourJobSummary run_contour_job(const ContourJobOptions& o) {
     outputs.push_back({{"path", numbered("contours", i, "svg")}, {"kind", "contours svg"}, {"t", frame.t}});
   }
   summary.overlay = o.output / "overlay.png";
-  write_image(summary.overlay, overlay_sheet(key_a, key_b, frames, character));
+  write_image(summary.overlay, overlay_sheet(keys.key_a, keys.key_b, frames, character));
   outputs.push_back({{"path", "overlay.png"}, {"kind", "preview"}});
 
   nlohmann::json fits = nlohmann::json::array();
@@ -176,8 +158,8 @@ ContourJobSummary run_contour_job(const ContourJobOptions& o) {
   }
   write_json(o.output / "manifest.json",
              {{"format", "celkit-contour-run"},
-              {"key_a", o.key_a.string()}, {"key_b", o.key_b.string()},
-              {"layers_a", o.layers_a.string()}, {"layers_b", o.layers_b.string()},
+              {"key_a", o.keys.key_a.string()}, {"key_b", o.keys.key_b.string()},
+              {"layers_a", o.keys.layers_a.string()}, {"layers_b", o.keys.layers_b.string()},
               {"timing", o.timing}, {"t", summary.ts},
               {"fit_seconds", summary.fit_seconds}, {"slice_seconds", summary.slice_seconds},
               {"layers", fits}, {"outputs", outputs}});

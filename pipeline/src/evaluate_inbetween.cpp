@@ -1,14 +1,17 @@
-#include "celkit/pipeline/evaluate_inbetween.h"
+#include <celkit/pipeline/evaluate_inbetween.h>
 
 #include <cmath>
 #include <vector>
 
+#include <nlohmann/json.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "celkit/core/error.h"
-#include "celkit/core/mask_metrics.h"
-#include "celkit/pipeline/inbetween_baselines.h"
-#include "celkit/register/elastic_registration.h"
+#include <celkit/core/error.h>
+#include <celkit/core/image_io.h>
+#include <celkit/core/mask_metrics.h>
+#include <celkit/core/rgba.h>
+#include <celkit/pipeline/inbetween_baselines.h>
+#include <celkit/register/elastic_registration.h>
 
 namespace celkit::pipeline {
 namespace {
@@ -80,6 +83,32 @@ std::vector<MethodScores> score_baselines(const cv::Mat& a, const cv::Mat& b, co
           {"cross-dissolve", score_inbetween(cross_dissolve(a, b, t), truth)},
           {"SDF blend + dissolve", score_inbetween(sdf_blend_dissolve(a, b, t), truth)},
           {"DIS flow midpoint", score_inbetween(flow_midpoint(a, b, t), truth)}};
+}
+
+InbetweenComparison compare_inbetween(const LayerKeyFiles& files, const std::filesystem::path& truth_path, double t,
+                                      const RasterInbetweenOptions& options) {
+  const LayerKeys keys = read_layer_keys(files);
+  const cv::Mat truth_image = read_image(truth_path);
+  if (truth_image.size() != keys.key_a.size()) {
+    throw InputError(truth_path.string() + ": " + std::to_string(truth_image.cols) + "x" + std::to_string(truth_image.rows) +
+                     ", but the keys are " + std::to_string(keys.key_a.cols) + "x" + std::to_string(keys.key_a.rows));
+  }
+  const RasterInbetween celkit(keys.key_a, keys.key_b, keys.layers_a, keys.layers_b, options, keys.edits);
+  const cv::Mat truth = premultiply(straight_rgba(truth_image));
+  InbetweenComparison c{files, truth_path, t, {}};
+  c.methods.push_back({"celkit", score_inbetween(premultiply(straight_rgba(celkit.at(t).rgba)), truth)});
+  for (auto& baseline : score_baselines(keys.key_a, keys.key_b, truth, t)) c.methods.push_back(std::move(baseline));
+  return c;
+}
+
+nlohmann::json to_json(const InbetweenComparison& c) {
+  nlohmann::json doc = {{"key_a", c.keys.key_a.string()}, {"key_b", c.keys.key_b.string()},
+                        {"truth", c.truth.string()}, {"t", c.t}};
+  for (const auto& [method, s] : c.methods) {
+    doc["methods"].push_back(
+        {{"method", method}, {"iou", s.iou}, {"psnr_db", s.psnr}, {"ssim", s.ssim}, {"edge_chamfer_px", s.edge_chamfer}});
+  }
+  return doc;
 }
 
 }  // namespace celkit::pipeline

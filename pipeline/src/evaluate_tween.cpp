@@ -1,15 +1,16 @@
-#include "celkit/pipeline/evaluate_tween.h"
+#include <celkit/pipeline/evaluate_tween.h>
 
 #include <cmath>
 #include <vector>
 
+#include <nlohmann/json.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "celkit/core/error.h"
-#include "celkit/core/image_io.h"
-#include "celkit/core/rgba.h"
-#include "celkit/pipeline/tween_keys.h"
-#include "celkit/tween/segmented_tween.h"
+#include <celkit/core/error.h>
+#include <celkit/core/image_io.h>
+#include <celkit/core/rgba.h>
+#include <celkit/pipeline/tween_keys.h>
+#include <celkit/tween/segmented_tween.h>
 
 namespace celkit::pipeline {
 namespace {
@@ -71,6 +72,7 @@ TweenComparison compare_tween(const std::filesystem::path& key_a, const std::fil
   cv::Mat dissolve;
   cv::addWeighted(ra, 1 - t, rb, t, 0, dissolve);
   TweenComparison c;
+  c.key_a = key_a, c.key_b = key_b, c.truth = truth_path, c.t = t;
   c.strokes_a = ka.strokes.size(), c.strokes_b = kb.strokes.size();
   c.matched = ours.direct().matching().matches().size();
   c.celkit = animeinbet_chamfer(render_line_art(ours.at(t)), truth);
@@ -78,6 +80,17 @@ TweenComparison compare_tween(const std::filesystem::path& key_a, const std::fil
   c.dissolve = animeinbet_chamfer(dissolve, truth);
   c.nearest = animeinbet_chamfer(t < 0.5 ? ra : rb, truth);
   return c;
+}
+
+std::vector<std::pair<std::string, double>> TweenComparison::methods() const {
+  return {{"celkit (spirals)", celkit}, {"linear trajectories", linear}, {"cross-dissolve", dissolve}, {"nearest key", nearest}};
+}
+
+nlohmann::json to_json(const TweenComparison& c) {
+  nlohmann::json doc = {{"key_a", c.key_a.string()}, {"key_b", c.key_b.string()}, {"truth", c.truth.string()}, {"t", c.t},
+                        {"strokes_a", c.strokes_a}, {"strokes_b", c.strokes_b}, {"matched", c.matched}};
+  for (const auto& [method, cd] : c.methods()) doc["methods"].push_back({{"method", method}, {"chamfer_x1e5", cd}});
+  return doc;
 }
 
 }  // namespace celkit::pipeline

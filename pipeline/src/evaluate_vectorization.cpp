@@ -1,18 +1,25 @@
-#include "celkit/pipeline/evaluate_vectorization.h"
+#include <celkit/pipeline/evaluate_vectorization.h>
 
 #include <algorithm>
 #include <cmath>
 #include <map>
 #include <optional>
 
+#include <nlohmann/json.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "celkit/core/chamfer.h"
-#include "celkit/core/error.h"
-#include "celkit/core/nearest_points.h"
-#include "celkit/core/segment_crossing.h"
-#include "celkit/core/mask_metrics.h"
-#include "celkit/core/svg_polylines.h"
+#include <celkit/contour/polygon_raster.h>
+#include <celkit/core/chamfer.h>
+#include <celkit/core/error.h>
+#include <celkit/core/image_io.h>
+#include <celkit/core/nearest_points.h>
+#include <celkit/core/segment_crossing.h>
+#include <celkit/core/mask_metrics.h>
+#include <celkit/core/stroke_raster.h>
+#include <celkit/core/svg_polylines.h>
+#include <celkit/vectorize/ink_mask.h>
+#include <celkit/vectorize/potrace_outlines.h>
+#include <celkit/vectorize/vectorizer.h>
 
 namespace celkit::pipeline {
 namespace {
@@ -57,21 +64,11 @@ std::pair<double, double> match(const std::vector<cv::Point2d>& predicted, const
   return {matched / predicted.size(), matched / truth.size()};
 }
 
-}  // namespace
-
-VectorTruth read_vector_truth(const std::filesystem::path& svg, cv::Size size, const cv::Mat& visible_ink) {
-  const SvgPolylines drawing = read_svg_polylines(svg);
+// The drawing's polylines scaled onto the raster and sampled every kSample px. With `near_ink`,
+// each is cut into its runs near the ink; a polyline seen whole keeps its closedness.
+void add_visible_runs(const SvgPolylines& drawing, cv::Size size, const cv::Mat& near_ink, VectorTruth& truth,
+                      std::vector<bool>& closed) {
   const double sx = size.width / drawing.view_box.width, sy = size.height / drawing.view_box.height;
-  cv::Mat near_ink;
-  if (!visible_ink.empty()) {
-    if (visible_ink.size() != size) throw InputError(svg.string() + ": the line art's size differs from the raster's");
-    cv::Mat paper_distance;
-    cv::distanceTransform(visible_ink == 0, paper_distance, cv::DIST_L2, cv::DIST_MASK_PRECISE);
-    near_ink = paper_distance <= kVisibleReach;
-  }
-  VectorTruth truth;
-  truth.strokes = drawing.polylines.size();
-  std::vector<bool> closed;
   for (std::size_t k = 0; k < drawing.polylines.size(); ++k) {
     std::vector<cv::Point2d> scaled;
     for (const auto& p : drawing.polylines[k]) scaled.emplace_back(p.x * sx, p.y * sy);
@@ -81,7 +78,6 @@ VectorTruth read_vector_truth(const std::filesystem::path& svg, cv::Size size, c
       closed.push_back(drawing.closed[k]);
       continue;
     }
-    // Split into visible runs.
     std::vector<cv::Point2d> run;
     const auto flush = [&] {
       if (run.size() >= 2) truth.polylines.push_back(run), closed.push_back(false);
@@ -93,37 +89,38 @@ VectorTruth read_vector_truth(const std::filesystem::path& svg, cv::Size size, c
       if (seen) run.push_back(p);
       else flush();
     }
-    const bool whole = run.size() == samples.size();
-    if (whole) {
+    if (run.size() == samples.size()) {
       truth.polylines.push_back(run), closed.push_back(drawing.closed[k]);
       run.clear();
     }
     flush();
   }
-  // Ends, and ends that touch another polyline (T junctions).
-  std::vector<cv::Point2d> junctions;
-  for (std::size_t k = 0; k < truth.polylines.size(); ++k) {
+}
+
+// The ends of the open polylines: free ends into truth.ends, ends that touch another polyline
+// (a T) into `junctions`.
+void add_ends(const std::vector<bool>& closed, VectorTruth& truth, std::vector<cv::Point2d>& junctions) {
+  const auto& lines = truth.polylines;
+  for (std::size_t k = 0; k < lines.size(); ++k) {
     if (closed[k]) continue;
-    for (const auto& end : {truth.polylines[k].front(), truth.polylines[k].back()}) {
+    for (const auto& end : {lines[k].front(), lines[k].back()}) {
       bool touches = false;
-      for (std::size_t m = 0; m < truth.polylines.size() && !touches; ++m) {
+      for (std::size_t m = 0; m < lines.size() && !touches; ++m) {
         if (m == k) continue;
-        for (const auto& p : truth.polylines[m]) {
-          if (cv::norm(p - end) <= kTouch) {
-            touches = true;
-            break;
-          }
-        }
+        touches = std::any_of(lines[m].begin(), lines[m].end(), [&](cv::Point2d p) { return cv::norm(p - end) <= kTouch; });
       }
       (touches ? junctions : truth.ends).push_back(end);
     }
   }
-  // Crossings (X junctions), found among segments binned in a coarse grid.
+}
+
+// Crossings between polylines (X junctions), among segments binned in a coarse grid.
+void add_crossings(const std::vector<std::vector<cv::Point2d>>& lines, std::vector<cv::Point2d>& junctions) {
   const double cell = 8;
   std::map<std::pair<int, int>, std::vector<std::pair<std::size_t, std::size_t>>> grid;
-  for (std::size_t k = 0; k < truth.polylines.size(); ++k)
-    for (std::size_t i = 1; i < truth.polylines[k].size(); ++i) {
-      const cv::Point2d m = 0.5 * (truth.polylines[k][i] + truth.polylines[k][i - 1]);
+  for (std::size_t k = 0; k < lines.size(); ++k)
+    for (std::size_t i = 1; i < lines[k].size(); ++i) {
+      const cv::Point2d m = 0.5 * (lines[k][i] + lines[k][i - 1]);
       grid[{static_cast<int>(m.x / cell), static_cast<int>(m.y / cell)}].emplace_back(k, i);
     }
   for (const auto& [key, segments] : grid) {
@@ -135,12 +132,32 @@ VectorTruth read_vector_truth(const std::filesystem::path& svg, cv::Size size, c
         for (const auto& [ka, ia] : segments)
           for (const auto& [kb, ib] : it->second) {
             if (ka == kb || (dx == 0 && dy == 0 && ka > kb)) continue;
-            const auto& a = truth.polylines[ka];
-            const auto& b = truth.polylines[kb];
+            const auto& a = lines[ka];
+            const auto& b = lines[kb];
             if (const auto x = cross(a[ia - 1], a[ia], b[ib - 1], b[ib])) junctions.push_back(*x);
           }
       }
   }
+}
+
+}  // namespace
+
+VectorTruth read_vector_truth(const std::filesystem::path& svg, cv::Size size, const cv::Mat& visible_ink) {
+  const SvgPolylines drawing = read_svg_polylines(svg);
+  cv::Mat near_ink;
+  if (!visible_ink.empty()) {
+    if (visible_ink.size() != size) throw InputError(svg.string() + ": the line art's size differs from the raster's");
+    cv::Mat paper_distance;
+    cv::distanceTransform(visible_ink == 0, paper_distance, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+    near_ink = paper_distance <= kVisibleReach;
+  }
+  VectorTruth truth;
+  truth.strokes = drawing.polylines.size();
+  std::vector<bool> closed;
+  add_visible_runs(drawing, size, near_ink, truth, closed);
+  std::vector<cv::Point2d> junctions;
+  add_ends(closed, truth, junctions);
+  add_crossings(truth.polylines, junctions);
   truth.junctions = merge_close(junctions, kTouch);
   truth.ends = merge_close(truth.ends, kTouch);
   return truth;
@@ -166,9 +183,7 @@ VectorScores score_vectorization(const StrokeGraph& graph, const VectorTruth& tr
   VectorScores s;
   std::vector<cv::Point2d> predicted, expected, junctions, ends;
   for (const auto& stroke : graph.strokes) {
-    std::vector<cv::Point2d> line;
-    for (const auto& v : stroke.points) line.push_back(v.position);
-    const auto samples = sample_polyline(line, kSample);
+    const auto samples = sample_polyline(stroke_polyline(stroke), kSample);
     predicted.insert(predicted.end(), samples.begin(), samples.end());
   }
   for (const auto& line : truth.polylines) expected.insert(expected.end(), line.begin(), line.end());
@@ -185,6 +200,41 @@ VectorScores score_vectorization(const StrokeGraph& graph, const VectorTruth& tr
   s.strokes = graph.strokes.size();
   s.truth_strokes = truth.strokes;
   return s;
+}
+
+VectorizationComparison compare_vectorization(const std::filesystem::path& scan, const std::filesystem::path& svg,
+                                              const VectorizationEvalOptions& options) {
+  const cv::Mat image = read_image(scan);
+  const cv::Mat ink = vectorize::ink_mask(image);
+  const VectorTruth truth = read_vector_truth(svg, image.size(), options.visible_only ? ink : cv::Mat());
+  const StrokeGraph ours = options.graph.empty() ? vectorize::vectorize_ink(ink) : read_stroke_graph(options.graph);
+  const StrokeGraph plain = vectorize::plain_skeleton(ink);
+  VectorizationComparison c;
+  c.scan = scan, c.truth = svg, c.options = options;
+  c.truth_strokes = truth.strokes, c.truth_junctions = truth.junctions.size(), c.truth_ends = truth.ends.size();
+  c.methods = {{"celkit", score_vectorization(ours, truth, options.radius)},
+               {"plain skeleton", score_vectorization(plain, truth, options.radius)}};
+  c.ink = {{"celkit", score_ink(render_strokes(ours, ink.size()), ink)},
+           {"plain skeleton", score_ink(render_strokes(plain, ink.size()), ink)},
+           {"potrace", score_ink(contour::rasterize_polygons(vectorize::potrace_outlines(ink), ink.size()), ink)}};
+  return c;
+}
+
+nlohmann::json to_json(const VectorScores& s) {
+  return {{"chamfer_to_truth_px", s.chamfer_to_truth}, {"chamfer_from_truth_px", s.chamfer_from_truth},
+          {"junction_precision", s.junction_precision}, {"junction_recall", s.junction_recall},
+          {"end_precision", s.end_precision}, {"end_recall", s.end_recall},
+          {"strokes", s.strokes}, {"truth_strokes", s.truth_strokes}, {"stroke_ratio", s.stroke_ratio()}};
+}
+
+nlohmann::json to_json(const VectorizationComparison& c) {
+  nlohmann::json doc = {{"scan", c.scan.string()}, {"truth", c.truth.string()}, {"radius_px", c.options.radius},
+                        {"visible_only", c.options.visible_only}, {"truth_junctions", c.truth_junctions},
+                        {"truth_ends", c.truth_ends}};
+  for (const auto& [method, s] : c.methods) doc["methods"].push_back({{"method", method}, {"scores", to_json(s)}});
+  for (const auto& [method, s] : c.ink)
+    doc["ink"].push_back({{"method", method}, {"iou", s.iou}, {"outline_chamfer_px", s.outline_chamfer}});
+  return doc;
 }
 
 }  // namespace celkit::pipeline

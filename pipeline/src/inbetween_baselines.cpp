@@ -1,13 +1,13 @@
-#include "celkit/pipeline/inbetween_baselines.h"
+#include <celkit/pipeline/inbetween_baselines.h>
 
 #include <opencv2/imgproc.hpp>
 #include <opencv2/video/tracking.hpp>
 
-#include "celkit/contour/signed_distance.h"
-#include "celkit/core/mask_metrics.h"
-#include "celkit/core/rgba.h"
-#include "celkit/register/elastic_registration.h"
-#include "celkit/register/texture_fill.h"
+#include <celkit/contour/signed_distance.h>
+#include <celkit/core/mask_metrics.h>
+#include <celkit/core/rgba.h>
+#include <celkit/register/elastic_registration.h>
+#include <celkit/register/texture_fill.h>
 
 namespace celkit::pipeline {
 namespace {

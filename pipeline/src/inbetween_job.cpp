@@ -1,20 +1,18 @@
-#include "celkit/pipeline/inbetween_job.h"
+#include <celkit/pipeline/inbetween_job.h>
 
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 
 #include <nlohmann/json.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "celkit/contour/layer_edits.h"
-#include "celkit/core/error.h"
-#include "celkit/core/image_io.h"
-#include "celkit/core/json_io.h"
-#include "celkit/core/rgba.h"
-#include "celkit/core/timing.h"
-#include "celkit/pipeline/output_names.h"
-#include "celkit/pipeline/preview.h"
+#include <celkit/core/image_io.h>
+#include <celkit/core/json_io.h>
+#include <celkit/core/stopwatch.h>
+#include <celkit/core/rgba.h>
+#include <celkit/core/timing.h>
+#include <celkit/pipeline/output_names.h>
+#include <celkit/pipeline/preview.h>
 
 namespace celkit::pipeline {
 namespace fs = std::filesystem;
@@ -67,42 +65,20 @@ cv::Mat preview_sheet(const cv::Mat& key_a, const cv::Mat& key_b, const std::vec
   return contact_sheet(tiles, std::min<int>(kSheetColumns, static_cast<int>(tiles.size())), kSheetHeight);
 }
 
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-void check_same(const cv::Mat& x, const fs::path& fx, const cv::Mat& y, const fs::path& fy, const char* what) {
-  const auto dims = [](const cv::Mat& m) { return std::to_string(m.cols) + "x" + std::to_string(m.rows); };
-  if (x.size() != y.size()) {
-    throw InputError(fy.string() + ": " + dims(y) + ", but " + fx.string() + " is " + dims(x) + " (" + what + ")");
-  }
-}
-
 }  // namespace
 
 InbetweenJobSummary run_inbetween_job(const InbetweenJobOptions& o) {
   InbetweenJobSummary summary;
   summary.ts = parse_timing(o.timing);
-  const cv::Mat key_a = read_image(o.key_a), key_b = read_image(o.key_b);
-  check_same(key_a, o.key_a, key_b, o.key_b, "the keys must have one size");
-  if (key_a.channels() != key_b.channels() || key_a.depth() != key_b.depth()) {
-    throw InputError(o.key_b.string() + ": " + std::to_string(key_b.channels()) + " channels at " +
-                     std::to_string(8 * key_b.elemSize1()) + " bits, but " + o.key_a.string() + " has " +
-                     std::to_string(key_a.channels()) + " at " + std::to_string(8 * key_a.elemSize1()) +
-                     " (the keys must match)");
-  }
-  const contour::LayerPartition a = contour::read_layer_partition(o.layers_a, o.layer_names);
-  const contour::LayerPartition b = contour::read_layer_partition(o.layers_b, o.layer_names);
-  check_same(key_a, o.key_a, a.labels, o.layers_a, "a key and its layer image must have one size");
-  check_same(key_b, o.key_b, b.labels, o.layers_b, "a key and its layer image must have one size");
-  const auto edits = o.edits.empty() ? std::map<int, contour::LayerEdits>{} : contour::read_layer_edits(o.edits);
+  const LayerKeys keys = read_layer_keys(o.keys);
+  const cv::Mat &key_a = keys.key_a, &key_b = keys.key_b;
 
-  auto start = std::chrono::steady_clock::now();
-  const RasterInbetween inbetween(key_a, key_b, a, b, o.inbetween, edits, o.progress);
+  auto start = SteadyClock::now();
+  const RasterInbetween inbetween(key_a, key_b, keys.layers_a, keys.layers_b, o.inbetween, keys.edits, o.progress);
   summary.fit_seconds = seconds_since(start);
   summary.layers = inbetween.registrations().size();
 
-  start = std::chrono::steady_clock::now();
+  start = SteadyClock::now();
   std::vector<RasterFrame> frames;
   for (double t : summary.ts) frames.push_back(inbetween.at(t));
   summary.render_seconds = seconds_since(start);
@@ -143,8 +119,8 @@ InbetweenJobSummary run_inbetween_job(const InbetweenJobOptions& o) {
   const auto& e = o.inbetween.elastic;
   write_json(o.output / "manifest.json",
              {{"format", "celkit-inbetween-run"},
-              {"key_a", o.key_a.string()}, {"key_b", o.key_b.string()},
-              {"layers_a", o.layers_a.string()}, {"layers_b", o.layers_b.string()},
+              {"key_a", o.keys.key_a.string()}, {"key_b", o.keys.key_b.string()},
+              {"layers_a", o.keys.layers_a.string()}, {"layers_b", o.keys.layers_b.string()},
               {"timing", o.timing}, {"t", summary.ts},
               {"elastic", {{"mu", e.mu}, {"lambda", e.lambda}, {"data_weight", e.data_weight}}},
               {"texture", direction_name(o.inbetween.direction)},

@@ -1,4 +1,4 @@
-#include "celkit/pipeline/layer_preview.h"
+#include <celkit/pipeline/layer_preview.h>
 
 #include <cmath>
 

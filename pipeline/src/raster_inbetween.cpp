@@ -1,18 +1,18 @@
-#include "celkit/pipeline/raster_inbetween.h"
+#include <celkit/pipeline/raster_inbetween.h>
 
 #include <algorithm>
 #include <atomic>
-#include <chrono>
 #include <string>
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 #include <tbb/parallel_for.h>
 
-#include "celkit/contour/polygon_raster.h"
-#include "celkit/core/error.h"
-#include "celkit/core/rgba.h"
-#include "celkit/register/texture_warp.h"
+#include <celkit/contour/polygon_raster.h>
+#include <celkit/core/error.h>
+#include <celkit/core/rgba.h>
+#include <celkit/core/stopwatch.h>
+#include <celkit/register/texture_warp.h>
 
 namespace celkit::pipeline {
 namespace {
@@ -65,7 +65,7 @@ RasterInbetween::RasterInbetween(const cv::Mat& key_a, const cv::Mat& key_b, con
   registrations_.resize(layers.size());
   std::atomic<std::size_t> done{0};
   tbb::parallel_for(std::size_t{0}, layers.size(), [&](std::size_t i) {
-    const auto start = std::chrono::steady_clock::now();
+    const auto start = SteadyClock::now();
     LayerRegistration& r = registrations_[i];
     r.id = layers[i].id;
     const cv::Mat ma = contour::layer_mask(a, r.id), mb = contour::layer_mask(b, r.id);
@@ -76,7 +76,7 @@ RasterInbetween::RasterInbetween(const cv::Mat& key_a, const cv::Mat& key_b, con
     const cv::Mat lb = registration::luminance_over_white(r.texture_b);
     r.a_to_b = registration::register_elastic(la, lb, options_.elastic);
     r.b_to_a = registration::register_elastic(lb, la, options_.elastic);
-    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    r.seconds = seconds_since(start);
     progress(++done, layers.size());
   });
 }

@@ -1,28 +1,24 @@
-#include "celkit/pipeline/tween_job.h"
+#include <celkit/pipeline/tween_job.h>
 
-#include <chrono>
 
 #include <nlohmann/json.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "celkit/core/atomic_write.h"
-#include "celkit/core/error.h"
-#include "celkit/core/image_io.h"
-#include "celkit/core/json_io.h"
-#include "celkit/core/stroke_raster.h"
-#include "celkit/core/timing.h"
-#include "celkit/pipeline/output_names.h"
-#include "celkit/pipeline/tween_keys.h"
-#include "celkit/tween/segmented_tween.h"
-#include "celkit/tween/tween_edits.h"
+#include <celkit/core/atomic_write.h>
+#include <celkit/core/error.h>
+#include <celkit/core/image_io.h>
+#include <celkit/core/json_io.h>
+#include <celkit/core/stroke_raster.h>
+#include <celkit/core/timing.h>
+#include <celkit/core/stopwatch.h>
+#include <celkit/pipeline/output_names.h>
+#include <celkit/pipeline/tween_keys.h>
+#include <celkit/tween/segmented_tween.h>
+#include <celkit/tween/tween_edits.h>
 
 namespace celkit::pipeline {
 namespace fs = std::filesystem;
 namespace {
-
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 // Keys and inbetweens drawn over one another on white, then every trajectory on top.
 cv::Mat onion_sheet(const tween::SegmentedTween& tween, const std::vector<StrokeGraph>& frames) {
@@ -56,14 +52,14 @@ TweenJobSummary run_tween_job(const TweenJobOptions& o) {
                      " (the keys must have one size)");
   }
   const std::optional<StrokeGraph> breakdown = read_breakdown_key(edits, a);
-  auto start = std::chrono::steady_clock::now();
+  auto start = SteadyClock::now();
   const tween::SegmentedTween tween(a, b, o.tween, edits, breakdown ? &*breakdown : nullptr);
   summary.match_seconds = seconds_since(start);
   summary.strokes_a = a.strokes.size(), summary.strokes_b = b.strokes.size();
   summary.matched = tween.direct().matching().matches().size();
   summary.traversals = tween.direct().matching().traversals();
 
-  start = std::chrono::steady_clock::now();
+  start = SteadyClock::now();
   std::vector<StrokeGraph> frames;
   for (double t : summary.ts) frames.push_back(tween.at(t));
   summary.tween_seconds = seconds_since(start);

@@ -1,4 +1,4 @@
-#include "celkit/pipeline/tween_keys.h"
+#include <celkit/pipeline/tween_keys.h>
 
 #include <cmath>
 #include <string>
@@ -6,11 +6,11 @@
 
 #include <opencv2/core.hpp>
 
-#include "celkit/core/error.h"
-#include "celkit/core/image_io.h"
-#include "celkit/core/stroke_raster.h"
-#include "celkit/core/svg_polylines.h"
-#include "celkit/vectorize/vectorizer.h"
+#include <celkit/core/error.h>
+#include <celkit/core/image_io.h>
+#include <celkit/core/stroke_raster.h>
+#include <celkit/core/svg_polylines.h>
+#include <celkit/vectorize/vectorizer.h>
 
 namespace celkit::pipeline {
 namespace {

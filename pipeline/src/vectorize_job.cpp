@@ -1,16 +1,16 @@
-#include "celkit/pipeline/vectorize_job.h"
+#include <celkit/pipeline/vectorize_job.h>
 
-#include <chrono>
 
 #include <nlohmann/json.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "celkit/core/atomic_write.h"
-#include "celkit/core/error.h"
-#include "celkit/core/image_io.h"
-#include "celkit/core/json_io.h"
-#include "celkit/pipeline/layer_preview.h"
-#include "celkit/pipeline/preview.h"
+#include <celkit/core/atomic_write.h>
+#include <celkit/core/error.h>
+#include <celkit/core/image_io.h>
+#include <celkit/core/json_io.h>
+#include <celkit/core/stopwatch.h>
+#include <celkit/pipeline/layer_preview.h>
+#include <celkit/pipeline/preview.h>
 
 namespace celkit::pipeline {
 namespace fs = std::filesystem;
@@ -18,11 +18,7 @@ namespace fs = std::filesystem;
 cv::Mat stroke_overlay(const cv::Mat& scan, const StrokeGraph& graph) {
   cv::Mat picture = to_display(scan);
   cv::addWeighted(picture, 0.35, cv::Mat(picture.size(), picture.type(), cv::Scalar(255, 255, 255)), 0.65, 0, picture);
-  for (const auto& s : graph.strokes) {
-    std::vector<cv::Point2d> line;
-    for (const auto& v : s.points) line.push_back(v.position);
-    draw_polylines(picture, {line}, layer_colour(s.id + 1), 1, false);
-  }
+  for (const auto& s : graph.strokes) draw_polylines(picture, {stroke_polyline(s)}, layer_colour(s.id + 1), 1, false);
   for (const auto& n : graph.nodes) {
     const cv::Scalar colour = n.is_junction() ? cv::Scalar(220, 30, 30)
                               : n.is_end()    ? cv::Scalar(30, 80, 220)
@@ -43,7 +39,7 @@ std::vector<VectorizedScan> run_vectorize_job(const VectorizeJobOptions& o) {
   nlohmann::json outputs = nlohmann::json::array();
   for (std::size_t i = 0; i < o.scans.size(); ++i) {
     const fs::path& scan = o.scans[i];
-    const auto start = std::chrono::steady_clock::now();
+    const auto start = SteadyClock::now();
     const cv::Mat image = read_image(scan);
     if (static_cast<double>(image.total()) > kMaxVectorizePixels) {
       throw InputError(scan.string() + ": " + std::to_string(image.cols) + "x" + std::to_string(image.rows) +
@@ -70,7 +66,7 @@ std::vector<VectorizedScan> run_vectorize_job(const VectorizeJobOptions& o) {
       r.ends += n.is_end();
       r.corners += n.is_corner();
     }
-    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    r.seconds = seconds_since(start);
     for (const auto& [path, kind] : {std::pair{r.graph, "stroke graph"}, {r.svg, "stroke graph svg"}, {r.overlay, "preview"}}) {
       outputs.push_back({{"path", single ? path.filename().string() : fs::relative(path, o.output).string()},
                          {"kind", kind}, {"scan", scan.string()}});

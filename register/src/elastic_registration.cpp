@@ -1,4 +1,4 @@
-#include "celkit/register/elastic_registration.h"
+#include <celkit/register/elastic_registration.h>
 
 #include <algorithm>
 #include <cmath>
@@ -7,10 +7,10 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "celkit/core/error.h"
-#include "celkit/core/rgba.h"
-#include "celkit/register/navier_lame_solver.h"
-#include "celkit/register/rigid_prealignment.h"
+#include <celkit/core/error.h>
+#include <celkit/core/rgba.h>
+#include <celkit/register/navier_lame_solver.h>
+#include <celkit/register/rigid_prealignment.h>
 
 namespace celkit::registration {
 namespace {

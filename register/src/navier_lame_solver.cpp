@@ -1,10 +1,10 @@
-#include "celkit/register/navier_lame_solver.h"
+#include <celkit/register/navier_lame_solver.h>
 
 #include <cmath>
 
 #include <opencv2/core.hpp>
 
-#include "celkit/core/error.h"
+#include <celkit/core/error.h>
 
 namespace celkit::registration {
 namespace {

@@ -1,4 +1,4 @@
-#include "celkit/register/rigid_prealignment.h"
+#include <celkit/register/rigid_prealignment.h>
 
 #include <algorithm>
 #include <vector>

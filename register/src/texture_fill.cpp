@@ -1,11 +1,11 @@
-#include "celkit/register/texture_fill.h"
+#include <celkit/register/texture_fill.h>
 
 #include <vector>
 
 #include <opencv2/imgproc.hpp>
 
-#include "celkit/core/error.h"
-#include "celkit/core/mask_metrics.h"
+#include <celkit/core/error.h>
+#include <celkit/core/mask_metrics.h>
 
 namespace celkit::registration {
 namespace {

@@ -1,11 +1,11 @@
-#include "celkit/register/texture_warp.h"
+#include <celkit/register/texture_warp.h>
 
 #include <cmath>
 #include <vector>
 
 #include <opencv2/imgproc.hpp>
 
-#include "celkit/core/error.h"
+#include <celkit/core/error.h>
 
 namespace celkit::registration {
 namespace {

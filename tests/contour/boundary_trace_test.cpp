@@ -1,4 +1,4 @@
-#include "celkit/contour/boundary_trace.h"
+#include <celkit/contour/boundary_trace.h>
 
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>

@@ -7,9 +7,9 @@
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>
 
-#include "celkit/contour/character_inbetween.h"
-#include "celkit/contour/signed_distance.h"
-#include "celkit/core/mask_metrics.h"
+#include <celkit/contour/character_inbetween.h>
+#include <celkit/contour/signed_distance.h>
+#include <celkit/core/mask_metrics.h>
 #include "support/test_support.h"
 
 namespace celkit::contour {

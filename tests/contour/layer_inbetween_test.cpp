@@ -1,4 +1,4 @@
-#include "celkit/contour/layer_inbetween.h"
+#include <celkit/contour/layer_inbetween.h>
 
 #include <cmath>
 #include <numbers>
@@ -7,9 +7,9 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "celkit/contour/polygon_raster.h"
-#include "celkit/core/error.h"
-#include "celkit/core/mask_metrics.h"
+#include <celkit/contour/polygon_raster.h>
+#include <celkit/core/error.h>
+#include <celkit/core/mask_metrics.h>
 #include "contour/shapes.h"
 
 namespace celkit::contour {

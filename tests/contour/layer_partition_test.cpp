@@ -1,4 +1,4 @@
-#include "celkit/contour/layer_partition.h"
+#include <celkit/contour/layer_partition.h>
 
 #include <fstream>
 #include <map>
@@ -6,10 +6,10 @@
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>
 
-#include "celkit/contour/character_inbetween.h"
-#include "celkit/contour/layer_edits.h"
-#include "celkit/core/error.h"
-#include "celkit/core/image_io.h"
+#include <celkit/contour/character_inbetween.h>
+#include <celkit/contour/layer_edits.h>
+#include <celkit/core/error.h>
+#include <celkit/core/image_io.h>
 #include "contour/shapes.h"
 #include "support/test_support.h"
 

@@ -1,4 +1,4 @@
-#include "celkit/contour/polygon_raster.h"
+#include <celkit/contour/polygon_raster.h>
 
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>

@@ -1,11 +1,11 @@
-#include "celkit/contour/rbf_interpolant.h"
+#include <celkit/contour/rbf_interpolant.h>
 
 #include <cmath>
 #include <random>
 
 #include <gtest/gtest.h>
 
-#include "celkit/core/error.h"
+#include <celkit/core/error.h>
 
 namespace celkit::contour {
 namespace {

@@ -1,11 +1,11 @@
-#include "celkit/core/stroke_graph.h"
+#include <celkit/core/stroke_graph.h>
 
 #include <algorithm>
 #include <fstream>
 
 #include <gtest/gtest.h>
 
-#include "celkit/core/error.h"
+#include <celkit/core/error.h>
 #include "support/test_support.h"
 
 namespace celkit {

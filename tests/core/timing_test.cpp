@@ -1,11 +1,11 @@
-#include "celkit/core/timing.h"
+#include <celkit/core/timing.h>
 
 #include <cmath>
 #include <numbers>
 
 #include <gtest/gtest.h>
 
-#include "celkit/core/error.h"
+#include <celkit/core/error.h>
 
 namespace celkit {
 namespace {

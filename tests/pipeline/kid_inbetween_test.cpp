@@ -9,10 +9,10 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "celkit/core/image_io.h"
-#include "celkit/core/rgba.h"
-#include "celkit/pipeline/evaluate_inbetween.h"
-#include "celkit/pipeline/raster_inbetween.h"
+#include <celkit/core/image_io.h>
+#include <celkit/core/rgba.h>
+#include <celkit/pipeline/evaluate_inbetween.h>
+#include <celkit/pipeline/raster_inbetween.h>
 #include "support/test_support.h"
 
 namespace celkit::pipeline {

@@ -6,9 +6,9 @@
 
 #include <gtest/gtest.h>
 
-#include "celkit/pipeline/evaluate_tween.h"
-#include "celkit/pipeline/tween_keys.h"
-#include "celkit/tween/stroke_tween.h"
+#include <celkit/pipeline/evaluate_tween.h>
+#include <celkit/pipeline/tween_keys.h>
+#include <celkit/tween/stroke_tween.h>
 #include "support/test_support.h"
 
 namespace celkit::pipeline {

@@ -5,10 +5,10 @@
 
 #include <gtest/gtest.h>
 
-#include "celkit/core/image_io.h"
-#include "celkit/pipeline/evaluate_vectorization.h"
-#include "celkit/vectorize/ink_mask.h"
-#include "celkit/vectorize/vectorizer.h"
+#include <celkit/core/image_io.h>
+#include <celkit/pipeline/evaluate_vectorization.h>
+#include <celkit/vectorize/ink_mask.h>
+#include <celkit/vectorize/vectorizer.h>
 #include "support/test_support.h"
 
 namespace celkit::pipeline {

@@ -8,8 +8,8 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "celkit/core/image_io.h"
-#include "celkit/register/elastic_registration.h"
+#include <celkit/core/image_io.h>
+#include <celkit/register/elastic_registration.h>
 #include "support/test_support.h"
 
 namespace celkit::registration {

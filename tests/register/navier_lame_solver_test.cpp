@@ -6,8 +6,8 @@
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>
 
-#include "celkit/core/error.h"
-#include "celkit/register/navier_lame_solver.h"
+#include <celkit/core/error.h>
+#include <celkit/register/navier_lame_solver.h>
 
 namespace celkit::registration {
 namespace {

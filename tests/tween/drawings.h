@@ -3,7 +3,7 @@
 #include <cmath>
 #include <functional>
 
-#include "celkit/core/stroke_graph.h"
+#include <celkit/core/stroke_graph.h>
 
 namespace celkit::tween::shapes {
 

@@ -7,11 +7,11 @@
 
 #include <gtest/gtest.h>
 
-#include "celkit/core/image_io.h"
-#include "celkit/tween/stroke_deformation.h"
-#include "celkit/tween/stroke_similarity.h"
-#include "celkit/tween/stroke_tween.h"
-#include "celkit/vectorize/vectorizer.h"
+#include <celkit/core/image_io.h>
+#include <celkit/tween/stroke_deformation.h>
+#include <celkit/tween/stroke_similarity.h>
+#include <celkit/tween/stroke_tween.h>
+#include <celkit/vectorize/vectorizer.h>
 #include "support/test_support.h"
 #include "tween/drawings.h"
 

@@ -4,10 +4,10 @@
 
 #include <gtest/gtest.h>
 
-#include "celkit/core/error.h"
-#include "celkit/tween/graph_edits.h"
-#include "celkit/tween/segmented_tween.h"
-#include "celkit/tween/tween_edits.h"
+#include <celkit/core/error.h>
+#include <celkit/tween/graph_edits.h>
+#include <celkit/tween/segmented_tween.h>
+#include <celkit/tween/tween_edits.h>
 #include "support/test_support.h"
 #include "tween/drawings.h"
 

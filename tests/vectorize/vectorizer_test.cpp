@@ -1,4 +1,4 @@
-#include "celkit/vectorize/vectorizer.h"
+#include <celkit/vectorize/vectorizer.h>
 
 #include <cmath>
 #include <tuple>
@@ -7,12 +7,12 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "celkit/core/chamfer.h"
-#include "celkit/core/error.h"
-#include "celkit/contour/polygon_raster.h"
-#include "celkit/core/stroke_raster.h"
-#include "celkit/vectorize/ink_mask.h"
-#include "celkit/vectorize/potrace_outlines.h"
+#include <celkit/core/chamfer.h>
+#include <celkit/core/error.h>
+#include <celkit/contour/polygon_raster.h>
+#include <celkit/core/stroke_raster.h>
+#include <celkit/vectorize/ink_mask.h>
+#include <celkit/vectorize/potrace_outlines.h>
 
 namespace celkit::vectorize {
 namespace {
@@ -20,9 +20,7 @@ namespace {
 std::vector<cv::Point2d> stroke_points(const StrokeGraph& g) {
   std::vector<cv::Point2d> points;
   for (const auto& s : g.strokes) {
-    std::vector<cv::Point2d> line;
-    for (const auto& v : s.points) line.push_back(v.position);
-    const auto samples = sample_polyline(line);
+    const auto samples = sample_polyline(stroke_polyline(s));
     points.insert(points.end(), samples.begin(), samples.end());
   }
   return points;

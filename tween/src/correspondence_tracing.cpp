@@ -1,4 +1,4 @@
-#include "celkit/tween/correspondence_tracing.h"
+#include <celkit/tween/correspondence_tracing.h>
 
 #include <algorithm>
 #include <cmath>
@@ -10,7 +10,7 @@
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "celkit/core/error.h"
+#include <celkit/core/error.h>
 
 namespace celkit::tween {
 namespace {
@@ -28,12 +28,6 @@ bool inside_lasso(const Stroke& s, const std::vector<cv::Point2f>& lasso) {
 }
 
 }  // namespace
-
-Polyline stroke_polyline(const Stroke& stroke) {
-  Polyline line;
-  for (const auto& v : stroke.points) line.push_back(v.position);
-  return line;
-}
 
 StrokeMatching::StrokeMatching(const StrokeGraph& a, const StrokeGraph& b, const MatchingOptions& options)
     : a_(a), b_(b), options_(options) {

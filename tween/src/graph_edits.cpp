@@ -1,4 +1,4 @@
-#include "celkit/tween/graph_edits.h"
+#include <celkit/tween/graph_edits.h>
 
 #include <algorithm>
 #include <limits>
@@ -7,8 +7,8 @@
 
 #include <opencv2/core.hpp>
 
-#include "celkit/core/error.h"
-#include "celkit/core/segment_crossing.h"
+#include <celkit/core/error.h>
+#include <celkit/core/segment_crossing.h>
 
 namespace celkit::tween {
 namespace {

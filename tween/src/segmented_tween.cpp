@@ -1,9 +1,9 @@
-#include "celkit/tween/segmented_tween.h"
+#include <celkit/tween/segmented_tween.h>
 
 #include <set>
 
-#include "celkit/core/error.h"
-#include "celkit/tween/graph_edits.h"
+#include <celkit/core/error.h>
+#include <celkit/tween/graph_edits.h>
 
 namespace celkit::tween {
 

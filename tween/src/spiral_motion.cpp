@@ -1,4 +1,4 @@
-#include "celkit/tween/spiral_motion.h"
+#include <celkit/tween/spiral_motion.h>
 
 #include <cmath>
 #include <complex>

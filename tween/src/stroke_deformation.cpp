@@ -1,4 +1,4 @@
-#include "celkit/tween/stroke_deformation.h"
+#include <celkit/tween/stroke_deformation.h>
 
 #include <cmath>
 

@@ -1,4 +1,4 @@
-#include "celkit/tween/stroke_similarity.h"
+#include <celkit/tween/stroke_similarity.h>
 
 #include <cmath>
 #include <complex>

@@ -1,4 +1,4 @@
-#include "celkit/tween/stroke_tween.h"
+#include <celkit/tween/stroke_tween.h>
 
 #include <algorithm>
 #include <cmath>
@@ -7,8 +7,8 @@
 
 #include <opencv2/core.hpp>
 
-#include "celkit/core/error.h"
-#include "celkit/tween/stroke_deformation.h"
+#include <celkit/core/error.h>
+#include <celkit/tween/stroke_deformation.h>
 
 namespace celkit::tween {
 namespace {

@@ -1,9 +1,9 @@
-#include "celkit/tween/tween_edits.h"
+#include <celkit/tween/tween_edits.h>
 
 #include <nlohmann/json.hpp>
 
-#include "celkit/core/error.h"
-#include "celkit/core/json_io.h"
+#include <celkit/core/error.h>
+#include <celkit/core/json_io.h>
 
 namespace celkit::tween {
 namespace {

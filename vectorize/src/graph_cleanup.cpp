@@ -1,4 +1,4 @@
-#include "celkit/vectorize/graph_cleanup.h"
+#include <celkit/vectorize/graph_cleanup.h>
 
 #include <algorithm>
 #include <cmath>
@@ -29,8 +29,6 @@ std::vector<cv::Point> from_node(const PixelChain& c, int node) {
   if (c.from != node) std::reverse(p.begin(), p.end());
   return p;
 }
-
-}  // namespace
 
 // The direction in which a chain leaves `node`, taken `reach` pixels along it.
 cv::Point2d leaving(const PixelChain& c, int node, double reach) {
@@ -70,6 +68,8 @@ bool passes_through(const std::vector<cv::Point2d>& at_a, const std::vector<cv::
       if (angle_between(a, -b) < kContinuation) return true;
   return false;
 }
+
+}  // namespace
 
 void merge_junctions(PixelGraph& g, const LineWidth& width, const CleanupOptions& o) {
   // The branch points each node stands for, so that merges cannot walk a node away from them.

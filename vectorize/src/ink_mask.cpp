@@ -1,12 +1,12 @@
-#include "celkit/vectorize/ink_mask.h"
+#include <celkit/vectorize/ink_mask.h>
 
 #include <algorithm>
 #include <cmath>
 
 #include <opencv2/imgproc.hpp>
 
-#include "celkit/core/error.h"
-#include "celkit/core/image_io.h"
+#include <celkit/core/error.h>
+#include <celkit/core/image_io.h>
 
 namespace celkit::vectorize {
 namespace {

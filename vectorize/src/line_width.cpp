@@ -1,4 +1,4 @@
-#include "celkit/vectorize/line_width.h"
+#include <celkit/vectorize/line_width.h>
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "celkit/vectorize/pixel_graph.h"
+#include <celkit/vectorize/pixel_graph.h>
 
 #include <cmath>
 #include <set>

@@ -1,11 +1,11 @@
-#include "celkit/vectorize/potrace_outlines.h"
+#include <celkit/vectorize/potrace_outlines.h>
 
 #include <cmath>
 #include <memory>
 
 #include <potracelib.h>
 
-#include "celkit/core/error.h"
+#include <celkit/core/error.h>
 
 namespace celkit::vectorize {
 namespace {

@@ -1,4 +1,4 @@
-#include "celkit/vectorize/vectorizer.h"
+#include <celkit/vectorize/vectorizer.h>
 
 #include <algorithm>
 #include <cmath>
@@ -6,9 +6,9 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/ximgproc.hpp>
 
-#include "celkit/vectorize/ink_mask.h"
-#include "celkit/vectorize/line_width.h"
-#include "celkit/vectorize/pixel_graph.h"
+#include <celkit/vectorize/ink_mask.h>
+#include <celkit/vectorize/line_width.h>
+#include <celkit/vectorize/pixel_graph.h>
 
 namespace celkit::vectorize {
 namespace {

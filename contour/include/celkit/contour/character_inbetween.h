@@ -7,9 +7,9 @@
 
 #include <opencv2/core/mat.hpp>
 
-#include "celkit/contour/layer_inbetween.h"
-#include "celkit/contour/layer_partition.h"
-#include "celkit/core/progress.h"
+#include <celkit/contour/layer_inbetween.h>
+#include <celkit/contour/layer_partition.h>
+#include <celkit/core/progress.h>
 
 namespace celkit::contour {
 

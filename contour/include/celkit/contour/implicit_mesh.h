@@ -11,8 +11,8 @@
 #include <opencv2/core/mat.hpp>
 #include <opencv2/core/types.hpp>
 
-#include "celkit/contour/rbf_interpolant.h"
-#include "celkit/contour/triangle_mesh.h"
+#include <celkit/contour/rbf_interpolant.h>
+#include <celkit/contour/triangle_mesh.h>
 
 namespace celkit::contour {
 

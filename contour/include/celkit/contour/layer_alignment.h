@@ -8,7 +8,7 @@
 #include <opencv2/core/mat.hpp>
 #include <opencv2/core/types.hpp>
 
-#include "celkit/contour/boundary_trace.h"
+#include <celkit/contour/boundary_trace.h>
 
 namespace celkit::contour {
 

@@ -15,10 +15,11 @@
 #include <opencv2/core/mat.hpp>
 #include <opencv2/core/types.hpp>
 
-#include "celkit/contour/implicit_mesh.h"
-#include "celkit/contour/layer_alignment.h"
-#include "celkit/contour/mesh_slicer.h"
-#include "celkit/contour/rbf_interpolant.h"
+#include <celkit/contour/implicit_mesh.h>
+#include <celkit/contour/layer_edits.h>
+#include <celkit/contour/layer_alignment.h>
+#include <celkit/contour/mesh_slicer.h>
+#include <celkit/contour/rbf_interpolant.h>
 
 namespace celkit::contour {
 
@@ -43,18 +44,6 @@ struct ContourOptions {
   int normal_stride = 4;       // an off-surface pair at every n-th contour point
   RbfOptions rbf;
   SlabSampling sampling;       // its key_spacing is set from the one above
-};
-
-// User guidance for one layer (Sec. 4.2): feature-point pairs for the rigid alignment (the same
-// feature at a[i] on key A and b[i] on key B), and constraint points the inbetween at time t
-// must pass through (in that inbetween's image coordinates).
-struct LayerEdits {
-  std::vector<cv::Point2d> pairs_a, pairs_b;
-  struct Constraint {
-    cv::Point2d position;
-    double t = 0.5;
-  };
-  std::vector<Constraint> constraints;
 };
 
 // The fitted surface and everything needed to read it back, in the layer's working frame: key A's

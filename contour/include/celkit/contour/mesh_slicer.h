@@ -8,7 +8,7 @@
 
 #include <opencv2/core/types.hpp>
 
-#include "celkit/contour/triangle_mesh.h"
+#include <celkit/contour/triangle_mesh.h>
 
 namespace celkit::contour {
 

@@ -5,7 +5,7 @@
 
 #include <opencv2/core/mat.hpp>
 
-#include "celkit/contour/mesh_slicer.h"
+#include <celkit/contour/mesh_slicer.h>
 
 namespace celkit::contour {
 

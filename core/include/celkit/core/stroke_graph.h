@@ -9,6 +9,8 @@
 
 #include <opencv2/core/types.hpp>
 
+#include <celkit/core/polyline.h>
+
 namespace celkit {
 
 struct StrokeVertex {
@@ -49,6 +51,9 @@ struct StrokeGraph {
   // points, a non-finite or negative value, a node list that does not match the strokes' ends.
   void validate() const;
 };
+
+// A stroke's vertices as a polyline, from its `from` end to its `to` end.
+Polyline stroke_polyline(const Stroke& stroke);
 
 // The stroke-graph JSON of DESIGN.md:
 //   {"width": W, "height": H, "nodes": [{"id", "x", "y", "strokes": [...]}],

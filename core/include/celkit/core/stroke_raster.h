@@ -3,7 +3,7 @@
 // next, each vertex a disc of its width, so the line has round joins and ends.
 #include <opencv2/core/mat.hpp>
 
-#include "celkit/core/stroke_graph.h"
+#include <celkit/core/stroke_graph.h>
 
 namespace celkit {
 

@@ -5,16 +5,14 @@
 #include <string>
 #include <vector>
 
-#include "celkit/contour/layer_inbetween.h"
-#include "celkit/core/progress.h"
+#include <celkit/contour/layer_inbetween.h>
+#include <celkit/core/progress.h>
+#include <celkit/pipeline/layer_keys.h>
 
 namespace celkit::pipeline {
 
 struct ContourJobOptions {
-  std::filesystem::path key_a, key_b;        // the key images (cutouts), for the overlay
-  std::filesystem::path layers_a, layers_b;  // label PNGs
-  std::filesystem::path layer_names;         // optional JSON: names and paint order
-  std::filesystem::path edits;               // optional JSON: ICP pairs, constraint points
+  LayerKeyFiles keys;
   std::string timing = "even:3";
   std::filesystem::path output;
   contour::ContourOptions contour;

@@ -1,9 +1,14 @@
 #pragma once
 // Scoring a raster inbetween against the true frame held out between the keys.
+#include <filesystem>
 #include <string>
 #include <vector>
 
+#include <nlohmann/json_fwd.hpp>
 #include <opencv2/core/mat.hpp>
+
+#include <celkit/pipeline/layer_keys.h>
+#include <celkit/pipeline/raster_inbetween.h>
 
 namespace celkit::pipeline {
 
@@ -24,5 +29,19 @@ struct MethodScores {
   InbetweenScores scores;
 };
 std::vector<MethodScores> score_baselines(const cv::Mat& key_a, const cv::Mat& key_b, const cv::Mat& truth, double t);
+
+// `celkit eval inbetween`: celkit's raster inbetween at t and the baselines, in one run, scored
+// against the true frame (a cutout the keys' size; InputError naming it otherwise).
+struct InbetweenComparison {
+  LayerKeyFiles keys;
+  std::filesystem::path truth;
+  double t = 0.5;
+  std::vector<MethodScores> methods;  // celkit first, then score_baselines' order
+};
+InbetweenComparison compare_inbetween(const LayerKeyFiles& keys, const std::filesystem::path& truth, double t,
+                                      const RasterInbetweenOptions& options = {});
+
+// {"key_a", "key_b", "truth", "t", "methods": [{"method", "iou", "psnr_db", "ssim", "edge_chamfer_px"}]}
+nlohmann::json to_json(const InbetweenComparison& comparison);
 
 }  // namespace celkit::pipeline

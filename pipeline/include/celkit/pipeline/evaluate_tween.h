@@ -5,6 +5,11 @@
 // the distance to the nearest true ink, each divided by the image diagonal, the two averaged and
 // reported times 1e5.
 #include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <nlohmann/json_fwd.hpp>
 
 #include <opencv2/core/mat.hpp>
 
@@ -22,10 +27,19 @@ cv::Mat line_art_grey(const cv::Mat& image);
 // baselines: linear vertex trajectories on the same correspondence, the cross-dissolve of the key
 // rasters (the scans, or the vector keys drawn), the nearest key; each scored against `truth`.
 struct TweenComparison {
+  std::filesystem::path key_a, key_b, truth;
+  double t = 0.5;
   std::size_t strokes_a = 0, strokes_b = 0, matched = 0;
   double celkit = 0, linear = 0, dissolve = 0, nearest = 0;  // animeinbet_chamfer
+
+  // The four methods with their distances, celkit first: the rows of every report.
+  std::vector<std::pair<std::string, double>> methods() const;
 };
 TweenComparison compare_tween(const std::filesystem::path& key_a, const std::filesystem::path& key_b,
                               const std::filesystem::path& truth, double t, const std::filesystem::path& edits = {});
+
+// {"key_a", "key_b", "truth", "t", "strokes_a", "strokes_b", "matched",
+//  "methods": [{"method", "chamfer_x1e5"}]}
+nlohmann::json to_json(const TweenComparison& comparison);
 
 }  // namespace celkit::pipeline

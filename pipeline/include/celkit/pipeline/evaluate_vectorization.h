@@ -3,12 +3,14 @@
 // distance both ways, precision and recall of junctions and of free ends within a radius, and
 // the stroke count against the truth's.
 #include <filesystem>
+#include <string>
 #include <vector>
 
+#include <nlohmann/json_fwd.hpp>
 #include <opencv2/core/mat.hpp>
 #include <opencv2/core/types.hpp>
 
-#include "celkit/core/stroke_graph.h"
+#include <celkit/core/stroke_graph.h>
 
 namespace celkit::pipeline {
 
@@ -44,5 +46,37 @@ struct InkScores {
   double iou = 0, outline_chamfer = 0;
 };
 InkScores score_ink(const cv::Mat& drawn, const cv::Mat& ink);
+
+// `celkit eval vectorize`: celkit's stroke graph (vectorized now, or the one given) and the plain
+// thinning skeleton scored against the same truth in one run, and the ink each covers beside
+// potrace's outlines filled.
+struct VectorizationEvalOptions {
+  std::filesystem::path graph;  // celkit's graph to score; empty: vectorize the scan now
+  double radius = 3.0;          // px within which junctions and ends match
+  bool visible_only = false;    // keep only the truth near the scan's ink (read_vector_truth)
+};
+
+struct VectorizationComparison {
+  std::filesystem::path scan, truth;
+  VectorizationEvalOptions options;
+  std::size_t truth_strokes = 0, truth_junctions = 0, truth_ends = 0;
+  struct Method {
+    std::string method;
+    VectorScores scores;
+  };
+  struct Ink {
+    std::string method;
+    InkScores scores;
+  };
+  std::vector<Method> methods;  // celkit, plain skeleton
+  std::vector<Ink> ink;         // celkit, plain skeleton, potrace
+};
+VectorizationComparison compare_vectorization(const std::filesystem::path& scan, const std::filesystem::path& truth,
+                                              const VectorizationEvalOptions& options = {});
+
+// {"scan", "truth", "radius_px", "visible_only", "truth_junctions", "truth_ends",
+//  "methods": [{"method", "scores": {...}}], "ink": [{"method", "iou", "outline_chamfer_px"}]}
+nlohmann::json to_json(const VectorScores& scores);
+nlohmann::json to_json(const VectorizationComparison& comparison);
 
 }  // namespace celkit::pipeline

@@ -5,16 +5,14 @@
 #include <string>
 #include <vector>
 
-#include "celkit/core/progress.h"
-#include "celkit/pipeline/raster_inbetween.h"
+#include <celkit/core/progress.h>
+#include <celkit/pipeline/layer_keys.h>
+#include <celkit/pipeline/raster_inbetween.h>
 
 namespace celkit::pipeline {
 
 struct InbetweenJobOptions {
-  std::filesystem::path key_a, key_b;        // the key images (cutouts, any depth)
-  std::filesystem::path layers_a, layers_b;  // label PNGs
-  std::filesystem::path layer_names;         // optional JSON: names and paint order
-  std::filesystem::path edits;               // optional JSON: ICP pairs, constraint points
+  LayerKeyFiles keys;
   std::string timing = "even:3";
   std::filesystem::path output;
   RasterInbetweenOptions inbetween;

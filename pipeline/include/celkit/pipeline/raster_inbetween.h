@@ -10,10 +10,10 @@
 #include <opencv2/core/mat.hpp>
 #include <opencv2/core/types.hpp>
 
-#include "celkit/contour/character_inbetween.h"
-#include "celkit/core/progress.h"
-#include "celkit/register/elastic_registration.h"
-#include "celkit/register/texture_fill.h"
+#include <celkit/contour/character_inbetween.h>
+#include <celkit/core/progress.h>
+#include <celkit/register/elastic_registration.h>
+#include <celkit/register/texture_fill.h>
 
 namespace celkit::pipeline {
 

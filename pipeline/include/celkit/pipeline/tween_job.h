@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "celkit/tween/stroke_tween.h"
+#include <celkit/tween/stroke_tween.h>
 
 namespace celkit::pipeline {
 

@@ -7,8 +7,8 @@
 
 #include <opencv2/core/mat.hpp>
 
-#include "celkit/core/stroke_graph.h"
-#include "celkit/tween/tween_edits.h"
+#include <celkit/core/stroke_graph.h>
+#include <celkit/tween/tween_edits.h>
 
 namespace celkit::pipeline {
 

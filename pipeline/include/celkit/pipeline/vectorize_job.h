@@ -5,9 +5,9 @@
 #include <filesystem>
 #include <vector>
 
-#include "celkit/core/progress.h"
-#include "celkit/core/stroke_graph.h"
-#include "celkit/vectorize/vectorizer.h"
+#include <celkit/core/progress.h>
+#include <celkit/core/stroke_graph.h>
+#include <celkit/vectorize/vectorizer.h>
 
 namespace celkit::pipeline {
 

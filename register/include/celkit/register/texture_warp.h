@@ -11,7 +11,7 @@
 #include <opencv2/core/mat.hpp>
 #include <opencv2/core/types.hpp>
 
-#include "celkit/register/elastic_registration.h"
+#include <celkit/register/elastic_registration.h>
 
 namespace celkit::registration {
 

@@ -11,9 +11,9 @@
 
 #include <opencv2/core/types.hpp>
 
-#include "celkit/core/stroke_graph.h"
-#include "celkit/tween/polyline.h"
-#include "celkit/tween/stroke_similarity.h"
+#include <celkit/core/stroke_graph.h>
+#include <celkit/core/polyline.h>
+#include <celkit/tween/stroke_similarity.h>
 
 namespace celkit::tween {
 
@@ -69,8 +69,5 @@ class StrokeMatching {
   int traversals_ = 0;
   cv::Matx23d global_motion_ = cv::Matx23d(1, 0, 0, 0, 1, 0);
 };
-
-// A stroke's vertices as a polyline, from its `from` end to its `to` end.
-Polyline stroke_polyline(const Stroke& stroke);
 
 }  // namespace celkit::tween

@@ -7,9 +7,9 @@
 // key A to key B directly.
 #include <memory>
 
-#include "celkit/core/stroke_graph.h"
-#include "celkit/tween/stroke_tween.h"
-#include "celkit/tween/tween_edits.h"
+#include <celkit/core/stroke_graph.h>
+#include <celkit/tween/stroke_tween.h>
+#include <celkit/tween/tween_edits.h>
 
 namespace celkit::tween {
 

@@ -8,7 +8,7 @@
 
 #include <opencv2/core/types.hpp>
 
-#include "celkit/tween/polyline.h"
+#include <celkit/core/polyline.h>
 
 namespace celkit::tween {
 

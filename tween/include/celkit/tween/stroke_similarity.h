@@ -3,7 +3,7 @@
 // E_L the difference of their arc lengths and E_A the area between them once B is brought into
 // endpoint alignment with A (the similarity transform taking B's ends onto A's; a translation of
 // the start for closed strokes). Two strokes are similar when E < T_E = 1.
-#include "celkit/tween/polyline.h"
+#include <celkit/core/polyline.h>
 
 namespace celkit::tween {
 

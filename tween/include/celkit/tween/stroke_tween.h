@@ -12,9 +12,9 @@
 #include <set>
 #include <vector>
 
-#include "celkit/core/stroke_graph.h"
-#include "celkit/tween/correspondence_tracing.h"
-#include "celkit/tween/spiral_motion.h"
+#include <celkit/core/stroke_graph.h>
+#include <celkit/tween/correspondence_tracing.h>
+#include <celkit/tween/spiral_motion.h>
 
 namespace celkit::tween {
 

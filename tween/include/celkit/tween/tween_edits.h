@@ -17,7 +17,7 @@
 
 #include <opencv2/core/types.hpp>
 
-#include "celkit/tween/polyline.h"
+#include <celkit/core/polyline.h>
 
 namespace celkit::tween {
 

@@ -10,8 +10,8 @@
 //    unless it is a sharp corner (the fitting step marks those).
 #include <opencv2/core/mat.hpp>
 
-#include "celkit/vectorize/line_width.h"
-#include "celkit/vectorize/pixel_graph.h"
+#include <celkit/vectorize/line_width.h>
+#include <celkit/vectorize/pixel_graph.h>
 
 namespace celkit::vectorize {
 

@@ -5,8 +5,8 @@
 // the distance transform, and split at sharp corners, which become salient points too.
 #include <opencv2/core/mat.hpp>
 
-#include "celkit/core/stroke_graph.h"
-#include "celkit/vectorize/graph_cleanup.h"
+#include <celkit/core/stroke_graph.h>
+#include <celkit/vectorize/graph_cleanup.h>
 
 namespace celkit::vectorize {
 

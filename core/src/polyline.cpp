@@ -1,11 +1,11 @@
-#include "celkit/tween/polyline.h"
+#include <celkit/core/polyline.h>
 
 #include <algorithm>
 #include <cmath>
 
 #include <opencv2/core.hpp>
 
-namespace celkit::tween {
+namespace celkit {
 
 double arc_length(const Polyline& line) {
   double length = 0;
@@ -60,4 +60,4 @@ Polyline subdivide(const Polyline& line, int rounds, std::vector<double>* values
   return p;
 }
 
-}  // namespace celkit::tween
+}  // namespace celkit

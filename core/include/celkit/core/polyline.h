@@ -1,11 +1,11 @@
 #pragma once
-// Polylines as the stroke interpolation handles them: arc length, uniform resampling, the smooth
+// Polylines as celkit's stages share them (tween's stroke interpolation, vectorize, the scores): arc length, uniform resampling, the smooth
 // (subdivided) version of BetweenIT Sec. 3.3. Points in pixels, y down.
 #include <vector>
 
 #include <opencv2/core/types.hpp>
 
-namespace celkit::tween {
+namespace celkit {
 
 using Polyline = std::vector<cv::Point2d>;
 
@@ -23,4 +23,4 @@ Polyline resample(const Polyline& line, int count, const std::vector<double>* va
 // Commutes with every similarity transform. Values per vertex are subdivided alongside.
 Polyline subdivide(const Polyline& line, int rounds, std::vector<double>* values = nullptr);
 
-}  // namespace celkit::tween
+}  // namespace celkit

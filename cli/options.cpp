@@ -1,0 +1,57 @@
+#include "options.h"
+
+#include <map>
+
+#include <CLI/CLI.hpp>
+
+namespace celkit::cli {
+
+contour::ContourOptions ContourChoices::contour_options() const {
+  const std::map<std::string, contour::Alignment> alignments{{"best", contour::Alignment::BestOverlap},
+                                                              {"centroid", contour::Alignment::Centroid},
+                                                              {"icp", contour::Alignment::Icp},
+                                                              {"none", contour::Alignment::None}};
+  contour::ContourOptions options;
+  options.alignment = alignments.at(alignment);
+  options.key_spacing = key_spacing;
+  return options;
+}
+
+void add_keys(CLI::App* cmd, std::filesystem::path& key_a, std::filesystem::path& key_b, const std::string& what) {
+  cmd->add_option("key_a", key_a, "Key A: " + what)->required()->check(CLI::ExistingFile);
+  cmd->add_option("key_b", key_b, "Key B")->required()->check(CLI::ExistingFile);
+}
+
+void add_layer_inputs(CLI::App* cmd, pipeline::LayerKeyFiles& f, ContourChoices& in) {
+  add_keys(cmd, f.key_a, f.key_b, "an image (a cutout)");
+  cmd->add_option("--layers-a", f.layers_a, "Key A's layer partition: label PNG, value k = layer k, 0 = none")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--layers-b", f.layers_b, "Key B's layer partition")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--layer-names", f.layer_names,
+                  "JSON naming the layers {\"1\": \"head\", ...} with an optional \"paint_order\": [back, ..., front]")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--edits", f.edits, "Edits JSON: per layer ICP point pairs and constraint points")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--align", in.alignment,
+                  "Layer alignment before the contour fit: centroid (the paper's), icp (rigid, on the contours), none, "
+                  "or best (whichever overlaps the keys most)")
+      ->check(CLI::IsMember({"best", "centroid", "icp", "none"}))
+      ->capture_default_str();
+  cmd->add_option("--key-spacing", in.key_spacing, "Distance between the key planes of the implicit surface, px")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+}
+
+void add_timing(CLI::App* cmd, std::string& timing, const std::string& fallback) {
+  cmd->add_option("--timing", timing, "Inbetween times: a list of t in (0,1), even:N or slow-in-out:N (default: " +
+                                          fallback + ")");
+}
+
+void add_output_folder(CLI::App* cmd, std::filesystem::path& output) {
+  cmd->add_option("-o,--output", output, "Output folder")->required();
+}
+
+void add_json_flag(CLI::App* cmd, bool& json) { cmd->add_flag("--json", json, "Print one JSON object instead of text"); }
+
+}  // namespace celkit::cli

@@ -1,0 +1,34 @@
+#pragma once
+// The options several subcommands share, declared once: the layer jobs' inputs (`contour`,
+// `inbetween`, `eval inbetween`), a pair of keys, a timing chart, an output folder, --json.
+#include <filesystem>
+#include <string>
+
+#include <celkit/pipeline/contour_job.h>
+#include <celkit/pipeline/layer_keys.h>
+
+namespace CLI {
+class App;
+}
+
+namespace celkit::cli {
+
+// The contour fit's choices as typed: --align and --key-spacing.
+struct ContourChoices {
+  std::string alignment = "best";
+  double key_spacing = contour::kDefaultKeySpacing;
+
+  contour::ContourOptions contour_options() const;
+};
+
+// The positional keys, --layers-a/-b, --layer-names, --edits, --align and --key-spacing.
+void add_layer_inputs(CLI::App* command, pipeline::LayerKeyFiles& files, ContourChoices& choices);
+
+// Two positional key files; `what` says what a key may be.
+void add_keys(CLI::App* command, std::filesystem::path& key_a, std::filesystem::path& key_b, const std::string& what);
+
+void add_timing(CLI::App* command, std::string& timing, const std::string& fallback);
+void add_output_folder(CLI::App* command, std::filesystem::path& output);
+void add_json_flag(CLI::App* command, bool& json);
+
+}  // namespace celkit::cli

@@ -1,0 +1,39 @@
+#include <celkit/pipeline/layer_keys.h>
+
+#include <string>
+
+#include <celkit/core/error.h>
+#include <celkit/core/image_io.h>
+
+namespace celkit::pipeline {
+namespace fs = std::filesystem;
+namespace {
+
+std::string dimensions(const cv::Mat& m) { return std::to_string(m.cols) + "x" + std::to_string(m.rows); }
+
+void check_same_size(const cv::Mat& x, const fs::path& fx, const cv::Mat& y, const fs::path& fy, const char* what) {
+  if (x.size() != y.size())
+    throw InputError(fy.string() + ": " + dimensions(y) + ", but " + fx.string() + " is " + dimensions(x) + " (" + what + ")");
+}
+
+}  // namespace
+
+LayerKeys read_layer_keys(const LayerKeyFiles& f) {
+  LayerKeys keys;
+  keys.key_a = read_image(f.key_a), keys.key_b = read_image(f.key_b);
+  const cv::Mat &a = keys.key_a, &b = keys.key_b;
+  check_same_size(a, f.key_a, b, f.key_b, "the keys must have one size");
+  if (a.channels() != b.channels() || a.depth() != b.depth()) {
+    throw InputError(f.key_b.string() + ": " + std::to_string(b.channels()) + " channels at " +
+                     std::to_string(8 * b.elemSize1()) + " bits, but " + f.key_a.string() + " has " +
+                     std::to_string(a.channels()) + " at " + std::to_string(8 * a.elemSize1()) + " (the keys must match)");
+  }
+  keys.layers_a = contour::read_layer_partition(f.layers_a, f.layer_names);
+  keys.layers_b = contour::read_layer_partition(f.layers_b, f.layer_names);
+  check_same_size(a, f.key_a, keys.layers_a.labels, f.layers_a, "a key and its layer image must have one size");
+  check_same_size(b, f.key_b, keys.layers_b.labels, f.layers_b, "a key and its layer image must have one size");
+  if (!f.edits.empty()) keys.edits = contour::read_layer_edits(f.edits);
+  return keys;
+}
+
+}  // namespace celkit::pipeline
