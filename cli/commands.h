@@ -2,11 +2,10 @@
 // One function per subcommand file: each adds its subcommand (options, help, and the callback
 // that runs it) to the celkit app. Callbacks throw celkit::Error; main.cpp turns that into
 // `celkit: error: ...` and the exit code.
+#include <memory>
 #include <string>
 
-namespace CLI {
-class App;
-}
+#include <CLI/CLI.hpp>
 
 namespace celkit::cli {
 
@@ -18,5 +17,16 @@ void add_vectorize_command(CLI::App& app);
 void add_tween_command(CLI::App& app);
 void add_eval_command(CLI::App& app);
 void add_demo_command(CLI::App& app, const std::string& default_data_dir);
+
+// A subcommand of `parent` whose options fill one Arguments and whose callback runs `run` on
+// them. Returns the subcommand, to declare its options on, and the Arguments they fill.
+template <class Arguments, class Run>
+std::pair<CLI::App*, Arguments*> add_command(CLI::App& parent, const std::string& name, const std::string& about,
+                                             Run run) {
+  CLI::App* command = parent.add_subcommand(name, about);
+  auto arguments = std::make_shared<Arguments>();
+  command->callback([arguments, run] { run(*arguments); });
+  return {command, arguments.get()};
+}
 
 }  // namespace celkit::cli

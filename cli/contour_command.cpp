@@ -1,8 +1,5 @@
 // celkit contour KEY_A KEY_B --layers-a LA.png --layers-b LB.png --timing T -o OUTDIR
 #include <cstdio>
-#include <memory>
-
-#include <CLI/CLI.hpp>
 
 #include <celkit/pipeline/contour_job.h>
 
@@ -12,6 +9,11 @@
 
 namespace celkit::cli {
 namespace {
+
+constexpr const char* kAboutContour =
+    "Inbetween the silhouettes of a character's layers between two keys (RBF implicit surface, marching cubes, "
+    "slicing; de Juan & Bodenheimer Sec. 4.1-4.2): per t a label image, contour polylines (JSON, SVG) and an "
+    "overlay sheet";
 
 struct ContourArguments {
   pipeline::ContourJobOptions job;
@@ -31,16 +33,8 @@ void run_contour(ContourArguments& a) {
 }  // namespace
 
 void add_contour_command(CLI::App& app) {
-  CLI::App* cmd = app.add_subcommand(
-      "contour",
-      "Inbetween the silhouettes of a character's layers between two keys (RBF implicit surface, marching cubes, "
-      "slicing; de Juan & Bodenheimer Sec. 4.1-4.2): per t a label image, contour polylines (JSON, SVG) and an "
-      "overlay sheet");
-  auto args = std::make_shared<ContourArguments>();
-  add_layer_inputs(cmd, args->job.keys, args->contour);
-  add_timing(cmd, args->job.timing, args->job.timing);
-  add_output_folder(cmd, args->job.output);
-  cmd->callback([args] { run_contour(*args); });
+  const auto [cmd, args] = add_command<ContourArguments>(app, "contour", kAboutContour, run_contour);
+  add_layer_job(cmd, args->job, args->contour);
 }
 
 }  // namespace celkit::cli

@@ -1,8 +1,5 @@
 // celkit demo [-o OUTDIR] [--data DIR] [--jobs N]: the main job on the demo data, end to end.
 #include <cstdio>
-#include <memory>
-
-#include <CLI/CLI.hpp>
 
 #include <celkit/pipeline/demo_job.h>
 
@@ -11,6 +8,9 @@
 
 namespace celkit::cli {
 namespace {
+
+constexpr const char* kAboutDemo =
+    "Run celkit's jobs on the demo data in data/ and write what to look at";
 
 void run_demo(pipeline::DemoJobOptions& o) {
   o.say = [](const std::string& line) { std::printf("%s\n", line.c_str()); };
@@ -29,13 +29,11 @@ void run_demo(pipeline::DemoJobOptions& o) {
 }  // namespace
 
 void add_demo_command(CLI::App& app, const std::string& default_data_dir) {
-  CLI::App* demo = app.add_subcommand("demo", "Run celkit's jobs on the demo data in data/ and write what to look at");
-  auto o = std::make_shared<pipeline::DemoJobOptions>();
+  const auto [demo, o] = add_command<pipeline::DemoJobOptions>(app, "demo", kAboutDemo, run_demo);
   o->data = default_data_dir;
   demo->add_option("-o,--output", o->output, "Output folder")->capture_default_str();
   demo->add_option("--data", o->data, "The demo data folder (the repository's data/)")->capture_default_str();
   demo->add_option("-j,--jobs", o->jobs, "Frames in parallel (0 = all cores)")->check(CLI::NonNegativeNumber);
-  demo->callback([o] { run_demo(*o); });
 }
 
 }  // namespace celkit::cli

@@ -4,9 +4,6 @@
 // celkit eval tween KEY_A KEY_B --truth T [--t 0.5] [--edits E] [--json]
 // Each evaluation runs in pipeline/; this file parses its options and prints its result.
 #include <cstdio>
-#include <memory>
-
-#include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
 #include <celkit/pipeline/evaluate_inbetween.h>
@@ -19,6 +16,23 @@
 
 namespace celkit::cli {
 namespace {
+
+constexpr const char* kAboutSegment =
+    "Masks against true masks: IoU per frame, mean, minimum";
+
+constexpr const char* kAboutVectorize =
+    "A stroke graph against vector ground truth (SVG centrelines), with the plain thinning skeleton in the same "
+    "run: Chamfer distance both ways (px), junction and end precision and recall, stroke count ratio";
+
+constexpr const char* kAboutInbetween =
+    "A raster inbetween against the true frame held out between the keys, with the baselines in the same run "
+    "(nearest key, cross-dissolve, SDF blend + dissolve, DIS optical-flow midpoint): silhouette IoU, PSNR and SSIM "
+    "inside the union of the silhouettes, Chamfer distance of the edges";
+
+constexpr const char* kAboutTween =
+    "A vector inbetween against the line art held out between the keys, with the baselines in the same run (linear "
+    "trajectories on the same correspondence, cross-dissolve of the key rasters, nearest key): AnimeInbet's "
+    "Chamfer distance x 1e5";
 
 void print_json(const nlohmann::json& doc) { std::printf("%s\n", doc.dump().c_str()); }
 
@@ -106,21 +120,15 @@ void add_truth_at_t(CLI::App* cmd, std::filesystem::path& truth, const std::stri
 }
 
 void add_segment_eval(CLI::App* eval) {
-  CLI::App* cmd = eval->add_subcommand("segment", "Masks against true masks: IoU per frame, mean, minimum");
-  auto a = std::make_shared<SegmentEvalArguments>();
+  const auto [cmd, a] = add_command<SegmentEvalArguments>(*eval, "segment", kAboutSegment, run_segment_eval);
   cmd->add_option("--masks", a->masks, "Folder of masks, or a library folder (uses its masks/)")->required();
   cmd->add_option("--truth", a->truth, "Folder of true masks, matched by file stem")->required();
   cmd->add_option("--threshold", a->threshold, "List frames with IoU below this")->capture_default_str();
   add_json_flag(cmd, a->json);
-  cmd->callback([a] { run_segment_eval(*a); });
 }
 
 void add_vectorize_eval(CLI::App* eval) {
-  CLI::App* cmd = eval->add_subcommand(
-      "vectorize",
-      "A stroke graph against vector ground truth (SVG centrelines), with the plain thinning skeleton in the same "
-      "run: Chamfer distance both ways (px), junction and end precision and recall, stroke count ratio");
-  auto a = std::make_shared<VectorizeEvalArguments>();
+  const auto [cmd, a] = add_command<VectorizeEvalArguments>(*eval, "vectorize", kAboutVectorize, run_vectorize_eval);
   cmd->add_option("--scan", a->scan, "The line art")->required()->check(CLI::ExistingFile);
   cmd->add_option("--truth", a->truth, "SVG of the true centrelines (its viewBox is scaled onto the scan)")
       ->required()
@@ -131,32 +139,19 @@ void add_vectorize_eval(CLI::App* eval) {
   cmd->add_flag("--visible-only", a->options.visible_only,
                 "Keep only the truth within 2 px of the scan's ink (truth that includes hidden strokes)");
   add_json_flag(cmd, a->json);
-  cmd->callback([a] { run_vectorize_eval(*a); });
 }
 
 void add_inbetween_eval(CLI::App* eval) {
-  CLI::App* cmd = eval->add_subcommand(
-      "inbetween",
-      "A raster inbetween against the true frame held out between the keys, with the baselines in the same run "
-      "(nearest key, cross-dissolve, SDF blend + dissolve, DIS optical-flow midpoint): silhouette IoU, PSNR and SSIM "
-      "inside the union of the silhouettes, Chamfer distance of the edges");
-  auto a = std::make_shared<InbetweenEvalArguments>();
+  const auto [cmd, a] = add_command<InbetweenEvalArguments>(*eval, "inbetween", kAboutInbetween, run_inbetween_eval);
   add_layer_inputs(cmd, a->keys, a->contour);
   add_truth_at_t(cmd, a->truth, "The true frame at t (a cutout)", a->t, a->json);
-  cmd->callback([a] { run_inbetween_eval(*a); });
 }
 
 void add_tween_eval(CLI::App* eval) {
-  CLI::App* cmd = eval->add_subcommand(
-      "tween",
-      "A vector inbetween against the line art held out between the keys, with the baselines in the same run (linear "
-      "trajectories on the same correspondence, cross-dissolve of the key rasters, nearest key): AnimeInbet's "
-      "Chamfer distance x 1e5");
-  auto a = std::make_shared<TweenEvalArguments>();
+  const auto [cmd, a] = add_command<TweenEvalArguments>(*eval, "tween", kAboutTween, run_tween_eval);
   add_keys(cmd, a->key_a, a->key_b, ".json stroke graph, .svg centrelines, or a scan");
   add_truth_at_t(cmd, a->truth, "The true line art at t", a->t, a->json);
   cmd->add_option("--edits", a->edits, "Edits JSON, as for celkit tween")->check(CLI::ExistingFile);
-  cmd->callback([a] { run_tween_eval(*a); });
 }
 
 }  // namespace

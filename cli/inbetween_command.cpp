@@ -1,9 +1,6 @@
 // celkit inbetween KEY_A KEY_B --layers-a LA.png --layers-b LB.png --timing T [--edits E.json] -o OUTDIR
 #include <cstdio>
 #include <map>
-#include <memory>
-
-#include <CLI/CLI.hpp>
 
 #include <celkit/pipeline/inbetween_job.h>
 
@@ -13,6 +10,11 @@
 
 namespace celkit::cli {
 namespace {
+
+constexpr const char* kAboutInbetween =
+    "Raster inbetweens of a character between two keys (de Juan & Bodenheimer Sec. 4): per layer the RBF contour "
+    "and the texture of the elastic registration (Navier-Lame) of the keys, composited in paint order; per t an "
+    "RGBA image, and a preview strip with an onion skin";
 
 struct InbetweenArguments {
   pipeline::InbetweenJobOptions job;
@@ -36,15 +38,8 @@ void run_inbetween(InbetweenArguments& a) {
 }  // namespace
 
 void add_inbetween_command(CLI::App& app) {
-  CLI::App* cmd = app.add_subcommand(
-      "inbetween",
-      "Raster inbetweens of a character between two keys (de Juan & Bodenheimer Sec. 4): per layer the RBF contour "
-      "and the texture of the elastic registration (Navier-Lame) of the keys, composited in paint order; per t an "
-      "RGBA image, and a preview strip with an onion skin");
-  auto args = std::make_shared<InbetweenArguments>();
-  add_layer_inputs(cmd, args->job.keys, args->contour);
-  add_timing(cmd, args->job.timing, args->job.timing);
-  add_output_folder(cmd, args->job.output);
+  const auto [cmd, args] = add_command<InbetweenArguments>(app, "inbetween", kAboutInbetween, run_inbetween);
+  add_layer_job(cmd, args->job, args->contour);
   cmd->add_option("--texture", args->texture,
                   "Which registration fills each contour: closer (by Hausdorff distance, the paper's rule), a-to-b "
                   "(ER1), b-to-a (ER2) or blend (both, cross-dissolved)")
@@ -57,7 +52,6 @@ void add_inbetween_command(CLI::App& app) {
   cmd->add_option("--lambda", elastic.lambda, "Lame's lambda of the elastic registration")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
-  cmd->callback([args] { run_inbetween(*args); });
 }
 
 }  // namespace celkit::cli

@@ -1,46 +1,39 @@
 // celkit library build --model MODEL.json -o OUTDIR FRAME... | DIR [--jobs N] [--force]
 #include <cstdio>
-#include <memory>
-
-#include <CLI/CLI.hpp>
 
 #include <celkit/core/error.h>
 #include <celkit/core/frame_sequence.h>
 #include <celkit/pipeline/build_library.h>
 
 #include "commands.h"
+#include "options.h"
 #include "progress_bar.h"
 
 namespace celkit::cli {
 namespace {
 
+constexpr const char* kAboutBuild =
+    "Segment frames with a model: per frame a mask and an RGBA cutout, a manifest with touch-up flags, a "
+    "contact sheet. Resumable: a rerun skips frames already done";
+
 struct BuildArguments {
-  std::string model, output;
-  std::vector<std::string> frames;
-  int jobs = 0;
-  bool force = false, largest_only = false, libsvm = false;
-  double min_area = -1, keep_holes_above = -1;
+  pipeline::LibraryBuildOptions build;
+  std::vector<std::string> frames;  // as typed: files, folders, patterns
+  bool libsvm = false;
 };
 
-void run_build(const BuildArguments& a) {
-  pipeline::LibraryBuildOptions options;
-  options.model = a.model;
-  options.output = a.output;
-  options.frames = expand_frame_arguments(a.frames);
-  options.jobs = a.jobs;
-  options.force = a.force;
-  options.morphology.largest_only = a.largest_only;
-  options.morphology.min_area = a.min_area;
-  options.morphology.keep_holes_above = a.keep_holes_above;
-  options.classification = a.libsvm ? segment::Classification::Libsvm : segment::Classification::Tabulated;
-  options.progress = terminal_progress("library");
-  const pipeline::LibraryBuildSummary s = pipeline::build_library(options);
+void run_build(BuildArguments& a) {
+  pipeline::LibraryBuildOptions& o = a.build;
+  o.frames = expand_frame_arguments(a.frames);
+  o.classification = a.libsvm ? segment::Classification::Libsvm : segment::Classification::Tabulated;
+  o.progress = terminal_progress("library");
+  const pipeline::LibraryBuildSummary s = pipeline::build_library(o);
   std::printf("%zu frames: %zu built, %zu already done, %zu failed, %zu flagged for a look; %.2f s\n", s.frames,
               s.built, s.skipped, s.failed, s.flagged, s.seconds);
-  std::printf("outputs in %s (masks/, cutouts/, manifest.json, contact_sheet.png)\n", a.output.c_str());
+  std::printf("outputs in %s (masks/, cutouts/, manifest.json, contact_sheet.png)\n", o.output.c_str());
   if (s.failed)
     throw InputError(std::to_string(s.failed) + " of " + std::to_string(s.frames) +
-                     " frames failed; their errors are in " + (options.output / "manifest.json").string());
+                     " frames failed; their errors are in " + (o.output / "manifest.json").string());
 }
 
 }  // namespace
@@ -48,25 +41,21 @@ void run_build(const BuildArguments& a) {
 void add_library_command(CLI::App& app) {
   CLI::App* library = app.add_subcommand("library", "Character library: masks, cutouts and a manifest");
   library->require_subcommand(1);
-  CLI::App* build = library->add_subcommand(
-      "build",
-      "Segment frames with a model: per frame a mask and an RGBA cutout, a manifest with touch-up flags, a "
-      "contact sheet. Resumable: a rerun skips frames already done");
-  auto args = std::make_shared<BuildArguments>();
-  build->add_option("--model", args->model, "Segmentation model (celkit segment train)")->required();
-  build->add_option("-o,--output", args->output, "Output folder")->required();
-  build->add_option("frames", args->frames, "Frames: files, folders, or quoted glob patterns, in sequence order")
+  const auto [build, a] = add_command<BuildArguments>(*library, "build", kAboutBuild, run_build);
+  pipeline::LibraryBuildOptions& o = a->build;
+  build->add_option("--model", o.model, "Segmentation model (celkit segment train)")->required();
+  add_output_folder(build, o.output);
+  build->add_option("frames", a->frames, "Frames: files, folders, or quoted glob patterns, in sequence order")
       ->required();
-  build->add_option("-j,--jobs", args->jobs, "Frames in parallel (0 = all cores)")->check(CLI::NonNegativeNumber);
-  build->add_flag("--force", args->force, "Redo frames already done");
-  build->add_flag("--largest-only", args->largest_only, "Keep only the largest region of each mask");
-  build->add_option("--min-area", args->min_area,
+  build->add_option("-j,--jobs", o.jobs, "Frames in parallel (0 = all cores)")->check(CLI::NonNegativeNumber);
+  build->add_flag("--force", o.force, "Redo frames already done");
+  build->add_flag("--largest-only", o.morphology.largest_only, "Keep only the largest region of each mask");
+  build->add_option("--min-area", o.morphology.min_area,
                     "Also keep regions of at least this many pixels (default: 10000 px per 720x480 frame, "
                     "scaled to the frame)");
-  build->add_option("--keep-holes-above", args->keep_holes_above,
+  build->add_option("--keep-holes-above", o.morphology.keep_holes_above,
                     "Leave holes of more than this many pixels open (default: fill every hole)");
-  build->add_flag("--libsvm", args->libsvm, "Classify with libsvm's svm_predict per pixel (slow; for checking)");
-  build->callback([args] { run_build(*args); });
+  build->add_flag("--libsvm", a->libsvm, "Classify with libsvm's svm_predict per pixel (slow; for checking)");
 }
 
 }  // namespace celkit::cli

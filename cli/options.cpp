@@ -43,6 +43,12 @@ void add_layer_inputs(CLI::App* cmd, pipeline::LayerKeyFiles& f, ContourChoices&
       ->capture_default_str();
 }
 
+void add_layer_job(CLI::App* cmd, pipeline::LayerJobOptions& job, ContourChoices& choices) {
+  add_layer_inputs(cmd, job.keys, choices);
+  add_timing(cmd, job.timing, job.timing);
+  add_output_folder(cmd, job.output);
+}
+
 void add_timing(CLI::App* cmd, std::string& timing, const std::string& fallback) {
   cmd->add_option("--timing", timing, "Inbetween times: a list of t in (0,1), even:N or slow-in-out:N (default: " +
                                           fallback + ")");

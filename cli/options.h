@@ -24,6 +24,9 @@ struct ContourChoices {
 // The positional keys, --layers-a/-b, --layer-names, --edits, --align and --key-spacing.
 void add_layer_inputs(CLI::App* command, pipeline::LayerKeyFiles& files, ContourChoices& choices);
 
+// A layer job's options: add_layer_inputs, then --timing and -o.
+void add_layer_job(CLI::App* command, pipeline::LayerJobOptions& job, ContourChoices& choices);
+
 // Two positional key files; `what` says what a key may be.
 void add_keys(CLI::App* command, std::filesystem::path& key_a, std::filesystem::path& key_b, const std::string& what);
 

@@ -1,8 +1,5 @@
 // celkit tween KEY_A KEY_B --timing T [--edits E.json] -o OUTDIR
 #include <cstdio>
-#include <memory>
-
-#include <CLI/CLI.hpp>
 
 #include <celkit/pipeline/tween_job.h>
 
@@ -11,6 +8,11 @@
 
 namespace celkit::cli {
 namespace {
+
+constexpr const char* kAboutTween =
+    "Vector inbetweens of two keys along natural arcs (BetweenIT Sec. 3-4): strokes matched by correspondence "
+    "tracing, moved along logarithmic spirals, deformed by intrinsic interpolation and a twister warp. A key is a "
+    "stroke-graph JSON, an SVG of centrelines, or a raster scan (vectorized on the way)";
 
 void run_tween(const pipeline::TweenJobOptions& o) {
   const pipeline::TweenJobSummary s = pipeline::run_tween_job(o);
@@ -22,12 +24,7 @@ void run_tween(const pipeline::TweenJobOptions& o) {
 }  // namespace
 
 void add_tween_command(CLI::App& app) {
-  CLI::App* cmd = app.add_subcommand(
-      "tween",
-      "Vector inbetweens of two keys along natural arcs (BetweenIT Sec. 3-4): strokes matched by correspondence "
-      "tracing, moved along logarithmic spirals, deformed by intrinsic interpolation and a twister warp. A key is a "
-      "stroke-graph JSON, an SVG of centrelines, or a raster scan (vectorized on the way)");
-  auto o = std::make_shared<pipeline::TweenJobOptions>();
+  const auto [cmd, o] = add_command<pipeline::TweenJobOptions>(app, "tween", kAboutTween, run_tween);
   add_keys(cmd, o->key_a, o->key_b, ".json stroke graph, .svg centrelines, or a scan");
   add_timing(cmd, o->timing, "the edits' timing, else even:3");
   cmd->add_option("--edits", o->edits,
@@ -39,7 +36,6 @@ void add_tween_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_flag("--linear", o->tween.linear, "Straight vertex trajectories instead of spirals (the baseline)");
   add_output_folder(cmd, o->output);
-  cmd->callback([o] { run_tween(*o); });
 }
 
 }  // namespace celkit::cli

@@ -1,8 +1,5 @@
 // celkit vectorize SCAN... -o OUT   (OUT a .json file for one scan, else a folder) [--svg]
 #include <cstdio>
-#include <memory>
-
-#include <CLI/CLI.hpp>
 
 #include <celkit/core/frame_sequence.h>
 #include <celkit/pipeline/vectorize_job.h>
@@ -12,6 +9,10 @@
 
 namespace celkit::cli {
 namespace {
+
+constexpr const char* kAboutVectorize =
+    "Scanned line art to stroke graphs (BetweenIT Sec. 3.1): centrelines with thickness, junctions and ends as "
+    "salient points; per scan the graph JSON, an SVG and an overlay on the scan";
 
 struct VectorizeArguments {
   std::vector<std::string> scans;
@@ -33,15 +34,10 @@ void run_vectorize(const VectorizeArguments& a) {
 }  // namespace
 
 void add_vectorize_command(CLI::App& app) {
-  CLI::App* cmd = app.add_subcommand(
-      "vectorize",
-      "Scanned line art to stroke graphs (BetweenIT Sec. 3.1): centrelines with thickness, junctions and ends as "
-      "salient points; per scan the graph JSON, an SVG and an overlay on the scan");
-  auto args = std::make_shared<VectorizeArguments>();
+  const auto [cmd, args] = add_command<VectorizeArguments>(app, "vectorize", kAboutVectorize, run_vectorize);
   cmd->add_option("scans", args->scans, "Scans: files, folders, or quoted glob patterns")->required();
   cmd->add_option("-o,--output", args->output, "A .json file (one scan), or a folder")->required();
   cmd->add_flag("--svg", args->svg, "Write the SVG beside the JSON (always on; kept for the documented form)");
-  cmd->callback([args] { run_vectorize(*args); });
 }
 
 }  // namespace celkit::cli

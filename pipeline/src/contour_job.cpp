@@ -99,49 +99,35 @@ cv::Mat overlay_sheet(const cv::Mat& key_a, const cv::Mat& key_b, const std::vec
   return contact_sheet(tiles, std::min<int>(kSheetColumns, static_cast<int>(tiles.size())), kSheetHeight);
 }
 
-}  // namespace
-
-ContourJobSummary run_contour_job(const ContourJobOptions& o) {
-  ContourJobSummary summary;
-  summary.ts = parse_timing(o.timing);
-  const LayerKeys keys = read_layer_keys(o.keys);
-
-  auto start = SteadyClock::now();
-  const contour::CharacterInbetween character(keys.layers_a, keys.layers_b, o.contour, keys.edits, o.progress);
-  summary.fit_seconds = seconds_since(start);
-  summary.layers = character.layers().size();
-
-  start = SteadyClock::now();
-  std::vector<contour::CharacterFrame> frames;
-  for (double t : summary.ts) frames.push_back(character.at(t));
-  summary.slice_seconds = seconds_since(start);
-
-  fs::create_directories(o.output);
+// Per t the label image, the contours as JSON and as SVG; returns the outputs' records.
+nlohmann::json write_frames(const fs::path& output, const std::vector<contour::CharacterFrame>& frames,
+                            const std::vector<contour::LayerInfo>& infos) {
   nlohmann::json outputs = nlohmann::json::array();
   for (std::size_t i = 0; i < frames.size(); ++i) {
     const auto& frame = frames[i];
-    write_image(o.output / numbered("labels", i, "png"), frame.labels);
+    write_image(output / numbered("labels", i, "png"), frame.labels);
     nlohmann::json layers = nlohmann::json::array();
     for (std::size_t k = 0; k < frame.layers.size(); ++k) {
       const auto& [id, slice] = frame.layers[k];
       layers.push_back({{"id", id},
-                        {"name", character.layers()[k].name},
+                        {"name", infos[k].name},
                         {"scale", slice.scale},
                         {"area", cv::countNonZero(slice.mask)},
                         {"polygons", polygons_json(slice.polygons)}});
     }
-    write_json(o.output / numbered("contours", i, "json"),
+    write_json(output / numbered("contours", i, "json"),
                {{"format", "celkit-contours"}, {"t", frame.t}, {"width", frame.labels.cols},
                 {"height", frame.labels.rows}, {"layers", layers}});
-    write_text_atomically(o.output / numbered("contours", i, "svg"), frame_svg(frame, character.layers(), frame.labels.size()));
+    write_text_atomically(output / numbered("contours", i, "svg"), frame_svg(frame, infos, frame.labels.size()));
     outputs.push_back({{"path", numbered("labels", i, "png")}, {"kind", "labels"}, {"t", frame.t}});
     outputs.push_back({{"path", numbered("contours", i, "json")}, {"kind", "contours"}, {"t", frame.t}});
     outputs.push_back({{"path", numbered("contours", i, "svg")}, {"kind", "contours svg"}, {"t", frame.t}});
   }
-  summary.overlay = o.output / "overlay.png";
-  write_image(summary.overlay, overlay_sheet(keys.key_a, keys.key_b, frames, character));
-  outputs.push_back({{"path", "overlay.png"}, {"kind", "preview"}});
+  return outputs;
+}
 
+// Each layer's fit: its alignment, key spacing, samples, tiles and mesh.
+nlohmann::json fit_records(const contour::CharacterInbetween& character) {
   nlohmann::json fits = nlohmann::json::array();
   for (std::size_t k = 0; k < character.layers().size(); ++k) {
     const auto& layer = character.layer(k);
@@ -156,13 +142,36 @@ ContourJobSummary run_contour_job(const ContourJobOptions& o) {
                     {"triangles", layer.mesh().slab.mesh.triangles.size()},
                     {"band_pixels_clamped", layer.mesh().slab.clamped_rim_pixels}});
   }
-  write_json(o.output / "manifest.json",
-             {{"format", "celkit-contour-run"},
-              {"key_a", o.keys.key_a.string()}, {"key_b", o.keys.key_b.string()},
-              {"layers_a", o.keys.layers_a.string()}, {"layers_b", o.keys.layers_b.string()},
-              {"timing", o.timing}, {"t", summary.ts},
-              {"fit_seconds", summary.fit_seconds}, {"slice_seconds", summary.slice_seconds},
-              {"layers", fits}, {"outputs", outputs}});
+  return fits;
+}
+
+}  // namespace
+
+ContourJobSummary run_contour_job(const ContourJobOptions& o) {
+  const LayerKeys keys = read_layer_keys(o.keys);
+  ContourJobSummary summary;
+  summary.ts = parse_timing(o.timing);
+  const auto fit_start = SteadyClock::now();
+  const contour::CharacterInbetween character(keys.layers_a, keys.layers_b, o.contour, keys.edits, o.progress);
+  summary.fit_seconds = seconds_since(fit_start);
+  summary.layers = character.layers().size();
+
+  const auto slice_start = SteadyClock::now();
+  std::vector<contour::CharacterFrame> frames;
+  for (double t : summary.ts) frames.push_back(character.at(t));
+  summary.slice_seconds = seconds_since(slice_start);
+
+  fs::create_directories(o.output);
+  nlohmann::json outputs = write_frames(o.output, frames, character.layers());
+  summary.overlay = o.output / "overlay.png";
+  write_image(summary.overlay, overlay_sheet(keys.key_a, keys.key_b, frames, character));
+  outputs.push_back({{"path", "overlay.png"}, {"kind", "preview"}});
+
+  nlohmann::json manifest = layer_job_record(o, summary.ts);
+  manifest.update({{"format", "celkit-contour-run"},
+                   {"fit_seconds", summary.fit_seconds}, {"slice_seconds", summary.slice_seconds},
+                   {"layers", fit_records(character)}, {"outputs", outputs}});
+  write_json(o.output / "manifest.json", manifest);
   return summary;
 }
 

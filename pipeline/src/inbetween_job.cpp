@@ -65,67 +65,79 @@ cv::Mat preview_sheet(const cv::Mat& key_a, const cv::Mat& key_b, const std::vec
   return contact_sheet(tiles, std::min<int>(kSheetColumns, static_cast<int>(tiles.size())), kSheetHeight);
 }
 
-}  // namespace
+// One registration's record: its rigid motion, steps and distances.
+nlohmann::json registration_record(const registration::Registration& g) {
+  return {{"rotation_degrees", std::atan2(g.rigid(1, 0), g.rigid(0, 0)) * 180 / CV_PI},
+          {"translation", {g.rigid(0, 2), g.rigid(1, 2)}},
+          {"steps", g.iterations},
+          {"distance_before", g.distance_before},
+          {"distance_rigid", g.distance_rigid},
+          {"distance_after", g.distance_after}};
+}
 
-InbetweenJobSummary run_inbetween_job(const InbetweenJobOptions& o) {
-  InbetweenJobSummary summary;
-  summary.ts = parse_timing(o.timing);
-  const LayerKeys keys = read_layer_keys(o.keys);
-  const cv::Mat &key_a = keys.key_a, &key_b = keys.key_b;
+nlohmann::json registration_records(const std::vector<LayerRegistration>& layers) {
+  nlohmann::json records = nlohmann::json::array();
+  for (const auto& r : layers) {
+    records.push_back({{"id", r.id},
+                       {"crop", {r.crop.x, r.crop.y, r.crop.width, r.crop.height}},
+                       {"er1", registration_record(r.a_to_b)},
+                       {"er2", registration_record(r.b_to_a)},
+                       {"seconds", r.seconds}});
+  }
+  return records;
+}
 
-  auto start = SteadyClock::now();
-  const RasterInbetween inbetween(key_a, key_b, keys.layers_a, keys.layers_b, o.inbetween, keys.edits, o.progress);
-  summary.fit_seconds = seconds_since(start);
-  summary.layers = inbetween.registrations().size();
-
-  start = SteadyClock::now();
-  std::vector<RasterFrame> frames;
-  for (double t : summary.ts) frames.push_back(inbetween.at(t));
-  summary.render_seconds = seconds_since(start);
-
-  fs::create_directories(o.output);
-  const std::string ext = key_a.depth() == CV_32F ? "exr" : "png";
-  nlohmann::json outputs = nlohmann::json::array(), per_t = nlohmann::json::array();
-  for (std::size_t i = 0; i < frames.size(); ++i) {
-    write_image(o.output / numbered("inbetween", i, ext), frames[i].rgba);
-    outputs.push_back({{"path", numbered("inbetween", i, ext)}, {"kind", "inbetween"}, {"t", frames[i].t}});
+// Per t which texture each layer used, with both Hausdorff distances.
+nlohmann::json texture_records(const std::vector<RasterFrame>& frames) {
+  nlohmann::json per_t = nlohmann::json::array();
+  for (const auto& frame : frames) {
     nlohmann::json layers = nlohmann::json::array();
-    for (const auto& l : frames[i].layers) {
+    for (const auto& l : frame.layers) {
       layers.push_back({{"id", l.id}, {"texture", direction_name(l.used)},
                         {"hausdorff_er1_px", l.hausdorff_ab}, {"hausdorff_er2_px", l.hausdorff_ba}});
     }
-    per_t.push_back({{"t", frames[i].t}, {"layers", layers}});
+    per_t.push_back({{"t", frame.t}, {"layers", layers}});
+  }
+  return per_t;
+}
+
+}  // namespace
+
+InbetweenJobSummary run_inbetween_job(const InbetweenJobOptions& o) {
+  const LayerKeys keys = read_layer_keys(o.keys);
+  const cv::Mat &key_a = keys.key_a, &key_b = keys.key_b;
+  InbetweenJobSummary summary;
+  summary.ts = parse_timing(o.timing);
+  const auto fit_start = SteadyClock::now();
+  const RasterInbetween inbetween(key_a, key_b, keys.layers_a, keys.layers_b, o.inbetween, keys.edits, o.progress);
+  summary.fit_seconds = seconds_since(fit_start);
+  summary.layers = inbetween.registrations().size();
+
+  const auto render_start = SteadyClock::now();
+  std::vector<RasterFrame> frames;
+  for (double t : summary.ts) frames.push_back(inbetween.at(t));
+  summary.render_seconds = seconds_since(render_start);
+
+  fs::create_directories(o.output);
+  const std::string ext = key_a.depth() == CV_32F ? "exr" : "png";
+  nlohmann::json outputs = nlohmann::json::array();
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    write_image(o.output / numbered("inbetween", i, ext), frames[i].rgba);
+    outputs.push_back({{"path", numbered("inbetween", i, ext)}, {"kind", "inbetween"}, {"t", frames[i].t}});
   }
   summary.preview = o.output / "preview.png";
   write_image(summary.preview, preview_sheet(key_a, key_b, frames));
   outputs.push_back({{"path", "preview.png"}, {"kind", "preview"}});
 
-  nlohmann::json registrations = nlohmann::json::array();
-  for (const auto& r : inbetween.registrations()) {
-    const auto record = [](const registration::Registration& g) {
-      return nlohmann::json{{"rotation_degrees", std::atan2(g.rigid(1, 0), g.rigid(0, 0)) * 180 / CV_PI},
-                            {"translation", {g.rigid(0, 2), g.rigid(1, 2)}},
-                            {"steps", g.iterations},
-                            {"distance_before", g.distance_before},
-                            {"distance_rigid", g.distance_rigid},
-                            {"distance_after", g.distance_after}};
-    };
-    registrations.push_back({{"id", r.id},
-                             {"crop", {r.crop.x, r.crop.y, r.crop.width, r.crop.height}},
-                             {"er1", record(r.a_to_b)},
-                             {"er2", record(r.b_to_a)},
-                             {"seconds", r.seconds}});
-  }
   const auto& e = o.inbetween.elastic;
-  write_json(o.output / "manifest.json",
-             {{"format", "celkit-inbetween-run"},
-              {"key_a", o.keys.key_a.string()}, {"key_b", o.keys.key_b.string()},
-              {"layers_a", o.keys.layers_a.string()}, {"layers_b", o.keys.layers_b.string()},
-              {"timing", o.timing}, {"t", summary.ts},
-              {"elastic", {{"mu", e.mu}, {"lambda", e.lambda}, {"data_weight", e.data_weight}}},
-              {"texture", direction_name(o.inbetween.direction)},
-              {"fit_seconds", summary.fit_seconds}, {"render_seconds", summary.render_seconds},
-              {"registrations", registrations}, {"frames", per_t}, {"outputs", outputs}});
+  nlohmann::json manifest = layer_job_record(o, summary.ts);
+  manifest.update({{"format", "celkit-inbetween-run"},
+                   {"elastic", {{"mu", e.mu}, {"lambda", e.lambda}, {"data_weight", e.data_weight}}},
+                   {"texture", direction_name(o.inbetween.direction)},
+                   {"fit_seconds", summary.fit_seconds}, {"render_seconds", summary.render_seconds},
+                   {"registrations", registration_records(inbetween.registrations())},
+                   {"frames", texture_records(frames)}, {"outputs", outputs}});
+  write_json(o.output / "manifest.json", manifest);
   return summary;
 }
 

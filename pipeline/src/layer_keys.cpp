@@ -2,6 +2,8 @@
 
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include <celkit/core/error.h>
 #include <celkit/core/image_io.h>
 
@@ -17,6 +19,12 @@ void check_same_size(const cv::Mat& x, const fs::path& fx, const cv::Mat& y, con
 }
 
 }  // namespace
+
+nlohmann::json layer_job_record(const LayerJobOptions& o, const std::vector<double>& ts) {
+  return {{"key_a", o.keys.key_a.string()}, {"key_b", o.keys.key_b.string()},
+          {"layers_a", o.keys.layers_a.string()}, {"layers_b", o.keys.layers_b.string()},
+          {"timing", o.timing}, {"t", ts}};
+}
 
 LayerKeys read_layer_keys(const LayerKeyFiles& f) {
   LayerKeys keys;

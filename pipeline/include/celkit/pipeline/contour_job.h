@@ -6,17 +6,12 @@
 #include <vector>
 
 #include <celkit/contour/layer_inbetween.h>
-#include <celkit/core/progress.h>
 #include <celkit/pipeline/layer_keys.h>
 
 namespace celkit::pipeline {
 
-struct ContourJobOptions {
-  LayerKeyFiles keys;
-  std::string timing = "even:3";
-  std::filesystem::path output;
+struct ContourJobOptions : LayerJobOptions {
   contour::ContourOptions contour;
-  Progress progress;
 };
 
 struct ContourJobSummary {

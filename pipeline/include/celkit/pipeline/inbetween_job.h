@@ -5,18 +5,13 @@
 #include <string>
 #include <vector>
 
-#include <celkit/core/progress.h>
 #include <celkit/pipeline/layer_keys.h>
 #include <celkit/pipeline/raster_inbetween.h>
 
 namespace celkit::pipeline {
 
-struct InbetweenJobOptions {
-  LayerKeyFiles keys;
-  std::string timing = "even:3";
-  std::filesystem::path output;
+struct InbetweenJobOptions : LayerJobOptions {
   RasterInbetweenOptions inbetween;
-  Progress progress;
 };
 
 struct InbetweenJobSummary {
