@@ -1,21 +1,23 @@
 #include <celkit/pipeline/build_library.h>
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <fstream>
 #include <map>
 #include <mutex>
 #include <set>
 #include <sstream>
-#include <thread>
 
 #include <nlohmann/json.hpp>
 #include <opencv2/imgproc.hpp>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 
 #include <celkit/core/atomic_write.h>
 #include <celkit/core/error.h>
 #include <celkit/core/image_io.h>
+#include <celkit/core/stopwatch.h>
 #include <celkit/pipeline/library_manifest.h>
 #include <celkit/pipeline/preview.h>
 #include <celkit/segment/features.h>
@@ -24,7 +26,7 @@ namespace celkit::pipeline {
 namespace fs = std::filesystem;
 namespace {
 
-using Clock = std::chrono::steady_clock;
+using Clock = SteadyClock;
 
 std::string fnv1a_of_file(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -106,15 +108,15 @@ class LibraryBuild {
       if (!done_[i]) todo.push_back(i);
     finished_ = skipped_;
     o_.progress(finished_, records_.size());
-    std::atomic<std::size_t> next{0};
-    const int jobs = o_.jobs > 0 ? o_.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-    {
-      std::vector<std::jthread> workers;
-      for (int t = 0; t < std::min<int>(jobs, static_cast<int>(todo.size())); ++t)
-        workers.emplace_back([&] {
-          for (std::size_t k; !o_.progress.stop_requested() && (k = next++) < todo.size();) build_frame(todo[k]);
-        });
-    }
+    // Frames in parallel, at most `jobs` at once; the classifier and morphology inside a frame
+    // run in the same arena.
+    tbb::task_arena arena(o_.jobs > 0 ? o_.jobs : tbb::task_arena::automatic);
+    arena.execute([&] {
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, todo.size(), 1), [&](const auto& range) {
+        for (std::size_t k = range.begin(); k != range.end(); ++k)
+          if (!o_.progress.stop_requested()) build_frame(todo[k]);
+      }, tbb::simple_partitioner());
+    });
     finish_sequence_flags();
     LibraryBuildSummary summary;
     summary.frames = records_.size();
@@ -127,7 +129,7 @@ class LibraryBuild {
     const std::string sheet = write_contact_sheet();
     std::lock_guard lock(mutex_);
     save_manifest(sheet.empty() ? std::vector<std::string>{} : std::vector<std::string>{sheet});
-    summary.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+    summary.seconds = seconds_since(start);
     return summary;
   }
 

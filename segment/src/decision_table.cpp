@@ -3,7 +3,8 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
-#include <thread>
+
+#include <tbb/parallel_for.h>
 
 #include <celkit/core/error.h>
 #include <celkit/core/image_io.h>
@@ -55,7 +56,7 @@ Interval decision_bounds(const SvmClassifier& svm, const double lo[3], const dou
 
 }  // namespace
 
-DecisionTable::DecisionTable(const SvmClassifier& classifier, int threads)
+DecisionTable::DecisionTable(const SvmClassifier& classifier)
     : classifier_(&classifier),
       cells_(static_cast<std::size_t>(kCells) * kCells * kCells, kBoundary),
       bits_((std::size_t{1} << 24) / 64, 0) {
@@ -93,36 +94,28 @@ DecisionTable::DecisionTable(const SvmClassifier& classifier, int threads)
 
   // Stage 2: the 8-bit bit table. Decided cells are copied; boundary cells evaluated exactly.
   // Work is split by red value, so threads write disjoint words of bits_ (g, b vary in a word).
-  const unsigned workers = threads > 0 ? threads : std::max(1u, std::thread::hardware_concurrency());
-  std::atomic<int> next_red{0};
   std::atomic<std::size_t> exact{0};
-  {
-    std::vector<std::jthread> pool;
-    for (unsigned t = 0; t < workers; ++t)
-      pool.emplace_back([&] {
-        for (int r; (r = next_red++) < 256;) {
-          std::size_t evaluated = 0;
-          const int cr = cell_of_8bit(r);
-          for (int g = 0; g < 256; ++g) {
-            const int cg = cell_of_8bit(g);
-            for (int b = 0; b < 256; ++b) {
-              const Cell cell = cell_class(cr, cg, cell_of_8bit(b));
-              bool character = cell == kCharacter;
-              if (cell == kBoundary) {
-                const double x[3] = {unit_feature(r, 255.0), unit_feature(g, 255.0), unit_feature(b, 255.0)};
-                character = classifier.is_character(x);
-                ++evaluated;
-              }
-              if (character) {
-                const std::uint32_t i = (std::uint32_t(r) << 16) | (std::uint32_t(g) << 8) | b;
-                bits_[i >> 6] |= std::uint64_t{1} << (i & 63);
-              }
-            }
-          }
-          exact += evaluated;
+  tbb::parallel_for(0, 256, [&](int r) {
+    std::size_t evaluated = 0;
+    const int cr = cell_of_8bit(r);
+    for (int g = 0; g < 256; ++g) {
+      const int cg = cell_of_8bit(g);
+      for (int b = 0; b < 256; ++b) {
+        const Cell cell = cell_class(cr, cg, cell_of_8bit(b));
+        bool character = cell == kCharacter;
+        if (cell == kBoundary) {
+          const double x[3] = {unit_feature(r, 255.0), unit_feature(g, 255.0), unit_feature(b, 255.0)};
+          character = classifier.is_character(x);
+          ++evaluated;
         }
-      });
-  }
+        if (character) {
+          const std::uint32_t i = (std::uint32_t(r) << 16) | (std::uint32_t(g) << 8) | b;
+          bits_[i >> 6] |= std::uint64_t{1} << (i & 63);
+        }
+      }
+    }
+    exact += evaluated;
+  });
   stats_.exact_colours = exact;
   for (Cell c : cells_) ++(c == kBoundary ? stats_.boundary_cells : stats_.decided_cells);
 }

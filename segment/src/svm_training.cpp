@@ -1,13 +1,12 @@
 #include <celkit/segment/svm_training.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <numeric>
 #include <random>
-#include <thread>
 
 #include <libsvm/svm.h>
+#include <tbb/parallel_for.h>
 
 #include <celkit/core/error.h>
 
@@ -137,15 +136,9 @@ TrainedSvm train_svm(const TrainingSamples& samples, const GridSearchOptions& op
   if (grid.empty()) throw InputError("the C/gamma grid is empty");
 
   std::vector<GridResult> results(grid.size());
-  std::atomic<std::size_t> next{0};
-  const unsigned threads = options.threads > 0 ? options.threads : std::max(1u, std::thread::hardware_concurrency());
-  std::vector<std::jthread> workers;
-  for (unsigned t = 0; t < std::min<std::size_t>(threads, grid.size()); ++t)
-    workers.emplace_back([&] {
-      for (std::size_t i; (i = next++) < grid.size();)
-        results[i] = cross_validate(table, y, fold, folds, grid[i].first, grid[i].second);
-    });
-  workers.clear();  // joins
+  tbb::parallel_for(std::size_t{0}, grid.size(), [&](std::size_t i) {
+    results[i] = cross_validate(table, y, fold, folds, grid[i].first, grid[i].second);
+  });
   const GridResult best = *std::min_element(results.begin(), results.end(), better);
 
   TrainedSvm trained;

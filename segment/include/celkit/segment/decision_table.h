@@ -19,9 +19,9 @@ namespace celkit::segment {
 
 class DecisionTable {
  public:
-  // Builds the table (parallel over threads; 0 = hardware threads). The classifier must have 3
+  // Builds the table, in parallel (TBB, in the caller's task arena). The classifier must have 3
   // dimensions (RGB) and outlive the table. Throws InputError otherwise.
-  explicit DecisionTable(const SvmClassifier& classifier, int threads = 0);
+  explicit DecisionTable(const SvmClassifier& classifier);
 
   // Class of one 8-bit colour: exactly what the classifier says.
   bool is_character(std::uint8_t r, std::uint8_t g, std::uint8_t b) const {

@@ -15,12 +15,12 @@ struct TrainingSamples {
   std::size_t size() const { return y.size(); }
 };
 
+// The grid's points are cross-validated in parallel (TBB, in the caller's task arena).
 struct GridSearchOptions {
   // The usual log2 grid (libsvm's guide): C = 2^-5, 2^-3, ..., 2^15; gamma = 2^3, 2^1, ..., 2^-15.
   int log2_c_min = -5, log2_c_max = 15, log2_c_step = 2;
   int log2_gamma_min = -15, log2_gamma_max = 3, log2_gamma_step = 2;
   int folds = 5;                        // stratified k-fold cross-validation
-  int threads = 0;                      // grid points trained in parallel; 0 = hardware threads
   std::size_t max_samples_per_class = 1000;  // larger classes are subsampled (evenly, deterministic)
 };
 
