@@ -90,11 +90,84 @@ RigidMotion align_keys(const cv::Mat& mask_a, const cv::Mat& mask_b, const std::
   return best_motion;
 }
 
+// The working frame: a crop of key A's image coordinates around key A and the aligned key B.
+cv::Rect working_frame(const std::vector<Boundary>& boundaries_a, const std::vector<Boundary>& boundaries_b,
+                       const RigidMotion& motion) {
+  std::vector<cv::Point2d> extent;
+  for (const auto& b : boundaries_a)
+    for (const auto& s : b.samples) extent.push_back(s.position);
+  for (const auto& b : boundaries_b)
+    for (const auto& s : b.samples) extent.push_back(motion.inverse_at(1.0, s.position));
+  cv::Rect frame = bounds(extent);
+  frame.x -= kFrameMargin, frame.y -= kFrameMargin, frame.width += 2 * kFrameMargin, frame.height += 2 * kFrameMargin;
+  return frame;
+}
+
+// Both keys' masks in the working frame: A cropped, B pulled back by the alignment (frame pixel
+// x sits at B's image point motion(x + origin)).
+void keys_in_frame(const cv::Mat& mask_a, const cv::Mat& mask_b, const cv::Rect& frame, LayerSurface& layer) {
+  cv::Mat padded_a(frame.size(), CV_8U, cv::Scalar(0));
+  const cv::Rect overlap = frame & cv::Rect(0, 0, mask_a.cols, mask_a.rows);
+  const cv::Mat binary_a = mask_a(overlap) != 0;
+  binary_a.copyTo(padded_a(overlap - frame.tl()));
+  layer.inside_a = padded_a;
+  const cv::Point2d origin(frame.tl());
+  cv::Matx23d to_b = layer.motion.matrix_at(1.0);
+  to_b(0, 2) += to_b(0, 0) * origin.x + to_b(0, 1) * origin.y;
+  to_b(1, 2) += to_b(1, 0) * origin.x + to_b(1, 1) * origin.y;
+  cv::warpAffine(mask_b != 0, layer.inside_b, cv::Mat(to_b), frame.size(), cv::INTER_NEAREST | cv::WARP_INVERSE_MAP,
+                 cv::BORDER_CONSTANT, 0);
+}
+
+// A user's constraint point (Sec. 4.2) in key A's frame, and how far it pulls the contour: its
+// distance from the nearer of the two keys' contours.
+struct Pull {
+  cv::Point2d position;
+  double reach = 0;
+};
+
+std::vector<Pull> constraint_pulls(const LayerEdits& edits, const RigidMotion& motion,
+                                   const std::vector<Boundary>& boundaries_a, const std::vector<Boundary>& boundaries_b) {
+  std::vector<Pull> pulls;
+  for (const auto& c : edits.constraints) {
+    if (!(c.t > 0 && c.t < 1)) throw InputError("contour: a constraint point's t must lie in (0, 1)");
+    const cv::Point2d p = motion.inverse_at(c.t, c.position);
+    pulls.push_back({p, std::min(nearest_distance(boundaries_a, p), nearest_distance(boundaries_b, motion.at(1.0, p)))});
+  }
+  return pulls;
+}
+
+// Each constraint point on the surface at z = t D, with its off-surface pair along a normal
+// blended from the keys'; the disc from it back to the keys' contours joins the sampled band.
+void add_constraint_samples(const LayerEdits& edits, const std::vector<Pull>& pulls, const ContourOptions& options,
+                            const std::vector<Boundary>& boundaries_a, const std::vector<Boundary>& boundaries_b,
+                            cv::Size frame, LayerSurface& layer) {
+  const cv::Point2d origin(layer.origin);
+  for (std::size_t i = 0; i < edits.constraints.size(); ++i) {
+    const auto& c = edits.constraints[i];
+    const auto& [p, reach] = pulls[i];
+    const cv::Point2d na = nearest_normal(boundaries_a, p);
+    const cv::Point2d nb = rotate(-layer.motion.angle, nearest_normal(boundaries_b, layer.motion.at(1.0, p)));
+    cv::Point2d n = (1 - c.t) * na + c.t * nb;
+    const double z = c.t * layer.key_spacing, eps = options.normal_offset;
+    const cv::Point2d q = p - origin;
+    layer.samples.push_back({q.x, q.y, z, 0.0});
+    if (layer.guided.empty()) layer.guided = cv::Mat(frame, CV_8U, cv::Scalar(0));
+    cv::circle(layer.guided, cv::Point(cvRound(q.x), cvRound(q.y)), static_cast<int>(std::ceil(reach)) + 2, 255, cv::FILLED);
+    if (const double len = cv::norm(n); len > 1e-9) {
+      n *= 1.0 / len;
+      layer.samples.push_back({q.x + eps * n.x, q.y + eps * n.y, z, eps});
+      layer.samples.push_back({q.x - eps * n.x, q.y - eps * n.y, z, -eps});
+    }
+  }
+}
+
 }  // namespace
 
 LayerSurface fit_layer_surface(const cv::Mat& mask_a, const cv::Mat& mask_b, const ContourOptions& options,
                                const LayerEdits& edits) {
   if (mask_a.size() != mask_b.size()) throw InputError("contour: the two keys' layer masks differ in size");
+  if (!(options.key_spacing > 0)) throw InputError("contour: the key spacing must be positive");
   LayerSurface layer;
   layer.area_a = cv::countNonZero(mask_a), layer.area_b = cv::countNonZero(mask_b);
   const auto boundaries_a = trace_boundaries(mask_a), boundaries_b = trace_boundaries(mask_b);
@@ -105,75 +178,31 @@ LayerSurface fit_layer_surface(const cv::Mat& mask_a, const cv::Mat& mask_b, con
 
   // Alignment (Sec. 4.2): centroids, or ICP from the user's pairs or from the contours.
   layer.motion = align_keys(mask_a, mask_b, boundaries_a, boundaries_b, options.alignment, edits);
-
-  // Working frame: a crop of key A's image coordinates around A and the aligned B.
-  std::vector<cv::Point2d> extent;
-  for (const auto& b : boundaries_a)
-    for (const auto& s : b.samples) extent.push_back(s.position);
-  for (const auto& b : boundaries_b)
-    for (const auto& s : b.samples) extent.push_back(layer.motion.inverse_at(1.0, s.position));
-  cv::Rect frame = bounds(extent);
-  frame.x -= kFrameMargin, frame.y -= kFrameMargin, frame.width += 2 * kFrameMargin, frame.height += 2 * kFrameMargin;
+  const cv::Rect frame = working_frame(boundaries_a, boundaries_b, layer.motion);
   layer.origin = frame.tl();
-  const cv::Point2d origin(frame.tl());
+  keys_in_frame(mask_a, mask_b, frame, layer);
 
-  cv::Mat padded_a(frame.size(), CV_8U, cv::Scalar(0));
-  const cv::Rect overlap = frame & cv::Rect(0, 0, mask_a.cols, mask_a.rows);
-  const cv::Mat binary_a = mask_a(overlap) != 0;
-  binary_a.copyTo(padded_a(overlap - frame.tl()));
-  layer.inside_a = padded_a;
-  // Key B pulled into the frame: frame pixel x sits at B's image point motion(x + origin).
-  cv::Matx23d to_b = layer.motion.matrix_at(1.0);
-  to_b(0, 2) += to_b(0, 0) * origin.x + to_b(0, 1) * origin.y;
-  to_b(1, 2) += to_b(1, 0) * origin.x + to_b(1, 1) * origin.y;
-  cv::warpAffine(mask_b != 0, layer.inside_b, cv::Mat(to_b), frame.size(), cv::INTER_NEAREST | cv::WARP_INVERSE_MAP,
-                 cv::BORDER_CONSTANT, 0);
-
-  if (!(options.key_spacing > 0)) throw InputError("contour: the key spacing must be positive");
   // A constraint point pulls the contour away from where the keys put it. The surface can lean
   // over only so far between the key planes: thinner than twice the pull, it closes into a
   // bubble around the point instead of bending out to it. So the slab grows with the pull.
-  // Each constraint point in key A's frame, and how far it lies from both keys' contours.
-  std::vector<std::pair<cv::Point2d, double>> pulls;
+  const std::vector<Pull> pulls = constraint_pulls(edits, layer.motion, boundaries_a, boundaries_b);
   double pull = 0;
-  for (const auto& c : edits.constraints) {
-    if (!(c.t > 0 && c.t < 1)) throw InputError("contour: a constraint point's t must lie in (0, 1)");
-    const cv::Point2d p = layer.motion.inverse_at(c.t, c.position);
-    pulls.emplace_back(p, std::min(nearest_distance(boundaries_a, p), nearest_distance(boundaries_b, layer.motion.at(1.0, p))));
-    pull = std::max(pull, pulls.back().second);
-  }
+  for (const Pull& p : pulls) pull = std::max(pull, p.reach);
   layer.key_spacing = std::max(options.key_spacing, kConstraintSpacingPerPull * pull);
+
+  // Carr et al.'s constraints of both keys, then the user's points.
+  const cv::Point2d origin(frame.tl());
   add_key_samples(boundaries_a, mask_a, 0.0, options, 0.0, [&](cv::Point2d p) { return p - origin; }, layer.samples);
   add_key_samples(boundaries_b, mask_b, layer.key_spacing, options, -layer.motion.angle,
                   [&](cv::Point2d p) { return layer.motion.inverse_at(1.0, p) - origin; }, layer.samples);
-
-  // User constraint points: on the surface at z = t D, with a normal blended from the keys'.
-  for (std::size_t i = 0; i < edits.constraints.size(); ++i) {
-    const auto& c = edits.constraints[i];
-    const auto& [p, reach] = pulls[i];
-    const cv::Point2d na = nearest_normal(boundaries_a, p);
-    const cv::Point2d nb = rotate(-layer.motion.angle, nearest_normal(boundaries_b, layer.motion.at(1.0, p)));
-    cv::Point2d n = (1 - c.t) * na + c.t * nb;
-    const double z = c.t * layer.key_spacing, eps = options.normal_offset;
-    const cv::Point2d q = p - origin;
-    layer.samples.push_back({q.x, q.y, z, 0.0});
-    // The surface bends out to the point: sample the disc from it back to the keys' contours.
-    if (layer.guided.empty()) layer.guided = cv::Mat(frame.size(), CV_8U, cv::Scalar(0));
-    cv::circle(layer.guided, cv::Point(cvRound(q.x), cvRound(q.y)), static_cast<int>(std::ceil(reach)) + 2, 255, cv::FILLED);
-    if (const double len = cv::norm(n); len > 1e-9) {
-      n *= 1.0 / len;
-      layer.samples.push_back({q.x + eps * n.x, q.y + eps * n.y, z, eps});
-      layer.samples.push_back({q.x - eps * n.x, q.y - eps * n.y, z, -eps});
-    }
-  }
+  add_constraint_samples(edits, pulls, options, boundaries_a, boundaries_b, frame.size(), layer);
   layer.surface = std::make_unique<RbfInterpolant>(layer.samples, options.rbf);
   return layer;
 }
 
 LayerMesh mesh_layer_surface(const LayerSurface& layer, const SlabSampling& sampling) {
-  SlabSampling s = sampling;
-  s.key_spacing = layer.key_spacing;
-  SlabMesh slab = mesh_implicit_slab(*layer.surface, layer.inside_a, layer.inside_b, s, layer.guided);
+  SlabMesh slab = mesh_implicit_slab(*layer.surface, layer.inside_a, layer.inside_b, layer.key_spacing, sampling,
+                                     layer.guided);
   MeshSlicer slicer(slab.mesh);
   return {std::move(slab), std::move(slicer)};
 }

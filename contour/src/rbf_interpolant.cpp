@@ -31,49 +31,73 @@ double cube_of_distance(double dx, double dy, double dz) {
 
 }  // namespace
 
+// The samples' bounding box, and whether they span two ends of z (two keys) or one plane.
+struct RbfInterpolant::Extent {
+  double xmin = 0, xmax = 0, ymin = 0, ymax = 0, zmin = 0, zmax = 0;
+  double z_tolerance = 0;
+  bool two_ends = false;
+};
+
 RbfInterpolant::RbfInterpolant(std::span<const RbfSample> samples, const RbfOptions& options) {
+  const Extent extent = extent_of(samples);
+  if (options.tile_size <= 0) {
+    fit_global(samples, extent);
+    return;
+  }
+  cell_ = options.tile_size;
+  x0_ = extent.xmin, y0_ = extent.ymin;
+  cols_ = static_cast<int>(std::floor((extent.xmax - extent.xmin) / cell_)) + 1;
+  rows_ = static_cast<int>(std::floor((extent.ymax - extent.ymin) / cell_)) + 1;
+  const Bins bins = bin_samples(samples);
+  fit_tiles(samples, bins, extent, options);
+  index_supports();
+}
+
+RbfInterpolant::Extent RbfInterpolant::extent_of(std::span<const RbfSample> samples) {
   if (samples.size() < 5) throw InputError("RBF fit: needs at least 5 samples, got " + std::to_string(samples.size()));
-  double xmin = samples[0].x, xmax = xmin, ymin = samples[0].y, ymax = ymin;
-  double zmin = samples[0].z, zmax = zmin;
+  Extent e;
+  e.xmin = e.xmax = samples[0].x, e.ymin = e.ymax = samples[0].y, e.zmin = e.zmax = samples[0].z;
   for (const auto& s : samples) {
     if (!std::isfinite(s.x) || !std::isfinite(s.y) || !std::isfinite(s.z) || !std::isfinite(s.value)) {
       throw InputError("RBF fit: a sample is not finite");
     }
-    xmin = std::min(xmin, s.x), xmax = std::max(xmax, s.x);
-    ymin = std::min(ymin, s.y), ymax = std::max(ymax, s.y);
-    zmin = std::min(zmin, s.z), zmax = std::max(zmax, s.z);
+    e.xmin = std::min(e.xmin, s.x), e.xmax = std::max(e.xmax, s.x);
+    e.ymin = std::min(e.ymin, s.y), e.ymax = std::max(e.ymax, s.y);
+    e.zmin = std::min(e.zmin, s.z), e.zmax = std::max(e.zmax, s.z);
   }
-  const double z_tolerance = 1e-9 * (1.0 + zmax - zmin);
-  const bool two_ends = zmax - zmin > z_tolerance;
+  e.z_tolerance = 1e-9 * (1.0 + e.zmax - e.zmin);
+  e.two_ends = e.zmax - e.zmin > e.z_tolerance;
+  return e;
+}
 
-  if (options.tile_size <= 0) {  // the dense direct solve: one tile, weight 1 everywhere
-    Tile tile;
-    tile.cx = 0.5 * (xmin + xmax), tile.cy = 0.5 * (ymin + ymax);
-    tile.radius = std::numeric_limits<double>::infinity();
-    tile.scale = std::max({xmax - xmin, ymax - ymin, zmax - zmin, 1.0});
-    std::vector<std::size_t> all(samples.size());
-    for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
-    fit_tile(tile, samples, all);
-    tiles_.push_back(std::move(tile));
-    cell_tiles_.assign(1, {0});
-    cell_ = std::numeric_limits<double>::infinity();
-    return;
-  }
+// The dense direct solve: one tile, weight 1 everywhere.
+void RbfInterpolant::fit_global(std::span<const RbfSample> samples, const Extent& e) {
+  Tile tile;
+  tile.cx = 0.5 * (e.xmin + e.xmax), tile.cy = 0.5 * (e.ymin + e.ymax);
+  tile.radius = std::numeric_limits<double>::infinity();
+  tile.scale = std::max({e.xmax - e.xmin, e.ymax - e.ymin, e.zmax - e.zmin, 1.0});
+  std::vector<std::size_t> all(samples.size());
+  for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
+  fit_tile(tile, samples, all);
+  tiles_.push_back(std::move(tile));
+  cell_tiles_.assign(1, {0});
+  cell_ = std::numeric_limits<double>::infinity();
+}
 
-  // Bin the samples into cells of the tile grid.
-  cell_ = options.tile_size;
-  x0_ = xmin, y0_ = ymin;
-  cols_ = static_cast<int>(std::floor((xmax - xmin) / cell_)) + 1;
-  rows_ = static_cast<int>(std::floor((ymax - ymin) / cell_)) + 1;
-  std::vector<std::vector<std::size_t>> bins(static_cast<std::size_t>(cols_) * rows_);
+// The samples of each cell of the tile grid.
+RbfInterpolant::Bins RbfInterpolant::bin_samples(std::span<const RbfSample> samples) const {
+  Bins bins(static_cast<std::size_t>(cols_) * rows_);
   for (std::size_t i = 0; i < samples.size(); ++i) {
     const int c = std::min(cols_ - 1, static_cast<int>((samples[i].x - x0_) / cell_));
     const int r = std::min(rows_ - 1, static_cast<int>((samples[i].y - y0_) / cell_));
     bins[static_cast<std::size_t>(r) * cols_ + c].push_back(i);
   }
+  return bins;
+}
 
-  // One tile per occupied cell; its support starts at the cell's circumscribed disc (with some
-  // overlap) and grows until it sees enough of both keys.
+// One tile per occupied cell, fitted in parallel.
+void RbfInterpolant::fit_tiles(std::span<const RbfSample> samples, const Bins& bins, const Extent& extent,
+                               const RbfOptions& options) {
   std::vector<std::pair<int, int>> occupied;
   for (int r = 0; r < rows_; ++r)
     for (int c = 0; c < cols_; ++c)
@@ -83,36 +107,43 @@ RbfInterpolant::RbfInterpolant(std::span<const RbfSample> samples, const RbfOpti
     const auto [c, r] = occupied[t];
     Tile& tile = tiles_[t];
     tile.cx = x0_ + (c + 0.5) * cell_, tile.cy = y0_ + (r + 0.5) * cell_;
-    const double first_radius = cell_;  // reaches past the cell corners (at 0.71 cell)
-    std::vector<std::size_t> ids;
-    for (double radius = first_radius;; radius *= 1.5) {
-      ids.clear();
-      int low = 0, high = 0;
-      const int reach = static_cast<int>(std::ceil(radius / cell_));
-      for (int rr = std::max(0, r - reach); rr <= std::min(rows_ - 1, r + reach); ++rr) {
-        for (int cc = std::max(0, c - reach); cc <= std::min(cols_ - 1, c + reach); ++cc) {
-          for (std::size_t i : bins[static_cast<std::size_t>(rr) * cols_ + cc]) {
-            const double dx = samples[i].x - tile.cx, dy = samples[i].y - tile.cy;
-            if (dx * dx + dy * dy >= radius * radius) continue;
-            ids.push_back(i);
-            low += samples[i].z <= zmin + z_tolerance;
-            high += samples[i].z >= zmax - z_tolerance;
-          }
-        }
-      }
-      tile.radius = radius;
-      const bool enough = !two_ends || (low >= options.min_samples && high >= options.min_samples);
-      if (enough || radius * 1.5 > options.max_growth * first_radius ||
-          ids.size() >= static_cast<std::size_t>(kMaxTileSamples)) {
-        break;
-      }
-    }
+    const std::vector<std::size_t> ids = grow_support(tile, c, r, samples, bins, extent, options);
     tile.scale = tile.radius;
     fit_tile(tile, samples, ids);
   });
+}
 
-  // For each cell, the tiles whose support reaches into it.
-  cell_tiles_.assign(bins.size(), {});
+// A tile's support starts at the cell's circumscribed disc (with some overlap) and grows until it
+// sees enough of both keys. Sets tile.radius; returns the samples inside.
+std::vector<std::size_t> RbfInterpolant::grow_support(Tile& tile, int c, int r, std::span<const RbfSample> samples,
+                                                      const Bins& bins, const Extent& e, const RbfOptions& o) const {
+  const double first_radius = cell_;  // reaches past the cell corners (at 0.71 cell)
+  std::vector<std::size_t> ids;
+  for (double radius = first_radius;; radius *= 1.5) {
+    ids.clear();
+    int low = 0, high = 0;
+    const int reach = static_cast<int>(std::ceil(radius / cell_));
+    for (int rr = std::max(0, r - reach); rr <= std::min(rows_ - 1, r + reach); ++rr) {
+      for (int cc = std::max(0, c - reach); cc <= std::min(cols_ - 1, c + reach); ++cc) {
+        for (std::size_t i : bins[static_cast<std::size_t>(rr) * cols_ + cc]) {
+          const double dx = samples[i].x - tile.cx, dy = samples[i].y - tile.cy;
+          if (dx * dx + dy * dy >= radius * radius) continue;
+          ids.push_back(i);
+          low += samples[i].z <= e.zmin + e.z_tolerance;
+          high += samples[i].z >= e.zmax - e.z_tolerance;
+        }
+      }
+    }
+    tile.radius = radius;
+    const bool enough = !e.two_ends || (low >= o.min_samples && high >= o.min_samples);
+    if (enough || radius * 1.5 > o.max_growth * first_radius || ids.size() >= static_cast<std::size_t>(kMaxTileSamples))
+      return ids;
+  }
+}
+
+// For each cell, the tiles whose support reaches into it.
+void RbfInterpolant::index_supports() {
+  cell_tiles_.assign(static_cast<std::size_t>(cols_) * rows_, {});
   for (std::size_t t = 0; t < tiles_.size(); ++t) {
     const Tile& tile = tiles_[t];
     const int c0 = std::max(0, static_cast<int>(std::floor((tile.cx - tile.radius - x0_) / cell_)));

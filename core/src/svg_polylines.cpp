@@ -40,6 +40,104 @@ cv::Point2d bezier(cv::Point2d a, cv::Point2d b, cv::Point2d c, cv::Point2d d, d
   return u * u * u * a + 3 * u * u * t * b + 3 * u * t * t * c + t * t * t * d;
 }
 
+// A path's transform attribute: translate(tx[, ty]) or matrix(a b c d e f), as the 2x3 matrix
+// [a c e; b d f]; identity without one.
+cv::Matx23d path_transform(const std::string& element, const std::filesystem::path& file) {
+  const std::string transform = attribute(element, "transform");
+  if (transform.empty()) return {1, 0, 0, 0, 1, 0};
+  const auto v = numbers(transform);
+  if (transform.rfind("translate", 0) == 0 && !v.empty()) return {1, 0, v[0], 0, 1, v.size() > 1 ? v[1] : 0};
+  if (transform.rfind("matrix", 0) == 0 && v.size() == 6) return {v[0], v[2], v[4], v[1], v[3], v[5]};
+  throw InputError(file.string() + ": unsupported transform \"" + transform + "\"");
+}
+
+// One path's data (M, L, H, V, C, Z, absolute or relative) traced into polylines; cubic
+// Beziers are sampled about every `step` units of their control polygon.
+class PathTracer {
+ public:
+  PathTracer(const cv::Matx23d& transform, double step, SvgPolylines& out) : transform_(transform), step_(step), out_(out) {}
+
+  void trace(const std::string& data, const std::filesystem::path& file) {
+    std::size_t i = 0;
+    char command = 0;
+    while (i < data.size()) {
+      if (std::isalpha(static_cast<unsigned char>(data[i])) && data[i] != 'e' && data[i] != 'E') command = data[i++];
+      std::size_t j = i;
+      while (j < data.size() && (!std::isalpha(static_cast<unsigned char>(data[j])) || data[j] == 'e' || data[j] == 'E')) ++j;
+      const auto v = numbers(data.substr(i, j - i));
+      i = j;
+      relative_ = std::islower(static_cast<unsigned char>(command));
+      switch (std::toupper(static_cast<unsigned char>(command))) {
+        case 'M': move_to(v); break;
+        case 'L':
+          for (std::size_t k = 0; k + 1 < v.size(); k += 2) line_to(at(v[k], v[k + 1]));
+          break;
+        case 'H':
+          for (double x : v) line_to(relative_ ? pen_ + cv::Point2d(x, 0) : cv::Point2d(x, pen_.y));
+          break;
+        case 'V':
+          for (double y : v) line_to(relative_ ? pen_ + cv::Point2d(0, y) : cv::Point2d(pen_.x, y));
+          break;
+        case 'C': curve_to(v); break;
+        case 'Z':
+          finish(true);
+          pen_ = start_;
+          break;
+        case 0: break;
+        default: throw InputError(file.string() + ": unsupported path command '" + std::string(1, command) + "'");
+      }
+    }
+    finish(false);
+  }
+
+ private:
+  cv::Point2d at(double x, double y) const { return relative_ ? pen_ + cv::Point2d(x, y) : cv::Point2d(x, y); }
+  cv::Point2d place(cv::Point2d p) const {
+    const cv::Matx23d& t = transform_;
+    return {t(0, 0) * p.x + t(0, 1) * p.y + t(0, 2), t(1, 0) * p.x + t(1, 1) * p.y + t(1, 2)};
+  }
+
+  void line_to(cv::Point2d p) {
+    pen_ = p;
+    line_.push_back(place(p));
+  }
+
+  // The first pair starts a new polyline; later pairs are line-tos.
+  void move_to(const std::vector<double>& v) {
+    for (std::size_t k = 0; k + 1 < v.size(); k += 2) {
+      const cv::Point2d p = at(v[k], v[k + 1]);
+      if (k == 0) finish(false), start_ = p;
+      line_to(p);
+    }
+  }
+
+  void curve_to(const std::vector<double>& v) {
+    for (std::size_t k = 0; k + 5 < v.size(); k += 6) {
+      const cv::Point2d p1 = at(v[k], v[k + 1]), p2 = at(v[k + 2], v[k + 3]), p3 = at(v[k + 4], v[k + 5]);
+      const double length = cv::norm(p1 - pen_) + cv::norm(p2 - p1) + cv::norm(p3 - p2);
+      const int n = std::max(1, static_cast<int>(std::ceil(length / step_)));
+      for (int s = 1; s <= n; ++s) line_.push_back(place(bezier(pen_, p1, p2, p3, static_cast<double>(s) / n)));
+      pen_ = p3;
+    }
+  }
+
+  void finish(bool closed) {
+    if (line_.size() >= 2) {
+      if (closed) line_.push_back(line_.front());
+      out_.polylines.push_back(line_);
+      out_.closed.push_back(closed);
+    }
+    line_.clear();
+  }
+
+  cv::Matx23d transform_;
+  double step_;
+  SvgPolylines& out_;
+  std::vector<cv::Point2d> line_;
+  cv::Point2d pen_{0, 0}, start_{0, 0};
+  bool relative_ = false;
+};
+
 }  // namespace
 
 SvgPolylines read_svg_polylines(const std::filesystem::path& path, double step) {
@@ -59,80 +157,7 @@ SvgPolylines read_svg_polylines(const std::filesystem::path& path, double step) 
   const std::regex path_tag("<path[^>]*>");
   for (auto it = std::sregex_iterator(text.begin(), text.end(), path_tag); it != std::sregex_iterator(); ++it) {
     const std::string element = it->str();
-    // The transform: translate(tx[, ty]) or matrix(a b c d e f).
-    double a = 1, b = 0, c = 0, d = 1, e = 0, f = 0;
-    const std::string transform = attribute(element, "transform");
-    if (!transform.empty()) {
-      const auto v = numbers(transform);
-      if (transform.rfind("translate", 0) == 0 && !v.empty()) {
-        e = v[0], f = v.size() > 1 ? v[1] : 0;
-      } else if (transform.rfind("matrix", 0) == 0 && v.size() == 6) {
-        a = v[0], b = v[1], c = v[2], d = v[3], e = v[4], f = v[5];
-      } else {
-        throw InputError(path.string() + ": unsupported transform \"" + transform + "\"");
-      }
-    }
-    const auto place = [&](cv::Point2d p) { return cv::Point2d(a * p.x + c * p.y + e, b * p.x + d * p.y + f); };
-
-    const std::string data = attribute(element, "d");
-    std::vector<cv::Point2d> line;
-    cv::Point2d pen(0, 0), start(0, 0);
-    const auto finish = [&](bool closed) {
-      if (line.size() >= 2) {
-        if (closed) line.push_back(line.front());
-        out.polylines.push_back(line);
-        out.closed.push_back(closed);
-      }
-      line.clear();
-    };
-    std::size_t i = 0;
-    char command = 0;
-    while (i < data.size()) {
-      if (std::isalpha(static_cast<unsigned char>(data[i])) && data[i] != 'e' && data[i] != 'E') command = data[i++];
-      std::size_t j = i;
-      while (j < data.size() && (!std::isalpha(static_cast<unsigned char>(data[j])) || data[j] == 'e' || data[j] == 'E')) ++j;
-      const auto v = numbers(data.substr(i, j - i));
-      i = j;
-      const bool relative = std::islower(static_cast<unsigned char>(command));
-      const auto at = [&](double x, double y) { return relative ? pen + cv::Point2d(x, y) : cv::Point2d(x, y); };
-      switch (std::toupper(static_cast<unsigned char>(command))) {
-        case 'M':
-          for (std::size_t k = 0; k + 1 < v.size(); k += 2) {
-            const cv::Point2d p = at(v[k], v[k + 1]);
-            if (k == 0) finish(false), start = p, line.push_back(place(p));
-            else line.push_back(place(p));  // later pairs are line-tos
-            pen = p;
-          }
-          break;
-        case 'L':
-          for (std::size_t k = 0; k + 1 < v.size(); k += 2) pen = at(v[k], v[k + 1]), line.push_back(place(pen));
-          break;
-        case 'H':
-          for (double x : v) pen = relative ? pen + cv::Point2d(x, 0) : cv::Point2d(x, pen.y), line.push_back(place(pen));
-          break;
-        case 'V':
-          for (double y : v) pen = relative ? pen + cv::Point2d(0, y) : cv::Point2d(pen.x, y), line.push_back(place(pen));
-          break;
-        case 'C':
-          for (std::size_t k = 0; k + 5 < v.size(); k += 6) {
-            const cv::Point2d p1 = at(v[k], v[k + 1]), p2 = at(v[k + 2], v[k + 3]), p3 = at(v[k + 4], v[k + 5]);
-            const double length = cv::norm(p1 - pen) + cv::norm(p2 - p1) + cv::norm(p3 - p2);
-            const int n = std::max(1, static_cast<int>(std::ceil(length / step)));
-            for (int s = 1; s <= n; ++s) line.push_back(place(bezier(pen, p1, p2, p3, static_cast<double>(s) / n)));
-            pen = p3;
-          }
-          break;
-        case 'Z':
-          finish(true);
-          pen = start;
-          break;
-        case 0:
-          break;
-        default:
-          throw InputError(path.string() + ": unsupported path command '" + std::string(1, command) + "'");
-      }
-    }
-    finish(false);
+    PathTracer(path_transform(element, path), step, out).trace(attribute(element, "d"), path);
   }
   return out;
 }

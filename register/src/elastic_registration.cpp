@@ -36,6 +36,23 @@ cv::Matx23d rigid_on_grid(const cv::Matx23d& p, double scale, cv::Point2d offset
   return {p(0, 0), p(0, 1), tx, p(1, 0), p(1, 1), ty};
 }
 
+// The source positions phi(x) = rigid(x + u(x)) of every pixel x of a displacement field.
+void rigid_positions(const cv::Mat& ux, const cv::Mat& uy, const cv::Matx23d& r, cv::Mat& px, cv::Mat& py) {
+  const cv::Size size = ux.size();
+  px.create(size, CV_32F), py.create(size, CV_32F);
+  for (int y = 0; y < size.height; ++y) {
+    const float* dx = ux.ptr<float>(y);
+    const float* dy = uy.ptr<float>(y);
+    float* ox = px.ptr<float>(y);
+    float* oy = py.ptr<float>(y);
+    for (int x = 0; x < size.width; ++x) {
+      const double qx = x + dx[x], qy = y + dy[x];
+      ox[x] = static_cast<float>(r(0, 0) * qx + r(0, 1) * qy + r(0, 2));
+      oy[x] = static_cast<float>(r(1, 0) * qx + r(1, 1) * qy + r(1, 2));
+    }
+  }
+}
+
 // One level of the pyramid: the source with its gradients, and the destination.
 struct Level {
   cv::Mat source, gx, gy, destination;
@@ -47,27 +64,10 @@ class LevelSolver {
   LevelSolver(const Level& level, const cv::Matx23d& rigid, const ElasticOptions& o)
       : level_(level), rigid_(rigid), solver_(level.source.size(), o.mu, o.lambda) {}
 
-  // The source at rigid(x + u(x)) for every grid pixel x.
-  void positions(const cv::Mat& ux, const cv::Mat& uy, cv::Mat& px, cv::Mat& py) const {
-    const cv::Size size = ux.size();
-    px.create(size, CV_32F), py.create(size, CV_32F);
-    const auto& r = rigid_;
-    for (int y = 0; y < size.height; ++y) {
-      const float* dx = ux.ptr<float>(y);
-      const float* dy = uy.ptr<float>(y);
-      float* ox = px.ptr<float>(y);
-      float* oy = py.ptr<float>(y);
-      for (int x = 0; x < size.width; ++x) {
-        const double qx = x + dx[x], qy = y + dy[x];
-        ox[x] = static_cast<float>(r(0, 0) * qx + r(0, 1) * qy + r(0, 2));
-        oy[x] = static_cast<float>(r(1, 0) * qx + r(1, 1) * qy + r(1, 2));
-      }
-    }
-  }
-
-  // 1/2 sum of squared differences of the warped source; the residual is kept in `residual_`.
+  // 1/2 sum of squared differences of the source at rigid(x + u(x)); the residual is kept in
+  // `residual_`.
   double distance(const cv::Mat& ux, const cv::Mat& uy) {
-    positions(ux, uy, px_, py_);
+    rigid_positions(ux, uy, rigid_, px_, py_);
     cv::remap(level_.source, warped_, px_, py_, cv::INTER_LINEAR, cv::BORDER_REPLICATE);
     cv::subtract(warped_, level_.destination, residual_);
     return 0.5 * residual_.dot(residual_);
@@ -159,20 +159,87 @@ double half_ssd(const cv::Mat& a, const cv::Mat& b) {
   return 0.5 * d.dot(d);
 }
 
+// The padded grid: a margin on every side (so the sliding boundaries sit away from the picture),
+// sides the DCT likes at every level of the pyramid.
+struct Grid {
+  int levels = 0;
+  cv::Size size;
+  cv::Point offset;  // of the picture in the grid
+};
+
+Grid padded_grid(cv::Size picture, int coarsest_side) {
+  Grid g;
+  while ((std::min(picture.width, picture.height) >> (g.levels + 1)) >= coarsest_side) ++g.levels;
+  const int margin = std::max(8, std::max(picture.width, picture.height) / 32);
+  g.size = {padded_side(picture.width + 2 * margin, g.levels), padded_side(picture.height + 2 * margin, g.levels)};
+  g.offset = {margin, margin};
+  return g;
+}
+
+// Both images scaled by sqrt(w) (w/2 (S - D)^2 = 1/2 (sqrt(w) S - sqrt(w) D)^2), padded onto the
+// grid, and halved level by level.
+std::vector<Level> image_pyramid(const cv::Mat& source, const cv::Mat& destination, const Grid& g, double data_weight) {
+  const auto pad = [&](const cv::Mat& image) {
+    cv::Mat out;
+    cv::copyMakeBorder(image, out, g.offset.y, g.size.height - image.rows - g.offset.y, g.offset.x,
+                       g.size.width - image.cols - g.offset.x, cv::BORDER_REPLICATE);
+    return out;
+  };
+  std::vector<Level> pyramid(g.levels + 1);
+  const double scale = std::sqrt(data_weight);
+  pyramid[0].source = pad(source * scale), pyramid[0].destination = pad(destination * scale);
+  for (int l = 1; l <= g.levels; ++l) {
+    cv::pyrDown(pyramid[l - 1].source, pyramid[l].source);
+    cv::pyrDown(pyramid[l - 1].destination, pyramid[l].destination);
+  }
+  return pyramid;
+}
+
+// Coarse to fine: each level's time steps from the coarser level's field, doubled onto its grid;
+// the field of the finest level solved is carried up to the full grid. Returns the steps taken.
+int solve_coarse_to_fine(std::vector<Level>& pyramid, const Grid& g, const cv::Matx23d& rigid, const ElasticOptions& o,
+                         cv::Mat& ux, cv::Mat& uy) {
+  const int finest = std::min(o.finest_level, g.levels);
+  ux = cv::Mat::zeros(pyramid[g.levels].source.size(), CV_32F), uy = ux.clone();
+  int steps = 0;
+  for (int l = g.levels; l >= finest; --l) {
+    Level& level = pyramid[l];
+    level.gx = gradient(level.source, true), level.gy = gradient(level.source, false);
+    LevelSolver solver(level, rigid_on_grid(rigid, 1 << l, g.offset), o);
+    steps += solver.solve(ux, uy, o);
+    if (l > finest) {
+      const cv::Size next = pyramid[l - 1].source.size();
+      cv::resize(ux, ux, next, 0, 0, cv::INTER_LINEAR), ux *= 2;
+      cv::resize(uy, uy, next, 0, 0, cv::INTER_LINEAR), uy *= 2;
+    }
+  }
+  if (finest > 0) {
+    const double up = 1 << finest;
+    cv::resize(ux, ux, g.size, 0, 0, cv::INTER_LINEAR), ux *= up;
+    cv::resize(uy, uy, g.size, 0, 0, cv::INTER_LINEAR), uy *= up;
+  }
+  return steps;
+}
+
+// A field that stops being finite or grows beyond the image's diagonal has diverged.
+void check_field(const cv::Mat& displacement, cv::Size picture) {
+  double lo = 0, hi = 0;
+  cv::minMaxLoc(displacement.reshape(1), &lo, &hi);
+  const double diagonal = std::hypot(picture.width, picture.height);
+  if (!cv::checkRange(displacement) || std::max(-lo, hi) > diagonal) {
+    throw NumericError("elastic registration: the displacement field diverged (largest displacement " +
+                       std::to_string(std::max(-lo, hi)) + " px on a " + std::to_string(picture.width) + "x" +
+                       std::to_string(picture.height) + " image)");
+  }
+}
+
 }  // namespace
 
 cv::Mat Registration::source_positions() const {
-  cv::Mat out(displacement.size(), CV_32FC2);
-  const auto& r = rigid;
-  for (int y = 0; y < out.rows; ++y) {
-    const cv::Vec2f* u = displacement.ptr<cv::Vec2f>(y);
-    cv::Vec2f* o = out.ptr<cv::Vec2f>(y);
-    for (int x = 0; x < out.cols; ++x) {
-      const double qx = x + u[x][0], qy = y + u[x][1];
-      o[x] = {static_cast<float>(r(0, 0) * qx + r(0, 1) * qy + r(0, 2)),
-              static_cast<float>(r(1, 0) * qx + r(1, 1) * qy + r(1, 2))};
-    }
-  }
+  cv::Mat u[2], p[2], out;
+  cv::split(displacement, u);
+  rigid_positions(u[0], u[1], rigid, p[0], p[1]);
+  cv::merge(p, 2, out);
   return out;
 }
 
@@ -195,56 +262,14 @@ Registration register_elastic(const cv::Mat& source, const cv::Mat& destination,
     result.pivot = cv::Point2d((source.cols - 1) / 2.0, (source.rows - 1) / 2.0);
   }
 
-  // The grid: a margin on every side (so the sliding boundaries sit away from the picture),
-  // sides the DCT likes at every level.
-  int levels = 0;
-  while ((std::min(source.cols, source.rows) >> (levels + 1)) >= o.coarsest_side) ++levels;
-  const int margin = std::max(8, std::max(source.cols, source.rows) / 32);
-  const cv::Size grid(padded_side(source.cols + 2 * margin, levels), padded_side(source.rows + 2 * margin, levels));
-  const cv::Point offset(margin, margin);
-  const auto pad = [&](const cv::Mat& image) {
-    cv::Mat out;
-    cv::copyMakeBorder(image, out, offset.y, grid.height - image.rows - offset.y, offset.x,
-                       grid.width - image.cols - offset.x, cv::BORDER_REPLICATE);
-    return out;
-  };
-  std::vector<Level> pyramid(levels + 1);
-  const double scale = std::sqrt(o.data_weight);  // w/2 (S - D)^2 = 1/2 (sqrt(w) S - sqrt(w) D)^2
-  pyramid[0].source = pad(source * scale), pyramid[0].destination = pad(destination * scale);
-  for (int l = 1; l <= levels; ++l) {
-    cv::pyrDown(pyramid[l - 1].source, pyramid[l].source);
-    cv::pyrDown(pyramid[l - 1].destination, pyramid[l].destination);
-  }
-
-  const int finest = std::min(o.finest_level, levels);
-  cv::Mat ux = cv::Mat::zeros(pyramid[levels].source.size(), CV_32F), uy = ux.clone();
-  for (int l = levels; l >= finest; --l) {
-    Level& level = pyramid[l];
-    level.gx = gradient(level.source, true), level.gy = gradient(level.source, false);
-    LevelSolver solver(level, rigid_on_grid(result.rigid, 1 << l, offset), o);
-    result.iterations += solver.solve(ux, uy, o);
-    if (l > finest) {
-      const cv::Size next = pyramid[l - 1].source.size();
-      cv::resize(ux, ux, next, 0, 0, cv::INTER_LINEAR), ux *= 2;
-      cv::resize(uy, uy, next, 0, 0, cv::INTER_LINEAR), uy *= 2;
-    }
-  }
-  if (finest > 0) {
-    const double up = 1 << finest;
-    cv::resize(ux, ux, grid, 0, 0, cv::INTER_LINEAR), ux *= up;
-    cv::resize(uy, uy, grid, 0, 0, cv::INTER_LINEAR), uy *= up;
-  }
-  const cv::Rect picture(offset, source.size());
+  const Grid grid = padded_grid(source.size(), o.coarsest_side);
+  std::vector<Level> pyramid = image_pyramid(source, destination, grid, o.data_weight);
+  cv::Mat ux, uy;
+  result.iterations = solve_coarse_to_fine(pyramid, grid, result.rigid, o, ux, uy);
+  const cv::Rect picture(grid.offset, source.size());
   cv::merge(std::vector<cv::Mat>{ux(picture), uy(picture)}, result.displacement);
+  check_field(result.displacement, source.size());
 
-  double lo = 0, hi = 0;
-  cv::minMaxLoc(result.displacement.reshape(1), &lo, &hi);
-  const double diagonal = std::hypot(source.cols, source.rows);
-  if (!cv::checkRange(result.displacement) || std::max(-lo, hi) > diagonal) {
-    throw NumericError("elastic registration: the displacement field diverged (largest displacement " +
-                       std::to_string(std::max(-lo, hi)) + " px on a " + std::to_string(source.cols) + "x" +
-                       std::to_string(source.rows) + " image)");
-  }
   cv::Mat warped;
   cv::warpAffine(source, warped, cv::Mat(result.rigid), source.size(), cv::INTER_LINEAR | cv::WARP_INVERSE_MAP,
                  cv::BORDER_REPLICATE);

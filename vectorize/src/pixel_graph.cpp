@@ -40,28 +40,40 @@ double PixelGraph::length(const PixelChain& chain) const {
   return l;
 }
 
-PixelGraph trace_skeleton(const cv::Mat& skeleton) {
-  const cv::Mat sk = skeleton != 0;
+namespace {
+
+// The skeleton being traced: its pixels, the node each node pixel belongs to (-1 for chain
+// pixels), and the chain pixels already walked.
+struct Tracing {
+  cv::Mat sk;       // CV_8U 0/255
+  cv::Mat node_of;  // CV_32S
+  cv::Mat visited;  // CV_8U
   PixelGraph graph;
-  // Node pixels: ends, and branch pixels grouped into clusters (8-connected).
-  cv::Mat node_of(sk.size(), CV_32S, cv::Scalar(-1));
+
+  int add_node(cv::Point2d p) {
+    graph.nodes.push_back({p});
+    return static_cast<int>(graph.nodes.size()) - 1;
+  }
+};
+
+// Node pixels: an end (at most one neighbour) is a node of its own; branch pixels (three or more
+// neighbours, three or more crossings) are grouped into 8-connected clusters, one node each, at
+// the cluster's mean.
+void find_nodes(Tracing& tr) {
+  const cv::Mat& sk = tr.sk;
   cv::Mat branch(sk.size(), CV_8U, cv::Scalar(0));
   for (int y = 0; y < sk.rows; ++y) {
     for (int x = 0; x < sk.cols; ++x) {
       if (!sk.at<uchar>(y, x)) continue;
       const cv::Point p(x, y);
       const int n = neighbours(sk, p);
-      if (n == 1 || n == 0) {
-        node_of.at<int>(p) = static_cast<int>(graph.nodes.size());
-        graph.nodes.push_back({cv::Point2d(p)});
-      } else if (n >= 3 && crossings(sk, p) >= 3) {
-        branch.at<uchar>(p) = 255;
-      }
+      if (n == 1 || n == 0) tr.node_of.at<int>(p) = tr.add_node(cv::Point2d(p));
+      else if (n >= 3 && crossings(sk, p) >= 3) branch.at<uchar>(p) = 255;
     }
   }
   cv::Mat labels;
   const int clusters = cv::connectedComponents(branch, labels, 8, CV_32S);
-  const int first_cluster = static_cast<int>(graph.nodes.size());
+  const int first_cluster = static_cast<int>(tr.graph.nodes.size());
   std::vector<cv::Point2d> sums(static_cast<std::size_t>(clusters), {0, 0});
   std::vector<int> counts(static_cast<std::size_t>(clusters), 0);
   for (int y = 0; y < sk.rows; ++y) {
@@ -70,86 +82,105 @@ PixelGraph trace_skeleton(const cv::Mat& skeleton) {
       if (k == 0) continue;
       sums[static_cast<std::size_t>(k)] += cv::Point2d(x, y);
       ++counts[static_cast<std::size_t>(k)];
-      node_of.at<int>(y, x) = first_cluster + k - 1;
+      tr.node_of.at<int>(y, x) = first_cluster + k - 1;
     }
   }
-  for (int k = 1; k < clusters; ++k) graph.nodes.push_back({sums[static_cast<std::size_t>(k)] * (1.0 / counts[static_cast<std::size_t>(k)])});
+  for (int k = 1; k < clusters; ++k)
+    tr.add_node(sums[static_cast<std::size_t>(k)] * (1.0 / counts[static_cast<std::size_t>(k)]));
+}
 
-  // Walk from every node pixel along each unvisited neighbour until another node pixel.
-  cv::Mat visited(sk.size(), CV_8U, cv::Scalar(0));
-  const auto walk = [&](cv::Point start, cv::Point next, int from) {
-    PixelChain chain;
-    chain.from = from;
-    chain.pixels = {start};
-    cv::Point previous = start, p = next;
-    while (true) {
-      chain.pixels.push_back(p);
-      if (node_of.at<int>(p) >= 0) {
-        chain.to = node_of.at<int>(p);
-        break;
-      }
-      visited.at<uchar>(p) = 255;
-      // Prefer 4-neighbours, so a staircase is walked pixel by pixel without skipping corners.
-      cv::Point step(-1, -1);
-      for (int pass = 0; pass < 2 && step.x < 0; ++pass) {
-        for (int k = pass; k < 8; k += 2) {  // pass 0: 4-neighbours, pass 1: diagonals
-          const cv::Point q = p + kRing[k];
-          if (q == previous || !on(sk, q)) continue;
-          if (node_of.at<int>(q) >= 0 && !(node_of.at<int>(q) == from && chain.pixels.size() <= 2)) {
-            step = q;
-            break;
-          }
-          if (node_of.at<int>(q) < 0 && !visited.at<uchar>(q)) {
-            step = q;
-            break;
-          }
-        }
-      }
-      if (step.x < 0) {  // a dead end inside a chain cannot happen on a clean skeleton: end here
-        chain.to = static_cast<int>(graph.nodes.size());
-        graph.nodes.push_back({cv::Point2d(p)});
-        break;
-      }
-      previous = p, p = step;
+// The next pixel of a walk at p (coming from `previous`, started at node `from`): 4-neighbours
+// first, so a staircase is walked pixel by pixel without skipping corners. A node pixel ends the
+// walk, except the start node right after leaving it; (-1, -1) if there is none.
+cv::Point next_step(const Tracing& tr, cv::Point p, cv::Point previous, int from, std::size_t walked) {
+  for (int pass = 0; pass < 2; ++pass) {
+    for (int k = pass; k < 8; k += 2) {  // pass 0: 4-neighbours, pass 1: diagonals
+      const cv::Point q = p + kRing[k];
+      if (q == previous || !on(tr.sk, q)) continue;
+      const int node = tr.node_of.at<int>(q);
+      if (node >= 0 && !(node == from && walked <= 2)) return q;
+      if (node < 0 && !tr.visited.at<uchar>(q)) return q;
     }
-    graph.chains.push_back(std::move(chain));
-  };
-  std::set<std::pair<int, int>> touching;  // nodes whose pixels touch: one short chain per pair
-  for (int y = 0; y < sk.rows; ++y) {
-    for (int x = 0; x < sk.cols; ++x) {
+  }
+  return {-1, -1};
+}
+
+// Walks from node pixel `start` through `next` to the next node pixel, and records the chain.
+void walk_chain(Tracing& tr, cv::Point start, cv::Point next, int from) {
+  PixelChain chain;
+  chain.from = from;
+  chain.pixels = {start};
+  cv::Point previous = start, p = next;
+  while (true) {
+    chain.pixels.push_back(p);
+    if (tr.node_of.at<int>(p) >= 0) {
+      chain.to = tr.node_of.at<int>(p);
+      break;
+    }
+    tr.visited.at<uchar>(p) = 255;
+    const cv::Point step = next_step(tr, p, previous, from, chain.pixels.size());
+    if (step.x < 0) {  // a dead end inside a chain cannot happen on a clean skeleton: end here
+      chain.to = tr.add_node(cv::Point2d(p));
+      break;
+    }
+    previous = p, p = step;
+  }
+  tr.graph.chains.push_back(std::move(chain));
+}
+
+// From every node pixel along each unvisited neighbour; nodes whose pixels touch get one short
+// chain per pair.
+void walk_from_nodes(Tracing& tr) {
+  std::set<std::pair<int, int>> touching;
+  for (int y = 0; y < tr.sk.rows; ++y) {
+    for (int x = 0; x < tr.sk.cols; ++x) {
       const cv::Point p(x, y);
-      const int node = node_of.at<int>(p);
+      const int node = tr.node_of.at<int>(p);
       if (node < 0) continue;
       for (const auto& d : kRing) {
         const cv::Point q = p + d;
-        if (!on(sk, q)) continue;
-        const int other = node_of.at<int>(q);
-        if (other < 0 && !visited.at<uchar>(q)) {
-          walk(p, q, node);
+        if (!on(tr.sk, q)) continue;
+        const int other = tr.node_of.at<int>(q);
+        if (other < 0 && !tr.visited.at<uchar>(q)) {
+          walk_chain(tr, p, q, node);
         } else if (other > node && touching.insert({node, other}).second) {
-          graph.chains.push_back({node, other, {p, q}});
+          tr.graph.chains.push_back({node, other, {p, q}});
         }
       }
     }
   }
-  // Closed loops with no node: start one at any unvisited pixel.
-  for (int y = 0; y < sk.rows; ++y) {
-    for (int x = 0; x < sk.cols; ++x) {
+}
+
+// Closed loops with no node: one is started at any unvisited pixel.
+void walk_loops(Tracing& tr) {
+  for (int y = 0; y < tr.sk.rows; ++y) {
+    for (int x = 0; x < tr.sk.cols; ++x) {
       const cv::Point p(x, y);
-      if (!sk.at<uchar>(p) || visited.at<uchar>(p) || node_of.at<int>(p) >= 0) continue;
-      const int node = static_cast<int>(graph.nodes.size());
-      graph.nodes.push_back({cv::Point2d(p)});
-      node_of.at<int>(p) = node;
+      if (!tr.sk.at<uchar>(p) || tr.visited.at<uchar>(p) || tr.node_of.at<int>(p) >= 0) continue;
+      const int node = tr.add_node(cv::Point2d(p));
+      tr.node_of.at<int>(p) = node;
       for (const auto& d : kRing) {
         const cv::Point q = p + d;
-        if (on(sk, q) && !visited.at<uchar>(q) && node_of.at<int>(q) < 0) {
-          walk(p, q, node);
+        if (on(tr.sk, q) && !tr.visited.at<uchar>(q) && tr.node_of.at<int>(q) < 0) {
+          walk_chain(tr, p, q, node);
           break;
         }
       }
     }
   }
-  return graph;
+}
+
+}  // namespace
+
+PixelGraph trace_skeleton(const cv::Mat& skeleton) {
+  Tracing tr;
+  tr.sk = skeleton != 0;
+  tr.node_of = cv::Mat(tr.sk.size(), CV_32S, cv::Scalar(-1));
+  tr.visited = cv::Mat(tr.sk.size(), CV_8U, cv::Scalar(0));
+  find_nodes(tr);
+  walk_from_nodes(tr);
+  walk_loops(tr);
+  return std::move(tr.graph);
 }
 
 }  // namespace celkit::vectorize

@@ -17,7 +17,6 @@
 namespace celkit::contour {
 
 struct SlabSampling {
-  double key_spacing = 8.0;  // z of key B (key A is at z = 0), in pixels
   int z_levels = 2;          // voxel layers between the keys (1 to 6)
   int band_radius = 2;       // pixels sampled on each side of a contour
 };
@@ -28,11 +27,11 @@ struct SlabMesh {
   std::size_t clamped_rim_pixels = 0;  // band-edge pixels whose fitted sign was overruled
 };
 
-// inside_a and inside_b: CV_8U masks of the same size (nonzero = inside) of the aligned keys; the
-// voxel (i, j) sits at pixel (i, j). `also_sample` (optional, the same size) adds pixels to the
+// inside_a and inside_b: CV_8U masks of the same size (nonzero = inside) of the aligned keys, key
+// A at z = 0 and key B at z = key_spacing (pixels); the voxel (i, j) sits at pixel (i, j). `also_sample` (optional, the same size) adds pixels to the
 // band, e.g. where user constraint points pull the surface away from both keys. Throws
-// InputError if the sizes differ.
+// InputError if the sizes differ or the spacing is not positive.
 SlabMesh mesh_implicit_slab(const RbfInterpolant& surface, const cv::Mat& inside_a, const cv::Mat& inside_b,
-                            const SlabSampling& sampling, const cv::Mat& also_sample = {});
+                            double key_spacing, const SlabSampling& sampling, const cv::Mat& also_sample = {});
 
 }  // namespace celkit::contour

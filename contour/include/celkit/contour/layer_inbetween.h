@@ -43,7 +43,7 @@ struct ContourOptions {
   double normal_offset = 1.0;  // Carr's epsilon, pixels
   int normal_stride = 4;       // an off-surface pair at every n-th contour point
   RbfOptions rbf;
-  SlabSampling sampling;       // its key_spacing is set from the one above
+  SlabSampling sampling;       // the marching-cubes band and z levels
 };
 
 // The fitted surface and everything needed to read it back, in the layer's working frame: key A's

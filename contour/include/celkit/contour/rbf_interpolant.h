@@ -65,6 +65,18 @@ class RbfInterpolant {
   // The tiles covering (x, y) with their partition-of-unity weights (normalised), or the nearest
   // tile with weight 1 outside every support.
   void covering_tiles(double x, double y, std::vector<std::pair<int, double>>& out) const;
+  // The fit's steps (the .cpp): the samples' extent, then one global tile, or the samples binned
+  // into the tile grid, each tile's support grown and its local system solved, and the supports
+  // indexed by cell.
+  struct Extent;
+  using Bins = std::vector<std::vector<std::size_t>>;
+  static Extent extent_of(std::span<const RbfSample> samples);
+  void fit_global(std::span<const RbfSample> samples, const Extent& extent);
+  Bins bin_samples(std::span<const RbfSample> samples) const;
+  void fit_tiles(std::span<const RbfSample> samples, const Bins& bins, const Extent& extent, const RbfOptions& options);
+  std::vector<std::size_t> grow_support(Tile& tile, int c, int r, std::span<const RbfSample> samples, const Bins& bins,
+                                        const Extent& extent, const RbfOptions& options) const;
+  void index_supports();
   void fit_tile(Tile& tile, std::span<const RbfSample> samples, const std::vector<std::size_t>& ids);
 
   std::vector<Tile> tiles_;
