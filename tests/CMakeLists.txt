@@ -12,17 +12,53 @@ function(celkit_test NAME)
   gtest_discover_tests(${NAME} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
-celkit_test(core_tests core/image_io_test.cpp core/atomic_write_test.cpp core/frame_sequence_test.cpp
-            core/timing_test.cpp core/chamfer_test.cpp
-            core/stroke_graph_test.cpp)
-celkit_test(segment_tests segment/morphology_test.cpp segment/svm_training_test.cpp
-            segment/decision_table_test.cpp segment/labels_test.cpp segment/lucas_kanade_test.cpp
-            segment/kid_segmentation_test.cpp segment/drawings_segmentation_test.cpp)
-celkit_test(contour_tests contour/boundary_trace_test.cpp contour/rbf_interpolant_test.cpp contour/polygon_raster_test.cpp
-            contour/layer_inbetween_test.cpp contour/layer_partition_test.cpp contour/kid_contour_test.cpp)
-celkit_test(register_tests register/navier_lame_solver_test.cpp register/elastic_registration_test.cpp)
-celkit_test(tween_tests tween/stroke_tween_test.cpp tween/tween_edits_test.cpp)
-celkit_test(vectorize_tests vectorize/vectorizer_test.cpp)
-celkit_test(pipeline_tests pipeline/build_library_test.cpp pipeline/vectorize_quality_test.cpp pipeline/kid_inbetween_test.cpp pipeline/tween_quality_test.cpp)
-celkit_test(cli_tests cli/cli_errors_test.cpp cli/resume_test.cpp cli/contour_cli_test.cpp cli/inbetween_cli_test.cpp cli/vectorize_cli_test.cpp cli/tween_cli_test.cpp)
+celkit_test(core_tests
+  core/atomic_write_test.cpp
+  core/chamfer_test.cpp
+  core/frame_sequence_test.cpp
+  core/image_io_test.cpp
+  core/stroke_graph_test.cpp
+  core/timing_test.cpp)
+celkit_test(segment_tests
+  segment/decision_table_test.cpp
+  segment/drawings_segmentation_test.cpp
+  segment/kid_segmentation_test.cpp
+  segment/labels_test.cpp
+  segment/lucas_kanade_test.cpp
+  segment/morphology_test.cpp
+  segment/svm_training_test.cpp)
+celkit_test(contour_tests
+  contour/boundary_trace_test.cpp
+  contour/kid_contour_test.cpp
+  contour/layer_inbetween_test.cpp
+  contour/layer_partition_test.cpp
+  contour/mesh_slicer_test.cpp
+  contour/polygon_raster_test.cpp
+  contour/rbf_interpolant_test.cpp)
+celkit_test(register_tests
+  register/elastic_registration_test.cpp
+  register/navier_lame_solver_test.cpp)
+celkit_test(tween_tests
+  tween/correspondence_tracing_test.cpp
+  tween/spiral_motion_test.cpp
+  tween/stroke_similarity_test.cpp
+  tween/stroke_tween_test.cpp
+  tween/tween_edits_test.cpp)
+celkit_test(vectorize_tests
+  vectorize/graph_cleanup_test.cpp
+  vectorize/vectorizer_test.cpp)
+celkit_test(pipeline_tests
+  pipeline/build_library_test.cpp
+  pipeline/kid_inbetween_test.cpp
+  pipeline/tween_quality_test.cpp
+  pipeline/vectorize_quality_test.cpp)
+celkit_test(cli_tests
+  cli/cli_errors_test.cpp
+  cli/contour_cli_test.cpp
+  cli/demo_cli_test.cpp
+  cli/eval_cli_test.cpp
+  cli/inbetween_cli_test.cpp
+  cli/resume_test.cpp
+  cli/tween_cli_test.cpp
+  cli/vectorize_cli_test.cpp)
 add_dependencies(cli_tests celkit)

@@ -180,8 +180,8 @@ class LibraryBuild {
     records_[i] = std::move(r);
     done_[i] = true;
     ++built_;
+    if (Clock::now() - last_save_ >= o_.manifest_interval) save_manifest({});
     o_.progress(++finished_, records_.size());
-    if (Clock::now() - last_save_ > std::chrono::milliseconds(500)) save_manifest({});
   }
 
   void describe(FrameRecord& r, const cv::Mat& frame, const cv::Mat& mask,

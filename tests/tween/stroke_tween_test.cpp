@@ -1,17 +1,14 @@
 // BetweenIT's composite interpolation on cases with exact answers: a drawing moved by a similarity
 // is interpolated by the same similarity taken part way (the spiral), a pure translation moves
 // linearly, identical keys give the key back, the twister warp keeps the ends and sets the end
-// tangents, and correspondence tracing on two copies of a real graph matches every stroke.
+// tangents.
 #include <cmath>
 #include <complex>
 
 #include <gtest/gtest.h>
 
-#include <celkit/core/image_io.h>
 #include <celkit/tween/stroke_deformation.h>
-#include <celkit/tween/stroke_similarity.h>
 #include <celkit/tween/stroke_tween.h>
-#include <celkit/vectorize/vectorizer.h>
 #include "support/test_support.h"
 #include "tween/drawings.h"
 
@@ -91,23 +88,6 @@ TEST(TangentWarp, KeepsTheEndsAndSetsTheEndTangents) {
   // Exact in the limit of fine sampling: the first edge errs by about b pi^2 e / 4L (0.0007 here).
   EXPECT_NEAR(angle_difference(direction(warped[0], warped[1]), start), 0.0, 1e-3);
   EXPECT_NEAR(angle_difference(direction(warped[999], warped[1000]), end), 0.0, 1e-3);
-}
-
-TEST(StrokeSimilarity, IsZeroForACopyAndGrowsWithTheDifference) {
-  Polyline a;
-  for (int i = 0; i <= 20; ++i) a.push_back({i * 5.0, 0.02 * (i * 5.0) * (i * 5.0)});
-  EXPECT_NEAR(stroke_similarity(a, a), 0.0, 1e-12);
-  Polyline moved = a;
-  for (auto& p : moved) p = 0.5 * p + cv::Point2d(7, 3);  // a similar copy: endpoint alignment undoes it
-  const double el = arc_length(a) - arc_length(moved);
-  EXPECT_NEAR(stroke_similarity(a, moved), el * el / std::pow(arc_length(a) + arc_length(moved), 2), 1e-9);
-}
-
-TEST(CorrespondenceTracing, TwoCopiesOfARealGraphMatchEveryStroke) {
-  const StrokeGraph g = vectorize::vectorize_image(read_image(test::data_dir() / "kid/lineart/frame_0000.png"));
-  const StrokeMatching matching(g, g);
-  EXPECT_EQ(matching.matches().size(), g.strokes.size());
-  for (const auto& m : matching.matches()) EXPECT_EQ(m.a, m.b);
 }
 
 }  // namespace

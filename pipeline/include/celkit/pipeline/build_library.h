@@ -8,6 +8,7 @@
 //                             (.exr for float input)
 // OUTDIR/manifest.json        library_manifest.h
 // OUTDIR/contact_sheet.png    frames, mask overlays and cutouts of up to 12 frames
+#include <chrono>
 #include <filesystem>
 #include <vector>
 
@@ -28,6 +29,9 @@ struct LibraryBuildOptions {
   double area_jump = 0.2;                       // flag a frame whose area differs by more than
                                                 // this fraction from its neighbours' median
   Progress progress;                            // one unit per frame (skipped ones included)
+  // The manifest is rewritten as frames finish, at most this often (0: after every frame, before
+  // its progress is reported), so a killed build resumes from it.
+  std::chrono::milliseconds manifest_interval{500};
 };
 
 struct LibraryBuildSummary {

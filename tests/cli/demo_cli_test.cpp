@@ -1,0 +1,40 @@
+// `celkit demo` end to end: every stage runs on data/, what it lists exists, the library it builds
+// scores as the segmentation tests say, and demo data that is not there is a clear error.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <celkit/core/json_io.h>
+
+#include "support/test_support.h"
+
+namespace celkit {
+namespace fs = std::filesystem;
+namespace {
+
+using test::run_celkit;
+
+TEST(DemoCli, RunsEveryStageAndListsWhatItWrote) {
+  const auto dir = test::scratch_dir("demo");
+  const auto r = run_celkit("demo -j 2 -o " + (dir / "out").string() + " --data " + test::data_dir().string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (int stage = 1; stage <= 7; ++stage)
+    EXPECT_NE(r.output.find("[" + std::to_string(stage) + "/7]"), std::string::npos) << "stage " << stage;
+  const auto manifest = read_json(dir / "out" / "manifest.json");
+  EXPECT_EQ(manifest["format"], "celkit-demo");
+  ASSERT_EQ(manifest["outputs"].size(), 12u);
+  for (const auto& o : manifest["outputs"]) EXPECT_TRUE(fs::exists(dir / "out" / o["path"].get<std::string>())) << o;
+  // The kid library as tests/segment/kid_segmentation_test.cpp measures it: mean IoU 0.981.
+  const auto scores = read_json(dir / "out" / "kid_eval.json");
+  EXPECT_EQ(scores["count"].get<int>(), 61);
+  EXPECT_GT(scores["mean_iou"].get<double>(), 0.975);
+  EXPECT_TRUE(scores["below_threshold"].empty());
+}
+
+TEST(DemoCli, MissingDemoDataIsAnInputError) {
+  const auto dir = test::scratch_dir("demo_missing");
+  const auto r = run_celkit("demo -o " + (dir / "out").string() + " --data " + (dir / "no-data").string());
+  test::expect_input_error(r, "no-data", dir / "out" / "manifest.json");
+}
+
+}  // namespace
+}  // namespace celkit

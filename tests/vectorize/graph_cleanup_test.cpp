@@ -1,0 +1,91 @@
+// The skeleton graph's cleanup steps on hand-made graphs with known answers: a passing node is
+// dissolved into one chain, facing free ends a few pixels apart are bridged (and no others), a
+// spur inside a junction's blob is pruned while a real branch stays, and the two branch nodes
+// of a split crossing become one four-way junction.
+#include <celkit/vectorize/graph_cleanup.h>
+
+#include <gtest/gtest.h>
+#include <opencv2/imgproc.hpp>
+
+namespace celkit::vectorize {
+namespace {
+
+// A chain of the pixels from a to b (8-connected), between nodes `from` and `to`.
+PixelChain chain(int from, int to, cv::Point a, cv::Point b) {
+  PixelChain c{from, to, {}};
+  cv::LineIterator line(a, b, 8);
+  for (int k = 0; k < line.count; ++k, ++line) c.pixels.push_back(line.pos());
+  return c;
+}
+
+// A graph from node positions and chains given as (from, to); each chain runs straight.
+PixelGraph graph(const std::vector<cv::Point>& nodes, const std::vector<std::pair<int, int>>& chains) {
+  PixelGraph g;
+  for (const cv::Point& p : nodes) g.nodes.push_back({cv::Point2d(p)});
+  for (const auto& [from, to] : chains) g.chains.push_back(chain(from, to, nodes[from], nodes[to]));
+  return g;
+}
+
+// Ink drawn along the chains at `width`, for LineWidth.
+cv::Mat ink_of(const PixelGraph& g, int width) {
+  cv::Mat ink(100, 100, CV_8U, cv::Scalar(0));
+  for (const auto& c : g.chains) cv::line(ink, c.pixels.front(), c.pixels.back(), 255, width);
+  return ink;
+}
+
+std::vector<const PixelChain*> alive(const PixelGraph& g) {
+  std::vector<const PixelChain*> out;
+  for (const auto& c : g.chains)
+    if (c.alive) out.push_back(&c);
+  return out;
+}
+
+TEST(GraphCleanup, APassingNodeIsDissolvedIntoOneChain) {
+  PixelGraph g = graph({{10, 10}, {30, 10}, {50, 10}}, {{0, 1}, {1, 2}});
+  dissolve_passing_nodes(g);
+  const auto chains = alive(g);
+  ASSERT_EQ(chains.size(), 1u);
+  EXPECT_EQ(std::minmax(chains[0]->from, chains[0]->to), std::minmax(0, 2));
+  EXPECT_EQ(chains[0]->pixels.size(), 41u);  // every pixel from x = 10 to 50 once
+  EXPECT_FALSE(g.nodes[1].alive);
+}
+
+TEST(GraphCleanup, FacingEndsAFewPixelsApartAreBridgedAndNoOthers) {
+  // 0-1 and 2-3 on one line, 3 px apart end to end; 4-5 runs alongside 0-1, 3 px below it,
+  // and 6-7 continues the line 10 px past 3.
+  PixelGraph g = graph({{10, 10}, {30, 10}, {33, 10}, {60, 10}, {10, 13}, {30, 13}, {70, 10}, {90, 10}},
+                       {{0, 1}, {2, 3}, {4, 5}, {6, 7}});
+  CleanupOptions options;  // gap_px = 4
+  close_gaps(g, options);
+  ASSERT_EQ(g.chains.size(), 5u);
+  const PixelChain& bridge = g.chains.back();
+  EXPECT_EQ(std::minmax(bridge.from, bridge.to), std::minmax(1, 2));
+  EXPECT_EQ(bridge.pixels.size(), 4u);
+}
+
+TEST(GraphCleanup, ASpurInsideTheJunctionsBlobIsPrunedAndABranchStays) {
+  // A T of width 5 with a 2 px stub (inside the blob) and a 20 px stem.
+  PixelGraph g = graph({{30, 30}, {10, 30}, {50, 30}, {30, 32}, {30, 50}}, {{0, 1}, {0, 2}, {0, 3}, {0, 4}});
+  const LineWidth width(ink_of(g, 5));
+  prune_spurs(g, width, CleanupOptions{});
+  EXPECT_FALSE(g.chains[2].alive);
+  EXPECT_FALSE(g.nodes[3].alive);
+  for (int k : {0, 1, 3}) EXPECT_TRUE(g.chains[static_cast<std::size_t>(k)].alive) << "chain " << k;
+  EXPECT_EQ(g.degree(0), 3);
+}
+
+TEST(GraphCleanup, TheTwoBranchNodesOfASplitCrossingBecomeOneJunction) {
+  // An X whose skeleton split the crossing into nodes 0 and 1, 2 px apart, each with two arms.
+  PixelGraph g = graph({{50, 49}, {50, 51}, {30, 30}, {70, 30}, {30, 70}, {70, 70}},
+                       {{0, 1}, {0, 2}, {0, 3}, {1, 4}, {1, 5}});
+  const LineWidth width(ink_of(g, 3));
+  merge_junctions(g, width, CleanupOptions{});
+  EXPECT_FALSE(g.chains[0].alive);
+  const int kept = g.nodes[0].alive ? 0 : 1;
+  EXPECT_FALSE(g.nodes[static_cast<std::size_t>(1 - kept)].alive);
+  EXPECT_EQ(g.degree(kept), 4);
+  EXPECT_NEAR(cv::norm(g.nodes[static_cast<std::size_t>(kept)].position - cv::Point2d(50, 50)), 0.0, 1e-12);
+}
+
+}  // namespace
+}  // namespace celkit::vectorize
