@@ -60,14 +60,11 @@ TEST(ContourCli, BadInputIsOneLineAndWritesNothing) {
   cv::Mat no_arm = read_image(kid("layers/frame_0060.png"));
   no_arm.setTo(0, no_arm == 2);
   write_image(dir / "no_arm.png", no_arm);
-  struct Case {
-    std::string layers_b, timing, expect;
-  };
-  for (const Case& c : {Case{kid("layers/frame_0060.png"), "1.5", "timing"}, Case{(dir / "small.png").string(), "0.5", "small.png"},
-                        Case{(dir / "no_arm.png").string(), "0.5", "near arm"}}) {
-    const auto r = run_celkit(contour_args(c.layers_b, c.timing, dir / "out"));
-    test::expect_input_error(r, c.expect, dir / "out");
-  }
+  const fs::path out = dir / "out";
+  test::expect_input_errors({{contour_args(kid("layers/frame_0060.png"), "1.5", out), "timing"},
+                             {contour_args((dir / "small.png").string(), "0.5", out), "small.png"},
+                             {contour_args((dir / "no_arm.png").string(), "0.5", out), "near arm"}},
+                            out);
 }
 
 }  // namespace

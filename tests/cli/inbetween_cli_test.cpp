@@ -55,14 +55,11 @@ TEST(InbetweenCli, BadInputIsOneLineAndWritesNothing) {
   write_image(dir / "smaller.png", smaller);
   cv::cvtColor(key, rgb, cv::COLOR_RGBA2RGB);
   write_image(dir / "rgb.png", rgb);
-  struct Case {
-    std::string key_b, timing, expect;
-  };
-  for (const Case& c : {Case{kid("rgba/frame_0060.png"), "0", "timing"}, Case{(dir / "smaller.png").string(), "0.5", "smaller.png"},
-                        Case{(dir / "rgb.png").string(), "0.5", "rgb.png"}}) {
-    const auto r = run_celkit(inbetween_args(c.key_b, c.timing, dir / "out"));
-    test::expect_input_error(r, c.expect, dir / "out");
-  }
+  const fs::path out = dir / "out";
+  test::expect_input_errors({{inbetween_args(kid("rgba/frame_0060.png"), "0", out), "timing"},
+                             {inbetween_args((dir / "smaller.png").string(), "0.5", out), "smaller.png"},
+                             {inbetween_args((dir / "rgb.png").string(), "0.5", out), "rgb.png"}},
+                            out);
 }
 
 }  // namespace

@@ -43,16 +43,15 @@ TEST(TweenCli, BadInputIsOneLineAndWritesNothing) {
   const auto dir = test::scratch_dir("tween_errors");
   write_image(dir / "small.png", cv::Mat(100, 80, CV_8U, cv::Scalar(255)));
   std::ofstream(dir / "bad_edits.json") << R"({"breakdown": {"t": 2, "key": "x.json"}})";
-  struct Case {
-    std::string key_b, extra, expect;
+  const fs::path out = dir / "out";
+  const auto tween = [&](const std::string& key_b, const std::string& extra) {
+    return "tween " + kid("lineart/frame_0000.png") + " " + key_b + " " + extra + " -o " + out.string();
   };
-  for (const Case& c : {Case{kid("lineart/frame_0060.png"), "--timing 1.5", "timing"},
-                        Case{(dir / "small.png").string(), "", "small.png"},
-                        Case{kid("lineart/frame_0060.png"), "--edits " + (dir / "bad_edits.json").string(), "bad_edits.json"}}) {
-    const auto r = run_celkit("tween " + kid("lineart/frame_0000.png") + " " + c.key_b + " " + c.extra + " -o " +
-                              (dir / "out").string());
-    test::expect_input_error(r, c.expect, dir / "out");
-  }
+  test::expect_input_errors({{tween(kid("lineart/frame_0060.png"), "--timing 1.5"), "timing"},
+                             {tween((dir / "small.png").string(), ""), "small.png"},
+                             {tween(kid("lineart/frame_0060.png"), "--edits " + (dir / "bad_edits.json").string()),
+                              "bad_edits.json"}},
+                            out);
 }
 
 }  // namespace

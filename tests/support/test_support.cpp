@@ -40,4 +40,11 @@ void expect_input_error(const CommandResult& r, const std::string& expect, const
   EXPECT_FALSE(std::filesystem::exists(output)) << output;
 }
 
+void expect_input_errors(const std::vector<BadInput>& cases, const std::filesystem::path& output) {
+  for (const BadInput& c : cases) {
+    SCOPED_TRACE(c.arguments);
+    expect_input_error(run_celkit(c.arguments), c.expect, output);
+  }
+}
+
 }  // namespace celkit::test

@@ -2,6 +2,7 @@
 // Shared by the tests: where data/ is, fresh scratch folders, running the celkit binary.
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace celkit::test {
 
@@ -22,5 +23,11 @@ CommandResult run_celkit(const std::string& arguments);
 // Bad input's contract (DESIGN.md, "Errors"): exit 2, one line `celkit: error: ...` that
 // mentions `expect`, and `output` not created.
 void expect_input_error(const CommandResult& result, const std::string& expect, const std::filesystem::path& output);
+
+// Runs each (arguments, expected fault) and checks expect_input_error on it.
+struct BadInput {
+  std::string arguments, expect;
+};
+void expect_input_errors(const std::vector<BadInput>& cases, const std::filesystem::path& output);
 
 }  // namespace celkit::test
