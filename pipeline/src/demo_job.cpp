@@ -12,9 +12,9 @@
 #include <celkit/pipeline/contour_job.h>
 #include <celkit/pipeline/evaluate_segmentation.h>
 #include <celkit/pipeline/inbetween_job.h>
+#include <celkit/pipeline/train_job.h>
 #include <celkit/pipeline/tween_job.h>
 #include <celkit/pipeline/vectorize_job.h>
-#include <celkit/pipeline/train_job.h>
 
 namespace celkit::pipeline {
 namespace fs = std::filesystem;

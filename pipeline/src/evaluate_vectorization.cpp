@@ -12,9 +12,9 @@
 #include <celkit/core/chamfer.h>
 #include <celkit/core/error.h>
 #include <celkit/core/image_io.h>
+#include <celkit/core/mask_metrics.h>
 #include <celkit/core/nearest_points.h>
 #include <celkit/core/segment_crossing.h>
-#include <celkit/core/mask_metrics.h>
 #include <celkit/core/stroke_raster.h>
 #include <celkit/core/svg_polylines.h>
 #include <celkit/vectorize/ink_mask.h>

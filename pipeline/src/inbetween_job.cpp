@@ -8,8 +8,8 @@
 
 #include <celkit/core/image_io.h>
 #include <celkit/core/json_io.h>
-#include <celkit/core/stopwatch.h>
 #include <celkit/core/rgba.h>
+#include <celkit/core/stopwatch.h>
 #include <celkit/core/timing.h>
 #include <celkit/pipeline/output_names.h>
 #include <celkit/pipeline/preview.h>

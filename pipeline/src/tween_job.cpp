@@ -8,9 +8,9 @@
 #include <celkit/core/error.h>
 #include <celkit/core/image_io.h>
 #include <celkit/core/json_io.h>
+#include <celkit/core/stopwatch.h>
 #include <celkit/core/stroke_raster.h>
 #include <celkit/core/timing.h>
-#include <celkit/core/stopwatch.h>
 #include <celkit/pipeline/output_names.h>
 #include <celkit/pipeline/tween_keys.h>
 #include <celkit/tween/segmented_tween.h>

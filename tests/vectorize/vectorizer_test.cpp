@@ -7,9 +7,9 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <celkit/contour/polygon_raster.h>
 #include <celkit/core/chamfer.h>
 #include <celkit/core/error.h>
-#include <celkit/contour/polygon_raster.h>
 #include <celkit/core/stroke_raster.h>
 #include <celkit/vectorize/ink_mask.h>
 #include <celkit/vectorize/potrace_outlines.h>

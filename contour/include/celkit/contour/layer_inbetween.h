@@ -16,8 +16,8 @@
 #include <opencv2/core/types.hpp>
 
 #include <celkit/contour/implicit_mesh.h>
-#include <celkit/contour/layer_edits.h>
 #include <celkit/contour/layer_alignment.h>
+#include <celkit/contour/layer_edits.h>
 #include <celkit/contour/mesh_slicer.h>
 #include <celkit/contour/rbf_interpolant.h>
 

@@ -11,8 +11,8 @@
 
 #include <opencv2/core/types.hpp>
 
-#include <celkit/core/stroke_graph.h>
 #include <celkit/core/polyline.h>
+#include <celkit/core/stroke_graph.h>
 #include <celkit/tween/stroke_similarity.h>
 
 namespace celkit::tween {

@@ -4,8 +4,8 @@
 // and joining two graphs into one drawing.
 #include <vector>
 
-#include <celkit/core/stroke_graph.h>
 #include <celkit/core/polyline.h>
+#include <celkit/core/stroke_graph.h>
 
 namespace celkit::tween {
 
