@@ -1,4 +1,4 @@
-// celkit: parse, dispatch, catch, exit code (DESIGN.md, "Errors": 2 = bad input, 1 = internal).
+// celkit: parse, dispatch, catch, exit code (docs/ARCHITECTURE.md, "Errors and outputs": 2 = bad input, 1 = internal).
 #include <cstdio>
 #include <exception>
 

@@ -1,4 +1,4 @@
-# OpenVDB and CGAL stay inside this module's sources (DESIGN.md, module boundaries).
+# OpenVDB and CGAL stay inside this module's sources (docs/ARCHITECTURE.md, "Boundaries").
 celkit_module(NAME contour
   SOURCES
     src/boundary_trace.cpp

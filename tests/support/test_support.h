@@ -20,7 +20,7 @@ struct CommandResult {
 // Runs `celkit <arguments>` through the shell and captures its output.
 CommandResult run_celkit(const std::string& arguments);
 
-// Bad input's contract (DESIGN.md, "Errors"): exit 2, one line `celkit: error: ...` that
+// Bad input's contract (docs/ARCHITECTURE.md, "Errors and outputs"): exit 2, one line `celkit: error: ...` that
 // mentions `expect`, and `output` not created.
 void expect_input_error(const CommandResult& result, const std::string& expect, const std::filesystem::path& output);
 

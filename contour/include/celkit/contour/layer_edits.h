@@ -1,5 +1,5 @@
 #pragma once
-// The contour stage's part of an edits file (DESIGN.md, "Formats"; Sec. 4.2 guidance):
+// The contour stage's part of an edits file (README.md, "File formats"; Sec. 4.2 guidance):
 //   {"layers": {"1": {"icp_pairs": [[[xa, ya], [xb, yb]], ...],
 //                     "constraints": [{"t": 0.5, "point": [x, y]}, ...]}}}
 // icp_pairs: the same feature on key A and on key B (at least 2 pairs), for the rigid alignment.

@@ -1,5 +1,5 @@
 #pragma once
-// A layer partition (DESIGN.md, "Formats"; de Juan & Bodenheimer Sec. 4.1): a label PNG in which
+// A layer partition (README.md, "File formats"; de Juan & Bodenheimer Sec. 4.1): a label PNG in which
 // value k marks layer k and 0 marks no layer, and an optional JSON naming the layers,
 // {"1": "head", "2": "arm", ...}, with an optional "paint_order": [back, ..., front].
 // Without a paint order, a lower id is nearer the viewer (layer 1 is painted last).

@@ -1,5 +1,5 @@
 #pragma once
-// The one error policy of celkit (DESIGN.md, "Errors"): library code throws these; the CLI
+// The one error policy of celkit (docs/ARCHITECTURE.md, "Errors and outputs"): library code throws these; the CLI
 // catches them at the top, prints `celkit: error: <what>` and exits 2 (InputError) or 1.
 #include <stdexcept>
 #include <string>

@@ -1,5 +1,5 @@
 #pragma once
-// A drawing as a graph of strokes (BetweenIT Sec. 3.1; DESIGN.md "Stroke graph"): the nodes are
+// A drawing as a graph of strokes (BetweenIT Sec. 3.1; README.md, "File formats"): the nodes are
 // the salient points where strokes meet or end, the edges are the strokes, piecewise-linear
 // curves with a thickness at every vertex. Each node lists its incident strokes in
 // counter-clockwise order as seen on screen. vectorize/ produces it, tween/ consumes it.
@@ -55,7 +55,7 @@ struct StrokeGraph {
 // A stroke's vertices as a polyline, from its `from` end to its `to` end.
 Polyline stroke_polyline(const Stroke& stroke);
 
-// The stroke-graph JSON of DESIGN.md:
+// The stroke-graph JSON (README.md, "File formats"):
 //   {"width": W, "height": H, "nodes": [{"id", "x", "y", "strokes": [...]}],
 //    "strokes": [{"id", "from", "to", "points": [[x, y, thickness], ...]}]}
 // read_stroke_graph validates (InputError naming the file); write_stroke_graph writes atomically.

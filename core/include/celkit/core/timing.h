@@ -1,5 +1,5 @@
 #pragma once
-// Timing charts (DESIGN.md, "Formats"): where the inbetweens fall between two keys.
+// Timing charts (README.md, "File formats"): where the inbetweens fall between two keys.
 #include <string_view>
 #include <vector>
 

@@ -1,5 +1,5 @@
 #pragma once
-// The character-library job (de Juan & Bodenheimer Sec. 3, DESIGN.md "Data flow"): scanned
+// The character-library job (de Juan & Bodenheimer Sec. 3, docs/ARCHITECTURE.md, "Data flow"): scanned
 // frames in; per frame a mask and an RGBA cutout, a manifest flagging the frames that want
 // touch-up, and a contact sheet out.
 //

@@ -1,5 +1,5 @@
 #pragma once
-// The SVM decision on colour, tabulated (DESIGN.md, "Speed"). For RGB features the classifier
+// The SVM decision on colour, tabulated. For RGB features the classifier
 // is a fixed function of a pixel's colour, so it is computed once per model:
 //  1. Octree over the unit RGB cube down to 64^3 cells. For each box, interval bounds on every
 //     RBF term, exp(-gamma d_max^2) <= k <= exp(-gamma d_min^2), bound the decision value over

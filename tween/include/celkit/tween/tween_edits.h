@@ -1,5 +1,5 @@
 #pragma once
-// User guidance for `celkit tween` (BetweenIT Sec. 4; DESIGN.md "Edits"), one JSON file:
+// User guidance for `celkit tween` (BetweenIT Sec. 4; the edits format in README.md), one JSON file:
 //   {"timing": "even:3",                                   a timing chart (the command's --timing wins)
 //    "seeds": [[a, b], ...],                                correspondence seeds: stroke ids in A, B
 //    "remove": {"a": [ids], "b": [ids]},                    strokes never to be matched
