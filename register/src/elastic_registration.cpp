@@ -36,21 +36,10 @@ cv::Matx23d rigid_on_grid(const cv::Matx23d& p, double scale, cv::Point2d offset
   return {p(0, 0), p(0, 1), tx, p(1, 0), p(1, 1), ty};
 }
 
-// The source positions phi(x) = rigid(x + u(x)) of every pixel x of a displacement field.
-void rigid_positions(const cv::Mat& ux, const cv::Mat& uy, const cv::Matx23d& r, cv::Mat& px, cv::Mat& py) {
-  const cv::Size size = ux.size();
-  px.create(size, CV_32F), py.create(size, CV_32F);
-  for (int y = 0; y < size.height; ++y) {
-    const float* dx = ux.ptr<float>(y);
-    const float* dy = uy.ptr<float>(y);
-    float* ox = px.ptr<float>(y);
-    float* oy = py.ptr<float>(y);
-    for (int x = 0; x < size.width; ++x) {
-      const double qx = x + dx[x], qy = y + dy[x];
-      ox[x] = static_cast<float>(r(0, 0) * qx + r(0, 1) * qy + r(0, 2));
-      oy[x] = static_cast<float>(r(1, 0) * qx + r(1, 1) * qy + r(1, 2));
-    }
-  }
+// The rigid map applied to a displaced pixel q = x + u(x): phi(x) = rigid(q), as floats.
+inline cv::Point2f rigid_at(const cv::Matx23d& r, double qx, double qy) {
+  return {static_cast<float>(r(0, 0) * qx + r(0, 1) * qy + r(0, 2)),
+          static_cast<float>(r(1, 0) * qx + r(1, 1) * qy + r(1, 2))};
 }
 
 // One level of the pyramid: the source with its gradients, and the destination.
@@ -64,10 +53,26 @@ class LevelSolver {
   LevelSolver(const Level& level, const cv::Matx23d& rigid, const ElasticOptions& o)
       : level_(level), rigid_(rigid), solver_(level.source.size(), o.mu, o.lambda) {}
 
+  // phi(x) = rigid(x + u(x)) for every grid pixel x, into px_, py_ (reused from step to step).
+  void positions(const cv::Mat& ux, const cv::Mat& uy) {
+    const cv::Size size = ux.size();
+    px_.create(size, CV_32F), py_.create(size, CV_32F);
+    for (int y = 0; y < size.height; ++y) {
+      const float* dx = ux.ptr<float>(y);
+      const float* dy = uy.ptr<float>(y);
+      float* ox = px_.ptr<float>(y);
+      float* oy = py_.ptr<float>(y);
+      for (int x = 0; x < size.width; ++x) {
+        const cv::Point2f p = rigid_at(rigid_, x + dx[x], y + dy[x]);
+        ox[x] = p.x, oy[x] = p.y;
+      }
+    }
+  }
+
   // 1/2 sum of squared differences of the source at rigid(x + u(x)); the residual is kept in
   // `residual_`.
   double distance(const cv::Mat& ux, const cv::Mat& uy) {
-    rigid_positions(ux, uy, rigid_, px_, py_);
+    positions(ux, uy);
     cv::remap(level_.source, warped_, px_, py_, cv::INTER_LINEAR, cv::BORDER_REPLICATE);
     cv::subtract(warped_, level_.destination, residual_);
     return 0.5 * residual_.dot(residual_);
@@ -236,10 +241,12 @@ void check_field(const cv::Mat& displacement, cv::Size picture) {
 }  // namespace
 
 cv::Mat Registration::source_positions() const {
-  cv::Mat u[2], p[2], out;
-  cv::split(displacement, u);
-  rigid_positions(u[0], u[1], rigid, p[0], p[1]);
-  cv::merge(p, 2, out);
+  cv::Mat out(displacement.size(), CV_32FC2);
+  for (int y = 0; y < out.rows; ++y) {
+    const cv::Vec2f* u = displacement.ptr<cv::Vec2f>(y);
+    cv::Point2f* o = out.ptr<cv::Point2f>(y);
+    for (int x = 0; x < out.cols; ++x) o[x] = rigid_at(rigid, x + u[x][0], y + u[x][1]);
+  }
   return out;
 }
 
