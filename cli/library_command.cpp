@@ -20,12 +20,14 @@ struct BuildArguments {
   pipeline::LibraryBuildOptions build;
   std::vector<std::string> frames;  // as typed: files, folders, patterns
   bool libsvm = false;
+  std::string method = "exposure";
 };
 
 void run_build(BuildArguments& a) {
   pipeline::LibraryBuildOptions& o = a.build;
   o.frames = expand_frame_arguments(a.frames);
   o.classification = a.libsvm ? segment::Classification::Libsvm : segment::Classification::Tabulated;
+  o.method = a.method == "exposure" ? segment::Method::Exposure : segment::Method::Paper;
   o.progress = terminal_progress("library");
   const pipeline::LibraryBuildSummary s = pipeline::build_library(o);
   std::printf("%zu frames: %zu built, %zu already done, %zu failed, %zu flagged for a look; %.2f s\n", s.frames,
@@ -55,6 +57,11 @@ void add_library_command(CLI::App& app) {
                     "scaled to the frame)");
   build->add_option("--keep-holes-above", o.morphology.keep_holes_above,
                     "Leave holes of more than this many pixels open (default: fill every hole)");
+  build->add_option("--method", a->method,
+                    "exposure: each frame's channels matched to the training frames' exposure before the SVM (undoes "
+                    "film flicker); paper: the frame's colours as they are (de Juan & Bodenheimer Sec. 3)")
+      ->check(CLI::IsMember({"paper", "exposure"}))
+      ->capture_default_str();
   build->add_flag("--libsvm", a->libsvm, "Classify with libsvm's svm_predict per pixel (slow; for checking)");
 }
 

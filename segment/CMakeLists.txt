@@ -1,6 +1,7 @@
 celkit_module(NAME segment
   SOURCES
     src/decision_table.cpp
+    src/exposure.cpp
     src/features.cpp
     src/labels.cpp
     src/libsvm_text.cpp

@@ -22,6 +22,7 @@ celkit_test(core_tests
 celkit_test(segment_tests
   segment/decision_table_test.cpp
   segment/drawings_segmentation_test.cpp
+  segment/exposure_test.cpp
   segment/kid_segmentation_test.cpp
   segment/labels_test.cpp
   segment/lucas_kanade_test.cpp

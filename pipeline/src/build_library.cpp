@@ -4,6 +4,7 @@
 #include <chrono>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <set>
 #include <sstream>
@@ -44,6 +45,7 @@ std::string settings_text(const LibraryBuildOptions& o, const segment::Segmentat
       {"model_fnv1a", fnv1a_of_file(o.model)},
       {"features", segment::to_string(model.features)},
       {"classification", o.classification == segment::Classification::Libsvm ? "libsvm" : "tabulated"},
+      {"method", o.method == segment::Method::Exposure ? "exposure" : "paper"},
       {"largest_only", o.morphology.largest_only},
       {"min_area", o.morphology.min_area},
       {"keep_holes_above", o.morphology.keep_holes_above},
@@ -271,6 +273,16 @@ class LibraryBuild {
   Clock::time_point last_save_ = Clock::now();
 };
 
+// The model's segmenter; a fault of the model is reported with its file name.
+std::unique_ptr<segment::Segmenter> model_segmenter(const LibraryBuildOptions& o) {
+  segment::SegmentationModel model = segment::load_model(o.model);
+  try {
+    return std::make_unique<segment::Segmenter>(std::move(model), o.classification, o.method);
+  } catch (const InputError& e) {
+    throw InputError(o.model.string() + ": " + e.what());
+  }
+}
+
 }  // namespace
 
 LibraryBuildSummary build_library(const LibraryBuildOptions& options) {
@@ -279,8 +291,8 @@ LibraryBuildSummary build_library(const LibraryBuildOptions& options) {
   for (const fs::path& f : options.frames)
     if (!stems.insert(f.stem().string()).second)
       throw InputError(f.string() + ": another frame has the same name stem; outputs would collide");
-  const segment::Segmenter segmenter(segment::load_model(options.model), options.classification);
-  const std::string settings = settings_text(options, segmenter.model());
+  const std::unique_ptr<segment::Segmenter> segmenter = model_segmenter(options);
+  const std::string settings = settings_text(options, segmenter->model());
 
   std::error_code ec;
   fs::create_directories(options.output, ec);
@@ -288,7 +300,7 @@ LibraryBuildSummary build_library(const LibraryBuildOptions& options) {
   for (const char* sub : {"", "masks", "cutouts"})
     if (fs::exists(options.output / sub)) remove_stale_temporaries(options.output / sub);
 
-  LibraryBuild build(options, segmenter, settings);
+  LibraryBuild build(options, *segmenter, settings);
   if (!options.force)
     if (const auto earlier = read_manifest(options.output)) {
       if (nlohmann::json::parse(earlier->settings) != nlohmann::json::parse(settings))

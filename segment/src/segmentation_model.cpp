@@ -1,5 +1,7 @@
 #include <celkit/segment/segmentation_model.h>
 
+#include <cmath>
+
 #include <nlohmann/json.hpp>
 
 #include <celkit/core/error.h>
@@ -25,6 +27,8 @@ void save_model(const std::filesystem::path& path, const SegmentationModel& mode
                    {"used_character", svm.character_samples},
                    {"used_background", svm.background_samples}}},
       {"training_frames", model.training_frames},
+      {"exposure", model.exposure ? nlohmann::json{{"mean", model.exposure->mean}, {"deviation", model.exposure->deviation}}
+                                  : nlohmann::json()},
       {"libsvm_model", svm.libsvm_model},
   };
   write_json(path, doc);
@@ -51,6 +55,13 @@ SegmentationModel load_model(const std::filesystem::path& path) {
     model.svm.background_samples = samples.at("used_background").get<int>();
     model.training_frames = doc.at("training_frames").get<std::vector<std::string>>();
     model.svm.libsvm_model = doc.at("libsvm_model").get<std::string>();
+    if (const auto e = doc.find("exposure"); e != doc.end() && !e->is_null()) {
+      ChannelStats s{e->at("mean").get<std::array<double, 3>>(), e->at("deviation").get<std::array<double, 3>>()};
+      for (int k = 0; k < 3; ++k)
+        if (!std::isfinite(s.mean[k]) || !(s.deviation[k] >= 0) || !std::isfinite(s.deviation[k]))
+          throw InputError("exposure statistics must be finite, deviations not negative");
+      model.exposure = s;
+    }
     if (!(model.flow_scale > 0)) throw InputError(path.string() + ": flow_scale_px must be positive");
     return model;
   } catch (const nlohmann::json::exception& e) {

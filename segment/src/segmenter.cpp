@@ -4,16 +4,19 @@
 
 namespace celkit::segment {
 
-Segmenter::Segmenter(SegmentationModel model, Classification method)
+Segmenter::Segmenter(SegmentationModel model, Classification classification, Method method)
     : model_(std::move(model)),
       classifier_(model_.svm.libsvm_model, feature_count(model_.features)),
+      classification_(classification),
       method_(method) {
-  if (method_ == Classification::Tabulated && model_.features == FeatureSet::Rgb)
+  if (method_ == Method::Exposure && !model_.exposure)
+    throw InputError("the model records no exposure statistics: train it again, or use the paper's method");
+  if (classification_ == Classification::Tabulated && model_.features == FeatureSet::Rgb)
     table_ = std::make_unique<DecisionTable>(classifier_);
 }
 
 cv::Mat Segmenter::classify(const cv::Mat& frame, const cv::Mat& flow) const {
-  const cv::Mat rgb = to_rgb(frame);
+  const cv::Mat rgb = method_ == Method::Exposure ? match_exposure(to_rgb(frame), *model_.exposure) : to_rgb(frame);
   if (table_) return table_->classify(rgb);
   if (needs_flow() && (flow.type() != CV_32FC1 || flow.size() != frame.size()))
     throw InputError("the model uses rgb+flow features but no flow of the frame's size was given");
@@ -26,7 +29,7 @@ cv::Mat Segmenter::classify(const cv::Mat& frame, const cv::Mat& flow) const {
       std::copy(f.begin(), f.end(), x);
       if (needs_flow()) x[3] = flow.at<float>(y, c) / model_.flow_scale;
       const bool character =
-          method_ == Classification::Libsvm ? classifier_.predict_libsvm(x) : classifier_.is_character(x);
+          classification_ == Classification::Libsvm ? classifier_.predict_libsvm(x) : classifier_.is_character(x);
       out[c] = character ? 255 : 0;
     }
   }

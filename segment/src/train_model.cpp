@@ -35,6 +35,7 @@ SegmentationModel train_model(const std::vector<TrainingFrame>& frames, const Tr
   TrainingSamples samples;
   samples.dimensions = feature_count(options.features);
   std::optional<cv::Size> size;
+  std::vector<ChannelStats> exposures;
   for (const TrainingFrame& entry : frames) {
     const fs::path frame_path = entry.frame.empty() ? read_labels(entry.labels).frame : entry.frame;
     if (frame_path.empty()) throw InputError(entry.labels.string() + ": no frame given for these labels");
@@ -44,6 +45,7 @@ SegmentationModel train_model(const std::vector<TrainingFrame>& frames, const Tr
     size = frame.size();
     const FrameLabels labels = read_labels(entry.labels, frame.size());  // checks size and points
     const cv::Mat rgb = to_rgb(frame);
+    exposures.push_back(channel_stats(rgb));
     const cv::Mat flow = options.features == FeatureSet::RgbFlow ? frame_flow(frame_path, frame) : cv::Mat();
     for (const auto& [points, label] : {std::pair{&labels.character, +1}, std::pair{&labels.background, -1}}) {
       for (const cv::Point& p : *points) {
@@ -56,6 +58,7 @@ SegmentationModel train_model(const std::vector<TrainingFrame>& frames, const Tr
     }
     model.training_frames.push_back(frame_path.string());
   }
+  model.exposure = mean_stats(exposures);
   model.svm = train_svm(samples, options.grid);
   return model;
 }

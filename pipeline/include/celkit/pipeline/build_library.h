@@ -26,6 +26,7 @@ struct LibraryBuildOptions {
   bool force = false;                           // redo frames already done in OUTDIR
   segment::MorphologyOptions morphology;
   segment::Classification classification = segment::Classification::Tabulated;
+  segment::Method method = segment::Method::Exposure;  // measured best (README, `--method`)
   double area_jump = 0.2;                       // flag a frame whose area differs by more than
                                                 // this fraction from its neighbours' median
   Progress progress;                            // one unit per frame (skipped ones included)

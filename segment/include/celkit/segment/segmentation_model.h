@@ -3,9 +3,11 @@
 // its scaling, the chosen C and gamma, the cross-validation accuracy, the sample counts and the
 // libsvm model text.
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include <celkit/segment/exposure.h>
 #include <celkit/segment/features.h>
 #include <celkit/segment/svm_training.h>
 
@@ -18,6 +20,9 @@ struct SegmentationModel {
   int labelled_character = 0;   // labelled pixels before any subsampling
   int labelled_background = 0;
   std::vector<std::string> training_frames;  // as given on the command line
+  // The training frames' mean channel statistics, for exposure matching (exposure.h); models
+  // written before it was recorded have none.
+  std::optional<ChannelStats> exposure;
 };
 
 // Writes the model atomically.

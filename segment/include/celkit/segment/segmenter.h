@@ -17,10 +17,17 @@ enum class Classification {
   Libsvm,     // libsvm's svm_predict per pixel (the paper's method; for checking)
 };
 
+// What is done to a frame before the colour SVM reads it.
+enum class Method {
+  Paper,     // de Juan & Bodenheimer Sec. 3 as written: the frame's colours as they are
+  Exposure,  // each frame's channels matched to the training frames' exposure first (exposure.h)
+};
+
 class Segmenter {
  public:
   // Throws InputError if the model's libsvm text does not fit its feature set.
-  explicit Segmenter(SegmentationModel model, Classification method = Classification::Tabulated);
+  explicit Segmenter(SegmentationModel model, Classification classification = Classification::Tabulated,
+                     Method method = Method::Paper);
   Segmenter(const Segmenter&) = delete;
   Segmenter& operator=(const Segmenter&) = delete;
 
@@ -38,7 +45,8 @@ class Segmenter {
   SegmentationModel model_;
   SvmClassifier classifier_;
   std::unique_ptr<DecisionTable> table_;  // RGB models with the tabulated method
-  Classification method_;
+  Classification classification_;
+  Method method_;
 };
 
 }  // namespace celkit::segment
