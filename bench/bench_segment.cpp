@@ -4,12 +4,16 @@
 //    same 720x480 frame, with the agreement of their labels;
 //  - table build, once per model;
 //  - training with grid search, ~200 and 2000 samples;
-//  - library build of the 61 kid frames on 2 cores, decode and write included.
+//  - library build of the 61 kid frames on 2 cores, decode and write included;
+//  - the default method (exposure matching) against the paper's on a frame of the kid over wood,
+//    per frame, with the IoU of each over the wood sequence (every 3rd frame).
 // Medians of repeated runs; the machine is shared, so ratios matter more than absolutes.
 #include <celkit/core/frame_sequence.h>
 #include <celkit/core/image_io.h>
+#include <celkit/core/mask_metrics.h>
 #include <celkit/pipeline/build_library.h>
 #include <celkit/segment/features.h>
+#include <celkit/segment/morphology.h>
 #include <celkit/segment/segmenter.h>
 #include <celkit/segment/train_model.h>
 
@@ -26,13 +30,23 @@ namespace fs = std::filesystem;
 using namespace celkit;
 
 const fs::path kKid = fs::path(CELKIT_DATA_DIR) / "kid" / "scanned";
+const fs::path kWood = fs::path(CELKIT_DATA_DIR) / "kid" / "scanned_wood";
 
-std::vector<segment::TrainingFrame> kid_training() {
+std::vector<segment::TrainingFrame> training_of(const fs::path& set) {
   std::vector<segment::TrainingFrame> t;
   for (const char* n : {"0000", "0030", "0060"})
-    t.push_back({kKid / "frames" / ("frame_" + std::string(n) + ".jpg"), kKid / "scribbles" / ("frame_" + std::string(n) + ".png")});
+    t.push_back({set / "frames" / ("frame_" + std::string(n) + ".jpg"), set / "scribbles" / ("frame_" + std::string(n) + ".png")});
   return t;
 }
+
+std::vector<segment::TrainingFrame> kid_training() { return training_of(kKid); }
+
+const segment::SegmentationModel& wood_model() {
+  static const segment::SegmentationModel model = segment::train_model(training_of(kWood));
+  return model;
+}
+
+constexpr segment::Method kMethods[] = {segment::Method::Paper, segment::Method::Exposure};
 
 const segment::SegmentationModel& kid_model() {
   static const segment::SegmentationModel model = segment::train_model(kid_training());
@@ -61,6 +75,32 @@ const cv::Mat& frame_720x480() {
     return f;
   }();
   return frame;
+}
+
+// One 720x480 frame of the kid over wood, with the wood model, by the paper's method (0) or
+// with exposure matching (1), morphology included.
+void BM_ApplyWood(benchmark::State& state) {
+  static const cv::Mat frame = [] {
+    cv::Mat f;
+    cv::resize(read_image(kWood / "frames" / "frame_0045.jpg"), f, cv::Size(720, 480), 0, 0, cv::INTER_AREA);
+    return f;
+  }();
+  const segment::Segmenter segmenter(wood_model(), segment::Classification::Tabulated, kMethods[state.range(0)]);
+  for (auto _ : state) benchmark::DoNotOptimize(segment::clean_mask(segmenter.classify(frame)));
+}
+
+// Mean and minimum IoU of a method over every 3rd frame of the wood sequence.
+std::pair<double, double> wood_iou(segment::Method method) {
+  const segment::Segmenter segmenter(wood_model(), segment::Classification::Tabulated, method);
+  double sum = 0, lowest = 1;
+  int count = 0;
+  const auto frames = list_frames(kWood / "frames");
+  for (std::size_t i = 0; i < frames.size(); i += 3, ++count) {
+    const cv::Mat mask = segment::clean_mask(segmenter.classify(read_image(frames[i])));
+    const double v = iou(mask, mask_from_image(read_image(kWood / "truth" / (frames[i].stem().string() + ".png"))));
+    sum += v, lowest = std::min(lowest, v);
+  }
+  return {sum / count, lowest};
 }
 
 void BM_ApplyTable(benchmark::State& state) {
@@ -99,6 +139,7 @@ void BM_LibraryBuild2Cores(benchmark::State& state) {
   fs::remove(model);
 }
 
+BENCHMARK(BM_ApplyWood)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Repetitions(7)->ReportAggregatesOnly(true);
 BENCHMARK(BM_ApplyTable)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Repetitions(7)->ReportAggregatesOnly(true);
 BENCHMARK(BM_ApplyLibsvm)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Repetitions(3)->Iterations(2)->ReportAggregatesOnly(true);
 BENCHMARK(BM_TableBuild)->Unit(benchmark::kMillisecond)->Repetitions(3)->ReportAggregatesOnly(true);
@@ -124,6 +165,14 @@ int main(int argc, char** argv) {
                   which == 0 ? "grid-searched" : "soft-margin", model.svm.support_vectors, model.svm.c, model.svm.gamma,
                   m["BM_ApplyTable" + arg], m["BM_ApplyLibsvm" + arg], m["BM_ApplyLibsvm" + arg] / m["BM_ApplyTable" + arg],
                   100 * label_agreement(model));
+  }
+  if (m.count("BM_ApplyWood/0") && m.count("BM_ApplyWood/1")) {
+    const auto [paper_mean, paper_min] = wood_iou(segment::Method::Paper);
+    const auto [exposure_mean, exposure_min] = wood_iou(segment::Method::Exposure);
+    std::printf("kid over wood, 720x480 with morphology: paper %.2f ms, exposure-matched %.2f ms per frame -> %.2fx; "
+                "IoU over every 3rd frame: paper mean %.4f min %.4f, exposure-matched mean %.4f min %.4f\n",
+                m["BM_ApplyWood/0"], m["BM_ApplyWood/1"], m["BM_ApplyWood/1"] / m["BM_ApplyWood/0"], paper_mean, paper_min,
+                exposure_mean, exposure_min);
   }
   if (m.count("BM_TrainGridSearch/100"))
     std::printf("training with grid search: %.0f ms for 200 samples, %.0f ms for 2000 samples\n",
