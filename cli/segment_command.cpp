@@ -18,6 +18,7 @@ struct TrainArguments {
   pipeline::TrainJobOptions job;
   std::vector<std::filesystem::path> frames, labels;  // paired in order
   std::string features = "rgb";
+  std::string grid = "full";
 };
 
 void run_train(TrainArguments& a) {
@@ -27,6 +28,7 @@ void run_train(TrainArguments& a) {
   for (std::size_t i = 0; i < a.labels.size(); ++i)
     a.job.frames.push_back({a.frames.empty() ? std::filesystem::path() : a.frames[i], a.labels[i]});
   a.job.train.features = segment::parse_feature_set(a.features);
+  a.job.train.grid.coarse_to_fine = a.grid == "coarse-to-fine";
   const pipeline::TrainJobSummary s = pipeline::run_train_job(a.job);
   const segment::TrainedSvm& svm = s.model.svm;
   std::printf("trained %s model on %d character + %d background samples from %zu frame(s) in %.2f s\n",
@@ -55,6 +57,11 @@ void add_segment_command(CLI::App& app) {
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   train->add_option("--folds", o.grid.folds, "Cross-validation folds")->check(CLI::Range(2, 50))->capture_default_str();
+  train->add_option("--grid", a->grid,
+                    "full: cross-validate every (C, gamma) of the grid; coarse-to-fine: every other point, then "
+                    "the points around the best of those")
+      ->check(CLI::IsMember({"full", "coarse-to-fine"}))
+      ->capture_default_str();
   train->add_option("--max-samples", o.grid.max_samples_per_class, "Most samples used per class (evenly subsampled)")
       ->check(CLI::Range(2, 1000000))
       ->capture_default_str();

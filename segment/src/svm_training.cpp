@@ -113,6 +113,46 @@ bool better(const GridResult& a, const GridResult& b) {
   return a.log2_gamma < b.log2_gamma;
 }
 
+// The grid's (log2 C, log2 gamma) points, every `spacing`-th along each axis.
+std::vector<std::pair<int, int>> grid_points(const GridSearchOptions& o, int spacing) {
+  std::vector<std::pair<int, int>> grid;
+  for (int lc = o.log2_c_min; lc <= o.log2_c_max; lc += spacing * o.log2_c_step)
+    for (int lg = o.log2_gamma_max; lg >= o.log2_gamma_min; lg -= spacing * o.log2_gamma_step) grid.emplace_back(lc, lg);
+  return grid;
+}
+
+// Cross-validates every point (in parallel) and appends the results.
+void cross_validate_all(const std::vector<std::pair<int, int>>& points, NodeTable& table, const std::vector<int>& y,
+                        const std::vector<int>& fold, int folds, std::vector<GridResult>& results) {
+  std::vector<GridResult> found(points.size());
+  tbb::parallel_for(std::size_t{0}, points.size(), [&](std::size_t i) {
+    found[i] = cross_validate(table, y, fold, folds, points[i].first, points[i].second);
+  });
+  results.insert(results.end(), found.begin(), found.end());
+}
+
+// The grid search, whole or coarse to fine (libsvm's guide: a coarse grid, then the finer grid
+// around its best point).
+GridResult search_grid(const GridSearchOptions& o, NodeTable& table, const std::vector<int>& y,
+                       const std::vector<int>& fold, int folds) {
+  std::vector<GridResult> results;
+  if (!o.coarse_to_fine) {
+    cross_validate_all(grid_points(o, 1), table, y, fold, folds, results);
+    return *std::min_element(results.begin(), results.end(), better);
+  }
+  cross_validate_all(grid_points(o, 2), table, y, fold, folds, results);
+  const GridResult coarse = *std::min_element(results.begin(), results.end(), better);
+  std::vector<std::pair<int, int>> around;
+  for (const auto& [lc, lg] : grid_points(o, 1)) {
+    const bool near = std::abs(lc - coarse.log2_c) <= o.log2_c_step && std::abs(lg - coarse.log2_gamma) <= o.log2_gamma_step;
+    const bool done = std::any_of(results.begin(), results.end(),
+                                  [&](const GridResult& r) { return r.log2_c == lc && r.log2_gamma == lg; });
+    if (near && !done) around.emplace_back(lc, lg);
+  }
+  cross_validate_all(around, table, y, fold, folds, results);
+  return *std::min_element(results.begin(), results.end(), better);
+}
+
 }  // namespace
 
 TrainedSvm train_svm(const TrainingSamples& samples, const GridSearchOptions& options) {
@@ -129,17 +169,8 @@ TrainedSvm train_svm(const TrainingSamples& samples, const GridSearchOptions& op
   const std::vector<int> fold = assign_folds(y, folds);
   NodeTable table(samples, kept);
 
-  std::vector<std::pair<int, int>> grid;
-  for (int lc = options.log2_c_min; lc <= options.log2_c_max; lc += options.log2_c_step)
-    for (int lg = options.log2_gamma_max; lg >= options.log2_gamma_min; lg -= options.log2_gamma_step)
-      grid.emplace_back(lc, lg);
-  if (grid.empty()) throw InputError("the C/gamma grid is empty");
-
-  std::vector<GridResult> results(grid.size());
-  tbb::parallel_for(std::size_t{0}, grid.size(), [&](std::size_t i) {
-    results[i] = cross_validate(table, y, fold, folds, grid[i].first, grid[i].second);
-  });
-  const GridResult best = *std::min_element(results.begin(), results.end(), better);
+  if (grid_points(options, 1).empty()) throw InputError("the C/gamma grid is empty");
+  const GridResult best = search_grid(options, table, y, fold, folds);
 
   TrainedSvm trained;
   trained.c = std::ldexp(1.0, best.log2_c);

@@ -51,6 +51,18 @@ TEST(SvmTraining, ChosenParametersLieOnTheLog2Grid) {
   EXPECT_LE(log2g, 3);
 }
 
+TEST(SvmTraining, CoarseToFineLandsOnTheGridAsAccurateAsTheFullSearch) {
+  const TrainingSamples samples = two_clusters(100, 0.12);  // overlapping: accuracy varies over the grid
+  GridSearchOptions coarse;
+  coarse.coarse_to_fine = true;
+  const TrainedSvm full = train_svm(samples), fast = train_svm(samples, coarse);
+  const double log2c = std::log2(fast.c), log2g = std::log2(fast.gamma);
+  EXPECT_EQ(static_cast<int>(log2c + 5) % 2, 0);
+  EXPECT_EQ(static_cast<int>(3 - log2g) % 2, 0);
+  EXPECT_LE(fast.cv_accuracy, full.cv_accuracy);  // the full search sees every point the fast one does
+  EXPECT_GE(fast.cv_accuracy, full.cv_accuracy - 0.01);
+}
+
 TEST(SvmTraining, SubsamplingCapsEachClass) {
   GridSearchOptions options;
   options.max_samples_per_class = 40;

@@ -21,6 +21,9 @@ struct GridSearchOptions {
   int log2_c_min = -5, log2_c_max = 15, log2_c_step = 2;
   int log2_gamma_min = -15, log2_gamma_max = 3, log2_gamma_step = 2;
   int folds = 5;                        // stratified k-fold cross-validation
+  // Every other point of the grid first, then the grid's points around the best of those
+  // (libsvm's guide), instead of every point.
+  bool coarse_to_fine = false;
   std::size_t max_samples_per_class = 1000;  // larger classes are subsampled (evenly, deterministic)
 };
 
