@@ -20,14 +20,14 @@ struct BuildArguments {
   pipeline::LibraryBuildOptions build;
   std::vector<std::string> frames;  // as typed: files, folders, patterns
   bool libsvm = false;
-  std::string method = "exposure";
+  std::string method = segment::to_string(pipeline::LibraryBuildOptions{}.method);
 };
 
 void run_build(BuildArguments& a) {
   pipeline::LibraryBuildOptions& o = a.build;
   o.frames = expand_frame_arguments(a.frames);
   o.classification = a.libsvm ? segment::Classification::Libsvm : segment::Classification::Tabulated;
-  o.method = a.method == "exposure" ? segment::Method::Exposure : segment::Method::Paper;
+  o.method = segment::parse_method(a.method);
   o.progress = terminal_progress("library");
   const pipeline::LibraryBuildSummary s = pipeline::build_library(o);
   std::printf("%zu frames: %zu built, %zu already done, %zu failed, %zu flagged for a look; %.2f s\n", s.frames,

@@ -45,7 +45,7 @@ std::string settings_text(const LibraryBuildOptions& o, const segment::Segmentat
       {"model_fnv1a", fnv1a_of_file(o.model)},
       {"features", segment::to_string(model.features)},
       {"classification", o.classification == segment::Classification::Libsvm ? "libsvm" : "tabulated"},
-      {"method", o.method == segment::Method::Exposure ? "exposure" : "paper"},
+      {"method", segment::to_string(o.method)},
       {"largest_only", o.morphology.largest_only},
       {"min_area", o.morphology.min_area},
       {"keep_holes_above", o.morphology.keep_holes_above},

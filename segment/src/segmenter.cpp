@@ -4,6 +4,14 @@
 
 namespace celkit::segment {
 
+std::string to_string(Method method) { return method == Method::Exposure ? "exposure" : "paper"; }
+
+Method parse_method(const std::string& name) {
+  if (name == "paper") return Method::Paper;
+  if (name == "exposure") return Method::Exposure;
+  throw InputError("unknown segmentation method \"" + name + "\" (expected paper or exposure)");
+}
+
 Segmenter::Segmenter(SegmentationModel model, Classification classification, Method method)
     : model_(std::move(model)),
       classifier_(model_.svm.libsvm_model, feature_count(model_.features)),

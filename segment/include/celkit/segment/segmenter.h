@@ -3,6 +3,7 @@
 // classification are the predicted labels for each pixel, which become the resulting binary
 // segmentation mask". One-shot segment() and a Segmenter that builds its decision table once.
 #include <memory>
+#include <string>
 
 #include <opencv2/core/mat.hpp>
 
@@ -22,6 +23,10 @@ enum class Method {
   Paper,     // de Juan & Bodenheimer Sec. 3 as written: the frame's colours as they are
   Exposure,  // each frame's channels matched to the training frames' exposure first (exposure.h)
 };
+
+// "paper" and "exposure", the names the CLI and the library manifest use.
+std::string to_string(Method method);
+Method parse_method(const std::string& name);  // throws InputError for another name
 
 class Segmenter {
  public:
