@@ -18,7 +18,8 @@ namespace celkit::cli {
 namespace {
 
 constexpr const char* kAboutSegment =
-    "Masks against true masks: IoU per frame, mean, minimum";
+    "Masks against true masks: IoU per frame, mean, minimum; for a library folder, how many of its flagged frames "
+    "are truly below the threshold (precision) and how many of those it flagged (recall)";
 
 constexpr const char* kAboutVectorize =
     "A stroke graph against vector ground truth (SVG centrelines), with the plain thinning skeleton in the same "
@@ -52,6 +53,16 @@ void run_segment_eval(const SegmentEvalArguments& a) {
   for (const std::string& f : s.below) std::printf(" %s", f.c_str());
   std::printf("\n");
   if (!s.unmatched.empty()) std::printf("masks without a true mask: %zu\n", s.unmatched.size());
+  if (s.flags) {
+    const auto percent = [](const std::optional<double>& v) {
+      char text[16] = "-";
+      if (v) std::snprintf(text, sizeof text, "%.1f %%", *v * 100);
+      return std::string(text);
+    };
+    std::printf("flags: %zu flagged, %zu below %.3f, %zu both: precision %s, recall %s\n", s.flags->flagged,
+                s.flags->bad, s.threshold, s.flags->flagged_bad, percent(s.flags->precision()).c_str(),
+                percent(s.flags->recall()).c_str());
+  }
 }
 
 struct VectorizeEvalArguments {

@@ -59,8 +59,24 @@ void add_library_command(CLI::App& app) {
                     "Leave holes of more than this many pixels open (default: fill every hole)");
   build->add_option("--method", a->method,
                     "exposure: each frame's channels matched to the training frames' exposure before the SVM (undoes "
-                    "film flicker); paper: the frame's colours as they are (de Juan & Bodenheimer Sec. 3)")
-      ->check(CLI::IsMember({"paper", "exposure"}))
+                    "film flicker); paper: the frame's colours as they are (de Juan & Bodenheimer Sec. 3); line-art: "
+                    "for line drawings on paper, the region the ink encloses, filled across gaps in the outline by a "
+                    "graph cut (LazyBrush)")
+      ->check(CLI::IsMember({"paper", "exposure", "line-art"}))
+      ->capture_default_str();
+  build->add_option("--paper-cut-cost", o.line_art.paper_cut_cost,
+                    "line-art: cost of cutting through paper against 1 beside the ink; a gap in an outline closes "
+                    "when the ink around the pocket behind it is longer than this + 1 times the gap")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  build->add_option("--outline-margin", o.line_art.outline_margin,
+                    "line-art: pixels the silhouette is drawn outside the ink's outer edge")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  build->add_option("--min-confidence", o.min_confidence,
+                    "Flag frames (low_confidence) whose confidence is below this: the fraction of the mask that "
+                    "clean-up left as the classifier decided it")
+      ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
   build->add_flag("--libsvm", a->libsvm, "Classify with libsvm's svm_predict per pixel (slow; for checking)");
 }

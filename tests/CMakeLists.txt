@@ -25,6 +25,7 @@ celkit_test(segment_tests
   segment/exposure_test.cpp
   segment/kid_segmentation_test.cpp
   segment/labels_test.cpp
+  segment/line_art_fill_test.cpp
   segment/lucas_kanade_test.cpp
   segment/morphology_test.cpp
   segment/svm_training_test.cpp)

@@ -40,7 +40,7 @@ std::string fnv1a_of_file(const fs::path& path) {
 
 // Everything that changes the outputs; a rerun with other settings must not mix results.
 std::string settings_text(const LibraryBuildOptions& o, const segment::SegmentationModel& model) {
-  const nlohmann::json doc = {
+  nlohmann::json doc = {
       {"model", fs::absolute(o.model).lexically_normal().string()},
       {"model_fnv1a", fnv1a_of_file(o.model)},
       {"features", segment::to_string(model.features)},
@@ -50,6 +50,8 @@ std::string settings_text(const LibraryBuildOptions& o, const segment::Segmentat
       {"min_area", o.morphology.min_area},
       {"keep_holes_above", o.morphology.keep_holes_above},
   };
+  if (o.method == segment::Method::LineArt)
+    doc["line_art"] = {{"paper_cut_cost", o.line_art.paper_cut_cost}, {"outline_margin", o.line_art.outline_margin}};
   return doc.dump();
 }
 
@@ -162,8 +164,8 @@ class LibraryBuild {
         if (!previous && !next) throw InputError("rgb+flow needs an adjacent frame of the same size");
         flow = segment::flow_magnitude(previous ? &*previous : nullptr, frame, next ? &*next : nullptr);
       }
-      segment::MorphologyReport report;
-      const cv::Mat mask = segment::clean_mask(segmenter_.classify(frame, flow), o_.morphology, &report);
+      segment::SegmentReport report;
+      const cv::Mat mask = segmenter_.segment(frame, flow, o_.morphology, &report);
       const std::string stem = input.stem().string();
       r.mask = "masks/" + stem + ".png";
       r.cutout = "cutouts/" + stem + (frame.depth() == CV_32F ? ".exr" : ".png");
@@ -187,7 +189,8 @@ class LibraryBuild {
   }
 
   void describe(FrameRecord& r, const cv::Mat& frame, const cv::Mat& mask,
-                const segment::MorphologyReport& report) const {
+                const segment::SegmentReport& segment_report) const {
+    const segment::MorphologyReport& report = segment_report.morphology;
     r.width = frame.cols;
     r.height = frame.rows;
     r.area = cv::countNonZero(mask);
@@ -202,11 +205,14 @@ class LibraryBuild {
     r.holes_filled = report.holes_filled;
     r.filled_area = report.filled_area;
     r.holes_kept = report.holes_kept;
+    r.closed_area = segment_report.line_art.closed_area;
+    r.confidence = segment_report.confidence();
     if (r.area == 0) r.flags.push_back(kFlagEmpty);
     if (r.area && (box.x == 0 || box.y == 0 || box.br().x == frame.cols || box.br().y == frame.rows))
       r.flags.push_back(kFlagTouchesBorder);
     // A dropped region at least a tenth of what was kept may have been part of the character.
     if (r.area && report.largest_removed_area * 10 >= r.area) r.flags.push_back(kFlagLargeRegionRemoved);
+    if (r.area && r.confidence < o_.min_confidence) r.flags.push_back(kFlagLowConfidence);
   }
 
   // Flags that need the whole sequence: frame size against the most common one; area against
@@ -277,7 +283,7 @@ class LibraryBuild {
 std::unique_ptr<segment::Segmenter> model_segmenter(const LibraryBuildOptions& o) {
   segment::SegmentationModel model = segment::load_model(o.model);
   try {
-    return std::make_unique<segment::Segmenter>(std::move(model), o.classification, o.method);
+    return std::make_unique<segment::Segmenter>(std::move(model), o.classification, o.method, o.line_art);
   } catch (const InputError& e) {
     throw InputError(o.model.string() + ": " + e.what());
   }

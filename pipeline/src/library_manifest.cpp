@@ -33,7 +33,9 @@ nlohmann::json to_json(const FrameRecord& r) {
               {"largest_dropped_area", r.largest_dropped_area},
               {"holes_filled", r.holes_filled},
               {"filled_area", r.filled_area},
-              {"holes_kept", r.holes_kept}});
+              {"holes_kept", r.holes_kept},
+              {"closed_area", r.closed_area},
+              {"confidence", r.confidence}});
   return doc;
 }
 
@@ -61,6 +63,8 @@ FrameRecord frame_record_from_json(const nlohmann::json& doc) {
   r.holes_filled = doc.at("holes_filled").get<int>();
   r.filled_area = doc.at("filled_area").get<long>();
   r.holes_kept = doc.at("holes_kept").get<int>();
+  r.closed_area = doc.value("closed_area", 0L);  // absent in manifests written before line-art
+  r.confidence = doc.value("confidence", 1.0);
   return r;
 }
 

@@ -2,29 +2,42 @@
 
 #include <celkit/core/error.h>
 
+#include <opencv2/core.hpp>
+
 namespace celkit::segment {
 
-std::string to_string(Method method) { return method == Method::Exposure ? "exposure" : "paper"; }
+namespace {
+constexpr std::pair<Method, const char*> kMethodNames[] = {
+    {Method::Paper, "paper"}, {Method::Exposure, "exposure"}, {Method::LineArt, "line-art"}};
+}  // namespace
 
-Method parse_method(const std::string& name) {
-  if (name == "paper") return Method::Paper;
-  if (name == "exposure") return Method::Exposure;
-  throw InputError("unknown segmentation method \"" + name + "\" (expected paper or exposure)");
+std::string to_string(Method method) {
+  for (const auto& [m, name] : kMethodNames)
+    if (m == method) return name;
+  return "paper";
 }
 
-Segmenter::Segmenter(SegmentationModel model, Classification classification, Method method)
+Method parse_method(const std::string& name) {
+  for (const auto& [m, known] : kMethodNames)
+    if (name == known) return m;
+  throw InputError("unknown segmentation method \"" + name + "\" (expected paper, exposure or line-art)");
+}
+
+Segmenter::Segmenter(SegmentationModel model, Classification classification, Method method,
+                     const LineArtFillOptions& line_art)
     : model_(std::move(model)),
       classifier_(model_.svm.libsvm_model, feature_count(model_.features)),
       classification_(classification),
-      method_(method) {
-  if (method_ == Method::Exposure && !model_.exposure)
+      method_(method),
+      line_art_(line_art) {
+  if (method_ != Method::Paper && !model_.exposure)
     throw InputError("the model records no exposure statistics: train it again, or use the paper's method");
   if (classification_ == Classification::Tabulated && model_.features == FeatureSet::Rgb)
     table_ = std::make_unique<DecisionTable>(classifier_);
 }
 
 cv::Mat Segmenter::classify(const cv::Mat& frame, const cv::Mat& flow) const {
-  const cv::Mat rgb = method_ == Method::Exposure ? match_exposure(to_rgb(frame), *model_.exposure) : to_rgb(frame);
+  const cv::Mat rgb = method_ != Method::Paper ? match_exposure(to_rgb(frame), *model_.exposure) : to_rgb(frame);
   if (table_) return table_->classify(rgb);
   if (needs_flow() && (flow.type() != CV_32FC1 || flow.size() != frame.size()))
     throw InputError("the model uses rgb+flow features but no flow of the frame's size was given");
@@ -41,6 +54,24 @@ cv::Mat Segmenter::classify(const cv::Mat& frame, const cv::Mat& flow) const {
       out[c] = character ? 255 : 0;
     }
   }
+  return mask;
+}
+
+double SegmentReport::confidence() const {
+  const double decided = static_cast<double>(area + morphology.removed_area);
+  if (decided <= 0) return 1;
+  return 1 - static_cast<double>(morphology.removed_area + morphology.filled_area) / decided;
+}
+
+cv::Mat Segmenter::segment(const cv::Mat& frame, const cv::Mat& flow, const MorphologyOptions& morphology,
+                           SegmentReport* report) const {
+  SegmentReport local;
+  cv::Mat mask = classify(frame, flow);
+  if (method_ == Method::LineArt) mask = fill_line_art(mask, line_art_, &local.line_art);
+  mask = clean_mask(mask, morphology, &local.morphology);
+  local.area = cv::countNonZero(mask);
+  if (method_ == Method::LineArt) mask = grow_outline(mask, line_art_);
+  if (report) *report = local;
   return mask;
 }
 

@@ -1,6 +1,7 @@
 // Photographed drawings (data/drawings): the SVM finds the ink; the filled silhouette of the
-// ground truth comes only from hole filling (de Juan & Bodenheimer Sec. 3). Labels are the JSON
-// points of data/drawings/charN/labels.json (scripts/make_drawing_labels.py).
+// ground truth comes from hole filling (de Juan & Bodenheimer Sec. 3), which only closed outlines
+// reach, or from the line-art method's cut, which closes gaps. Labels are the JSON points of
+// data/drawings/charN/labels.json (scripts/make_drawing_labels.py).
 #include <celkit/core/image_io.h>
 #include <celkit/core/mask_metrics.h>
 #include <celkit/segment/morphology.h>
@@ -40,6 +41,23 @@ TEST(DrawingsSegmentation, EveryDrawingGainsFromHoleFilling) {
     const DrawingScore s = segment_drawing(name);
     EXPECT_GE(s.filled, floor) << name;
     EXPECT_GT(s.filled, s.unfilled + 0.1) << name;
+  }
+}
+
+double segment_drawing(const std::string& name, Method method) {
+  const auto dir = test::data_dir() / "drawings" / name;
+  const Segmenter segmenter(train_model({{{}, dir / "labels.json"}}), Classification::Tabulated, method);
+  const cv::Mat mask = segmenter.segment(read_image(dir / "image.png"), {}, {});
+  return iou(mask, mask_from_image(read_image(dir / "mask.png")));
+}
+
+TEST(DrawingsSegmentation, LineArtClosesOpenOutlinesOnEveryDrawing) {
+  // Measured (line-art against exposure): char1 0.991 / 0.954, char2 0.968 / 0.640,
+  // char3 0.965 / 0.875, char4 0.965 / 0.766 (issue 12's target: 0.93).
+  for (const char* name : {"char1", "char2", "char3", "char4"}) {
+    const double line_art = segment_drawing(name, Method::LineArt);
+    EXPECT_GE(line_art, 0.955) << name;
+    EXPECT_GT(line_art, segment_drawing(name, Method::Exposure) + 0.02) << name;
   }
 }
 

@@ -27,6 +27,9 @@ struct LibraryBuildOptions {
   segment::MorphologyOptions morphology;
   segment::Classification classification = segment::Classification::Tabulated;
   segment::Method method = segment::Method::Exposure;  // measured best (README, `--method`)
+  segment::LineArtFillOptions line_art;         // the line-art method's fill and margin
+  double min_confidence = 0.75;                 // flag a frame whose confidence is below this
+                                                // (segment::SegmentReport::confidence)
   double area_jump = 0.2;                       // flag a frame whose area differs by more than
                                                 // this fraction from its neighbours' median
   Progress progress;                            // one unit per frame (skipped ones included)

@@ -19,6 +19,7 @@ inline constexpr const char* kFlagLargeRegionRemoved = "large_region_removed";  
 inline constexpr const char* kFlagAreaJump = "area_jump";               // area differs from its neighbours
 inline constexpr const char* kFlagSizeDiffers = "size_differs";         // not the sequence's frame size
 inline constexpr const char* kFlagFailed = "failed";                    // unreadable or unusable; see error
+inline constexpr const char* kFlagLowConfidence = "low_confidence";     // clean-up redid much of the mask
 
 struct FrameRecord {
   std::string input;            // the frame as given
@@ -33,6 +34,8 @@ struct FrameRecord {
   long dropped_area = 0, largest_dropped_area = 0;
   int holes_filled = 0, holes_kept = 0;
   long filled_area = 0;
+  long closed_area = 0;         // paper the line-art cut gave to the character (line-art only)
+  double confidence = 1;        // segment::SegmentReport::confidence()
   std::vector<std::string> flags;
   std::string error;            // why the frame failed, if it did
 
