@@ -6,7 +6,9 @@
 //  - training with grid search, ~200 and 2000 samples;
 //  - library build of the 61 kid frames on 2 cores, decode and write included;
 //  - the default method (exposure matching) against the paper's on a frame of the kid over wood,
-//    per frame, with the IoU of each over the wood sequence (every 3rd frame).
+//    per frame, with the IoU of each over the wood sequence (every 3rd frame);
+//  - the line-art method against exposure matching on the four photographed drawings, per
+//    drawing, with the IoU of each.
 // Medians of repeated runs; the machine is shared, so ratios matter more than absolutes.
 #include <celkit/core/frame_sequence.h>
 #include <celkit/core/image_io.h>
@@ -19,6 +21,8 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <memory>
+#include <vector>
 #include <unistd.h>
 
 #include <benchmark/benchmark.h>
@@ -31,6 +35,8 @@ using namespace celkit;
 
 const fs::path kKid = fs::path(CELKIT_DATA_DIR) / "kid" / "scanned";
 const fs::path kWood = fs::path(CELKIT_DATA_DIR) / "kid" / "scanned_wood";
+const fs::path kDrawings = fs::path(CELKIT_DATA_DIR) / "drawings";
+constexpr const char* kDrawingNames[] = {"char1", "char2", "char3", "char4"};
 
 std::vector<segment::TrainingFrame> training_of(const fs::path& set) {
   std::vector<segment::TrainingFrame> t;
@@ -86,7 +92,7 @@ void BM_ApplyWood(benchmark::State& state) {
     return f;
   }();
   const segment::Segmenter segmenter(wood_model(), segment::Classification::Tabulated, kMethods[state.range(0)]);
-  for (auto _ : state) benchmark::DoNotOptimize(segment::clean_mask(segmenter.classify(frame)));
+  for (auto _ : state) benchmark::DoNotOptimize(segmenter.segment(frame, {}, {}));
 }
 
 // Mean and minimum IoU of a method over every 3rd frame of the wood sequence.
@@ -96,11 +102,50 @@ std::pair<double, double> wood_iou(segment::Method method) {
   int count = 0;
   const auto frames = list_frames(kWood / "frames");
   for (std::size_t i = 0; i < frames.size(); i += 3, ++count) {
-    const cv::Mat mask = segment::clean_mask(segmenter.classify(read_image(frames[i])));
+    const cv::Mat mask = segmenter.segment(read_image(frames[i]), {}, {});
     const double v = iou(mask, mask_from_image(read_image(kWood / "truth" / (frames[i].stem().string() + ".png"))));
     sum += v, lowest = std::min(lowest, v);
   }
   return {sum / count, lowest};
+}
+
+// A drawing with its model, trained once from its labels.json.
+struct Drawing {
+  cv::Mat image, truth;
+  segment::SegmentationModel model;
+};
+
+const std::vector<Drawing>& drawings() {
+  static const std::vector<Drawing> all = [] {
+    std::vector<Drawing> d;
+    for (const char* name : kDrawingNames) {
+      const fs::path dir = kDrawings / name;
+      d.push_back({read_image(dir / "image.png"), mask_from_image(read_image(dir / "mask.png")),
+                   segment::train_model({{{}, dir / "labels.json"}})});
+    }
+    return d;
+  }();
+  return all;
+}
+
+constexpr segment::Method kDrawingMethods[] = {segment::Method::Exposure, segment::Method::LineArt};
+
+// All four drawings, each by exposure matching (0) or the line-art method (1), every step
+// after decoding included; one iteration segments the four.
+void BM_ApplyDrawings(benchmark::State& state) {
+  std::vector<std::unique_ptr<segment::Segmenter>> segmenters;
+  for (const Drawing& d : drawings())
+    segmenters.push_back(std::make_unique<segment::Segmenter>(d.model, segment::Classification::Tabulated,
+                                                               kDrawingMethods[state.range(0)]));
+  for (auto _ : state)
+    for (std::size_t i = 0; i < segmenters.size(); ++i)
+      benchmark::DoNotOptimize(segmenters[i]->segment(drawings()[i].image, {}, {}));
+}
+
+double drawing_iou(std::size_t i, segment::Method method) {
+  const Drawing& d = drawings()[i];
+  const segment::Segmenter segmenter(d.model, segment::Classification::Tabulated, method);
+  return iou(segmenter.segment(d.image, {}, {}), d.truth);
 }
 
 void BM_ApplyTable(benchmark::State& state) {
@@ -140,6 +185,7 @@ void BM_LibraryBuild2Cores(benchmark::State& state) {
 }
 
 BENCHMARK(BM_ApplyWood)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Repetitions(7)->ReportAggregatesOnly(true);
+BENCHMARK(BM_ApplyDrawings)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Repetitions(7)->ReportAggregatesOnly(true);
 BENCHMARK(BM_ApplyTable)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Repetitions(7)->ReportAggregatesOnly(true);
 BENCHMARK(BM_ApplyLibsvm)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Repetitions(3)->Iterations(2)->ReportAggregatesOnly(true);
 BENCHMARK(BM_TableBuild)->Unit(benchmark::kMillisecond)->Repetitions(3)->ReportAggregatesOnly(true);
@@ -173,6 +219,15 @@ int main(int argc, char** argv) {
                 "IoU over every 3rd frame: paper mean %.4f min %.4f, exposure-matched mean %.4f min %.4f\n",
                 m["BM_ApplyWood/0"], m["BM_ApplyWood/1"], m["BM_ApplyWood/1"] / m["BM_ApplyWood/0"], paper_mean, paper_min,
                 exposure_mean, exposure_min);
+  }
+  if (m.count("BM_ApplyDrawings/0") && m.count("BM_ApplyDrawings/1")) {
+    std::printf("drawings (4, 216x475 to 564x547): exposure %.2f ms, line-art %.2f ms for the four -> %.2fx; IoU "
+                "exposure / line-art:",
+                m["BM_ApplyDrawings/0"], m["BM_ApplyDrawings/1"], m["BM_ApplyDrawings/1"] / m["BM_ApplyDrawings/0"]);
+    for (std::size_t i = 0; i < drawings().size(); ++i)
+      std::printf(" %s %.4f / %.4f", kDrawingNames[i], drawing_iou(i, segment::Method::Exposure),
+                  drawing_iou(i, segment::Method::LineArt));
+    std::printf("\n");
   }
   if (m.count("BM_TrainGridSearch/100"))
     std::printf("training with grid search: %.0f ms for 200 samples, %.0f ms for 2000 samples\n",

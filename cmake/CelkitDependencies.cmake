@@ -5,7 +5,6 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(OpenImageIO CONFIG REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
-find_package(Boost 1.74 REQUIRED)  # Boost.Graph (header-only): the max-flow of segment/line_art_fill
 
 # libsvm ships neither a CMake config nor a pkg-config file.
 find_path(LIBSVM_INCLUDE_DIR libsvm/svm.h REQUIRED)

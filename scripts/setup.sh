@@ -7,7 +7,7 @@ cd "$(dirname "$0")/.."
 packages=(
   cmake g++ ninja-build pkg-config
   libopencv-dev libsvm-dev libeigen3-dev libopenimageio-dev openimageio-tools
-  libopenvdb-dev libboost-dev libboost-iostreams-dev libtbb-dev libcgal-dev libpotrace-dev
+  libopenvdb-dev libboost-iostreams-dev libtbb-dev libcgal-dev libpotrace-dev
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev
 )
 missing=()

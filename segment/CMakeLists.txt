@@ -14,8 +14,5 @@ celkit_module(NAME segment
     src/svm_training.cpp
     src/train_model.cpp
   PUBLIC_DEPS celkit::core opencv_core
-  PRIVATE_DEPS opencv_imgproc celkit_libsvm Boost::headers nlohmann_json::nlohmann_json TBB::tbb)
+  PRIVATE_DEPS opencv_imgproc celkit_libsvm nlohmann_json::nlohmann_json TBB::tbb)
 
-# GCC 12 reports a false -Wmaybe-uninitialized inside Boost.Graph's edge iterators, which the
-# Boykov-Kolmogorov max-flow instantiates; it is not in celkit's code (as in contour/).
-set_source_files_properties(src/line_art_fill.cpp PROPERTIES COMPILE_OPTIONS "-Wno-maybe-uninitialized")

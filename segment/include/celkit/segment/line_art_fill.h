@@ -9,7 +9,7 @@
 // gap of g pixels, joins the character when crossing the gap is the cheaper cut:
 //   g * (1 + paper_cut_cost) < P.
 // A closed outline always fills (g = 0); a shallow bay between two limbs does not (P is barely
-// longer than its mouth). The max-flow is Boost.Graph's Boykov-Kolmogorov.
+// longer than its mouth). The max-flow is OpenCV's Boykov-Kolmogorov (GrabCut's).
 #include <opencv2/core/mat.hpp>
 
 namespace celkit::segment {
