@@ -58,6 +58,13 @@ SegmentationModel train_model(const std::vector<TrainingFrame>& frames, const Tr
     }
     model.training_frames.push_back(frame_path.string());
   }
+  if (model.labelled_character < 2 || model.labelled_background < 2) {
+    std::string names;
+    for (const TrainingFrame& entry : frames) names += (names.empty() ? "" : ", ") + entry.labels.string();
+    throw InputError(names + ": the labels need at least 2 pixels of each class (character, background); they "
+                     "have " + std::to_string(model.labelled_character) + " and " +
+                     std::to_string(model.labelled_background));
+  }
   model.exposure = mean_stats(exposures);
   model.svm = train_svm(samples, options.grid);
   return model;

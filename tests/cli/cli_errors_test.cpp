@@ -47,7 +47,7 @@ TEST(CliErrors, LabelsWithOneClassAreRefused) {
   const auto dir = test::scratch_dir("oneclass");
   cv::Mat scribble(1008, 576, CV_8UC3, cv::Scalar(0, 0, 0));
   scribble(cv::Rect(250, 500, 4, 4)).setTo(cv::Scalar(255, 0, 0));  // character only
-  test::expect_input_error(train_with_scribble(dir, scribble, "s.png"), "each class", dir / "m.json");
+  test::expect_input_error(train_with_scribble(dir, scribble, "s.png"), "s.png: the labels need", dir / "m.json");
 }
 
 TEST(CliErrors, ScribbleOfAnotherSizeNamesTheFile) {

@@ -1,5 +1,9 @@
 // `celkit eval inbetween` and `celkit eval tween` end to end on the kid: one JSON object with
-// celkit and every baseline of the same run, the text table, and bad input.
+// celkit and every baseline of the same run, the text table, and bad input. `celkit eval
+// segment` on libraries: a library's flags scored against the truth, and the line-art method on
+// a drawing.
+#include <fstream>
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
@@ -80,6 +84,54 @@ TEST(EvalCli, TweenRefusesATruthOfAnotherSizeAndAMissingFile) {
   test::expect_input_error(run_celkit(eval_tween_args((dir / "small.png").string())), "small.png",
                            dir / "nothing-written");
   EXPECT_EQ(run_celkit(eval_tween_args((dir / "missing.png").string())).exit_code, 2);
+}
+
+nlohmann::json eval_segment_json(const fs::path& library, const std::string& truth) {
+  const auto r = run_celkit("eval segment --masks " + library.string() + " --truth " + truth + " --json");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  return nlohmann::json::parse(r.output);
+}
+
+TEST(EvalCli, SegmentScoresALibrarysFlagsAgainstTheTruth) {
+  // The kid over wood by the paper's method loses 13 frames of 61 (IoU < 0.95); the manifest's
+  // flags (low confidence, a mask at the frame's edge, an area jump) should find them.
+  const auto dir = test::scratch_dir("eval_flags");
+  std::string train = "segment train -o " + (dir / "m.json").string();
+  for (const char* n : {"0000", "0030", "0060"})
+    train += " --frame " + kid(std::string("scanned_wood/frames/frame_") + n + ".jpg") + " --labels " +
+             kid(std::string("scanned_wood/scribbles/frame_") + n + ".png");
+  ASSERT_EQ(run_celkit(train).exit_code, 0);
+  for (const char* method : {"paper", "exposure"}) {
+    const auto build = run_celkit("library build --model " + (dir / "m.json").string() + " --method " + method +
+                                  " -o " + (dir / method).string() + " " + kid("scanned_wood/frames"));
+    ASSERT_EQ(build.exit_code, 0) << build.output;
+  }
+  const auto paper = eval_segment_json(dir / "paper", kid("scanned_wood/truth"))["flags"];
+  EXPECT_EQ(paper["bad"].get<int>(), 13);
+  EXPECT_GE(paper["precision"].get<double>(), 0.8);  // measured 12 of 14 flagged are bad: 0.857
+  EXPECT_GE(paper["recall"].get<double>(), 0.9);     // 12 of 13 bad are flagged: 0.923
+  const auto exposure = eval_segment_json(dir / "exposure", kid("scanned_wood/truth"))["flags"];
+  EXPECT_EQ(exposure["flagged"].get<int>(), 0);
+  EXPECT_EQ(exposure["bad"].get<int>(), 0);
+  EXPECT_TRUE(exposure["precision"].is_null());  // nothing flagged: no precision, not NaN
+}
+
+TEST(EvalCli, LineArtLibraryOfADrawingClosesItsOutline) {
+  const auto dir = test::scratch_dir("eval_line_art");
+  const fs::path drawing = test::data_dir() / "drawings" / "char2";
+  ASSERT_EQ(run_celkit("segment train --labels " + (drawing / "labels.json").string() + " -o " +
+                       (dir / "m.json").string()).exit_code, 0);
+  fs::create_directories(dir / "truth");
+  fs::copy_file(drawing / "mask.png", dir / "truth" / "image.png");  // matched by file stem
+  const auto build = run_celkit("library build --model " + (dir / "m.json").string() + " --method line-art -o " +
+                                (dir / "lib").string() + " " + (drawing / "image.png").string());
+  ASSERT_EQ(build.exit_code, 0) << build.output;
+  const auto doc = eval_segment_json(dir / "lib", (dir / "truth").string());
+  EXPECT_GE(doc["mean_iou"].get<double>(), 0.955);  // measured 0.968 (exposure: 0.640)
+  std::ifstream in(dir / "lib" / "manifest.json");
+  const auto frame = nlohmann::json::parse(in)["frames"][0];
+  EXPECT_GT(frame["closed_area"].get<long>(), 10000);  // the dress, the legs, the face: 19145 px
+  EXPECT_GT(frame["confidence"].get<double>(), 0.99);
 }
 
 }  // namespace
