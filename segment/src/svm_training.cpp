@@ -1,6 +1,7 @@
 #include <celkit/segment/svm_training.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <numeric>
 #include <random>
@@ -52,6 +53,7 @@ struct GridResult {
   int log2_c = 0, log2_gamma = 0;
   int correct = 0;
   double mean_support_vectors = 0;
+  bool pruned = false;  // stopped early: more errors than a point already done
 };
 
 // Rows kept per class: all, or `limit` spread evenly over the class.
@@ -81,12 +83,16 @@ std::vector<int> assign_folds(const std::vector<int>& y, int folds) {
   return fold;
 }
 
+// k-fold cross-validation of one grid point. It stops, marked pruned, as soon as its errors
+// exceed `bound` (the fewest errors of a point already done): it can no longer be the best, so
+// pruning never changes the search's choice.
 GridResult cross_validate(NodeTable& table, const std::vector<int>& y, const std::vector<int>& fold, int folds,
-                          int log2_c, int log2_gamma) {
+                          int log2_c, int log2_gamma, const std::atomic<int>& bound) {
   GridResult result{log2_c, log2_gamma, 0, 0};
   const svm_parameter param = rbf_parameters(std::ldexp(1.0, log2_c), std::ldexp(1.0, log2_gamma));
   std::vector<double> labels;
   std::vector<svm_node*> rows;
+  int errors = 0;
   for (int f = 0; f < folds; ++f) {
     labels.clear();
     rows.clear();
@@ -100,7 +106,11 @@ GridResult cross_validate(NodeTable& table, const std::vector<int>& y, const std
     fit.model = svm_train(&problem, &param);
     result.mean_support_vectors += fit.model->l / static_cast<double>(folds);
     for (std::size_t i = 0; i < y.size(); ++i)
-      if (fold[i] == f && svm_predict(fit.model, table.row(i)) == y[i]) ++result.correct;
+      if (fold[i] == f) (svm_predict(fit.model, table.row(i)) == y[i] ? result.correct : errors) += 1;
+    if (errors > bound.load()) {
+      result.pruned = true;
+      return result;
+    }
   }
   return result;
 }
@@ -121,35 +131,41 @@ std::vector<std::pair<int, int>> grid_points(const GridSearchOptions& o, int spa
   return grid;
 }
 
-// Cross-validates every point (in parallel) and appends the results.
+// Cross-validates every point (in parallel) and appends the results of those not pruned.
+// `bound` holds the fewest errors of any point done so far.
 void cross_validate_all(const std::vector<std::pair<int, int>>& points, NodeTable& table, const std::vector<int>& y,
-                        const std::vector<int>& fold, int folds, std::vector<GridResult>& results) {
+                        const std::vector<int>& fold, int folds, std::atomic<int>& bound,
+                        std::vector<GridResult>& results) {
   std::vector<GridResult> found(points.size());
+  const int samples = static_cast<int>(y.size());
   tbb::parallel_for(std::size_t{0}, points.size(), [&](std::size_t i) {
-    found[i] = cross_validate(table, y, fold, folds, points[i].first, points[i].second);
+    found[i] = cross_validate(table, y, fold, folds, points[i].first, points[i].second, bound);
+    if (found[i].pruned) return;
+    for (int errors = samples - found[i].correct, seen = bound.load();
+         errors < seen && !bound.compare_exchange_weak(seen, errors);) {
+    }
   });
-  results.insert(results.end(), found.begin(), found.end());
+  for (const GridResult& r : found)
+    if (!r.pruned) results.push_back(r);
 }
 
-// The grid search, whole or coarse to fine (libsvm's guide: a coarse grid, then the finer grid
-// around its best point).
+// The grid search (libsvm's guide). Every other point first, which gives the pruning bound
+// early; then either the rest of the grid (the full search: the same choice as cross-validating
+// every point to the end) or, coarse to fine, only the points around the coarse grid's best.
 GridResult search_grid(const GridSearchOptions& o, NodeTable& table, const std::vector<int>& y,
                        const std::vector<int>& fold, int folds) {
   std::vector<GridResult> results;
-  if (!o.coarse_to_fine) {
-    cross_validate_all(grid_points(o, 1), table, y, fold, folds, results);
-    return *std::min_element(results.begin(), results.end(), better);
-  }
-  cross_validate_all(grid_points(o, 2), table, y, fold, folds, results);
+  std::atomic<int> bound{static_cast<int>(y.size())};
+  const std::vector<std::pair<int, int>> coarse_points = grid_points(o, 2);
+  cross_validate_all(coarse_points, table, y, fold, folds, bound, results);
   const GridResult coarse = *std::min_element(results.begin(), results.end(), better);
-  std::vector<std::pair<int, int>> around;
+  std::vector<std::pair<int, int>> next;
   for (const auto& [lc, lg] : grid_points(o, 1)) {
+    const bool coarse_point = std::find(coarse_points.begin(), coarse_points.end(), std::pair{lc, lg}) != coarse_points.end();
     const bool near = std::abs(lc - coarse.log2_c) <= o.log2_c_step && std::abs(lg - coarse.log2_gamma) <= o.log2_gamma_step;
-    const bool done = std::any_of(results.begin(), results.end(),
-                                  [&](const GridResult& r) { return r.log2_c == lc && r.log2_gamma == lg; });
-    if (near && !done) around.emplace_back(lc, lg);
+    if (!coarse_point && (near || !o.coarse_to_fine)) next.emplace_back(lc, lg);
   }
-  cross_validate_all(around, table, y, fold, folds, results);
+  cross_validate_all(next, table, y, fold, folds, bound, results);
   return *std::min_element(results.begin(), results.end(), better);
 }
 
