@@ -58,11 +58,12 @@ void add_library_command(CLI::App& app) {
   build->add_option("--keep-holes-above", o.morphology.keep_holes_above,
                     "Leave holes of more than this many pixels open (default: fill every hole)");
   build->add_option("--method", a->method,
-                    "exposure: each frame's channels matched to the training frames' exposure before the SVM (undoes "
+                    "auto: line-art if the model's character class covers less than 85 % of its silhouette on the "
+                    "training frames (line drawings), else exposure; exposure: each frame's channels matched to the training frames' exposure before the SVM (undoes "
                     "film flicker); paper: the frame's colours as they are (de Juan & Bodenheimer Sec. 3); line-art: "
                     "for line drawings on paper, the region the ink encloses, filled across gaps in the outline by a "
                     "graph cut (LazyBrush)")
-      ->check(CLI::IsMember({"paper", "exposure", "line-art"}))
+      ->check(CLI::IsMember({"auto", "paper", "exposure", "line-art"}))
       ->capture_default_str();
   build->add_option("--paper-cut-cost", o.line_art.paper_cut_cost,
                     "line-art: cost of cutting through paper against 1 beside the ink; a gap in an outline closes "

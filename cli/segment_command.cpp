@@ -35,6 +35,11 @@ void run_train(TrainArguments& a) {
               a.features.c_str(), svm.character_samples, svm.background_samples, a.job.frames.size(), s.seconds);
   std::printf("C = 2^%g, gamma = 2^%g, %d-fold CV accuracy %.4f, %d support vectors -> %s\n", std::log2(svm.c),
               std::log2(svm.gamma), svm.folds, svm.cv_accuracy, svm.support_vectors, a.job.output.c_str());
+  std::printf("the character class covers %.0f %% of its silhouette on the training frames: %s (library build "
+              "--method auto runs %s)\n",
+              100 * s.model.ink_coverage.value_or(1),
+              s.auto_method == segment::Method::LineArt ? "line art" : "painted cels",
+              segment::to_string(s.auto_method).c_str());
 }
 
 }  // namespace

@@ -39,18 +39,19 @@ std::string fnv1a_of_file(const fs::path& path) {
 }
 
 // Everything that changes the outputs; a rerun with other settings must not mix results.
-std::string settings_text(const LibraryBuildOptions& o, const segment::SegmentationModel& model) {
+std::string settings_text(const LibraryBuildOptions& o, const segment::Segmenter& segmenter) {
+  const segment::SegmentationModel& model = segmenter.model();
   nlohmann::json doc = {
       {"model", fs::absolute(o.model).lexically_normal().string()},
       {"model_fnv1a", fnv1a_of_file(o.model)},
       {"features", segment::to_string(model.features)},
       {"classification", o.classification == segment::Classification::Libsvm ? "libsvm" : "tabulated"},
-      {"method", segment::to_string(o.method)},
+      {"method", segment::to_string(segmenter.method())},
       {"largest_only", o.morphology.largest_only},
       {"min_area", o.morphology.min_area},
       {"keep_holes_above", o.morphology.keep_holes_above},
   };
-  if (o.method == segment::Method::LineArt)
+  if (segmenter.method() == segment::Method::LineArt)
     doc["line_art"] = {{"paper_cut_cost", o.line_art.paper_cut_cost}, {"outline_margin", o.line_art.outline_margin}};
   return doc.dump();
 }
@@ -207,6 +208,7 @@ class LibraryBuild {
     r.holes_kept = report.holes_kept;
     r.closed_area = segment_report.line_art.closed_area;
     r.confidence = segment_report.confidence();
+    r.method = segment::to_string(segmenter_.method());
     if (r.area == 0) r.flags.push_back(kFlagEmpty);
     if (r.area && (box.x == 0 || box.y == 0 || box.br().x == frame.cols || box.br().y == frame.rows))
       r.flags.push_back(kFlagTouchesBorder);
@@ -298,7 +300,7 @@ LibraryBuildSummary build_library(const LibraryBuildOptions& options) {
     if (!stems.insert(f.stem().string()).second)
       throw InputError(f.string() + ": another frame has the same name stem; outputs would collide");
   const std::unique_ptr<segment::Segmenter> segmenter = model_segmenter(options);
-  const std::string settings = settings_text(options, segmenter->model());
+  const std::string settings = settings_text(options, *segmenter);
 
   std::error_code ec;
   fs::create_directories(options.output, ec);

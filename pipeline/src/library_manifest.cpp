@@ -35,7 +35,8 @@ nlohmann::json to_json(const FrameRecord& r) {
               {"filled_area", r.filled_area},
               {"holes_kept", r.holes_kept},
               {"closed_area", r.closed_area},
-              {"confidence", r.confidence}});
+              {"confidence", r.confidence},
+              {"method", r.method}});
   return doc;
 }
 
@@ -65,6 +66,7 @@ FrameRecord frame_record_from_json(const nlohmann::json& doc) {
   r.holes_kept = doc.at("holes_kept").get<int>();
   r.closed_area = doc.value("closed_area", 0L);  // absent in manifests written before line-art
   r.confidence = doc.value("confidence", 1.0);
+  r.method = doc.value("method", "");
   return r;
 }
 

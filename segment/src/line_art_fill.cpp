@@ -63,6 +63,18 @@ cv::Mat fill_line_art(const cv::Mat& ink, const LineArtFillOptions& options, Lin
   return out;
 }
 
+double ink_coverage(const cv::Mat& ink, const LineArtFillOptions& options) {
+  const cv::Mat filled = fill_line_art(ink, options);
+  cv::Mat labels, stats, centroids;
+  const int n = cv::connectedComponentsWithStats(filled, labels, stats, centroids, 8, CV_32S);
+  int largest = 0;
+  for (int i = 1; i < n; ++i)
+    if (largest == 0 || stats.at<int>(i, cv::CC_STAT_AREA) > stats.at<int>(largest, cv::CC_STAT_AREA)) largest = i;
+  if (largest == 0) return 1;
+  const cv::Mat silhouette = labels == largest;
+  return static_cast<double>(cv::countNonZero(silhouette & (ink != 0))) / cv::countNonZero(silhouette);
+}
+
 cv::Mat grow_outline(const cv::Mat& mask, const LineArtFillOptions& options) {
   CV_Assert(mask.type() == CV_8UC1);
   const int r = options.outline_margin;

@@ -29,6 +29,7 @@ void save_model(const std::filesystem::path& path, const SegmentationModel& mode
       {"training_frames", model.training_frames},
       {"exposure", model.exposure ? nlohmann::json{{"mean", model.exposure->mean}, {"deviation", model.exposure->deviation}}
                                   : nlohmann::json()},
+      {"ink_coverage", model.ink_coverage ? nlohmann::json(*model.ink_coverage) : nlohmann::json()},
       {"libsvm_model", svm.libsvm_model},
   };
   write_json(path, doc);
@@ -61,6 +62,10 @@ SegmentationModel load_model(const std::filesystem::path& path) {
         if (!std::isfinite(s.mean[k]) || !(s.deviation[k] >= 0) || !std::isfinite(s.deviation[k]))
           throw InputError("exposure statistics must be finite, deviations not negative");
       model.exposure = s;
+    }
+    if (const auto c = doc.find("ink_coverage"); c != doc.end() && !c->is_null()) {
+      model.ink_coverage = c->get<double>();
+      if (!(*model.ink_coverage >= 0 && *model.ink_coverage <= 1)) throw InputError("ink_coverage must be in [0, 1]");
     }
     if (!(model.flow_scale > 0)) throw InputError(path.string() + ": flow_scale_px must be positive");
     return model;

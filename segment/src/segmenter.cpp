@@ -8,8 +8,12 @@ namespace celkit::segment {
 
 namespace {
 constexpr std::pair<Method, const char*> kMethodNames[] = {
-    {Method::Paper, "paper"}, {Method::Exposure, "exposure"}, {Method::LineArt, "line-art"}};
+    {Method::Paper, "paper"}, {Method::Exposure, "exposure"}, {Method::LineArt, "line-art"}, {Method::Auto, "auto"}};
 }  // namespace
+
+Method auto_method(const SegmentationModel& model) {
+  return model.ink_coverage && *model.ink_coverage < kLineArtCoverage ? Method::LineArt : Method::Exposure;
+}
 
 std::string to_string(Method method) {
   for (const auto& [m, name] : kMethodNames)
@@ -20,7 +24,7 @@ std::string to_string(Method method) {
 Method parse_method(const std::string& name) {
   for (const auto& [m, known] : kMethodNames)
     if (name == known) return m;
-  throw InputError("unknown segmentation method \"" + name + "\" (expected paper, exposure or line-art)");
+  throw InputError("unknown segmentation method \"" + name + "\" (expected paper, exposure, line-art or auto)");
 }
 
 Segmenter::Segmenter(SegmentationModel model, Classification classification, Method method,
@@ -28,7 +32,7 @@ Segmenter::Segmenter(SegmentationModel model, Classification classification, Met
     : model_(std::move(model)),
       classifier_(model_.svm.libsvm_model, feature_count(model_.features)),
       classification_(classification),
-      method_(method),
+      method_(method == Method::Auto ? auto_method(model_) : method),
       line_art_(line_art) {
   if (method_ != Method::Paper && !model_.exposure)
     throw InputError("the model records no exposure statistics: train it again, or use the paper's method");

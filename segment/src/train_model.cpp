@@ -2,10 +2,14 @@
 
 #include <optional>
 
+#include <opencv2/imgproc.hpp>
+
 #include <celkit/core/error.h>
 #include <celkit/core/frame_sequence.h>
 #include <celkit/core/image_io.h>
 #include <celkit/segment/labels.h>
+#include <celkit/segment/line_art_fill.h>
+#include <celkit/segment/segmenter.h>
 
 namespace celkit::segment {
 namespace fs = std::filesystem;
@@ -25,6 +29,22 @@ cv::Mat frame_flow(const fs::path& frame_path, const cv::Mat& frame) {
   }
 }
 
+// The ink coverage (line_art_fill.h) of the model's character class, the mean over the training
+// frames, each classified with exposure matching as a library build would. At half size, pixel
+// by pixel: coverage is a ratio of areas and the cut's rule is free of scale, and this way the
+// model's decision table need not be built.
+double training_ink_coverage(const SegmentationModel& model, const std::vector<std::pair<cv::Mat, cv::Mat>>& frames) {
+  const Segmenter segmenter(model, Classification::Libsvm, Method::Exposure);
+  double sum = 0;
+  for (const auto& [frame, flow] : frames) {
+    cv::Mat small_frame, small_flow;
+    cv::resize(frame, small_frame, {}, 0.5, 0.5, cv::INTER_AREA);
+    if (!flow.empty()) cv::resize(flow, small_flow, small_frame.size(), 0, 0, cv::INTER_AREA);
+    sum += ink_coverage(segmenter.classify(small_frame, small_flow));
+  }
+  return sum / static_cast<double>(frames.size());
+}
+
 }  // namespace
 
 SegmentationModel train_model(const std::vector<TrainingFrame>& frames, const TrainOptions& options) {
@@ -36,6 +56,7 @@ SegmentationModel train_model(const std::vector<TrainingFrame>& frames, const Tr
   samples.dimensions = feature_count(options.features);
   std::optional<cv::Size> size;
   std::vector<ChannelStats> exposures;
+  std::vector<std::pair<cv::Mat, cv::Mat>> references;  // each frame and its flow
   for (const TrainingFrame& entry : frames) {
     const fs::path frame_path = entry.frame.empty() ? read_labels(entry.labels).frame : entry.frame;
     if (frame_path.empty()) throw InputError(entry.labels.string() + ": no frame given for these labels");
@@ -57,6 +78,7 @@ SegmentationModel train_model(const std::vector<TrainingFrame>& frames, const Tr
       (label > 0 ? model.labelled_character : model.labelled_background) += static_cast<int>(points->size());
     }
     model.training_frames.push_back(frame_path.string());
+    references.emplace_back(frame, flow);
   }
   if (model.labelled_character < 2 || model.labelled_background < 2) {
     std::string names;
@@ -67,6 +89,7 @@ SegmentationModel train_model(const std::vector<TrainingFrame>& frames, const Tr
   }
   model.exposure = mean_stats(exposures);
   model.svm = train_svm(samples, options.grid);
+  model.ink_coverage = training_ink_coverage(model, references);
   return model;
 }
 

@@ -116,14 +116,15 @@ TEST(EvalCli, SegmentScoresALibrarysFlagsAgainstTheTruth) {
   EXPECT_TRUE(exposure["precision"].is_null());  // nothing flagged: no precision, not NaN
 }
 
-TEST(EvalCli, LineArtLibraryOfADrawingClosesItsOutline) {
+TEST(EvalCli, LibraryOfADrawingIsLineArtAndClosesItsOutline) {
   const auto dir = test::scratch_dir("eval_line_art");
   const fs::path drawing = test::data_dir() / "drawings" / "char2";
   ASSERT_EQ(run_celkit("segment train --labels " + (drawing / "labels.json").string() + " -o " +
                        (dir / "m.json").string()).exit_code, 0);
   fs::create_directories(dir / "truth");
   fs::copy_file(drawing / "mask.png", dir / "truth" / "image.png");  // matched by file stem
-  const auto build = run_celkit("library build --model " + (dir / "m.json").string() + " --method line-art -o " +
+  // No --method: auto takes the drawing for line art (its ink covers 38 % of its silhouette).
+  const auto build = run_celkit("library build --model " + (dir / "m.json").string() + " -o " +
                                 (dir / "lib").string() + " " + (drawing / "image.png").string());
   ASSERT_EQ(build.exit_code, 0) << build.output;
   const auto doc = eval_segment_json(dir / "lib", (dir / "truth").string());
@@ -132,6 +133,7 @@ TEST(EvalCli, LineArtLibraryOfADrawingClosesItsOutline) {
   const auto frame = nlohmann::json::parse(in)["frames"][0];
   EXPECT_GT(frame["closed_area"].get<long>(), 10000);  // the dress, the legs, the face: 19145 px
   EXPECT_GT(frame["confidence"].get<double>(), 0.99);
+  EXPECT_EQ(frame["method"], "line-art");
 }
 
 }  // namespace

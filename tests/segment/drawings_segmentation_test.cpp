@@ -44,20 +44,34 @@ TEST(DrawingsSegmentation, EveryDrawingGainsFromHoleFilling) {
   }
 }
 
-double segment_drawing(const std::string& name, Method method) {
+struct MethodScore {
+  Method ran;  // Auto resolved
+  double iou = 0;
+};
+
+MethodScore segment_drawing(const std::string& name, Method method) {
   const auto dir = test::data_dir() / "drawings" / name;
   const Segmenter segmenter(train_model({{{}, dir / "labels.json"}}), Classification::Tabulated, method);
   const cv::Mat mask = segmenter.segment(read_image(dir / "image.png"), {}, {});
-  return iou(mask, mask_from_image(read_image(dir / "mask.png")));
+  return {segmenter.method(), iou(mask, mask_from_image(read_image(dir / "mask.png")))};
 }
 
 TEST(DrawingsSegmentation, LineArtClosesOpenOutlinesOnEveryDrawing) {
   // Measured (line-art against exposure): char1 0.991 / 0.954, char2 0.968 / 0.640,
   // char3 0.965 / 0.875, char4 0.965 / 0.766 (issue 12's target: 0.93).
   for (const char* name : {"char1", "char2", "char3", "char4"}) {
-    const double line_art = segment_drawing(name, Method::LineArt);
+    const double line_art = segment_drawing(name, Method::LineArt).iou;
     EXPECT_GE(line_art, 0.955) << name;
-    EXPECT_GT(line_art, segment_drawing(name, Method::Exposure) + 0.02) << name;
+    EXPECT_GT(line_art, segment_drawing(name, Method::Exposure).iou + 0.02) << name;
+  }
+}
+
+TEST(DrawingsSegmentation, AutoTakesEveryDrawingForLineArt) {
+  // The ink covers 36-68 % of the silhouette it encloses (a cel's paint: 98-100 %).
+  for (const char* name : {"char1", "char2", "char3", "char4"}) {
+    const MethodScore automatic = segment_drawing(name, Method::Auto);
+    EXPECT_EQ(automatic.ran, Method::LineArt) << name;
+    EXPECT_EQ(automatic.iou, segment_drawing(name, Method::LineArt).iou) << name;
   }
 }
 

@@ -48,7 +48,7 @@ std::vector<SequenceScore> segment_kid(const std::string& set, FeatureSet featur
         const cv::Mat next = read_image(frames[i + 1 < frames.size() ? i + 1 : i - 1]);
         flow = flow_magnitude(&previous, frame, &next);
       }
-      const cv::Mat mask = clean_mask(segmenter.classify(frame, flow));
+      const cv::Mat mask = segmenter.segment(frame, flow, {});
       const cv::Mat truth = mask_from_image(read_image(kid / "truth" / (frames[i].stem().string() + ".png")));
       const double v = iou(mask, truth);
       sum += v;
@@ -62,11 +62,12 @@ std::vector<SequenceScore> segment_kid(const std::string& set, FeatureSet featur
 }
 
 TEST(KidSegmentation, RgbModelReachesMeasuredIouOnAll61Frames) {
-  const auto s = segment_kid("scanned", FeatureSet::Rgb, 1, {Method::Paper, Method::Exposure});
+  const auto s = segment_kid("scanned", FeatureSet::Rgb, 1, {Method::Paper, Method::Exposure, Method::Auto});
   EXPECT_GE(s[0].mean, 0.975);  // the paper's method: measured 0.9811
   EXPECT_GE(s[0].min, 0.970);   // measured 0.9748
   EXPECT_GE(s[1].mean, 0.978);  // with exposure matching: measured 0.9822
   EXPECT_GE(s[1].min, 0.978);   // measured 0.9816
+  EXPECT_EQ(s[2].mean, s[1].mean);  // auto: the paint covers its silhouette (100 %), so exposure
 }
 
 TEST(KidSegmentation, RgbFlowModelReachesMeasuredIou) {
@@ -80,11 +81,12 @@ TEST(KidSegmentation, RgbFlowModelReachesMeasuredIou) {
 // whole frames of wood across the colour SVM's boundary (the paper's method: frame 55 at 0.39);
 // matched to the training frames' exposure first, every frame holds.
 TEST(KidSegmentation, OverWoodExposureMatchingHoldsWhereThePapersMethodFails) {
-  const auto s = segment_kid("scanned_wood", FeatureSet::Rgb, 1, {Method::Paper, Method::Exposure});
+  const auto s = segment_kid("scanned_wood", FeatureSet::Rgb, 1, {Method::Paper, Method::Exposure, Method::Auto});
   EXPECT_LT(s[0].mean, 0.95);   // measured 0.9194
   EXPECT_LT(s[0].min, 0.5);     // measured 0.3909 (frame 55)
   EXPECT_GE(s[1].mean, 0.970);  // measured 0.9728
   EXPECT_GE(s[1].min, 0.965);   // measured 0.9699 (frame 22)
+  EXPECT_EQ(s[2].mean, s[1].mean);  // auto: exposure (coverage 98 %)
 }
 
 }  // namespace

@@ -103,6 +103,7 @@ TEST(SegmentationModel, FileRoundTripKeepsEverything) {
   s.x = x4;
   model.svm = train_svm(s);
   model.training_frames = {"a.png"};
+  model.ink_coverage = 0.4;
   const auto dir = test::scratch_dir("model");
   save_model(dir / "m.json", model);
   const SegmentationModel back = load_model(dir / "m.json");
@@ -113,6 +114,8 @@ TEST(SegmentationModel, FileRoundTripKeepsEverything) {
   EXPECT_EQ(back.svm.cv_accuracy, model.svm.cv_accuracy);
   EXPECT_EQ(back.svm.libsvm_model, model.svm.libsvm_model);
   EXPECT_EQ(back.training_frames, model.training_frames);
+  EXPECT_EQ(back.ink_coverage, 0.4);
+  EXPECT_FALSE(back.exposure);  // none recorded: none read
 }
 
 }  // namespace

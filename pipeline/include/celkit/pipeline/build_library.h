@@ -26,7 +26,7 @@ struct LibraryBuildOptions {
   bool force = false;                           // redo frames already done in OUTDIR
   segment::MorphologyOptions morphology;
   segment::Classification classification = segment::Classification::Tabulated;
-  segment::Method method = segment::Method::Exposure;  // measured best (README, `--method`)
+  segment::Method method = segment::Method::Auto;  // line-art for line drawings, else exposure (README)
   segment::LineArtFillOptions line_art;         // the line-art method's fill and margin
   double min_confidence = 0.75;                 // flag a frame whose confidence is below this
                                                 // (segment::SegmentReport::confidence)

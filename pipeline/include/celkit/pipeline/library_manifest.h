@@ -36,6 +36,7 @@ struct FrameRecord {
   long filled_area = 0;
   long closed_area = 0;         // paper the line-art cut gave to the character (line-art only)
   double confidence = 1;        // segment::SegmentReport::confidence()
+  std::string method;           // the segmentation method that made the mask (segmenter.h)
   std::vector<std::string> flags;
   std::string error;            // why the frame failed, if it did
 

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <vector>
 
+#include <celkit/segment/segmenter.h>
 #include <celkit/segment/train_model.h>
 
 namespace celkit::pipeline {
@@ -17,6 +18,7 @@ struct TrainJobOptions {
 struct TrainJobSummary {
   segment::SegmentationModel model;
   double seconds = 0;  // the training, grid search included
+  segment::Method auto_method = segment::Method::Exposure;  // what `library build --method auto` runs
 };
 
 // Throws InputError as segment::train_model does.

@@ -36,6 +36,11 @@ struct LineArtFillReport {
 cv::Mat fill_line_art(const cv::Mat& ink, const LineArtFillOptions& options = {},
                       LineArtFillReport* report = nullptr);
 
+// How much of what the ink encloses is ink: |ink inside S| / |S|, S the largest region of the
+// filled ink (fill_line_art). A line drawing's ink is a fraction of its silhouette (the
+// drawings: 0.33-0.67); a cel's paint covers nearly all of it (the kid: 0.97). 1 for no ink.
+double ink_coverage(const cv::Mat& ink, const LineArtFillOptions& options = {});
+
 // Stage 2, after region selection: the silhouette grown by options.outline_margin pixels (a
 // disc), so it lies outside the drawn line rather than on it. Returns 0/255.
 cv::Mat grow_outline(const cv::Mat& mask, const LineArtFillOptions& options = {});

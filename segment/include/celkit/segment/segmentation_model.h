@@ -23,6 +23,10 @@ struct SegmentationModel {
   // The training frames' mean channel statistics, for exposure matching (exposure.h); models
   // written before it was recorded have none.
   std::optional<ChannelStats> exposure;
+  // How much of its silhouette the character class covers on the training frames
+  // (line_art_fill.h, ink_coverage): low for line drawings, near 1 for cels. None in models
+  // written before it was recorded.
+  std::optional<double> ink_coverage;
 };
 
 // Writes the model atomically.

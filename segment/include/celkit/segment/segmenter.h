@@ -26,7 +26,13 @@ enum class Method {
   Exposure,  // the same, each frame's channels matched to the training frames' exposure first (exposure.h)
   LineArt,   // line drawings: exposure matching, the SVM finds the ink, the region the ink encloses
              // is filled across gaps (line_art_fill.h), region selection, the outline margin
+  Auto,      // LineArt if the model's ink covers less than kLineArtCoverage of its silhouette on the
+             // training frames, else Exposure (and Exposure for models that did not record it)
 };
+
+// Below this ink coverage (segmentation_model.h) a model is taken for line art: midway between
+// the drawings' 0.33-0.67 and the cels' 0.97.
+inline constexpr double kLineArtCoverage = 0.85;
 
 // What the steps after classification did to one frame.
 struct SegmentReport {
@@ -41,7 +47,10 @@ struct SegmentReport {
   double confidence() const;
 };
 
-// "paper", "exposure" and "line-art", the names the CLI and the library manifest use.
+// The method Auto stands for with `model`.
+Method auto_method(const SegmentationModel& model);
+
+// "paper", "exposure", "line-art" and "auto", the names the CLI and the library manifest use.
 std::string to_string(Method method);
 Method parse_method(const std::string& name);  // throws InputError for another name
 
@@ -54,6 +63,7 @@ class Segmenter {
   Segmenter& operator=(const Segmenter&) = delete;
 
   const SegmentationModel& model() const { return model_; }
+  Method method() const { return method_; }  // as run: Auto is resolved
   bool needs_flow() const { return model_.features == FeatureSet::RgbFlow; }
   const DecisionTable* table() const { return table_.get(); }
 
