@@ -7,7 +7,7 @@
 //  - library build of the 61 kid frames on 2 cores, decode and write included;
 //  - the default method (exposure matching) against the paper's on a frame of the kid over wood,
 //    per frame, with the IoU of each over the wood sequence (every 3rd frame);
-//  - the line-art method against exposure matching on the four photographed drawings, per
+//  - the line-art method against the paper's on the four photographed drawings, per
 //    drawing, with the IoU of each.
 // Medians of repeated runs; the machine is shared, so ratios matter more than absolutes.
 #include <celkit/core/frame_sequence.h>
@@ -128,9 +128,9 @@ const std::vector<Drawing>& drawings() {
   return all;
 }
 
-constexpr segment::Method kDrawingMethods[] = {segment::Method::Exposure, segment::Method::LineArt};
+constexpr segment::Method kDrawingMethods[] = {segment::Method::Paper, segment::Method::LineArt};
 
-// All four drawings, each by exposure matching (0) or the line-art method (1), every step
+// All four drawings, each by the paper's method (0) or the line-art method (1), every step
 // after decoding included; one iteration segments the four.
 void BM_ApplyDrawings(benchmark::State& state) {
   std::vector<std::unique_ptr<segment::Segmenter>> segmenters;
@@ -221,11 +221,11 @@ int main(int argc, char** argv) {
                 exposure_mean, exposure_min);
   }
   if (m.count("BM_ApplyDrawings/0") && m.count("BM_ApplyDrawings/1")) {
-    std::printf("drawings (4, 216x475 to 564x547): exposure %.2f ms, line-art %.2f ms for the four -> %.2fx; IoU "
-                "exposure / line-art:",
+    std::printf("drawings (4, 216x475 to 564x547): paper %.2f ms, line-art %.2f ms for the four -> %.2fx; IoU "
+                "paper / line-art:",
                 m["BM_ApplyDrawings/0"], m["BM_ApplyDrawings/1"], m["BM_ApplyDrawings/1"] / m["BM_ApplyDrawings/0"]);
     for (std::size_t i = 0; i < drawings().size(); ++i)
-      std::printf(" %s %.4f / %.4f", kDrawingNames[i], drawing_iou(i, segment::Method::Exposure),
+      std::printf(" %s %.4f / %.4f", kDrawingNames[i], drawing_iou(i, segment::Method::Paper),
                   drawing_iou(i, segment::Method::LineArt));
     std::printf("\n");
   }
