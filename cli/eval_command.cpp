@@ -83,9 +83,10 @@ void run_vectorize_eval(const VectorizeEvalArguments& a) {
                 s.chamfer_from_truth, s.junction_precision, s.junction_recall, s.end_precision, s.end_recall, s.strokes,
                 s.stroke_ratio());
   }
-  std::printf("ink coverage against the scan's ink (strokes drawn at their widths; potrace's outlines filled):\n");
-  std::printf("%-15s %9s %12s\n", "method", "IoU", "outline CD");
-  for (const auto& [method, s] : c.ink) std::printf("%-15s %9.4f %12.3f\n", method.c_str(), s.iou, s.outline_chamfer);
+  std::printf("drawn again against the scan (strokes antialiased at their widths; potrace's outlines filled):\n");
+  std::printf("%-15s %9s %12s %17s\n", "method", "ink IoU", "outline CD", "redraw CD x1e5");
+  for (const auto& [method, s] : c.ink)
+    std::printf("%-15s %9.4f %12.3f %17.3f\n", method.c_str(), s.iou, s.outline_chamfer, s.redraw_chamfer);
 }
 
 struct InbetweenEvalArguments {

@@ -18,6 +18,7 @@ celkit_test(core_tests
   core/frame_sequence_test.cpp
   core/image_io_test.cpp
   core/stroke_graph_test.cpp
+  core/stroke_raster_test.cpp
   core/timing_test.cpp)
 celkit_test(segment_tests
   segment/decision_table_test.cpp
@@ -47,6 +48,7 @@ celkit_test(tween_tests
   tween/stroke_tween_test.cpp
   tween/tween_edits_test.cpp)
 celkit_test(vectorize_tests
+  vectorize/cross_section_test.cpp
   vectorize/graph_cleanup_test.cpp
   vectorize/vectorizer_test.cpp)
 celkit_test(pipeline_tests

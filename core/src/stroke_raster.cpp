@@ -41,4 +41,18 @@ cv::Mat render_strokes(const StrokeGraph& graph, cv::Size size) {
   return ink;
 }
 
+cv::Mat render_strokes_antialiased(const StrokeGraph& graph, cv::Size size, int samples) {
+  if (samples <= 1) return render_strokes(graph, size);
+  // Pixel centres at integers on both grids: x on the fine grid is (x + 0.5) * samples - 0.5.
+  StrokeGraph fine = graph;
+  for (Stroke& s : fine.strokes)
+    for (StrokeVertex& v : s.points) {
+      v.position = (v.position + cv::Point2d(0.5, 0.5)) * samples - cv::Point2d(0.5, 0.5);
+      v.thickness *= samples;
+    }
+  cv::Mat coverage;
+  cv::resize(render_strokes(fine, size * samples), coverage, size, 0, 0, cv::INTER_AREA);
+  return coverage;
+}
+
 }  // namespace celkit

@@ -152,6 +152,7 @@ SvgPolylines read_svg_polylines(const std::filesystem::path& path, double step) 
   if (!std::regex_search(text, m, svg_tag)) throw InputError(path.string() + ": no <svg> element");
   const auto box = numbers(attribute(m[0].str(), "viewBox"));
   if (box.size() != 4 || box[2] <= 0 || box[3] <= 0) throw InputError(path.string() + ": no usable viewBox");
+  out.view_origin = {box[0], box[1]};
   out.view_box = {box[2], box[3]};
 
   const std::regex path_tag("<path[^>]*>");
@@ -160,6 +161,11 @@ SvgPolylines read_svg_polylines(const std::filesystem::path& path, double step) 
     PathTracer(path_transform(element, path), step, out).trace(attribute(element, "d"), path);
   }
   return out;
+}
+
+cv::Point2d svg_to_pixel(const SvgPolylines& svg, cv::Point2d p, cv::Size2d size) {
+  return {(p.x - svg.view_origin.x) * size.width / svg.view_box.width - 0.5,
+          (p.y - svg.view_origin.y) * size.height / svg.view_box.height - 0.5};
 }
 
 }  // namespace celkit

@@ -17,6 +17,7 @@
 #include <celkit/core/segment_crossing.h>
 #include <celkit/core/stroke_raster.h>
 #include <celkit/core/svg_polylines.h>
+#include <celkit/pipeline/evaluate_tween.h>
 #include <celkit/vectorize/ink_mask.h>
 #include <celkit/vectorize/potrace_outlines.h>
 #include <celkit/vectorize/vectorizer.h>
@@ -68,10 +69,9 @@ std::pair<double, double> match(const std::vector<cv::Point2d>& predicted, const
 // each is cut into its runs near the ink; a polyline seen whole keeps its closedness.
 void add_visible_runs(const SvgPolylines& drawing, cv::Size size, const cv::Mat& near_ink, VectorTruth& truth,
                       std::vector<bool>& closed) {
-  const double sx = size.width / drawing.view_box.width, sy = size.height / drawing.view_box.height;
   for (std::size_t k = 0; k < drawing.polylines.size(); ++k) {
     std::vector<cv::Point2d> scaled;
-    for (const auto& p : drawing.polylines[k]) scaled.emplace_back(p.x * sx, p.y * sy);
+    for (const auto& p : drawing.polylines[k]) scaled.push_back(svg_to_pixel(drawing, p, size));
     const auto samples = sample_polyline(scaled, kSample);
     if (near_ink.empty()) {
       truth.polylines.push_back(samples);
@@ -163,9 +163,11 @@ VectorTruth read_vector_truth(const std::filesystem::path& svg, cv::Size size, c
   return truth;
 }
 
-InkScores score_ink(const cv::Mat& drawn, const cv::Mat& ink) {
+InkScores score_ink(const cv::Mat& coverage, const cv::Mat& ink, const cv::Mat& scan) {
   InkScores s;
-  s.iou = iou(drawn != 0, ink != 0);
+  const cv::Mat drawn = coverage > 127;
+  s.iou = iou(drawn, ink != 0);
+  s.redraw_chamfer = animeinbet_chamfer(255 - coverage, scan);
   const auto boundary = [](const cv::Mat& m) {
     std::vector<std::vector<cv::Point>> contours;
     cv::findContours(m != 0, contours, cv::RETR_LIST, cv::CHAIN_APPROX_NONE);
@@ -214,9 +216,10 @@ VectorizationComparison compare_vectorization(const std::filesystem::path& scan,
   c.truth_strokes = truth.strokes, c.truth_junctions = truth.junctions.size(), c.truth_ends = truth.ends.size();
   c.methods = {{"celkit", score_vectorization(ours, truth, options.radius)},
                {"plain skeleton", score_vectorization(plain, truth, options.radius)}};
-  c.ink = {{"celkit", score_ink(render_strokes(ours, ink.size()), ink)},
-           {"plain skeleton", score_ink(render_strokes(plain, ink.size()), ink)},
-           {"potrace", score_ink(contour::rasterize_polygons(vectorize::potrace_outlines(ink), ink.size()), ink)}};
+  const cv::Mat potrace = contour::rasterize_polygons(vectorize::potrace_outlines(ink), ink.size()) != 0;
+  c.ink = {{"celkit", score_ink(render_strokes_antialiased(ours, ink.size()), ink, image)},
+           {"plain skeleton", score_ink(render_strokes_antialiased(plain, ink.size()), ink, image)},
+           {"potrace", score_ink(potrace, ink, image)}};
   return c;
 }
 
@@ -233,7 +236,10 @@ nlohmann::json to_json(const VectorizationComparison& c) {
                         {"truth_ends", c.truth_ends}};
   for (const auto& [method, s] : c.methods) doc["methods"].push_back({{"method", method}, {"scores", to_json(s)}});
   for (const auto& [method, s] : c.ink)
-    doc["ink"].push_back({{"method", method}, {"iou", s.iou}, {"outline_chamfer_px", s.outline_chamfer}});
+    doc["ink"].push_back({{"method", method},
+                          {"iou", s.iou},
+                          {"outline_chamfer_px", s.outline_chamfer},
+                          {"redraw_chamfer_x1e5", s.redraw_chamfer}});
   return doc;
 }
 

@@ -31,7 +31,8 @@ StrokeGraph stroke_graph_from_svg(const std::filesystem::path& path, double thic
     return g.nodes.back().id;
   };
   for (std::size_t i = 0; i < svg.polylines.size(); ++i) {
-    std::vector<cv::Point2d> line = svg.polylines[i];
+    std::vector<cv::Point2d> line;
+    for (const cv::Point2d& p : svg.polylines[i]) line.push_back(svg_to_pixel(svg, p, cv::Size2d(g.width, g.height)));
     if (svg.closed[i] && cv::norm(line.front() - line.back()) > 1e-9) line.push_back(line.front());
     if (line.size() < 2) continue;
     Stroke s;
@@ -67,7 +68,7 @@ std::optional<StrokeGraph> read_breakdown_key(const tween::TweenEdits& edits, co
 }
 
 cv::Mat render_line_art(const StrokeGraph& graph) {
-  return 255 - render_strokes(graph, {graph.width, graph.height});
+  return 255 - render_strokes_antialiased(graph, {graph.width, graph.height});
 }
 
 }  // namespace celkit::pipeline

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <celkit/core/image_io.h>
+#include <celkit/core/stroke_raster.h>
 #include <celkit/pipeline/evaluate_vectorization.h>
 #include <celkit/vectorize/ink_mask.h>
 #include <celkit/vectorize/vectorizer.h>
@@ -19,27 +20,35 @@ struct Case {
   const char* truth;
   bool visible_only;
   double chamfer_to, chamfer_from;  // celkit's measured figures (px), which must hold within 0.02
+  double ink_iou;                   // celkit's redraw against the scan's ink, within 0.01
 };
 
 TEST(VectorizeQuality, RealLineArtAgainstGroundTruth) {
   // Measured (celkit / plain skeleton):
-  //   kid       Chamfer 0.433 / 0.441 to truth, 0.847 / 0.686 from it; junction P 0.725 / 0.725,
-  //             R 0.262 / 0.323; end P 0.558 / 0.437, R 0.229 / 0.298; strokes 331 / 391 for 123.
-  //   jostc 2-0 Chamfer 1.035 / 1.022 and 0.610 / 0.579; junction P 0.692 / 0.643; end P 0.375 / 0.375.
-  //   jostc 4-0 Chamfer 0.550 / 0.559 and 0.556 / 0.548; junction P 0.571 / 0.421; end P 0.750 / 0.706.
-  // celkit's cleanup buys end (and on jostc junction) precision; it loses part of the kid's hatch
-  // marks (short 1 px strokes in small grids, collapsed by junction merging), so its coverage of
-  // the truth (the second Chamfer figure) is worse there.
-  for (const Case& c : {Case{"kid/lineart/frame_0000.png", "kid/vector_gt/frame_0000_centerlines.svg", true, 0.433, 0.847},
-                        Case{"jostc/clean/raster/2-0.png", "jostc/clean/svg/2-0.svg", false, 1.035, 0.610},
-                        Case{"jostc/clean/raster/4-0.png", "jostc/clean/svg/4-0.svg", false, 0.550, 0.556}}) {
+  //   kid       Chamfer 0.228 / 0.356 to truth, 0.682 / 0.621 from it; junction P 0.719 / 0.714,
+  //             R 0.256 / 0.315; end P 0.567 / 0.427, R 0.215 / 0.268; strokes 329 / 391 for 123;
+  //             ink IoU 0.834 / 0.667.
+  //   jostc 2-0 Chamfer 0.994 / 1.047 and 0.566 / 0.605; junction P 0.692 / 0.643; end P 0.438 / 0.438;
+  //             ink IoU 0.905 / 0.803.
+  //   jostc 4-0 Chamfer 0.456 / 0.477 and 0.449 / 0.462; junction P 0.643 / 0.474; end P 0.750 / 0.706;
+  //             ink IoU 0.935 / 0.854.
+  // celkit's strokes lie on the middle of their ink (cross_section.h), the skeleton's half a pixel
+  // off on lines of even width. Its cleanup buys end (and on jostc junction) precision; it loses
+  // part of the kid's hatch marks (short 1 px strokes in small grids, collapsed by junction
+  // merging), so its coverage of the truth (the second Chamfer figure) is worse there.
+  for (const Case& c :
+       {Case{"kid/lineart/frame_0000.png", "kid/vector_gt/frame_0000_centerlines.svg", true, 0.228, 0.682, 0.834},
+        Case{"jostc/clean/raster/2-0.png", "jostc/clean/svg/2-0.svg", false, 0.994, 0.566, 0.905},
+        Case{"jostc/clean/raster/4-0.png", "jostc/clean/svg/4-0.svg", false, 0.456, 0.449, 0.935}}) {
     const cv::Mat image = read_image(test::data_dir() / c.scan);
     const cv::Mat ink = vectorize::ink_mask(image);
     const VectorTruth truth = read_vector_truth(test::data_dir() / c.truth, image.size(), c.visible_only ? ink : cv::Mat());
     VectorScores scores[2];
+    double ink_iou[2];
     for (bool plain : {false, true}) {
       const StrokeGraph g = plain ? vectorize::plain_skeleton(ink) : vectorize::vectorize_ink(ink);
       const VectorScores s = scores[plain] = score_vectorization(g, truth);
+      ink_iou[plain] = score_ink(render_strokes_antialiased(g, ink.size()), ink, image).iou;
       std::printf("%-28s %-8s chamfer %.3f / %.3f px, junctions P %.3f R %.3f, ends P %.3f R %.3f, strokes %zu / %zu (%.2f)\n",
                   c.scan, plain ? "skeleton" : "celkit", s.chamfer_to_truth, s.chamfer_from_truth, s.junction_precision,
                   s.junction_recall, s.end_precision, s.end_recall, s.strokes, s.truth_strokes, s.stroke_ratio());
@@ -48,6 +57,8 @@ TEST(VectorizeQuality, RealLineArtAgainstGroundTruth) {
     const VectorScores& plain = scores[1];
     EXPECT_LE(ours.chamfer_to_truth, c.chamfer_to + 0.02) << c.scan;
     EXPECT_LE(ours.chamfer_from_truth, c.chamfer_from + 0.02) << c.scan;
+    EXPECT_GE(ink_iou[0], c.ink_iou - 0.01) << c.scan;
+    EXPECT_GT(ink_iou[0], ink_iou[1] + 0.05) << c.scan;  // the redraw covers its ink, the skeleton's does not
     EXPECT_GE(ours.end_precision, plain.end_precision) << c.scan;
     if (!c.visible_only) EXPECT_GT(ours.junction_precision, plain.junction_precision) << c.scan;
     EXPECT_GT(ours.strokes, ours.truth_strokes) << c.scan;  // both over-segment against the truth

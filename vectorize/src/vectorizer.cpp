@@ -6,6 +6,7 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/ximgproc.hpp>
 
+#include <celkit/vectorize/cross_section.h>
 #include <celkit/vectorize/ink_mask.h>
 #include <celkit/vectorize/line_width.h>
 #include <celkit/vectorize/pixel_graph.h>
@@ -18,10 +19,11 @@ constexpr double kWidestOverMedian = 1.5;
 struct Traced {
   PixelGraph graph;
   LineWidth width;
+  cv::Mat ink;  // 0/255
 };
 
 Traced trace(const cv::Mat& ink) {
-  Traced t{{}, LineWidth(ink)};
+  Traced t{{}, LineWidth(ink), ink != 0};
   const cv::Mat binary = ink != 0;
   cv::Mat skeleton;
   cv::ximgproc::thinning(binary, skeleton, cv::ximgproc::THINNING_GUOHALL);
@@ -124,6 +126,8 @@ StrokeGraph to_strokes(const PixelGraph& g, const Traced& t, cv::Size size, cons
     const int to = node_id(c.to, v.back().position);
     std::vector<std::vector<StrokeVertex>> pieces{v};
     if (fit) {
+      v = smooth(v, fit->smoothing_px);
+      centre_on_ink(v, t.ink);
       v = smooth(v, fit->smoothing_px);
       const double width = v[v.size() / 2].thickness;
       pieces.clear();

@@ -11,4 +11,10 @@ namespace celkit {
 // coordinates, as everywhere in celkit). Widths under a pixel are drawn a pixel wide.
 cv::Mat render_strokes(const StrokeGraph& graph, cv::Size size);
 
+// The same drawing antialiased as a renderer (or a scanner) leaves it: CV_8U, each pixel the
+// share of its area the strokes cover, 0-255, from `samples` x `samples` samples a pixel (the
+// strokes drawn at that scale, then averaged). A redraw in this form is comparable with a scan's
+// grey edges.
+cv::Mat render_strokes_antialiased(const StrokeGraph& graph, cv::Size size, int samples = 4);
+
 }  // namespace celkit

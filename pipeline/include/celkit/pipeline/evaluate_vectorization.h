@@ -39,13 +39,16 @@ struct VectorScores {
 // point within `radius` px, one to one, nearest first.
 VectorScores score_vectorization(const StrokeGraph& graph, const VectorTruth& truth, double radius = 3.0);
 
-// What outline tracers (potrace) and stroke graphs both give: the ink they cover. IoU of the drawn
-// mask against the scan's ink, and the Chamfer distance (px, both ways averaged) between the two
-// masks' boundaries.
+// What outline tracers (potrace) and stroke graphs both give: the ink they cover, drawn again.
+// `drawn` is the coverage of the redraw (CV_8U, 0-255: antialiased for strokes, 0/255 for filled
+// outlines); `ink` the scan's ink mask; `scan` the scan itself. IoU of the drawn mask (coverage
+// above half) against the ink, the Chamfer distance (px, both ways averaged) between the two
+// masks' boundaries, and the redraw's AnimeInbet Chamfer distance (x1e5, evaluate_tween.h)
+// against the scan: how far the drawing drawn again is from the drawing.
 struct InkScores {
-  double iou = 0, outline_chamfer = 0;
+  double iou = 0, outline_chamfer = 0, redraw_chamfer = 0;
 };
-InkScores score_ink(const cv::Mat& drawn, const cv::Mat& ink);
+InkScores score_ink(const cv::Mat& drawn, const cv::Mat& ink, const cv::Mat& scan);
 
 // `celkit eval vectorize`: celkit's stroke graph (vectorized now, or the one given) and the plain
 // thinning skeleton scored against the same truth in one run, and the ink each covers beside
@@ -75,7 +78,8 @@ VectorizationComparison compare_vectorization(const std::filesystem::path& scan,
                                               const VectorizationEvalOptions& options = {});
 
 // {"scan", "truth", "radius_px", "visible_only", "truth_junctions", "truth_ends",
-//  "methods": [{"method", "scores": {...}}], "ink": [{"method", "iou", "outline_chamfer_px"}]}
+//  "methods": [{"method", "scores": {...}}],
+//  "ink": [{"method", "iou", "outline_chamfer_px", "redraw_chamfer_x1e5"}]}
 nlohmann::json to_json(const VectorScores& scores);
 nlohmann::json to_json(const VectorizationComparison& comparison);
 

@@ -1,0 +1,57 @@
+// Drawing strokes, binary and antialiased, and reading SVG coordinates onto pixels: cases whose
+// coverage and coordinates are known.
+#include <celkit/core/stroke_raster.h>
+#include <celkit/core/svg_polylines.h>
+
+#include <fstream>
+
+#include <gtest/gtest.h>
+#include <opencv2/core.hpp>
+
+#include "support/test_support.h"
+
+namespace celkit {
+namespace {
+
+StrokeGraph horizontal_line(double y, double thickness) {
+  StrokeGraph g;
+  g.width = 60, g.height = 30;
+  g.nodes = {{0, {5, y}, {0}}, {1, {50, y}, {0}}};
+  g.strokes = {{0, 0, 1, {{{5, y}, thickness}, {{50, y}, thickness}}}};
+  return g;
+}
+
+TEST(StrokeRaster, LineCoversAsManyRowsAsItIsWide) {
+  const cv::Mat m = render_strokes(horizontal_line(10.5, 2), {60, 30});
+  for (int y = 0; y < 30; ++y) EXPECT_EQ(m.at<std::uint8_t>(y, 30), y == 10 || y == 11 ? 255 : 0) << y;
+}
+
+TEST(StrokeRaster, AntialiasedCoverageIsTheShareOfEachPixelCovered) {
+  // 2 px wide about y = 10.5: rows 10 and 11 whole. About y = 10: row 10 whole, rows 9 and 11 half.
+  const cv::Mat between = render_strokes_antialiased(horizontal_line(10.5, 2), {60, 30});
+  EXPECT_EQ(between.at<std::uint8_t>(10, 30), 255);
+  EXPECT_EQ(between.at<std::uint8_t>(11, 30), 255);
+  EXPECT_EQ(between.at<std::uint8_t>(9, 30), 0);
+  EXPECT_EQ(between.at<std::uint8_t>(12, 30), 0);
+  const cv::Mat on = render_strokes_antialiased(horizontal_line(10, 2), {60, 30});
+  EXPECT_EQ(on.at<std::uint8_t>(10, 30), 255);
+  EXPECT_NEAR(on.at<std::uint8_t>(9, 30), 128, 32);
+  EXPECT_NEAR(on.at<std::uint8_t>(11, 30), 128, 32);
+  EXPECT_EQ(on.at<std::uint8_t>(8, 30), 0);
+}
+
+TEST(SvgPolylines, UserSpaceMapsOntoPixelCentres) {
+  // An SVG's user space has pixel edges at integers: (0.5, 0.5) in viewBox "0 0 40 20" over a
+  // 40 x 20 raster is pixel (0, 0)'s centre; over 80 x 40 it is the corner between four pixels.
+  const auto dir = test::scratch_dir("svg_pixels");
+  std::ofstream(dir / "a.svg") << "<svg viewBox=\"0 0 40 20\"><path d=\"M0.5 0.5 L10 5\"/></svg>";
+  const SvgPolylines svg = read_svg_polylines(dir / "a.svg");
+  EXPECT_EQ(svg_to_pixel(svg, {0.5, 0.5}, {40, 20}), cv::Point2d(0, 0));
+  EXPECT_EQ(svg_to_pixel(svg, {0.5, 0.5}, {80, 40}), cv::Point2d(0.5, 0.5));
+  // celkit's own SVGs say viewBox "-0.5 -0.5 W H": their coordinates are pixels already.
+  std::ofstream(dir / "b.svg") << "<svg viewBox=\"-0.5 -0.5 40 20\"><path d=\"M3 4 L10 5\"/></svg>";
+  EXPECT_EQ(svg_to_pixel(read_svg_polylines(dir / "b.svg"), {3, 4}, {40, 20}), cv::Point2d(3, 4));
+}
+
+}  // namespace
+}  // namespace celkit

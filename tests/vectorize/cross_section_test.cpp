@@ -1,0 +1,61 @@
+// Centring strokes on their ink, on lines whose middle and width are known.
+#include <celkit/vectorize/cross_section.h>
+
+#include <gtest/gtest.h>
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+
+namespace celkit::vectorize {
+namespace {
+
+std::vector<StrokeVertex> row_of_vertices(double y, double from, double to, double thickness) {
+  std::vector<StrokeVertex> v;
+  for (double x = from; x <= to; x += 1) v.push_back({{x, y}, thickness});
+  return v;
+}
+
+TEST(CrossSection, LineOfEvenWidthIsCentredBetweenItsPixels) {
+  // Ink rows 10 and 11: the middle is y = 10.5 and the width 2; a skeleton lies on row 10, with
+  // the width the ink's area gives (line_width.h), 2.
+  cv::Mat ink = cv::Mat::zeros(30, 60, CV_8U);
+  ink(cv::Rect(5, 10, 50, 2)).setTo(255);
+  std::vector<StrokeVertex> v = row_of_vertices(10, 10, 50, 2);
+  centre_on_ink(v, ink);
+  for (std::size_t i = 1; i + 1 < v.size(); ++i) {
+    EXPECT_NEAR(v[i].position.y, 10.5, 0.07) << i;
+    EXPECT_NEAR(v[i].thickness, 2.0, 0.13) << i;
+    EXPECT_EQ(v[i].position.x, 10.0 + static_cast<double>(i));  // moved across the line only
+  }
+  EXPECT_EQ(v.front().position, cv::Point2d(10, 10));  // the ends stay on their nodes
+}
+
+TEST(CrossSection, DiagonalLineKeepsItsWidthAcross) {
+  // A 4 px wide line at 45 degrees through (30, 30): its cross-section is 4 px.
+  cv::Mat ink = cv::Mat::zeros(60, 60, CV_8U);
+  cv::line(ink, {5, 5}, {55, 55}, 255, 4, cv::LINE_8);
+  std::vector<StrokeVertex> v;
+  for (int k = 15; k <= 45; ++k) v.push_back({{k + 0.7, k - 0.7}, 3});
+  centre_on_ink(v, ink);
+  for (std::size_t i = 1; i + 1 < v.size(); ++i) {
+    EXPECT_NEAR(v[i].position.x - v[i].position.y, 0.0, 0.5) << i;  // back on the diagonal
+    EXPECT_NEAR(v[i].thickness, 4.0, 1.0) << i;
+  }
+}
+
+TEST(CrossSection, WhereTheSectionRunsIntoOtherInkTheVertexStays) {
+  // A 2 px line crossed by a 10 px wide bar: across the bar the section is 10 px long, five times
+  // the line's width, so those vertices keep their place and take the width beside the bar.
+  cv::Mat ink = cv::Mat::zeros(40, 80, CV_8U);
+  ink(cv::Rect(5, 20, 70, 2)).setTo(255);
+  ink(cv::Rect(35, 15, 10, 12)).setTo(255);
+  std::vector<StrokeVertex> v = row_of_vertices(20, 10, 70, 2);
+  centre_on_ink(v, ink);
+  for (const StrokeVertex& s : v) {
+    const bool on_bar = s.position.x >= 35 && s.position.x <= 44;
+    if (on_bar) EXPECT_EQ(s.position.y, 20.0) << s.position.x;
+    EXPECT_NEAR(s.thickness, 2.0, 0.13) << s.position.x;
+  }
+}
+
+}  // namespace
+}  // namespace celkit::vectorize
