@@ -33,6 +33,23 @@ double screen_angle(cv::Point2d d) { return std::atan2(-d.y, d.x); }
 
 bool finite(cv::Point2d p) { return std::isfinite(p.x) && std::isfinite(p.y); }
 
+void validate_chains(const StrokeGraph& g, const std::set<int>& stroke_ids) {
+  std::set<int> chain_ids, chained;
+  for (const auto& c : g.chains) {
+    const std::string name = "stroke graph: chain " + std::to_string(c.id);
+    if (!chain_ids.insert(c.id).second) throw InputError(name + " appears twice");
+    if (c.strokes.empty()) throw InputError(name + " has no strokes");
+    for (std::size_t i = 0; i < c.strokes.size(); ++i) {
+      if (!stroke_ids.count(c.strokes[i])) throw InputError(name + " names an unknown stroke");
+      if (!chained.insert(c.strokes[i]).second) throw InputError(name + ": a stroke is in two chains");
+      if (i == 0) continue;
+      const Stroke &a = g.stroke(c.strokes[i - 1]), &b = g.stroke(c.strokes[i]);
+      if (a.from != b.from && a.from != b.to && a.to != b.from && a.to != b.to)
+        throw InputError(name + ": strokes " + std::to_string(a.id) + " and " + std::to_string(b.id) + " share no node");
+    }
+  }
+}
+
 }  // namespace
 
 Polyline stroke_polyline(const Stroke& stroke) {
@@ -95,6 +112,7 @@ void StrokeGraph::validate() const {
       throw InputError("stroke graph: node " + std::to_string(n.id) + " does not list the strokes that end at it");
     }
   }
+  validate_chains(*this, stroke_ids);
 }
 
 StrokeGraph read_stroke_graph(const std::filesystem::path& path) {
@@ -115,6 +133,8 @@ StrokeGraph read_stroke_graph(const std::filesystem::path& path) {
       }
       graph.strokes.push_back(std::move(stroke));
     }
+    if (const auto chains = doc.find("chains"); chains != doc.end())
+      for (const auto& c : *chains) graph.chains.push_back({c.at("id").get<int>(), c.at("strokes").get<std::vector<int>>()});
     graph.validate();
   } catch (const nlohmann::json::exception& e) {
     throw InputError(path.string() + ": not a stroke graph (" + e.what() + ")");
@@ -135,7 +155,12 @@ void write_stroke_graph(const std::filesystem::path& path, const StrokeGraph& gr
     for (const auto& v : s.points) points.push_back({v.position.x, v.position.y, v.thickness});
     strokes.push_back({{"id", s.id}, {"from", s.from}, {"to", s.to}, {"points", points}});
   }
-  write_json(path, {{"width", graph.width}, {"height", graph.height}, {"nodes", nodes}, {"strokes", strokes}});
+  nlohmann::json doc = {{"width", graph.width}, {"height", graph.height}, {"nodes", nodes}, {"strokes", strokes}};
+  if (!graph.chains.empty()) {
+    nlohmann::json& chains = doc["chains"] = nlohmann::json::array();
+    for (const auto& c : graph.chains) chains.push_back({{"id", c.id}, {"strokes", c.strokes}});
+  }
+  write_json(path, doc);
 }
 
 std::string stroke_graph_svg(const StrokeGraph& graph) {

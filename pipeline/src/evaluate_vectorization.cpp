@@ -200,6 +200,7 @@ VectorScores score_vectorization(const StrokeGraph& graph, const VectorTruth& tr
   std::tie(s.junction_precision, s.junction_recall) = match(junctions, truth.junctions, radius);
   std::tie(s.end_precision, s.end_recall) = match(ends, truth.ends, radius);
   s.strokes = graph.strokes.size();
+  s.lines = graph.chains.empty() ? graph.strokes.size() : graph.chains.size();
   s.truth_strokes = truth.strokes;
   return s;
 }
@@ -227,7 +228,8 @@ nlohmann::json to_json(const VectorScores& s) {
   return {{"chamfer_to_truth_px", s.chamfer_to_truth}, {"chamfer_from_truth_px", s.chamfer_from_truth},
           {"junction_precision", s.junction_precision}, {"junction_recall", s.junction_recall},
           {"end_precision", s.end_precision}, {"end_recall", s.end_recall},
-          {"strokes", s.strokes}, {"truth_strokes", s.truth_strokes}, {"stroke_ratio", s.stroke_ratio()}};
+          {"strokes", s.strokes}, {"truth_strokes", s.truth_strokes}, {"stroke_ratio", s.stroke_ratio()},
+          {"lines", s.lines}, {"line_ratio", s.line_ratio()}};
 }
 
 nlohmann::json to_json(const VectorizationComparison& c) {

@@ -52,6 +52,26 @@ TEST(TweenEdits, ASalientPointSplitsTheMatchingStrokesOfBothKeys) {
   EXPECT_THROW(SegmentedTween(a, b, {}, TweenEdits{.salient_points = {{{390, 10}, {390, 10}}}}), InputError);
 }
 
+TEST(TweenEdits, ASplitStrokeStaysInItsChainInOrder) {
+  // A chain of two strokes, 0 then 1, along a line; splitting stroke 1 puts its second half
+  // after it, splitting stroke 0 puts its first half (which keeps id 0) before the new one.
+  StrokeGraph g;
+  g.width = g.height = 100;
+  g.nodes = {{0, {10, 50}, {}}, {1, {50, 50}, {}}, {2, {90, 50}, {}}};
+  for (int k = 0; k < 2; ++k) {
+    Stroke s{k, k, k + 1, {}};
+    for (int i = 0; i <= 8; ++i) s.points.push_back({{10 + 40 * k + 5.0 * i, 50}, 2});
+    g.strokes.push_back(s);
+  }
+  g.order_strokes_ccw();
+  g.chains = {{0, {0, 1}}};
+  split_stroke(g, {70, 50});  // stroke 1 -> 1 and 2
+  EXPECT_EQ(g.chains[0].strokes, (std::vector<int>{0, 1, 2}));
+  split_stroke(g, {30, 50});  // stroke 0 -> 0 and 3
+  EXPECT_EQ(g.chains[0].strokes, (std::vector<int>{0, 3, 1, 2}));
+  EXPECT_NO_THROW(g.validate());
+}
+
 TEST(TweenEdits, ANodeFollowsItsTrajectoryGuideRetrofitToItsKeys) {
   const StrokeGraph a = shapes::drawing(kSame), b = shapes::drawing(kShift);
   const cv::Point2d end = a.node(3).position;  // the free end of stroke 2

@@ -34,6 +34,22 @@ std::optional<double> crossing(cv::Point2d p, cv::Point2d p2, cv::Point2d q, cv:
 
 }  // namespace
 
+bool touches(const Stroke& s, int node) { return s.from == node || s.to == node; }
+
+// After `first` (from `first_from`) was split into itself and `second` (to `second_to`), the
+// chain that held `first` holds both, in its order along the line.
+void keep_chain_through_split(StrokeGraph& g, int first, int first_from, int second, int second_to) {
+  for (StrokeChain& c : g.chains) {
+    const auto at = std::find(c.strokes.begin(), c.strokes.end(), first);
+    if (at == c.strokes.end()) continue;
+    const bool after_is_second_side = at + 1 != c.strokes.end() && touches(g.stroke(*(at + 1)), second_to);
+    const bool before_is_first_side = at != c.strokes.begin() && touches(g.stroke(*(at - 1)), first_from);
+    const bool forward = after_is_second_side || before_is_first_side || c.strokes.size() == 1;
+    c.strokes.insert(forward ? at + 1 : at, second);
+    return;
+  }
+}
+
 int split_stroke(StrokeGraph& g, cv::Point2d point) {
   double best = std::numeric_limits<double>::infinity();
   std::size_t stroke = 0, vertex = 0;
@@ -48,12 +64,15 @@ int split_stroke(StrokeGraph& g, cv::Point2d point) {
   Stroke second;
   second.id = next_stroke_id(g);
   Stroke& first = g.strokes[stroke];
+  const int first_id = first.id, first_from = first.from;
   second.from = node, second.to = first.to;
   second.points.assign(first.points.begin() + static_cast<long>(vertex), first.points.end());
   first.points.resize(vertex + 1);
   first.to = node;
   g.nodes.push_back({node, first.points.back().position, {}});
+  const int second_id = second.id, second_to = second.to;
   g.strokes.push_back(std::move(second));
+  keep_chain_through_split(g, first_id, first_from, second_id, second_to);
   g.order_strokes_ccw();
   return node;
 }
@@ -122,6 +141,13 @@ StrokeGraph merge_graphs(const StrokeGraph& a, const StrokeGraph& b) {
   const int node_shift = next_node_id(a), stroke_shift = next_stroke_id(a);
   for (auto n : b.nodes) n.id += node_shift, n.strokes.clear(), out.nodes.push_back(n);
   for (auto s : b.strokes) s.id += stroke_shift, s.from += node_shift, s.to += node_shift, out.strokes.push_back(s);
+  int chain_shift = 0;
+  for (const auto& c : a.chains) chain_shift = std::max(chain_shift, c.id + 1);
+  for (auto c : b.chains) {
+    c.id += chain_shift;
+    for (int& s : c.strokes) s += stroke_shift;
+    out.chains.push_back(std::move(c));
+  }
   out.order_strokes_ccw();
   return out;
 }

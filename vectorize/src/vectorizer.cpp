@@ -6,6 +6,7 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/ximgproc.hpp>
 
+#include <celkit/vectorize/continuation.h>
 #include <celkit/vectorize/cross_section.h>
 #include <celkit/vectorize/ink_mask.h>
 #include <celkit/vectorize/line_width.h>
@@ -167,7 +168,9 @@ StrokeGraph vectorize_ink(const cv::Mat& ink, const VectorizeOptions& options) {
   prune_spurs(t.graph, t.width, options.cleanup);
   close_gaps(t.graph, options.cleanup);
   dissolve_passing_nodes(t.graph);
-  return to_strokes(t.graph, t, ink.size(), &options);
+  StrokeGraph graph = to_strokes(t.graph, t, ink.size(), &options);
+  graph.chains = chain_strokes(graph, options.continuation);
+  return graph;
 }
 
 StrokeGraph vectorize_image(const cv::Mat& image, const VectorizeOptions& options) {

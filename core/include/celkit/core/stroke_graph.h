@@ -34,10 +34,20 @@ struct StrokeNode {
   bool is_corner() const { return strokes.size() == 2; }    // a salient point along a line
 };
 
+// A line as the artist drew it: strokes joined end to end through the nodes where the line
+// continues (vectorize/continuation.h). The strokes in order along the line, each sharing a node
+// with the next; a stroke is in one chain at most. The strokes keep ending at salient points
+// (BetweenIT Sec. 3.1); chains are a layer over them, which consumers may ignore.
+struct StrokeChain {
+  int id = 0;
+  std::vector<int> strokes;
+};
+
 struct StrokeGraph {
   int width = 0, height = 0;
   std::vector<StrokeNode> nodes;
   std::vector<Stroke> strokes;
+  std::vector<StrokeChain> chains;  // empty when no chains were found or given
 
   const StrokeNode& node(int id) const;    // throws InputError for an unknown id
   const Stroke& stroke(int id) const;      // throws InputError for an unknown id
@@ -48,7 +58,9 @@ struct StrokeGraph {
   void order_strokes_ccw();
 
   // Throws InputError naming the fault: duplicate or unknown ids, a stroke with fewer than 2
-  // points, a non-finite or negative value, a node list that does not match the strokes' ends.
+  // points, a non-finite or negative value, a node list that does not match the strokes' ends,
+  // a chain with an unknown stroke, a stroke in two chains, or consecutive chain strokes that
+  // share no node.
   void validate() const;
 };
 
@@ -57,7 +69,8 @@ Polyline stroke_polyline(const Stroke& stroke);
 
 // The stroke-graph JSON (README.md, "File formats"):
 //   {"width": W, "height": H, "nodes": [{"id", "x", "y", "strokes": [...]}],
-//    "strokes": [{"id", "from", "to", "points": [[x, y, thickness], ...]}]}
+//    "strokes": [{"id", "from", "to", "points": [[x, y, thickness], ...]}],
+//    "chains": [{"id", "strokes": [...]}]}   (optional)
 // read_stroke_graph validates (InputError naming the file); write_stroke_graph writes atomically.
 StrokeGraph read_stroke_graph(const std::filesystem::path& path);
 void write_stroke_graph(const std::filesystem::path& path, const StrokeGraph& graph);

@@ -32,7 +32,9 @@ struct VectorScores {
   double junction_precision = 0, junction_recall = 0;
   double end_precision = 0, end_recall = 0;
   std::size_t strokes = 0, truth_strokes = 0;
+  std::size_t lines = 0;  // the graph's chains (the lines drawn), or its strokes if it has none
   double stroke_ratio() const { return truth_strokes ? static_cast<double>(strokes) / truth_strokes : 0; }
+  double line_ratio() const { return truth_strokes ? static_cast<double>(lines) / truth_strokes : 0; }
 };
 
 // Junctions are nodes with 3 or more strokes, ends nodes with one; a prediction matches a truth

@@ -1,11 +1,13 @@
 #pragma once
 // Line art to a stroke graph (BetweenIT Sec. 3.1's representation): ink -> a one-pixel skeleton
 // (Guo-Hall thinning) -> a graph of pixel chains -> cleanup (junctions merged, spurs pruned,
-// gaps closed) -> strokes smoothed and simplified, with the line's thickness at every vertex from
-// the distance transform, and split at sharp corners, which become salient points too.
+// gaps closed) -> strokes smoothed, centred on their ink (cross_section.h) and simplified, with the
+// line's thickness at every vertex, and split at sharp corners, which become salient points too
+// -> the strokes chained into the lines the artist drew (continuation.h).
 #include <opencv2/core/mat.hpp>
 
 #include <celkit/core/stroke_graph.h>
+#include <celkit/vectorize/continuation.h>
 #include <celkit/vectorize/graph_cleanup.h>
 
 namespace celkit::vectorize {
@@ -16,6 +18,7 @@ struct VectorizeOptions {
   double simplify_px = 0.25;     // Douglas-Peucker tolerance after smoothing, on the position ...
   double simplify_width_px = 0.5;  // ... and on the thickness
   double corner_degrees = 60;    // a turn sharper than this, over a line width, splits a stroke
+  ContinuationOptions continuation;  // strokes joined into the drawn lines (the graph's chains)
 };
 
 // From an ink mask (CV_8U, nonzero = ink). An empty mask gives an empty graph of its size.
