@@ -45,18 +45,18 @@ TEST(TweenQuality, KidScansVectorizedToTheHeldOutFrame) {
 }
 
 TEST(TweenQuality, JostcSequence4Key1HeldOut) {
-  // 31 of 40 strokes match; linear trajectories do better here (61.62): see the closing note.
+  // 31 of 41 strokes match; linear trajectories do better here (61.31).
   const auto c = compare("jostc/clean/raster/4-0.png", "jostc/clean/raster/4-2.png", "jostc/clean/raster/4-1.png");
-  EXPECT_LT(c.celkit, 71.2);        // measured 70.71
+  EXPECT_LT(c.celkit, 69.5);        // measured 68.81
   EXPECT_LT(c.celkit, c.nearest);   // 82.84
   EXPECT_LT(c.celkit, c.dissolve);  // 97.93
 }
 
 TEST(TweenQuality, JostcSequence2Key1HeldOut) {
   // Not a tight pair: the hand turns and changes pose, and holding the nearer key (49.30) beats
-  // every trajectory. 21 of 29 strokes match; linear trajectories do better here too (58.30).
+  // every trajectory. 22 of 29 strokes match; linear trajectories do better here too (54.69).
   const auto c = compare("jostc/clean/raster/2-0.png", "jostc/clean/raster/2-2.png", "jostc/clean/raster/2-1.png");
-  EXPECT_LT(c.celkit, 67.0);        // measured 65.96
+  EXPECT_LT(c.celkit, 66.3);        // measured 65.23
   EXPECT_LT(c.celkit, c.dissolve);  // 136.83
 }
 

@@ -57,5 +57,24 @@ TEST(CrossSection, WhereTheSectionRunsIntoOtherInkTheVertexStays) {
   }
 }
 
+TEST(CrossSection, FreeEndsReachTheTipsOfTheirInk) {
+  // Ink from x = 10 to 60 (pixel centres), 3 px across; a stroke that thinning left at 12..58.
+  cv::Mat ink = cv::Mat::zeros(30, 80, CV_8U);
+  ink(cv::Rect(10, 14, 51, 3)).setTo(255);
+  StrokeGraph g;
+  g.width = 80, g.height = 30;
+  g.nodes = {{0, {12, 15}, {0}}, {1, {58, 15}, {0}}};
+  g.strokes = {{0, 0, 1, row_of_vertices(15, 12, 58, 3)}};
+  extend_free_ends(g, ink);
+  const auto& p = g.strokes[0].points;
+  // The ink's pixels end at 10 and 60, their edges at 9.5 and 60.5: the tips half a pixel inside.
+  EXPECT_NEAR(p.front().position.x, 10.0, 0.15);
+  EXPECT_NEAR(p.back().position.x, 60.0, 0.15);
+  EXPECT_EQ(p.front().thickness, 1.0);
+  EXPECT_EQ(g.nodes[0].position, p.front().position);
+  EXPECT_EQ(g.nodes[1].position, p.back().position);
+  EXPECT_NO_THROW(g.validate());
+}
+
 }  // namespace
 }  // namespace celkit::vectorize

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 namespace celkit::vectorize {
 namespace {
@@ -70,6 +71,38 @@ void centre_on_ink(std::vector<StrokeVertex>& v, const cv::Mat& ink, const Cross
   }
   interpolate_widths(out, measured);
   v = std::move(out);
+}
+
+void extend_free_ends(StrokeGraph& g, const cv::Mat& ink, const CrossSectionOptions& o) {
+  std::map<int, int> degree;
+  for (const Stroke& s : g.strokes) ++degree[s.from], ++degree[s.to];
+  for (Stroke& s : g.strokes) {
+    for (const bool at_start : {true, false}) {
+      const int node = at_start ? s.from : s.to;
+      if (degree[node] != 1 || s.points.size() < 2) continue;
+      const std::size_t n = s.points.size();
+      const auto at = [&](std::size_t k) -> StrokeVertex& { return s.points[at_start ? k : n - 1 - k]; };
+      const cv::Point2d end = at(0).position;
+      // The direction over about two widths back from the end.
+      const double reach = std::max(2.0, 2 * at(0).thickness);
+      std::size_t k = 1;
+      while (k + 1 < n && cv::norm(at(k).position - end) < reach) ++k;
+      cv::Point2d out = end - at(k).position;
+      const double length = cv::norm(out);
+      if (length <= 0) continue;
+      out *= 1.0 / length;
+      if (!is_ink(ink, end)) continue;
+      const double run = ink_extent(ink, end, out, o.step_px, 4 * std::max(1.0, at(0).thickness) + 2);
+      if (run < 1.0) continue;  // already at the tip (or the ink goes on: not a free end of ink)
+      const StrokeVertex tip{end + (run - 0.5) * out, 1.0};
+      if (at_start)
+        s.points.insert(s.points.begin(), tip);
+      else
+        s.points.push_back(tip);
+      for (StrokeNode& nd : g.nodes)
+        if (nd.id == node) nd.position = tip.position;
+    }
+  }
 }
 
 }  // namespace celkit::vectorize

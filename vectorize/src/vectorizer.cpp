@@ -169,6 +169,7 @@ StrokeGraph vectorize_ink(const cv::Mat& ink, const VectorizeOptions& options) {
   close_gaps(t.graph, options.cleanup);
   dissolve_passing_nodes(t.graph);
   StrokeGraph graph = to_strokes(t.graph, t, ink.size(), &options);
+  extend_free_ends(graph, t.ink);
   graph.chains = chain_strokes(graph, options.continuation);
   return graph;
 }

@@ -23,4 +23,10 @@ struct CrossSectionOptions {
 // The ends keep their positions (they sit on the graph's nodes) but take the measured width.
 void centre_on_ink(std::vector<StrokeVertex>& vertices, const cv::Mat& ink, const CrossSectionOptions& options = {});
 
+// Thinning stops about half a line width short of a line's free end. Each free end of `graph`
+// (a node with one stroke) is carried on along the stroke's direction there, over the ink, to
+// where the ink ends: the stroke gets a last vertex half a pixel inside the tip, a pixel wide,
+// so it tapers to the tip as a drawn line does. The node moves with it.
+void extend_free_ends(StrokeGraph& graph, const cv::Mat& ink, const CrossSectionOptions& options = {});
+
 }  // namespace celkit::vectorize
