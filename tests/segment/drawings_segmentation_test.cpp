@@ -67,7 +67,7 @@ TEST(DrawingsSegmentation, LineArtClosesOpenOutlinesOnEveryDrawing) {
 }
 
 TEST(DrawingsSegmentation, AutoTakesEveryDrawingForLineArt) {
-  // The ink covers 36-68 % of the silhouette it encloses (a cel's paint: 98-100 %).
+  // The ink covers 38-68 % of the silhouette it encloses (a cel's paint: 98-100 %).
   for (const char* name : {"char1", "char2", "char3", "char4"}) {
     const MethodScore automatic = segment_drawing(name, Method::Auto);
     EXPECT_EQ(automatic.ran, Method::LineArt) << name;

@@ -38,7 +38,7 @@ cv::Mat fill_line_art(const cv::Mat& ink, const LineArtFillOptions& options = {}
 
 // How much of what the ink encloses is ink: |ink inside S| / |S|, S the largest region of the
 // filled ink (fill_line_art). A line drawing's ink is a fraction of its silhouette (the
-// drawings: 0.33-0.67); a cel's paint covers nearly all of it (the kid: 0.97). 1 for no ink.
+// drawings: 0.38-0.68); a cel's paint covers nearly all of it (the kid: 0.98-1). 1 for no ink.
 double ink_coverage(const cv::Mat& ink, const LineArtFillOptions& options = {});
 
 // Stage 2, after region selection: the silhouette grown by options.outline_margin pixels (a

@@ -31,7 +31,7 @@ enum class Method {
 };
 
 // Below this ink coverage (segmentation_model.h) a model is taken for line art: midway between
-// the drawings' 0.33-0.67 and the cels' 0.97.
+// the drawings' 0.38-0.68 and the cels' 0.98-1.
 inline constexpr double kLineArtCoverage = 0.85;
 
 // What the steps after classification did to one frame.
