@@ -38,8 +38,8 @@ TEST(TweenQuality, KidScansVectorizedToTheHeldOutFrame) {
   // The keys vectorized onto their ink (cross_section.h) and drawn antialiased as the scans are:
   // the inbetween is nearer the true frame than either key.
   const auto c = compare("kid/lineart/frame_0000.png", "kid/lineart/frame_0060.png", "kid/lineart/frame_0030.png");
-  EXPECT_LT(c.celkit, 1.75);        // measured 1.711
-  EXPECT_LT(c.celkit, c.linear);    // 1.733
+  EXPECT_LT(c.celkit, 1.22);        // measured 1.187
+  EXPECT_LT(c.celkit, c.linear);    // 1.198
   EXPECT_LT(c.celkit, c.dissolve);  // 2.96
   EXPECT_LT(c.celkit, c.nearest);   // 1.789, the nearer key's scan itself
 }

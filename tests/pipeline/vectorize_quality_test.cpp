@@ -26,9 +26,10 @@ struct Case {
 
 TEST(VectorizeQuality, RealLineArtAgainstGroundTruth) {
   // Measured (celkit / plain skeleton):
-  //   kid       Chamfer 0.228 / 0.356 to truth, 0.682 / 0.621 from it; junction P 0.719 / 0.714,
-  //             R 0.256 / 0.315; end P 0.567 / 0.427, R 0.215 / 0.268; strokes 329 / 391 for 123;
-  //             ink IoU 0.834 / 0.667; 173 lines (chains through junctions), 1.41 per true stroke.
+  //   kid       Chamfer 0.228 / 0.356 to truth, 0.497 / 0.621 from it; junction P 0.719 / 0.714,
+  //             R 0.256 / 0.315; end P 0.432 / 0.427, R 0.259 / 0.268; strokes 364 / 391 for 123
+  //             (35 of them dots: the blush's hatching breaks into specks of ink); ink IoU
+  //             0.835 / 0.667; 208 lines (chains through junctions), 1.69 per true stroke.
   //   jostc 2-0 Chamfer 0.996 / 1.047 and 0.548 / 0.605; junction P 0.692 / 0.643; end P 0.562 / 0.438;
   //             ink IoU 0.905 / 0.803; 19 lines for 12 (1.58).
   //   jostc 4-0 Chamfer 0.460 / 0.477 and 0.449 / 0.462; junction P 0.643 / 0.474; end P 0.750 / 0.706;
@@ -36,9 +37,9 @@ TEST(VectorizeQuality, RealLineArtAgainstGroundTruth) {
   // celkit's strokes lie on the middle of their ink (cross_section.h), the skeleton's half a pixel
   // off on lines of even width. Its cleanup buys end (and on jostc junction) precision; it loses
   // part of the kid's hatch marks (short 1 px strokes in small grids, collapsed by junction
-  // merging), so its coverage of the truth (the second Chamfer figure) is worse there.
+  // merging); its dots (a lone skeleton pixel each) keep the specks.
   for (const Case& c :
-       {Case{"kid/lineart/frame_0000.png", "kid/vector_gt/frame_0000_centerlines.svg", true, 0.228, 0.682, 0.834, 1.41},
+       {Case{"kid/lineart/frame_0000.png", "kid/vector_gt/frame_0000_centerlines.svg", true, 0.228, 0.497, 0.835, 1.69},
         Case{"jostc/clean/raster/2-0.png", "jostc/clean/svg/2-0.svg", false, 0.996, 0.548, 0.905, 1.58},
         Case{"jostc/clean/raster/4-0.png", "jostc/clean/svg/4-0.svg", false, 0.460, 0.449, 0.935, 1.04}}) {
     const cv::Mat image = read_image(test::data_dir() / c.scan);

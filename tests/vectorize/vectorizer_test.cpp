@@ -130,6 +130,23 @@ TEST(Vectorize, SmallGapIsClosedAndSpursArePruned) {
   EXPECT_TRUE(junctions(g).empty());
 }
 
+TEST(Vectorize, ADotOfInkIsAStrokeOfItsOwn) {
+  // A 3 x 3 dot beside a line: the line one stroke, the dot another, as wide as the dot.
+  cv::Mat ink = cv::Mat::zeros(40, 60, CV_8U);
+  ink(cv::Rect(5, 10, 50, 3)).setTo(255);
+  ink(cv::Rect(29, 29, 3, 3)).setTo(255);
+  const StrokeGraph g = vectorize_ink(ink);
+  ASSERT_EQ(g.strokes.size(), 2u);
+  const Stroke& dot = g.strokes[0].points[0].position.y > 20 ? g.strokes[0] : g.strokes[1];
+  double widest = 0;
+  for (const auto& v : dot.points) {
+    EXPECT_LE(cv::norm(v.position - cv::Point2d(30, 30)), 1.5);  // on the dot (its tips at its edge)
+    widest = std::max(widest, v.thickness);
+  }
+  EXPECT_NEAR(widest, 3, 0.5);
+  EXPECT_EQ(g.chains.size(), 2u);
+}
+
 TEST(InkMask, ColouredInkOnUnevenPaperBlankAndBlack) {
   cv::Mat page(200, 300, CV_8UC3);
   for (int y = 0; y < page.rows; ++y)

@@ -98,6 +98,24 @@ std::vector<std::size_t> corners(const std::vector<StrokeVertex>& v, int reach, 
   return found;
 }
 
+// A dot of ink thins to a lone skeleton pixel, a node without chains: it becomes a stroke of its
+// own, two ends half a pixel apart, as wide as the dot.
+void add_dots(const PixelGraph& g, const Traced& t, StrokeGraph& out) {
+  std::vector<bool> chained(g.nodes.size(), false);
+  for (const auto& c : g.chains)
+    if (c.alive) chained[static_cast<std::size_t>(c.from)] = chained[static_cast<std::size_t>(c.to)] = true;
+  for (std::size_t n = 0; n < g.nodes.size(); ++n) {
+    if (!g.nodes[n].alive || chained[n]) continue;
+    const cv::Point2d p = g.nodes[n].position;
+    const double width = t.width.at(p);
+    const int a = static_cast<int>(out.nodes.size());
+    out.nodes.push_back({a, p - cv::Point2d(0.25, 0), {}});
+    out.nodes.push_back({a + 1, p + cv::Point2d(0.25, 0), {}});
+    out.strokes.push_back({static_cast<int>(out.strokes.size()), a, a + 1,
+                           {{out.nodes[a].position, width}, {out.nodes[a + 1].position, width}}});
+  }
+}
+
 // The graph's live chains as strokes, each chain's ends moved onto its nodes.
 StrokeGraph to_strokes(const PixelGraph& g, const Traced& t, cv::Size size, const VectorizeOptions* fit) {
   StrokeGraph out;
@@ -156,6 +174,7 @@ StrokeGraph to_strokes(const PixelGraph& g, const Traced& t, cv::Size size, cons
       from = end;
     }
   }
+  add_dots(g, t, out);
   out.order_strokes_ccw();
   return out;
 }
