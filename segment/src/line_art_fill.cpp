@@ -1,5 +1,7 @@
 #include <celkit/segment/line_art_fill.h>
 
+#include <celkit/segment/morphology.h>
+
 #include <opencv2/imgproc.hpp>
 #include <opencv2/imgproc/detail/gcgraph.hpp>
 
@@ -64,15 +66,12 @@ cv::Mat fill_line_art(const cv::Mat& ink, const LineArtFillOptions& options, Lin
 }
 
 double ink_coverage(const cv::Mat& ink, const LineArtFillOptions& options) {
-  const cv::Mat filled = fill_line_art(ink, options);
-  cv::Mat labels, stats, centroids;
-  const int n = cv::connectedComponentsWithStats(filled, labels, stats, centroids, 8, CV_32S);
-  int largest = 0;
-  for (int i = 1; i < n; ++i)
-    if (largest == 0 || stats.at<int>(i, cv::CC_STAT_AREA) > stats.at<int>(largest, cv::CC_STAT_AREA)) largest = i;
-  if (largest == 0) return 1;
-  const cv::Mat silhouette = labels == largest;
-  return static_cast<double>(cv::countNonZero(silhouette & (ink != 0))) / cv::countNonZero(silhouette);
+  MorphologyOptions largest;
+  largest.largest_only = true;
+  const cv::Mat silhouette = keep_regions(fill_line_art(ink, options), largest);
+  const int area = cv::countNonZero(silhouette);
+  if (area == 0) return 1;
+  return static_cast<double>(cv::countNonZero(silhouette & (ink != 0))) / area;
 }
 
 cv::Mat grow_outline(const cv::Mat& mask, const LineArtFillOptions& options) {
