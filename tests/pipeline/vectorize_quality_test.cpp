@@ -26,13 +26,14 @@ struct Case {
 
 TEST(VectorizeQuality, RealLineArtAgainstGroundTruth) {
   // Measured (celkit / plain skeleton):
-  //   kid       Chamfer 0.228 / 0.356 to truth, 0.497 / 0.621 from it; junction P 0.719 / 0.714,
-  //             R 0.256 / 0.315; end P 0.432 / 0.427, R 0.259 / 0.268; strokes 364 / 391 for 123
-  //             (35 of them dots: the blush's hatching breaks into specks of ink); ink IoU
-  //             0.835 / 0.667; 208 lines (chains through junctions), 1.69 per true stroke.
-  //   jostc 2-0 Chamfer 0.996 / 1.047 and 0.548 / 0.605; junction P 0.692 / 0.643; end P 0.562 / 0.438;
+  //   kid       Chamfer 0.228 / 0.357 to truth, 0.497 / 0.534 from it; junction P 0.719 / 0.714,
+  //             R 0.256 / 0.315; end P 0.432 / 0.357, R 0.259 / 0.303; strokes 364 / 426 for 123
+  //             (35 of them dots, both trace them: the blush's hatching breaks into specks of
+  //             ink); ink IoU 0.835 / 0.668; 208 lines (chains through junctions), 1.69 per true
+  //             stroke.
+  //   jostc 2-0 Chamfer 0.996 / 1.047 and 0.549 / 0.606; junction P 0.692 / 0.643; end P 0.562 / 0.438;
   //             ink IoU 0.905 / 0.803; 19 lines for 12 (1.58).
-  //   jostc 4-0 Chamfer 0.460 / 0.477 and 0.449 / 0.462; junction P 0.643 / 0.474; end P 0.750 / 0.706;
+  //   jostc 4-0 Chamfer 0.461 / 0.477 and 0.447 / 0.465; junction P 0.643 / 0.474; end P 0.750 / 0.706;
   //             ink IoU 0.935 / 0.854; 25 lines for 24 (1.04).
   // celkit's strokes lie on the middle of their ink (cross_section.h), the skeleton's half a pixel
   // off on lines of even width. Its cleanup buys end (and on jostc junction) precision; it loses
