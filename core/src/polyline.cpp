@@ -60,4 +60,8 @@ Polyline subdivide(const Polyline& line, int rounds, std::vector<double>* values
   return p;
 }
 
+double angle_between(cv::Point2d a, cv::Point2d b) {
+  return std::acos(std::clamp(a.dot(b) / std::max(1e-9, cv::norm(a) * cv::norm(b)), -1.0, 1.0));
+}
+
 }  // namespace celkit

@@ -14,20 +14,6 @@
 namespace celkit {
 namespace {
 
-constexpr double kMinLeavingLength = 1.0;  // pixels along a stroke that set its leaving direction
-
-// The direction in which `stroke` leaves the node at its start (at_start) or at its end.
-cv::Point2d leaving_direction(const Stroke& stroke, bool at_start) {
-  const auto& p = stroke.points;
-  const cv::Point2d origin = at_start ? p.front().position : p.back().position;
-  cv::Point2d direction(0, 0);
-  for (std::size_t k = 1; k < p.size(); ++k) {
-    direction = (at_start ? p[k].position : p[p.size() - 1 - k].position) - origin;
-    if (cv::norm(direction) >= kMinLeavingLength) break;
-  }
-  return direction;
-}
-
 // Angle counter-clockwise on screen: y points down, so it is negated.
 double screen_angle(cv::Point2d d) { return std::atan2(-d.y, d.x); }
 
@@ -51,6 +37,17 @@ void validate_chains(const StrokeGraph& g, const std::set<int>& stroke_ids) {
 }
 
 }  // namespace
+
+cv::Point2d leaving_direction(const Stroke& stroke, bool at_start, double reach) {
+  const auto& p = stroke.points;
+  const cv::Point2d origin = at_start ? p.front().position : p.back().position;
+  cv::Point2d direction(0, 0);
+  for (std::size_t k = 1; k < p.size(); ++k) {
+    direction = (at_start ? p[k].position : p[p.size() - 1 - k].position) - origin;
+    if (cv::norm(direction) >= reach) break;
+  }
+  return direction;
+}
 
 Polyline stroke_polyline(const Stroke& stroke) {
   Polyline line;

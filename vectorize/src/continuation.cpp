@@ -30,23 +30,16 @@ Leaving leaving(const Stroke& s, bool at_start, double min_reach) {
   const cv::Point2d origin = at(0).position;
   const double reach = std::max(min_reach, 2 * at(std::min<std::size_t>(1, n - 1)).thickness);
   std::vector<double> widths;
-  cv::Point2d direction = at(n - 1).position - origin;
   for (std::size_t k = 0; k < n; ++k) {
     widths.push_back(at(k).thickness);
-    if (cv::norm(at(k).position - origin) >= reach) {
-      direction = at(k).position - origin;
-      break;
-    }
+    if (cv::norm(at(k).position - origin) >= reach) break;
   }
   std::nth_element(widths.begin(), widths.begin() + static_cast<long>(widths.size() / 2), widths.end());
-  return {direction, std::max(widths[widths.size() / 2], 1e-6)};
+  return {leaving_direction(s, at_start, reach), std::max(widths[widths.size() / 2], 1e-6)};
 }
 
 // How far from straight a line through two ends would turn, degrees (0: straight on).
-double turn_degrees(cv::Point2d a, cv::Point2d b) {
-  const double c = a.dot(b) / std::max(1e-12, cv::norm(a) * cv::norm(b));
-  return 180.0 - std::acos(std::clamp(c, -1.0, 1.0)) * 180.0 / CV_PI;
-}
+double turn_degrees(cv::Point2d a, cv::Point2d b) { return 180.0 - angle_between(a, b) * 180.0 / CV_PI; }
 
 // partner[end.key()]: the end the line goes on through, or none.
 using Partners = std::vector<std::optional<End>>;

@@ -6,6 +6,8 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include <celkit/core/polyline.h>
+
 namespace celkit::vectorize {
 namespace {
 
@@ -45,10 +47,6 @@ std::vector<cv::Point2d> other_directions(const PixelGraph& g, int node, const P
   for (const auto& c : g.chains)
     if (c.alive && &c != &skip && (c.from == node || c.to == node)) dirs.push_back(leaving(c, node, reach));
   return dirs;
-}
-
-double angle_between(cv::Point2d a, cv::Point2d b) {
-  return std::acos(std::clamp(a.dot(b) / std::max(1e-9, cv::norm(a) * cv::norm(b)), -1.0, 1.0));
 }
 
 // Half the smallest angle between the given directions, as its sine: 1 for the bar of a T, small

@@ -6,6 +6,7 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/ximgproc.hpp>
 
+#include <celkit/core/polyline.h>
 #include <celkit/vectorize/continuation.h>
 #include <celkit/vectorize/cross_section.h>
 #include <celkit/vectorize/ink_mask.h>
@@ -82,8 +83,7 @@ std::vector<std::size_t> corners(const std::vector<StrokeVertex>& v, int reach, 
   for (std::size_t i = static_cast<std::size_t>(reach); i + static_cast<std::size_t>(reach) < v.size(); ++i) {
     const cv::Point2d a = v[i].position - v[i - static_cast<std::size_t>(reach)].position;
     const cv::Point2d b = v[i + static_cast<std::size_t>(reach)].position - v[i].position;
-    const double c = a.dot(b) / std::max(1e-12, cv::norm(a) * cv::norm(b));
-    turn[i] = std::acos(std::clamp(c, -1.0, 1.0)) * 180 / CV_PI;
+    turn[i] = angle_between(a, b) * 180 / CV_PI;
   }
   std::vector<std::size_t> found;
   for (std::size_t i = 1; i + 1 < v.size(); ++i) {

@@ -19,6 +19,9 @@ std::vector<double> arc_lengths(const Polyline& line);
 Polyline resample(const Polyline& line, int count, const std::vector<double>* values = nullptr,
                   std::vector<double>* resampled_values = nullptr);
 
+// The angle between two directions, radians in [0, pi] (pi / 2 if either is zero).
+double angle_between(cv::Point2d a, cv::Point2d b);
+
 // Chaikin corner cutting, `rounds` times, the two ends held: the smooth version of a stroke.
 // Commutes with every similarity transform. Values per vertex are subdivided alongside.
 Polyline subdivide(const Polyline& line, int rounds, std::vector<double>* values = nullptr);

@@ -64,6 +64,10 @@ struct StrokeGraph {
   void validate() const;
 };
 
+// The direction in which `stroke` leaves its start (at_start) or its end node: towards its first
+// vertex at least `reach` px away, or its far end if none is (not normalised).
+cv::Point2d leaving_direction(const Stroke& stroke, bool at_start, double reach = 1.0);
+
 // A stroke's vertices as a polyline, from its `from` end to its `to` end.
 Polyline stroke_polyline(const Stroke& stroke);
 
