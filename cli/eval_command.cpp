@@ -87,6 +87,11 @@ void run_vectorize_eval(const VectorizeEvalArguments& a) {
   std::printf("%-15s %9s %12s %17s\n", "method", "ink IoU", "outline CD", "redraw CD x1e5");
   for (const auto& [method, s] : c.ink)
     std::printf("%-15s %9.4f %12.3f %17.3f\n", method.c_str(), s.iou, s.outline_chamfer, s.redraw_chamfer);
+  if (c.report) {
+    std::printf("celkit: line width %.2f px", c.report->line_width);
+    if (c.report->lines_per_100_widths > 0) std::printf(", %.2f lines per 100 widths as drawn", c.report->lines_per_100_widths);
+    std::printf(": %s\n", c.report->consolidated ? "consolidated" : "kept as drawn");
+  }
 }
 
 struct InbetweenEvalArguments {
@@ -150,6 +155,7 @@ void add_vectorize_eval(CLI::App* eval) {
   cmd->add_option("--radius", a->options.radius, "Match junctions and ends within this many px")->capture_default_str();
   cmd->add_flag("--visible-only", a->options.visible_only,
                 "Keep only the truth within 2 px of the scan's ink (truth that includes hidden strokes)");
+  add_consolidate_options(cmd, a->options.consolidate);
   add_json_flag(cmd, a->json);
 }
 

@@ -60,4 +60,22 @@ void add_output_folder(CLI::App* cmd, std::filesystem::path& output) {
 
 void add_json_flag(CLI::App* cmd, bool& json) { cmd->add_flag("--json", json, "Print one JSON object instead of text"); }
 
+void add_consolidate_options(CLI::App* cmd, vectorize::ConsolidateOptions& o) {
+  const std::map<std::string, vectorize::Consolidate> modes{
+      {"auto", vectorize::Consolidate::Auto}, {"on", vectorize::Consolidate::On}, {"off", vectorize::Consolidate::Off}};
+  cmd->add_option("--consolidate", o.mode,
+                  "Rough keys: passes drawn side by side become one stroke along the bundle's centre, and overshoots "
+                  "past corners are pruned. auto: when the key's lines break more often than every ~20 line widths")
+      ->transform(CLI::CheckedTransformer(modes).description(""))
+      ->type_name("auto|on|off")
+      ->default_str("auto");
+  cmd->add_option("--bundle-gap", o.gap_widths, "Consolidating: passes closer than this many line widths are one bundle")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 20.0));
+  cmd->add_option("--overshoot", o.overshoot_widths,
+                  "Consolidating: a spur from a junction shorter than this many line widths is an overshoot")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 100.0));
+}
+
 }  // namespace celkit::cli

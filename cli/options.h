@@ -1,11 +1,13 @@
 #pragma once
 // The options several subcommands share, declared once: the layer jobs' inputs (`contour`,
-// `inbetween`, `eval inbetween`), a pair of keys, a timing chart, an output folder, --json.
+// `inbetween`, `eval inbetween`), a pair of keys, a timing chart, an output folder, --json, and
+// the vectorizer's consolidation of rough keys (`vectorize`, `eval vectorize`).
 #include <filesystem>
 #include <string>
 
 #include <celkit/pipeline/contour_job.h>
 #include <celkit/pipeline/layer_keys.h>
+#include <celkit/vectorize/consolidation.h>
 
 namespace CLI {
 class App;
@@ -33,5 +35,8 @@ void add_keys(CLI::App* command, std::filesystem::path& key_a, std::filesystem::
 void add_timing(CLI::App* command, std::string& timing, const std::string& fallback);
 void add_output_folder(CLI::App* command, std::filesystem::path& output);
 void add_json_flag(CLI::App* command, bool& json);
+
+// --consolidate auto|on|off, --bundle-gap and --overshoot.
+void add_consolidate_options(CLI::App* command, vectorize::ConsolidateOptions& options);
 
 }  // namespace celkit::cli

@@ -48,6 +48,7 @@ celkit_test(tween_tests
   tween/stroke_tween_test.cpp
   tween/tween_edits_test.cpp)
 celkit_test(vectorize_tests
+  vectorize/consolidation_test.cpp
   vectorize/continuation_test.cpp
   vectorize/cross_section_test.cpp
   vectorize/graph_cleanup_test.cpp

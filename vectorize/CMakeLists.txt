@@ -1,5 +1,6 @@
 celkit_module(NAME vectorize
   SOURCES
+    src/consolidation.cpp
     src/continuation.cpp
     src/cross_section.cpp
     src/graph_cleanup.cpp

@@ -210,9 +210,17 @@ VectorizationComparison compare_vectorization(const std::filesystem::path& scan,
   const cv::Mat image = read_image(scan);
   const cv::Mat ink = vectorize::ink_mask(image);
   const VectorTruth truth = read_vector_truth(svg, image.size(), options.visible_only ? ink : cv::Mat());
-  const StrokeGraph ours = options.graph.empty() ? vectorize::vectorize_ink(ink) : read_stroke_graph(options.graph);
-  const StrokeGraph plain = vectorize::plain_skeleton(ink);
   VectorizationComparison c;
+  StrokeGraph ours;
+  if (options.graph.empty()) {
+    vectorize::VectorizeOptions vectorizing;
+    vectorizing.consolidate = options.consolidate;
+    c.report.emplace();
+    ours = vectorize::vectorize_ink(ink, vectorizing, &*c.report);
+  } else {
+    ours = read_stroke_graph(options.graph);
+  }
+  const StrokeGraph plain = vectorize::plain_skeleton(ink);
   c.scan = scan, c.truth = svg, c.options = options;
   c.truth_strokes = truth.strokes, c.truth_junctions = truth.junctions.size(), c.truth_ends = truth.ends.size();
   c.methods = {{"celkit", score_vectorization(ours, truth, options.radius)},
@@ -220,7 +228,8 @@ VectorizationComparison compare_vectorization(const std::filesystem::path& scan,
   const cv::Mat potrace = contour::rasterize_polygons(vectorize::potrace_outlines(ink), ink.size()) != 0;
   c.ink = {{"celkit", score_ink(render_strokes_antialiased(ours, ink.size()), ink, image)},
            {"plain skeleton", score_ink(render_strokes_antialiased(plain, ink.size()), ink, image)},
-           {"potrace", score_ink(potrace, ink, image)}};
+           {"potrace", score_ink(potrace, ink, image)},
+           {"scan's ink mask", score_ink(ink, ink, image)}};
   return c;
 }
 
@@ -242,6 +251,11 @@ nlohmann::json to_json(const VectorizationComparison& c) {
                           {"iou", s.iou},
                           {"outline_chamfer_px", s.outline_chamfer},
                           {"redraw_chamfer_x1e5", s.redraw_chamfer}});
+  if (c.report) {
+    doc["vectorized"] = {{"line_width_px", c.report->line_width},
+                         {"lines_per_100_widths", c.report->lines_per_100_widths},
+                         {"consolidated", c.report->consolidated}};
+  }
   return doc;
 }
 

@@ -46,12 +46,12 @@ std::vector<VectorizedScan> run_vectorize_job(const VectorizeJobOptions& o) {
                        " is over the 100-megapixel limit for vectorizing; scale it down first");
     }
     StrokeGraph graph;
+    VectorizedScan r;
     try {
-      graph = vectorize::vectorize_image(image, o.vectorize);
+      graph = vectorize::vectorize_image(image, o.vectorize, &r.report);
     } catch (const InputError& e) {
       throw InputError(scan.string() + ": " + e.what());
     }
-    VectorizedScan r;
     r.scan = scan;
     const fs::path base = single ? o.output.parent_path() / o.output.stem() : o.output / scan.stem();
     r.graph = single ? o.output : fs::path(base.string() + ".json");
@@ -61,6 +61,7 @@ std::vector<VectorizedScan> run_vectorize_job(const VectorizeJobOptions& o) {
     write_text_atomically(r.svg, stroke_graph_svg(graph));
     write_image(r.overlay, stroke_overlay(image, graph));
     r.strokes = graph.strokes.size();
+    r.lines = graph.chains.size();
     for (const auto& n : graph.nodes) {
       r.junctions += n.is_junction();
       r.ends += n.is_end();
@@ -69,7 +70,8 @@ std::vector<VectorizedScan> run_vectorize_job(const VectorizeJobOptions& o) {
     r.seconds = seconds_since(start);
     for (const auto& [path, kind] : {std::pair{r.graph, "stroke graph"}, {r.svg, "stroke graph svg"}, {r.overlay, "preview"}}) {
       outputs.push_back({{"path", single ? path.filename().string() : fs::relative(path, o.output).string()},
-                         {"kind", kind}, {"scan", scan.string()}});
+                         {"kind", kind}, {"scan", scan.string()},
+                         {"consolidated", r.report.consolidated}, {"line_width_px", r.report.line_width}});
     }
     done.push_back(r);
     o.progress(i + 1, o.scans.size());

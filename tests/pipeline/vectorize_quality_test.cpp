@@ -1,6 +1,7 @@
 // Vectorization of real line art against its vector ground truth, celkit and the plain thinning
 // skeleton in the same run: kid frame 0 (visible strokes of kid/vector_gt against kid/lineart),
-// jostc clean keys 2-0 and 4-0 (SVG centrelines, viewBox 675 onto the raster).
+// jostc clean keys 2-0 and 4-0 (SVG centrelines, viewBox 675 onto the raster); jostc rough keys
+// 20-0, 24-0 and 30-0 consolidated (their truth: the clean lines the sketch was meant to be).
 #include <cstdio>
 
 #include <gtest/gtest.h>
@@ -48,8 +49,9 @@ TEST(VectorizeQuality, RealLineArtAgainstGroundTruth) {
     const VectorTruth truth = read_vector_truth(test::data_dir() / c.truth, image.size(), c.visible_only ? ink : cv::Mat());
     VectorScores scores[2];
     double ink_iou[2];
+    vectorize::VectorizeReport report;
     for (bool plain : {false, true}) {
-      const StrokeGraph g = plain ? vectorize::plain_skeleton(ink) : vectorize::vectorize_ink(ink);
+      const StrokeGraph g = plain ? vectorize::plain_skeleton(ink) : vectorize::vectorize_ink(ink, {}, &report);
       const VectorScores s = scores[plain] = score_vectorization(g, truth);
       ink_iou[plain] = score_ink(render_strokes_antialiased(g, ink.size()), ink, image).iou;
       std::printf("%-28s %-8s chamfer %.3f / %.3f px, junctions P %.3f R %.3f, ends P %.3f R %.3f, strokes %zu / %zu (%.2f)\n",
@@ -58,6 +60,7 @@ TEST(VectorizeQuality, RealLineArtAgainstGroundTruth) {
     }
     const VectorScores& ours = scores[0];
     const VectorScores& plain = scores[1];
+    EXPECT_FALSE(report.consolidated) << c.scan;  // clean line art is kept as drawn
     EXPECT_LE(ours.chamfer_to_truth, c.chamfer_to + 0.02) << c.scan;
     EXPECT_LE(ours.chamfer_from_truth, c.chamfer_from + 0.02) << c.scan;
     EXPECT_GE(ink_iou[0], c.ink_iou - 0.01) << c.scan;
@@ -67,6 +70,37 @@ TEST(VectorizeQuality, RealLineArtAgainstGroundTruth) {
     EXPECT_GT(ours.strokes, ours.truth_strokes) << c.scan;  // both over-segment against the truth
     EXPECT_LE(ours.line_ratio(), c.line_ratio + 0.05) << c.scan;
     EXPECT_LT(ours.lines, ours.strokes) << c.scan;
+  }
+}
+
+TEST(VectorizeQuality, RoughKeysConsolidateIntoTheLinesTheyMean) {
+  // Measured, consolidated by default (auto) / kept as drawn (--consolidate off):
+  //   20-0  Chamfer 1.752 / 1.688 to truth, 1.247 / 0.665 from it; 82 / 209 lines for 44 (1.86 / 4.75)
+  //   24-0  Chamfer 1.173 / 1.533, 1.183 / 0.758; 42 / 157 lines for 43 (0.98 / 3.65)
+  //   30-0  Chamfer 1.804 / 3.036, 1.989 / 1.848; 25 / 273 lines for 14 (1.79 / 19.5) (pencil on grey paper)
+  // The bundle's centre line lies off some single passes of the truth (Chamfer from the truth
+  // grows on 20-0 and 24-0), and hatching the clean drawing leaves out stays (to the truth).
+  struct Rough {
+    const char* key;
+    double chamfer_to, chamfer_from, line_ratio;  // consolidated, within 0.02 (px) and 0.05
+  };
+  for (const Rough& c : {Rough{"20-0", 1.752, 1.247, 1.86}, Rough{"24-0", 1.173, 1.183, 0.98}, Rough{"30-0", 1.804, 1.989, 1.79}}) {
+    const std::string scan = std::string("jostc/rough/raster/") + c.key + ".png";
+    const cv::Mat ink = vectorize::ink_mask(read_image(test::data_dir() / scan));
+    const VectorTruth truth = read_vector_truth(test::data_dir() / (std::string("jostc/rough/svg/") + c.key + ".svg"), ink.size());
+    vectorize::VectorizeReport report;
+    const VectorScores ours = score_vectorization(vectorize::vectorize_ink(ink, {}, &report), truth);
+    vectorize::VectorizeOptions as_drawn;
+    as_drawn.consolidate.mode = vectorize::Consolidate::Off;
+    const VectorScores sketchy = score_vectorization(vectorize::vectorize_ink(ink, as_drawn), truth);
+    std::printf("rough %s: chamfer %.3f / %.3f px, %zu lines for %zu (%.2f); as drawn %zu lines\n", c.key,
+                ours.chamfer_to_truth, ours.chamfer_from_truth, ours.lines, ours.truth_strokes, ours.line_ratio(), sketchy.lines);
+    EXPECT_TRUE(report.consolidated) << c.key;
+    EXPECT_LE(ours.chamfer_to_truth, c.chamfer_to + 0.02) << c.key;
+    EXPECT_LE(ours.chamfer_from_truth, c.chamfer_from + 0.02) << c.key;
+    EXPECT_LE(ours.line_ratio(), c.line_ratio + 0.05) << c.key;
+    EXPECT_LE(ours.line_ratio(), 2.0) << c.key;  // the target for rough keys
+    EXPECT_LT(2 * ours.lines, sketchy.lines) << c.key;
   }
 }
 

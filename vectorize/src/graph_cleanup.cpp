@@ -129,7 +129,8 @@ void prune_spurs(PixelGraph& g, const LineWidth& width, const CleanupOptions& o)
       // Thinning leaves spurs inside the blob of ink around a junction: a spur whose free end
       // lies within the junction's inscribed disc (radius: the distance to paper there) goes.
       const int branch = da == 1 ? c.to : c.from;
-      const double limit = std::max(o.spur_min_px, o.spur_radii * 0.5 * (width.at(g.nodes[static_cast<std::size_t>(branch)].position) + 1));
+      const double inside = o.spur_radii * 0.5 * (width.at(g.nodes[static_cast<std::size_t>(branch)].position) + 1);
+      const double limit = std::max({o.spur_min_px, inside, o.overshoot_px});
       if (length < limit) c.alive = false, g.nodes[static_cast<std::size_t>(end)].alive = false;
     }
   }

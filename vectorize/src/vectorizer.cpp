@@ -7,6 +7,7 @@
 #include <opencv2/ximgproc.hpp>
 
 #include <celkit/core/polyline.h>
+#include <celkit/vectorize/consolidation.h>
 #include <celkit/vectorize/continuation.h>
 #include <celkit/vectorize/cross_section.h>
 #include <celkit/vectorize/ink_mask.h>
@@ -22,14 +23,15 @@ struct Traced {
   PixelGraph graph;
   LineWidth width;
   cv::Mat ink;  // 0/255
+  double line_width = 1;  // typical_line_width()
 };
 
 Traced trace(const cv::Mat& ink) {
   Traced t{{}, LineWidth(ink), ink != 0};
-  const cv::Mat binary = ink != 0;
   cv::Mat skeleton;
-  cv::ximgproc::thinning(binary, skeleton, cv::ximgproc::THINNING_GUOHALL);
+  cv::ximgproc::thinning(t.ink, skeleton, cv::ximgproc::THINNING_GUOHALL);
   t.graph = trace_skeleton(skeleton);
+  t.line_width = typical_line_width(t.ink, skeleton);
   return t;
 }
 
@@ -179,22 +181,51 @@ StrokeGraph to_strokes(const PixelGraph& g, const Traced& t, cv::Size size, cons
   return out;
 }
 
-}  // namespace
-
-StrokeGraph vectorize_ink(const cv::Mat& ink, const VectorizeOptions& options) {
-  Traced t = trace(ink);
-  merge_junctions(t.graph, t.width, options.cleanup);
-  prune_spurs(t.graph, t.width, options.cleanup);
-  close_gaps(t.graph, options.cleanup);
+// The whole pipeline on the traced ink, with the given cleanup.
+StrokeGraph fit_lines(Traced t, const VectorizeOptions& options, const CleanupOptions& cleanup) {
+  merge_junctions(t.graph, t.width, cleanup);
+  prune_spurs(t.graph, t.width, cleanup);
+  close_gaps(t.graph, cleanup);
   dissolve_passing_nodes(t.graph);
-  StrokeGraph graph = to_strokes(t.graph, t, ink.size(), &options);
+  StrokeGraph graph = to_strokes(t.graph, t, t.ink.size(), &options);
   extend_free_ends(graph, t.ink);
   graph.chains = chain_strokes(graph, options.continuation);
   return graph;
 }
 
-StrokeGraph vectorize_image(const cv::Mat& image, const VectorizeOptions& options) {
-  return vectorize_ink(ink_mask(image), options);
+}  // namespace
+
+double lines_per_100_widths(const StrokeGraph& graph, double line_width) {
+  double length = 0;
+  for (const auto& s : graph.strokes) length += arc_length(stroke_polyline(s));
+  return length > 0 ? 100 * line_width * static_cast<double>(graph.chains.size()) / length : 0;
+}
+
+StrokeGraph vectorize_ink(const cv::Mat& ink, const VectorizeOptions& options, VectorizeReport* report) {
+  const ConsolidateOptions& c = options.consolidate;
+  VectorizeReport r;
+  StrokeGraph graph;
+  if (c.mode == Consolidate::On) {
+    r.line_width = typical_line_width(ink);
+  } else {
+    Traced t = trace(ink);
+    r.line_width = t.line_width;
+    graph = fit_lines(std::move(t), options, options.cleanup);
+    r.lines_per_100_widths = lines_per_100_widths(graph, r.line_width);
+  }
+  const bool sketchy = r.lines_per_100_widths > c.sketchy_lines_per_100_widths && graph.chains.size() >= c.sketchy_min_lines;
+  r.consolidated = c.mode == Consolidate::On || (c.mode == Consolidate::Auto && sketchy);
+  if (r.consolidated) {
+    CleanupOptions cleanup = options.cleanup;
+    cleanup.overshoot_px = std::max(cleanup.overshoot_px, c.overshoot_widths * r.line_width);
+    graph = fit_lines(trace(close_bundles(ink, c.gap_widths * r.line_width)), options, cleanup);
+  }
+  if (report) *report = r;
+  return graph;
+}
+
+StrokeGraph vectorize_image(const cv::Mat& image, const VectorizeOptions& options, VectorizeReport* report) {
+  return vectorize_ink(ink_mask(image), options, report);
 }
 
 StrokeGraph plain_skeleton(const cv::Mat& ink) {

@@ -3,6 +3,7 @@
 // distance both ways, precision and recall of junctions and of free ends within a radius, and
 // the stroke count against the truth's.
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -11,6 +12,7 @@
 #include <opencv2/core/types.hpp>
 
 #include <celkit/core/stroke_graph.h>
+#include <celkit/vectorize/vectorizer.h>
 
 namespace celkit::pipeline {
 
@@ -59,6 +61,7 @@ struct VectorizationEvalOptions {
   std::filesystem::path graph;  // celkit's graph to score; empty: vectorize the scan now
   double radius = 3.0;          // px within which junctions and ends match
   bool visible_only = false;    // keep only the truth near the scan's ink (read_vector_truth)
+  vectorize::ConsolidateOptions consolidate;  // when vectorizing now
 };
 
 struct VectorizationComparison {
@@ -74,14 +77,19 @@ struct VectorizationComparison {
     InkScores scores;
   };
   std::vector<Method> methods;  // celkit, plain skeleton
-  std::vector<Ink> ink;         // celkit, plain skeleton, potrace
+  // celkit, plain skeleton, potrace, and the scan's own ink mask: the floor of the redraw
+  // distance for any vectorization that draws only the ink (JPEG noise and a grey paper are
+  // "ink" to AnimeInbet's threshold, not to the mask).
+  std::vector<Ink> ink;
+  std::optional<vectorize::VectorizeReport> report;  // when celkit vectorized the scan now
 };
 VectorizationComparison compare_vectorization(const std::filesystem::path& scan, const std::filesystem::path& truth,
                                               const VectorizationEvalOptions& options = {});
 
 // {"scan", "truth", "radius_px", "visible_only", "truth_junctions", "truth_ends",
 //  "methods": [{"method", "scores": {...}}],
-//  "ink": [{"method", "iou", "outline_chamfer_px", "redraw_chamfer_x1e5"}]}
+//  "ink": [{"method", "iou", "outline_chamfer_px", "redraw_chamfer_x1e5"}],
+//  "vectorized": {"line_width_px", "lines_per_100_widths", "consolidated"}   (when vectorized now)}
 nlohmann::json to_json(const VectorScores& scores);
 nlohmann::json to_json(const VectorizationComparison& comparison);
 

@@ -26,7 +26,8 @@ struct VectorizeJobOptions {
 
 struct VectorizedScan {
   std::filesystem::path scan, graph, svg, overlay;
-  std::size_t strokes = 0, junctions = 0, ends = 0, corners = 0;
+  std::size_t strokes = 0, lines = 0, junctions = 0, ends = 0, corners = 0;
+  vectorize::VectorizeReport report;  // the line width, and whether the key was consolidated
   double seconds = 0;
 };
 

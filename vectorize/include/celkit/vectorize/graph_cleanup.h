@@ -20,6 +20,7 @@ struct CleanupOptions {
   double spur_radii = 1.5;             // prune end chains shorter than this many junction radii ...
   double spur_min_px = 1.5;            // ... or than this many pixels
   double gap_px = 4.0;                 // close gaps between free ends up to this long
+  double overshoot_px = 0;             // prune end chains from a junction up to this long (rough keys)
 };
 
 void merge_junctions(PixelGraph& graph, const LineWidth& width, const CleanupOptions& options);

@@ -7,12 +7,14 @@
 #include <opencv2/core/mat.hpp>
 
 #include <celkit/core/stroke_graph.h>
+#include <celkit/vectorize/consolidation.h>
 #include <celkit/vectorize/continuation.h>
 #include <celkit/vectorize/graph_cleanup.h>
 
 namespace celkit::vectorize {
 
 struct VectorizeOptions {
+  ConsolidateOptions consolidate;  // rough keys: bundles of passes into one line
   CleanupOptions cleanup;
   double smoothing_px = 1.5;     // Gaussian along each stroke (sigma, pixels of arc length)
   double simplify_px = 0.25;     // Douglas-Peucker tolerance after smoothing, on the position ...
@@ -21,11 +23,21 @@ struct VectorizeOptions {
   ContinuationOptions continuation;  // strokes joined into the drawn lines (the graph's chains)
 };
 
+// What the vectorizer measured on the key and chose.
+struct VectorizeReport {
+  double line_width = 0;            // typical_line_width() of the ink
+  double lines_per_100_widths = 0;  // of the key as drawn (0 when consolidation was forced on)
+  bool consolidated = false;
+};
+
 // From an ink mask (CV_8U, nonzero = ink). An empty mask gives an empty graph of its size.
-StrokeGraph vectorize_ink(const cv::Mat& ink, const VectorizeOptions& options = {});
+StrokeGraph vectorize_ink(const cv::Mat& ink, const VectorizeOptions& options = {}, VectorizeReport* report = nullptr);
 
 // From a scan or photograph: ink_mask() then vectorize_ink().
-StrokeGraph vectorize_image(const cv::Mat& image, const VectorizeOptions& options = {});
+StrokeGraph vectorize_image(const cv::Mat& image, const VectorizeOptions& options = {}, VectorizeReport* report = nullptr);
+
+// The graph's chains per 100 line widths of its strokes' length: how often its lines break.
+double lines_per_100_widths(const StrokeGraph& graph, double line_width);
 
 // The plain baseline: the same thinning traced into polylines, node to node, with the same
 // thickness measure, and nothing else (no merging, pruning, gap closing, smoothing).
