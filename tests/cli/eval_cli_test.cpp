@@ -66,14 +66,14 @@ TEST(EvalCli, TweenScoresCelkitAndTheThreeBaselinesInOneRun) {
   EXPECT_EQ(doc["methods"][1]["method"], "linear trajectories");
   EXPECT_EQ(doc["methods"][2]["method"], "cross-dissolve");
   EXPECT_EQ(doc["methods"][3]["method"], "nearest key");
-  // The figures of tests/pipeline/tween_quality_test.cpp: measured 1.187, cross-dissolve 2.96,
+  // The figures of tests/pipeline/tween_quality_test.cpp: measured 1.192, cross-dissolve 2.96,
   // the nearest key 1.789.
   const double celkit = doc["methods"][0]["chamfer_x1e5"].get<double>();
   EXPECT_LT(celkit, 1.22);
   EXPECT_LT(celkit, doc["methods"][2]["chamfer_x1e5"].get<double>());
   EXPECT_LT(celkit, doc["methods"][3]["chamfer_x1e5"].get<double>());
-  EXPECT_GT(doc["matched"].get<int>(), 300);  // measured 317 of 364
-  EXPECT_EQ(doc["strokes_a"].get<int>(), 364);
+  EXPECT_GT(doc["matched"].get<int>(), 300);  // measured 308 of 357
+  EXPECT_EQ(doc["strokes_a"].get<int>(), 357);
 
   const auto text = run_celkit(eval_tween_args(kid("lineart/frame_0030.png")));
   ASSERT_EQ(text.exit_code, 0) << text.output;

@@ -38,8 +38,8 @@ TEST(TweenQuality, KidScansVectorizedToTheHeldOutFrame) {
   // The keys vectorized onto their ink (cross_section.h) and drawn antialiased as the scans are:
   // the inbetween is nearer the true frame than either key.
   const auto c = compare("kid/lineart/frame_0000.png", "kid/lineart/frame_0060.png", "kid/lineart/frame_0030.png");
-  EXPECT_LT(c.celkit, 1.22);        // measured 1.187
-  EXPECT_LT(c.celkit, c.linear);    // 1.198
+  EXPECT_LT(c.celkit, 1.22);        // measured 1.192
+  EXPECT_LT(c.celkit, c.linear);    // 1.201
   EXPECT_LT(c.celkit, c.dissolve);  // 2.96
   EXPECT_LT(c.celkit, c.nearest);   // 1.789, the nearer key's scan itself
 }
@@ -54,9 +54,12 @@ TEST(TweenQuality, JostcSequence4Key1HeldOut) {
 
 TEST(TweenQuality, JostcSequence2Key1HeldOut) {
   // Not a tight pair: the hand turns and changes pose, and holding the nearer key (49.30) beats
-  // every trajectory. 22 of 29 strokes match; linear trajectories do better here too (54.69).
+  // every trajectory. 22 of 29 strokes match; linear trajectories do better here too (56.64).
+  // It was 65.23 (linear 54.69) before the vectorizer resolved cusps (graph_cleanup.h): one
+  // finger tip of key 2-2 became a cusp instead of a junction and a spur, and on so loose a
+  // pair that changes which strokes match.
   const auto c = compare("jostc/clean/raster/2-0.png", "jostc/clean/raster/2-2.png", "jostc/clean/raster/2-1.png");
-  EXPECT_LT(c.celkit, 66.3);        // measured 65.23
+  EXPECT_LT(c.celkit, 73.0);        // measured 71.98
   EXPECT_LT(c.celkit, c.dissolve);  // 136.83
 }
 

@@ -27,10 +27,10 @@ struct Case {
 
 TEST(VectorizeQuality, RealLineArtAgainstGroundTruth) {
   // Measured (celkit / plain skeleton):
-  //   kid       Chamfer 0.228 / 0.357 to truth, 0.497 / 0.534 from it; junction P 0.719 / 0.714,
-  //             R 0.256 / 0.315; end P 0.432 / 0.357, R 0.259 / 0.303; strokes 364 / 426 for 123
+  //   kid       Chamfer 0.227 / 0.356 to truth, 0.497 / 0.533 from it; junction P 0.753 / 0.714,
+  //             R 0.256 / 0.315; end P 0.448 / 0.357, R 0.259 / 0.303; strokes 357 / 426 for 123
   //             (35 of them dots, both trace them: the blush's hatching breaks into specks of
-  //             ink); ink IoU 0.835 / 0.668; 208 lines (chains through junctions), 1.69 per true
+  //             ink); ink IoU 0.835 / 0.668; 201 lines (chains through junctions), 1.63 per true
   //             stroke.
   //   jostc 2-0 Chamfer 0.996 / 1.047 and 0.549 / 0.606; junction P 0.692 / 0.643; end P 0.562 / 0.438;
   //             ink IoU 0.905 / 0.803; 19 lines for 12 (1.58).
@@ -41,7 +41,7 @@ TEST(VectorizeQuality, RealLineArtAgainstGroundTruth) {
   // part of the kid's hatch marks (short 1 px strokes in small grids, collapsed by junction
   // merging); its dots (a lone skeleton pixel each) keep the specks.
   for (const Case& c :
-       {Case{"kid/lineart/frame_0000.png", "kid/vector_gt/frame_0000_centerlines.svg", true, 0.228, 0.497, 0.835, 1.69},
+       {Case{"kid/lineart/frame_0000.png", "kid/vector_gt/frame_0000_centerlines.svg", true, 0.227, 0.497, 0.835, 1.63},
         Case{"jostc/clean/raster/2-0.png", "jostc/clean/svg/2-0.svg", false, 0.996, 0.548, 0.905, 1.58},
         Case{"jostc/clean/raster/4-0.png", "jostc/clean/svg/4-0.svg", false, 0.460, 0.449, 0.935, 1.04}}) {
     const cv::Mat image = read_image(test::data_dir() / c.scan);

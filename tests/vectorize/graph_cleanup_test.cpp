@@ -1,7 +1,8 @@
 // The skeleton graph's cleanup steps on hand-made graphs with known answers: a passing node is
 // dissolved into one chain, facing free ends a few pixels apart are bridged (and no others), a
-// spur inside a junction's blob is pruned while a real branch stays, and the two branch nodes
-// of a split crossing become one four-way junction.
+// spur inside a junction's blob is pruned while a real branch stays, the two branch nodes of a
+// split crossing become one four-way junction, and the Y that a sharp V thins to is one line
+// with its cusp at the tip.
 #include <celkit/vectorize/graph_cleanup.h>
 
 #include <gtest/gtest.h>
@@ -72,6 +73,34 @@ TEST(GraphCleanup, ASpurInsideTheJunctionsBlobIsPrunedAndABranchStays) {
   EXPECT_FALSE(g.nodes[3].alive);
   for (int k : {0, 1, 3}) EXPECT_TRUE(g.chains[static_cast<std::size_t>(k)].alive) << "chain " << k;
   EXPECT_EQ(g.degree(0), 3);
+}
+
+TEST(GraphCleanup, TheYASharpVThinsToIsOneLineToItsTip) {
+  // Arms 5 px wide from (20, 38) and (20, 62) meeting at (60, 50) (44 degrees apart), traced as
+  // a Y whose arms merged at (50, 50), 10 px before the tip.
+  const auto drawn = [](const std::vector<cv::Point>& nodes, const std::vector<std::pair<cv::Point, cv::Point>>& lines) {
+    PixelGraph g = graph(nodes, {{0, 1}, {0, 2}, {0, 3}});
+    cv::Mat ink(100, 200, CV_8U, cv::Scalar(0));
+    for (const auto& [a, b] : lines) cv::line(ink, a, b, 255, 5);
+    resolve_cusps(g, LineWidth(ink), CleanupOptions{});
+    return g;
+  };
+  const PixelGraph g = drawn({{50, 50}, {20, 38}, {20, 62}, {60, 50}}, {{{20, 38}, {60, 50}}, {{20, 62}, {60, 50}}});
+  EXPECT_FALSE(g.chains[2].alive);
+  EXPECT_FALSE(g.nodes[0].alive);
+  for (int k : {0, 1}) {
+    const PixelChain& arm = g.chains[static_cast<std::size_t>(k)];
+    EXPECT_EQ(arm.from, 3) << "arm " << k;  // both arms now start at the tip
+    EXPECT_EQ(arm.pixels.front(), cv::Point(60, 50)) << "arm " << k;
+  }
+  EXPECT_EQ(g.degree(3), 2);
+  // A Y whose stem runs on far past where its arms' ink would merge keeps its junction; so does
+  // a T, whose stem does not run on from the arms.
+  for (const cv::Point stem : {cv::Point(180, 50), cv::Point(50, 90)}) {
+    const PixelGraph y = drawn({{50, 50}, {20, 38}, {20, 62}, stem},
+                               {{{20, 38}, {50, 50}}, {{20, 62}, {50, 50}}, {{50, 50}, stem}});
+    EXPECT_TRUE(y.chains[2].alive && y.nodes[0].alive) << stem;
+  }
 }
 
 TEST(GraphCleanup, TheTwoBranchNodesOfASplitCrossingBecomeOneJunction) {

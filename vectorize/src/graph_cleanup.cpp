@@ -136,6 +136,41 @@ void prune_spurs(PixelGraph& g, const LineWidth& width, const CleanupOptions& o)
   }
 }
 
+void resolve_cusps(PixelGraph& g, const LineWidth& width, const CleanupOptions& o) {
+  for (std::size_t k = 0; k < g.chains.size(); ++k) {
+    PixelChain& tail = g.chains[k];
+    if (!tail.alive || tail.from == tail.to) continue;
+    const bool from_free = g.degree(tail.from) == 1;
+    const int tip = from_free ? tail.from : tail.to, fork = from_free ? tail.to : tail.from;
+    if (g.degree(tip) != 1 || g.degree(fork) != 3) continue;
+    std::vector<std::size_t> arms;
+    for (std::size_t m = 0; m < g.chains.size(); ++m)
+      if (m != k && g.chains[m].alive && (g.chains[m].from == fork || g.chains[m].to == fork)) arms.push_back(m);
+    if (arms.size() != 2 || g.chains[arms[0]].from == g.chains[arms[0]].to || g.chains[arms[1]].from == g.chains[arms[1]].to) continue;
+    const double w = chain_width(tail, width), reach = std::max(5.0, 3 * w);
+    const cv::Point2d a = leaving(g.chains[arms[0]], fork, reach), b = leaving(g.chains[arms[1]], fork, reach);
+    const double spread = angle_between(a, b);
+    if (spread >= o.cusp_degrees * CV_PI / 180) continue;
+    // The tail runs on from the fork away from both arms, about as long as the arms of lines of
+    // width w stay merged: w / sin(spread / 2) from the tip, with a width's slack.
+    const cv::Point2d bisector = a * (1 / std::max(1e-9, cv::norm(a))) + b * (1 / std::max(1e-9, cv::norm(b)));
+    if (angle_between(leaving(tail, fork, reach), -bisector) > kContinuation) continue;
+    if (g.length(tail) > std::max(12 * w, 1.5 * w / std::max(0.1, std::sin(0.5 * spread)) + w)) continue;
+    // The arms carried on to the tip: the tail's pixels from the tip to the fork, then each arm.
+    std::vector<cv::Point> to_fork = from_node(tail, tip);
+    for (std::size_t m : arms) {
+      PixelChain& arm = g.chains[m];
+      std::vector<cv::Point> p = to_fork;
+      const auto rest = from_node(arm, fork);
+      p.insert(p.end(), rest.begin() + 1, rest.end());
+      const int far = arm.from == fork ? arm.to : arm.from;
+      arm = {tip, far, std::move(p)};
+    }
+    tail.alive = false;
+    g.nodes[static_cast<std::size_t>(fork)].alive = false;
+  }
+}
+
 void close_gaps(PixelGraph& g, const CleanupOptions& o) {
   // Free ends, with the direction pointing out of their chain.
   struct End {

@@ -185,6 +185,7 @@ StrokeGraph to_strokes(const PixelGraph& g, const Traced& t, cv::Size size, cons
 StrokeGraph fit_lines(Traced t, const VectorizeOptions& options, const CleanupOptions& cleanup) {
   merge_junctions(t.graph, t.width, cleanup);
   prune_spurs(t.graph, t.width, cleanup);
+  resolve_cusps(t.graph, t.width, cleanup);
   close_gaps(t.graph, cleanup);
   dissolve_passing_nodes(t.graph);
   StrokeGraph graph = to_strokes(t.graph, t, t.ink.size(), &options);

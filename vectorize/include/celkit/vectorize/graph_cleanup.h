@@ -5,6 +5,9 @@
 //    a node off the bar's centre: such nodes are one junction;
 //  - prune_spurs: a chain from a branch node to a free end that stays within the junction's
 //    inscribed disc is a thinning artefact of a thick line's corner or bump, not a stroke;
+//  - resolve_cusps: a sharp V of thick lines thins to a Y, its arms meeting a few pixels short
+//    of the tip and one chain running on from there to the tip: a cusp of one line, with no
+//    junction and no end there. The tail goes, and both arms are carried along it to the tip;
 //  - close_gaps: two free ends a few pixels apart, facing each other, are one broken line;
 //  - dissolve_passing_nodes: a node where exactly two chains meet is no node (it joins them),
 //    unless it is a sharp corner (the fitting step marks those).
@@ -21,10 +24,12 @@ struct CleanupOptions {
   double spur_min_px = 1.5;            // ... or than this many pixels
   double gap_px = 4.0;                 // close gaps between free ends up to this long
   double overshoot_px = 0;             // prune end chains from a junction up to this long (rough keys)
+  double cusp_degrees = 45;            // a V whose arms leave at less than this may be a cusp
 };
 
 void merge_junctions(PixelGraph& graph, const LineWidth& width, const CleanupOptions& options);
 void prune_spurs(PixelGraph& graph, const LineWidth& width, const CleanupOptions& options);
+void resolve_cusps(PixelGraph& graph, const LineWidth& width, const CleanupOptions& options);
 void close_gaps(PixelGraph& graph, const CleanupOptions& options);
 void dissolve_passing_nodes(PixelGraph& graph);
 
