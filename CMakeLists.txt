@@ -10,6 +10,12 @@ endif()
 
 option(CELKIT_BUILD_TESTS "Build the GoogleTest suite (ctest)" ON)
 option(CELKIT_BUILD_BENCH "Build the Google Benchmark targets in bench/" ON)
+option(CELKIT_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+if(CELKIT_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(CelkitDependencies)

@@ -21,8 +21,8 @@ namespace celkit::vectorize {
 // bundle. `Auto` vectorizes the key as it is and consolidates it if its lines are shorter than
 // 100 / `sketchy_lines_per_100_widths` widths on average (chains per length of line, counted in
 // line widths), and it has at least `sketchy_min_lines` lines: a drawing of a few short bold
-// lines is no sketch. Measured: jostc clean keys 1.4-4.2, the kid's line art 3.2-3.4, jostc
-// rough keys 5.5-16.8 (pencil on paper the highest) with 77 to 273 lines as drawn.
+// lines is no sketch. Measured: the 14 jostc clean keys 1.35-4.11, the kid's line art 3.1-3.3,
+// the 12 jostc rough keys 5.5-16.8 (pencil on paper the highest) with 76 to 266 lines as drawn.
 enum class Consolidate { Off, On, Auto };
 
 struct ConsolidateOptions {
