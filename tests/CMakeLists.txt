@@ -52,6 +52,7 @@ celkit_test(vectorize_tests
   vectorize/continuation_test.cpp
   vectorize/cross_section_test.cpp
   vectorize/graph_cleanup_test.cpp
+  vectorize/line_appearance_test.cpp
   vectorize/vectorizer_test.cpp)
 celkit_test(pipeline_tests
   pipeline/build_library_test.cpp

@@ -5,6 +5,7 @@ celkit_module(NAME vectorize
     src/cross_section.cpp
     src/graph_cleanup.cpp
     src/ink_mask.cpp
+    src/line_appearance.cpp
     src/line_width.cpp
     src/pixel_graph.cpp
     src/potrace_outlines.cpp

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <set>
 #include <sstream>
@@ -13,6 +14,8 @@
 
 namespace celkit {
 namespace {
+
+constexpr double kMaxEdgeBlur = 8;  // px: a blur wider than this is no line's edge
 
 // Angle counter-clockwise on screen: y points down, so it is negated.
 double screen_angle(cv::Point2d d) { return std::atan2(-d.y, d.x); }
@@ -110,6 +113,10 @@ void StrokeGraph::validate() const {
     }
   }
   validate_chains(*this, stroke_ids);
+  const auto& a = appearance;
+  if (!(a.darkness > 0 && a.darkness <= 1) || !(a.edge_blur_px >= 0 && a.edge_blur_px <= kMaxEdgeBlur)) {
+    throw InputError("stroke graph: appearance out of range (darkness in (0, 1], edge_blur_px in [0, 8])");
+  }
 }
 
 StrokeGraph read_stroke_graph(const std::filesystem::path& path) {
@@ -132,6 +139,9 @@ StrokeGraph read_stroke_graph(const std::filesystem::path& path) {
     }
     if (const auto chains = doc.find("chains"); chains != doc.end())
       for (const auto& c : *chains) graph.chains.push_back({c.at("id").get<int>(), c.at("strokes").get<std::vector<int>>()});
+    if (const auto a = doc.find("appearance"); a != doc.end()) {
+      graph.appearance = {a->value("darkness", 1.0), a->value("edge_blur_px", 0.0)};
+    }
     graph.validate();
   } catch (const nlohmann::json::exception& e) {
     throw InputError(path.string() + ": not a stroke graph (" + e.what() + ")");
@@ -157,6 +167,9 @@ void write_stroke_graph(const std::filesystem::path& path, const StrokeGraph& gr
     nlohmann::json& chains = doc["chains"] = nlohmann::json::array();
     for (const auto& c : graph.chains) chains.push_back({{"id", c.id}, {"strokes", c.strokes}});
   }
+  if (graph.appearance != LineAppearance{}) {
+    doc["appearance"] = {{"darkness", graph.appearance.darkness}, {"edge_blur_px", graph.appearance.edge_blur_px}};
+  }
   write_json(path, doc);
 }
 
@@ -164,7 +177,15 @@ std::string stroke_graph_svg(const StrokeGraph& graph) {
   std::ostringstream svg;
   svg.precision(6);
   svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << graph.width << "\" height=\"" << graph.height
-      << "\" viewBox=\"-0.5 -0.5 " << graph.width << " " << graph.height << "\">\n<g fill=\"#1a1a1a\">\n";
+      << "\" viewBox=\"-0.5 -0.5 " << graph.width << " " << graph.height << "\">\n";
+  // The appearance (LineAppearance): the ink's grey, and its edges blurred as the raster's are.
+  const int grey = static_cast<int>(std::lround(255 * (1 - graph.appearance.darkness)));
+  char fill[8];
+  std::snprintf(fill, sizeof fill, "#%02x%02x%02x", grey, grey, grey);
+  if (graph.appearance.edge_blur_px > 0) {
+    svg << "<filter id=\"edge\"><feGaussianBlur stdDeviation=\"" << graph.appearance.edge_blur_px << "\"/></filter>\n";
+  }
+  svg << "<g fill=\"" << fill << "\"" << (graph.appearance.edge_blur_px > 0 ? " filter=\"url(#edge)\"" : "") << ">\n";
   for (const auto& s : graph.strokes) {
     const auto& p = s.points;
     // Offset each vertex along the normal of its neighbouring chord, half the width each side.

@@ -5,6 +5,8 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include <celkit/core/rgba.h>
+
 namespace celkit {
 namespace {
 
@@ -53,6 +55,26 @@ cv::Mat render_strokes_antialiased(const StrokeGraph& graph, cv::Size size, int 
   cv::Mat coverage;
   cv::resize(render_strokes(fine, size * samples), coverage, size, 0, 0, cv::INTER_AREA);
   return coverage;
+}
+
+cv::Mat render_line_art(const StrokeGraph& graph) {
+  cv::Mat coverage;
+  render_strokes_antialiased(graph, {graph.width, graph.height}).convertTo(coverage, CV_32F, 1.0 / 255);
+  if (graph.appearance.edge_blur_px > 0) cv::GaussianBlur(coverage, coverage, {0, 0}, graph.appearance.edge_blur_px);
+  cv::Mat art;
+  cv::Mat(1.0 - graph.appearance.darkness * coverage).convertTo(art, CV_8U, 255.0);
+  return art;
+}
+
+cv::Mat line_art_grey(const cv::Mat& image) {
+  const cv::Mat rgba = straight_rgba(image);
+  cv::Mat grey(rgba.size(), CV_32F);
+  for (int y = 0; y < grey.rows; ++y) {
+    const cv::Vec4f* p = rgba.ptr<cv::Vec4f>(y);
+    float* g = grey.ptr<float>(y);
+    for (int x = 0; x < grey.cols; ++x) g[x] = (p[x][0] + p[x][1] + p[x][2]) / 3 * p[x][3] + 1 - p[x][3];
+  }
+  return grey;
 }
 
 }  // namespace celkit

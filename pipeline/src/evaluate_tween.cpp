@@ -8,7 +8,7 @@
 
 #include <celkit/core/error.h>
 #include <celkit/core/image_io.h>
-#include <celkit/core/rgba.h>
+#include <celkit/core/stroke_raster.h>
 #include <celkit/pipeline/tween_keys.h>
 #include <celkit/tween/segmented_tween.h>
 
@@ -32,17 +32,6 @@ cv::Mat key_raster(const std::filesystem::path& path, const StrokeGraph& graph) 
 }
 
 }  // namespace
-
-cv::Mat line_art_grey(const cv::Mat& image) {
-  const cv::Mat rgba = straight_rgba(image);
-  cv::Mat grey(rgba.size(), CV_32F);
-  for (int y = 0; y < grey.rows; ++y) {
-    const cv::Vec4f* p = rgba.ptr<cv::Vec4f>(y);
-    float* g = grey.ptr<float>(y);
-    for (int x = 0; x < grey.cols; ++x) g[x] = (p[x][0] + p[x][1] + p[x][2]) / 3 * p[x][3] + 1 - p[x][3];
-  }
-  return grey;
-}
 
 double animeinbet_chamfer(const cv::Mat& predicted, const cv::Mat& truth) {
   if (predicted.size() != truth.size()) throw InputError("tween scores: the inbetween and the true drawing differ in size");

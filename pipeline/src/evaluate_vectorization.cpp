@@ -19,6 +19,7 @@
 #include <celkit/core/svg_polylines.h>
 #include <celkit/pipeline/evaluate_tween.h>
 #include <celkit/vectorize/ink_mask.h>
+#include <celkit/vectorize/line_appearance.h>
 #include <celkit/vectorize/potrace_outlines.h>
 #include <celkit/vectorize/vectorizer.h>
 
@@ -163,11 +164,11 @@ VectorTruth read_vector_truth(const std::filesystem::path& svg, cv::Size size, c
   return truth;
 }
 
-InkScores score_ink(const cv::Mat& coverage, const cv::Mat& ink, const cv::Mat& scan) {
+InkScores score_ink(const cv::Mat& coverage, const cv::Mat& art, const cv::Mat& ink, const cv::Mat& scan) {
   InkScores s;
   const cv::Mat drawn = coverage > 127;
   s.iou = iou(drawn, ink != 0);
-  s.redraw_chamfer = animeinbet_chamfer(255 - coverage, scan);
+  s.redraw_chamfer = animeinbet_chamfer(art, scan);
   const auto boundary = [](const cv::Mat& m) {
     std::vector<std::vector<cv::Point>> contours;
     cv::findContours(m != 0, contours, cv::RETR_LIST, cv::CHAIN_APPROX_NONE);
@@ -217,19 +218,24 @@ VectorizationComparison compare_vectorization(const std::filesystem::path& scan,
     vectorizing.consolidate = options.consolidate;
     c.report.emplace();
     ours = vectorize::vectorize_ink(ink, vectorizing, &*c.report);
+    ours.appearance = vectorize::fit_line_appearance(ours, image);
   } else {
     ours = read_stroke_graph(options.graph);
   }
-  const StrokeGraph plain = vectorize::plain_skeleton(ink);
+  StrokeGraph plain = vectorize::plain_skeleton(ink);
+  plain.appearance = vectorize::fit_line_appearance(plain, image);
   c.scan = scan, c.truth = svg, c.options = options;
   c.truth_strokes = truth.strokes, c.truth_junctions = truth.junctions.size(), c.truth_ends = truth.ends.size();
   c.methods = {{"celkit", score_vectorization(ours, truth, options.radius)},
                {"plain skeleton", score_vectorization(plain, truth, options.radius)}};
   const cv::Mat potrace = contour::rasterize_polygons(vectorize::potrace_outlines(ink), ink.size()) != 0;
-  c.ink = {{"celkit", score_ink(render_strokes_antialiased(ours, ink.size()), ink, image)},
-           {"plain skeleton", score_ink(render_strokes_antialiased(plain, ink.size()), ink, image)},
-           {"potrace", score_ink(potrace, ink, image)},
-           {"scan's ink mask", score_ink(ink, ink, image)}};
+  const auto drawn = [&](const StrokeGraph& g) {
+    return score_ink(render_strokes_antialiased(g, ink.size()), render_line_art(g), ink, image);
+  };
+  c.ink = {{"celkit", drawn(ours)},
+           {"plain skeleton", drawn(plain)},
+           {"potrace", score_ink(potrace, 255 - potrace, ink, image)},
+           {"scan's ink mask", score_ink(ink, 255 - ink, ink, image)}};
   return c;
 }
 

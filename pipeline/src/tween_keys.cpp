@@ -67,8 +67,4 @@ std::optional<StrokeGraph> read_breakdown_key(const tween::TweenEdits& edits, co
   return g;
 }
 
-cv::Mat render_line_art(const StrokeGraph& graph) {
-  return 255 - render_strokes_antialiased(graph, {graph.width, graph.height});
-}
-
 }  // namespace celkit::pipeline

@@ -1,6 +1,8 @@
 #include <celkit/core/stroke_graph.h>
 
 #include <algorithm>
+#include <cmath>
+#include <iterator>
 #include <fstream>
 
 #include <gtest/gtest.h>
@@ -59,6 +61,26 @@ TEST(StrokeGraph, JsonRoundTripKeepsEverything) {
       EXPECT_EQ(back.strokes[k].points[i].position, g.strokes[k].points[i].position);
       EXPECT_EQ(back.strokes[k].points[i].thickness, g.strokes[k].points[i].thickness);
     }
+  }
+}
+
+TEST(StrokeGraph, AppearanceRoundTripsAndIsWrittenOnlyWhenSet) {
+  const auto dir = test::scratch_dir("stroke_graph_look");
+  StrokeGraph g = plus_sign();
+  write_stroke_graph(dir / "plain.json", g);
+  EXPECT_EQ(read_stroke_graph(dir / "plain.json").appearance, LineAppearance{});
+  std::ifstream plain(dir / "plain.json");
+  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(plain), {}).find("appearance"), std::string::npos);
+  g.appearance = {0.55, 0.75};
+  write_stroke_graph(dir / "grey.json", g);
+  EXPECT_EQ(read_stroke_graph(dir / "grey.json").appearance, (LineAppearance{0.55, 0.75}));
+  const std::string svg = stroke_graph_svg(g);  // the same look: grey 115 (0.45 of white), blurred
+  EXPECT_NE(svg.find("fill=\"#737373\""), std::string::npos) << svg.substr(0, 300);
+  EXPECT_NE(svg.find("<feGaussianBlur stdDeviation=\"0.75\"/>"), std::string::npos);
+  for (const LineAppearance bad : {LineAppearance{0, 0}, LineAppearance{1.5, 0}, LineAppearance{1, -1},
+                                   LineAppearance{1, 9}, LineAppearance{std::nan(""), 0}}) {
+    g.appearance = bad;
+    EXPECT_THROW(g.validate(), InputError) << bad.darkness << " " << bad.edge_blur_px;
   }
 }
 

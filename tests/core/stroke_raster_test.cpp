@@ -40,6 +40,26 @@ TEST(StrokeRaster, AntialiasedCoverageIsTheShareOfEachPixelCovered) {
   EXPECT_EQ(on.at<std::uint8_t>(8, 30), 0);
 }
 
+TEST(StrokeRaster, LineArtIsTheCoverageBlurredAndDarkenedByTheAppearance) {
+  StrokeGraph g = horizontal_line(10.5, 4);
+  const cv::Mat coverage = render_strokes_antialiased(g, {60, 30});
+  EXPECT_EQ(render_line_art(g).at<std::uint8_t>(10, 30), 0);  // the default: black on white
+  g.appearance = {0.5, 0};
+  EXPECT_NEAR(render_line_art(g).at<std::uint8_t>(10, 30), 127.5, 0.6);
+  g.appearance = {0.5, 1.0};
+  const cv::Mat art = render_line_art(g);
+  // A blur moves ink without losing any: the total darkness is half the coverage's.
+  EXPECT_NEAR(cv::sum(255 - art)[0], 0.5 * cv::sum(coverage)[0], 0.002 * cv::sum(coverage)[0]);
+  EXPECT_LT(art.at<std::uint8_t>(7, 30), 255);  // the edge spreads a row past the line
+  EXPECT_GT(art.at<std::uint8_t>(10, 30), 128);  // and the middle is lighter
+  // The grey of line art: RGB averaged, alpha over white.
+  cv::Mat rgba(1, 2, CV_8UC4, cv::Scalar(0, 0, 0, 255));
+  rgba.at<cv::Vec4b>(0, 1) = {51, 102, 153, 0};
+  const cv::Mat grey = line_art_grey(rgba);
+  EXPECT_FLOAT_EQ(grey.at<float>(0, 0), 0.0f);
+  EXPECT_FLOAT_EQ(grey.at<float>(0, 1), 1.0f);
+}
+
 TEST(SvgPolylines, UserSpaceMapsOntoPixelCentres) {
   // An SVG's user space has pixel edges at integers: (0.5, 0.5) in viewBox "0 0 40 20" over a
   // 40 x 20 raster is pixel (0, 0)'s centre; over 80 x 40 it is the corner between four pixels.

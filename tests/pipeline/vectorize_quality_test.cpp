@@ -53,7 +53,7 @@ TEST(VectorizeQuality, RealLineArtAgainstGroundTruth) {
     for (bool plain : {false, true}) {
       const StrokeGraph g = plain ? vectorize::plain_skeleton(ink) : vectorize::vectorize_ink(ink, {}, &report);
       const VectorScores s = scores[plain] = score_vectorization(g, truth);
-      ink_iou[plain] = score_ink(render_strokes_antialiased(g, ink.size()), ink, image).iou;
+      ink_iou[plain] = score_ink(render_strokes_antialiased(g, ink.size()), render_line_art(g), ink, image).iou;
       std::printf("%-28s %-8s chamfer %.3f / %.3f px, junctions P %.3f R %.3f, ends P %.3f R %.3f, strokes %zu / %zu (%.2f)\n",
                   c.scan, plain ? "skeleton" : "celkit", s.chamfer_to_truth, s.chamfer_from_truth, s.junction_precision,
                   s.junction_recall, s.end_precision, s.end_recall, s.strokes, s.truth_strokes, s.stroke_ratio());

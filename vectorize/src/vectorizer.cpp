@@ -11,6 +11,7 @@
 #include <celkit/vectorize/continuation.h>
 #include <celkit/vectorize/cross_section.h>
 #include <celkit/vectorize/ink_mask.h>
+#include <celkit/vectorize/line_appearance.h>
 #include <celkit/vectorize/line_width.h>
 #include <celkit/vectorize/pixel_graph.h>
 
@@ -226,7 +227,9 @@ StrokeGraph vectorize_ink(const cv::Mat& ink, const VectorizeOptions& options, V
 }
 
 StrokeGraph vectorize_image(const cv::Mat& image, const VectorizeOptions& options, VectorizeReport* report) {
-  return vectorize_ink(ink_mask(image), options, report);
+  StrokeGraph graph = vectorize_ink(ink_mask(image), options, report);
+  graph.appearance = fit_line_appearance(graph, image);
+  return graph;
 }
 
 StrokeGraph plain_skeleton(const cv::Mat& ink) {

@@ -43,8 +43,20 @@ struct StrokeChain {
   std::vector<int> strokes;
 };
 
+// How the drawing's lines look on paper, so that the graph drawn again looks like its scan
+// (stroke_raster.h's render_line_art): the ink's darkness (1: black on white; a pencil or a grey
+// scan less) and the blur of its edges, the standard deviation of a Gaussian (px) over the
+// strokes' exact coverage (0: the 4 x 4 box filter of a renderer only).
+struct LineAppearance {
+  double darkness = 1.0;
+  double edge_blur_px = 0.0;
+
+  bool operator==(const LineAppearance&) const = default;
+};
+
 struct StrokeGraph {
   int width = 0, height = 0;
+  LineAppearance appearance;
   std::vector<StrokeNode> nodes;
   std::vector<Stroke> strokes;
   std::vector<StrokeChain> chains;  // empty when no chains were found or given
@@ -60,7 +72,7 @@ struct StrokeGraph {
   // Throws InputError naming the fault: duplicate or unknown ids, a stroke with fewer than 2
   // points, a non-finite or negative value, a node list that does not match the strokes' ends,
   // a chain with an unknown stroke, a stroke in two chains, or consecutive chain strokes that
-  // share no node.
+  // share no node, or an appearance out of range (darkness in (0, 1], edge blur in [0, 8] px).
   void validate() const;
 };
 
@@ -74,7 +86,8 @@ Polyline stroke_polyline(const Stroke& stroke);
 // The stroke-graph JSON (README.md, "File formats"):
 //   {"width": W, "height": H, "nodes": [{"id", "x", "y", "strokes": [...]}],
 //    "strokes": [{"id", "from", "to", "points": [[x, y, thickness], ...]}],
-//    "chains": [{"id", "strokes": [...]}]}   (optional)
+//    "chains": [{"id", "strokes": [...]}],   (optional)
+//    "appearance": {"darkness", "edge_blur_px"}}   (optional; written when not the default)
 // read_stroke_graph validates (InputError naming the file); write_stroke_graph writes atomically.
 StrokeGraph read_stroke_graph(const std::filesystem::path& path);
 void write_stroke_graph(const std::filesystem::path& path, const StrokeGraph& graph);

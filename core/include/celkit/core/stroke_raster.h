@@ -17,4 +17,13 @@ cv::Mat render_strokes(const StrokeGraph& graph, cv::Size size);
 // grey edges.
 cv::Mat render_strokes_antialiased(const StrokeGraph& graph, cv::Size size, int samples = 4);
 
+// The graph drawn as its scan looks: the antialiased coverage blurred by the graph's
+// appearance.edge_blur_px and darkened by its appearance.darkness, dark lines on white (255),
+// CV_8U of the graph's size.
+cv::Mat render_line_art(const StrokeGraph& graph);
+
+// Line art as grey in [0, 1] (CV_32F): the mean of its colour channels, alpha composited over
+// white. Any depth and 1 to 4 channels.
+cv::Mat line_art_grey(const cv::Mat& image);
+
 }  // namespace celkit

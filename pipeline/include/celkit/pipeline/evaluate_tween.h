@@ -20,9 +20,6 @@ namespace celkit::pipeline {
 // if the sizes differ.
 double animeinbet_chamfer(const cv::Mat& predicted, const cv::Mat& truth);
 
-// The grey (0 = black, 1 = white) of any celkit line-art image, alpha composited over white.
-cv::Mat line_art_grey(const cv::Mat& image);
-
 // celkit's inbetween of two keys (any form read_tween_key takes) at t, and in the same run the
 // baselines: linear vertex trajectories on the same correspondence, the cross-dissolve of the key
 // rasters (the scans, or the vector keys drawn), the nearest key; each scored against `truth`.

@@ -44,15 +44,16 @@ struct VectorScores {
 VectorScores score_vectorization(const StrokeGraph& graph, const VectorTruth& truth, double radius = 3.0);
 
 // What outline tracers (potrace) and stroke graphs both give: the ink they cover, drawn again.
-// `drawn` is the coverage of the redraw (CV_8U, 0-255: antialiased for strokes, 0/255 for filled
-// outlines); `ink` the scan's ink mask; `scan` the scan itself. IoU of the drawn mask (coverage
-// above half) against the ink, the Chamfer distance (px, both ways averaged) between the two
-// masks' boundaries, and the redraw's AnimeInbet Chamfer distance (x1e5, evaluate_tween.h)
+// `coverage` is the redraw's coverage (CV_8U, 0-255: antialiased for strokes, 0/255 for filled
+// outlines), `art` the redraw as line art (dark on white: render_line_art for a graph, in its
+// fitted appearance), `ink` the scan's ink mask, `scan` the scan itself. IoU of the coverage
+// above half against the ink, the Chamfer distance (px, both ways averaged) between the two
+// masks' boundaries, and the art's AnimeInbet Chamfer distance (x1e5, evaluate_tween.h)
 // against the scan: how far the drawing drawn again is from the drawing.
 struct InkScores {
   double iou = 0, outline_chamfer = 0, redraw_chamfer = 0;
 };
-InkScores score_ink(const cv::Mat& drawn, const cv::Mat& ink, const cv::Mat& scan);
+InkScores score_ink(const cv::Mat& coverage, const cv::Mat& art, const cv::Mat& ink, const cv::Mat& scan);
 
 // `celkit eval vectorize`: celkit's stroke graph (vectorized now, or the one given) and the plain
 // thinning skeleton scored against the same truth in one run, and the ink each covers beside

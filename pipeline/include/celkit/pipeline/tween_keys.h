@@ -24,7 +24,4 @@ std::optional<StrokeGraph> read_breakdown_key(const tween::TweenEdits& edits, co
 // SVG centrelines as a stroke graph of the viewBox's size (rounded).
 StrokeGraph stroke_graph_from_svg(const std::filesystem::path& path, double thickness = kSvgStrokeThickness);
 
-// The graph drawn as the keys are: dark lines (0) on white (255), CV_8U of the graph's size.
-cv::Mat render_line_art(const StrokeGraph& graph);
-
 }  // namespace celkit::pipeline

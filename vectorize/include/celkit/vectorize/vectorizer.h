@@ -33,7 +33,8 @@ struct VectorizeReport {
 // From an ink mask (CV_8U, nonzero = ink). An empty mask gives an empty graph of its size.
 StrokeGraph vectorize_ink(const cv::Mat& ink, const VectorizeOptions& options = {}, VectorizeReport* report = nullptr);
 
-// From a scan or photograph: ink_mask() then vectorize_ink().
+// From a scan or photograph: ink_mask() then vectorize_ink(), and the lines' look fitted to the
+// scan (line_appearance.h).
 StrokeGraph vectorize_image(const cv::Mat& image, const VectorizeOptions& options = {}, VectorizeReport* report = nullptr);
 
 // The graph's chains per 100 line widths of its strokes' length: how often its lines break.
