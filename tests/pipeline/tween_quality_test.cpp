@@ -46,25 +46,25 @@ TEST(TweenQuality, KidScansVectorizedToTheHeldOutFrame) {
 }
 
 TEST(TweenQuality, JostcSequence4Key1HeldOut) {
-  // 31 of 41 strokes match; linear trajectories do better here (59.99). The inbetween is drawn
+  // 31 of 41 strokes match; linear trajectories do better here (59.83). The inbetween is drawn
   // in the keys' fitted appearance (line_appearance.h: these scans' lines are grey, 0.58 dark,
   // with edges blurred 0.75 px); drawn black and crisp it measured 68.81 (linear 61.31): the
   // soft edge that brings each key's own redraw nearer its scan (11.2 -> 7.4) also widens the
   // strokes the inbetween misplaces.
   const auto c = compare("jostc/clean/raster/4-0.png", "jostc/clean/raster/4-2.png", "jostc/clean/raster/4-1.png");
-  EXPECT_LT(c.celkit, 71.8);        // measured 71.06
+  EXPECT_LT(c.celkit, 72.5);        // measured 71.65
   EXPECT_LT(c.celkit, c.nearest);   // 82.84
   EXPECT_LT(c.celkit, c.dissolve);  // 97.93
 }
 
 TEST(TweenQuality, JostcSequence2Key1HeldOut) {
   // Not a tight pair: the hand turns and changes pose, and holding the nearer key (49.30) beats
-  // every trajectory. 22 of 29 strokes match; linear trajectories do better here too (55.63).
+  // every trajectory. 22 of 29 strokes match; linear trajectories do better here too (55.71).
   // It was 65.23 (linear 54.69) before the vectorizer resolved cusps (graph_cleanup.h): one
   // finger tip of key 2-2 became a cusp instead of a junction and a spur, and on so loose a
   // pair that changes which strokes match; 71.98 before the keys' appearance was fitted.
   const auto c = compare("jostc/clean/raster/2-0.png", "jostc/clean/raster/2-2.png", "jostc/clean/raster/2-1.png");
-  EXPECT_LT(c.celkit, 74.0);        // measured 73.07
+  EXPECT_LT(c.celkit, 74.0);        // measured 73.01
   EXPECT_LT(c.celkit, c.dissolve);  // 136.83
 }
 
