@@ -29,6 +29,7 @@ namespace {
 constexpr double kVisibleReach = 2.0;  // px from ink that counts as visible
 constexpr double kTouch = 2.0;         // px: an end this close to another line makes a T
 constexpr double kSample = 0.5;        // px between curve samples
+constexpr double kNearTruth = 4.0;     // px: line purity counts the samples this near the truth
 
 std::optional<cv::Point2d> cross(cv::Point2d p, cv::Point2d p2, cv::Point2d q, cv::Point2d q2) {
   if (const auto c = segment_crossing(p, p2, q, q2)) return p + c->along_first * (p2 - p);
@@ -141,6 +142,35 @@ void add_crossings(const std::vector<std::vector<cv::Point2d>>& lines, std::vect
   }
 }
 
+// VectorScores::line_purity: the lines as chains of strokes, or each stroke a line of its own.
+double line_purity(const StrokeGraph& graph, const VectorTruth& truth) {
+  std::vector<cv::Point2d> expected;
+  std::vector<std::size_t> owner;
+  for (std::size_t k = 0; k < truth.polylines.size(); ++k)
+    for (const auto& p : truth.polylines[k]) expected.push_back(p), owner.push_back(k);
+  if (expected.empty() || graph.strokes.empty()) return 0;
+  std::vector<std::vector<int>> lines;
+  for (const auto& c : graph.chains) lines.push_back(c.strokes);
+  if (lines.empty())
+    for (const auto& s : graph.strokes) lines.push_back({s.id});
+  const NearestPoints nearest(expected);
+  double pure = 0, near = 0;
+  for (const auto& line : lines) {
+    std::vector<cv::Point2d> samples;
+    for (int id : line) {
+      const auto more = sample_polyline(stroke_polyline(graph.stroke(id)), kSample);
+      samples.insert(samples.end(), more.begin(), more.end());
+    }
+    std::map<std::size_t, double> votes;
+    for (const auto& hit : nearest.nearest(samples))
+      if (hit.distance <= kNearTruth) votes[owner[hit.index]] += 1;
+    double most = 0;
+    for (const auto& [stroke, count] : votes) most = std::max(most, count), near += count;
+    pure += most;
+  }
+  return near > 0 ? pure / near : 0;
+}
+
 }  // namespace
 
 VectorTruth read_vector_truth(const std::filesystem::path& svg, cv::Size size, const cv::Mat& visible_ink) {
@@ -202,6 +232,7 @@ VectorScores score_vectorization(const StrokeGraph& graph, const VectorTruth& tr
   std::tie(s.end_precision, s.end_recall) = match(ends, truth.ends, radius);
   s.strokes = graph.strokes.size();
   s.lines = graph.chains.empty() ? graph.strokes.size() : graph.chains.size();
+  s.line_purity = line_purity(graph, truth);
   s.truth_strokes = truth.strokes;
   return s;
 }
@@ -244,7 +275,7 @@ nlohmann::json to_json(const VectorScores& s) {
           {"junction_precision", s.junction_precision}, {"junction_recall", s.junction_recall},
           {"end_precision", s.end_precision}, {"end_recall", s.end_recall},
           {"strokes", s.strokes}, {"truth_strokes", s.truth_strokes}, {"stroke_ratio", s.stroke_ratio()},
-          {"lines", s.lines}, {"line_ratio", s.line_ratio()}};
+          {"lines", s.lines}, {"line_ratio", s.line_ratio()}, {"line_purity", s.line_purity}};
 }
 
 nlohmann::json to_json(const VectorizationComparison& c) {

@@ -70,7 +70,36 @@ TEST(VectorizeQuality, RealLineArtAgainstGroundTruth) {
     EXPECT_GT(ours.strokes, ours.truth_strokes) << c.scan;  // both over-segment against the truth
     EXPECT_LE(ours.line_ratio(), c.line_ratio + 0.05) << c.scan;
     EXPECT_LT(ours.lines, ours.strokes) << c.scan;
+    // Chaining through junctions costs a little purity, never most of it (measured: kid 0.846,
+    // 2-0 0.850, 4-0 0.862; the plain skeleton's single strokes 0.937, 0.984, 0.946).
+    EXPECT_GT(ours.line_purity, 0.8) << c.scan;
   }
+}
+
+TEST(VectorizeQuality, LinePurityIsTheShareOfEachLineOnItsOwnTrueStroke) {
+  // The truth: two lines crossing at (50, 50). A graph of four strokes from the crossing, chained
+  // straight through it, follows them (purity 1); chained round the corners, each line has half
+  // its length on each true line (purity 1/2).
+  VectorTruth truth;
+  for (const auto& [a, b] : {std::pair{cv::Point2d(10, 50), cv::Point2d(90, 50)}, {cv::Point2d(50, 10), cv::Point2d(50, 90)}}) {
+    std::vector<cv::Point2d> line;
+    for (double t = 0; t <= 1.0001; t += 0.005) line.push_back((1 - t) * a + t * b);
+    truth.polylines.push_back(line);
+  }
+  truth.strokes = 2;
+  StrokeGraph g;
+  g.width = g.height = 100;
+  g.nodes.push_back({0, {50, 50}, {}});
+  const cv::Point2d tips[] = {{90, 50}, {50, 90}, {10, 50}, {50, 10}};
+  for (int k = 0; k < 4; ++k) {
+    g.nodes.push_back({k + 1, tips[k], {}});
+    g.strokes.push_back({k, 0, k + 1, {{{50, 50}, 2}, {tips[k], 2}}});
+  }
+  g.order_strokes_ccw();
+  g.chains = {{0, {0, 2}}, {1, {1, 3}}};
+  EXPECT_NEAR(score_vectorization(g, truth).line_purity, 1.0, 0.02);
+  g.chains = {{0, {0, 1}}, {1, {2, 3}}};
+  EXPECT_NEAR(score_vectorization(g, truth).line_purity, 0.5, 0.03);
 }
 
 TEST(VectorizeQuality, RoughKeysConsolidateIntoTheLinesTheyMean) {

@@ -35,6 +35,11 @@ struct VectorScores {
   double end_precision = 0, end_recall = 0;
   std::size_t strokes = 0, truth_strokes = 0;
   std::size_t lines = 0;  // the graph's chains (the lines drawn), or its strokes if it has none
+  // How well the lines follow the truth's strokes: over the line's length within 4 px of the
+  // truth, the share that lies nearest to the one true stroke it follows most (1: no line runs
+  // on from one true stroke into another). A count of lines alone rewards chaining across
+  // junctions; this shows what such chaining costs. 0 if nothing lies near the truth.
+  double line_purity = 0;
   double stroke_ratio() const { return truth_strokes ? static_cast<double>(strokes) / truth_strokes : 0; }
   double line_ratio() const { return truth_strokes ? static_cast<double>(lines) / truth_strokes : 0; }
 };
