@@ -152,7 +152,8 @@ void resolve_cusps(PixelGraph& g, const LineWidth& width, const CleanupOptions& 
     const double spread = angle_between(a, b);
     if (spread >= o.cusp_degrees * CV_PI / 180) continue;
     // The tail runs on from the fork away from both arms, about as long as the arms of lines of
-    // width w stay merged: w / sin(spread / 2) from the tip, with a width's slack.
+    // width w stay merged: w / sin(spread / 2) from the tip, with a width's slack, or up to 12
+    // widths, since arms that curve into the tip (a feather's) stay merged longer than straight.
     const cv::Point2d bisector = a * (1 / std::max(1e-9, cv::norm(a))) + b * (1 / std::max(1e-9, cv::norm(b)));
     if (angle_between(leaving(tail, fork, reach), -bisector) > kContinuation) continue;
     if (g.length(tail) > std::max(12 * w, 1.5 * w / std::max(0.1, std::sin(0.5 * spread)) + w)) continue;
