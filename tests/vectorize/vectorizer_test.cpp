@@ -147,6 +147,41 @@ TEST(Vectorize, ADotOfInkIsAStrokeOfItsOwn) {
   EXPECT_EQ(g.chains.size(), 2u);
 }
 
+TEST(Vectorize, ATaperedLineIsDrawnAgainAsItsRaster) {
+  // A brush stroke along a gentle arc, 8 px wide at its butt (a round end at x = 30) tapering
+  // linearly to a point at x = 250: as a pen with falling pressure draws it.
+  cv::Mat ink = cv::Mat::zeros(120, 280, CV_8U);
+  const auto centre = [](double x) { return cv::Point2d(x, 60 + 20 * std::sin((x - 30) / 140)); };
+  std::vector<cv::Point> outline;
+  for (double x = 30; x <= 250; x += 1) outline.emplace_back(centre(x) + cv::Point2d(0, -4 * (250 - x) / 220));
+  for (double x = 250; x >= 30; x -= 1) outline.emplace_back(centre(x) + cv::Point2d(0, 4 * (250 - x) / 220));
+  cv::fillPoly(ink, std::vector<std::vector<cv::Point>>{outline}, 255, cv::LINE_8);
+  cv::circle(ink, cv::Point(centre(30)), 4, 255, cv::FILLED, cv::LINE_8);
+  const StrokeGraph g = vectorize_ink(ink);
+  ASSERT_EQ(g.chains.size(), 1u);
+  // Drawn again at its widths it covers its raster: measured IoU 0.962, the plain skeleton's
+  // 0.880 (its widths from the distance to the paper, its ends short of the tips) ...
+  const auto iou_with_ink = [&](const StrokeGraph& graph) {
+    const cv::Mat drawn = render_strokes_antialiased(graph, ink.size()) > 127;
+    return cv::countNonZero(drawn & ink) / static_cast<double>(cv::countNonZero(drawn | ink));
+  };
+  EXPECT_GT(iou_with_ink(g), 0.95);
+  EXPECT_GT(iou_with_ink(g), iou_with_ink(plain_skeleton(ink)) + 0.05);
+  // ... its width falls with the raster's (the polygon's width plus the pixel its fill adds),
+  // within 0.75 px (measured: 0.51 at worst), from the butt to the tip ...
+  for (const auto& s : g.strokes)
+    for (const auto& v : s.points) {
+      const double x = v.position.x;
+      if (x < 40 || x > 240) continue;
+      EXPECT_NEAR(v.thickness, 8 * (250 - x) / 220 + 1, 0.75) << "at x = " << x;
+    }
+  // ... and it reaches both ends of the ink, half a pixel inside them (measured 27.03 and 250.0).
+  double left = 1e9, right = 0;
+  for (const auto& n : g.nodes) left = std::min(left, n.position.x), right = std::max(right, n.position.x);
+  EXPECT_NEAR(left, 26.5, 1.0);
+  EXPECT_NEAR(right, 249.5, 1.0);
+}
+
 TEST(InkMask, ColouredInkOnUnevenPaperBlankAndBlack) {
   cv::Mat page(200, 300, CV_8UC3);
   for (int y = 0; y < page.rows; ++y)
