@@ -88,10 +88,19 @@ void StrokeGraph::order_strokes_ccw() {
 
 void StrokeGraph::validate() const {
   if (width <= 0 || height <= 0) throw InputError("stroke graph: width and height must be positive");
+  if (static_cast<double>(width) * height > kMaxStrokeCanvasPixels) {
+    throw InputError("stroke graph: " + std::to_string(width) + "x" + std::to_string(height) +
+                     " is over the 100-megapixel limit for a drawing");
+  }
+  const auto absurd = [](cv::Point2d p) {
+    return !finite(p) || std::abs(p.x) > kMaxStrokeCoordinate || std::abs(p.y) > kMaxStrokeCoordinate;
+  };
   std::set<int> node_ids, stroke_ids;
   for (const auto& n : nodes) {
     if (!node_ids.insert(n.id).second) throw InputError("stroke graph: node " + std::to_string(n.id) + " appears twice");
-    if (!finite(n.position)) throw InputError("stroke graph: node " + std::to_string(n.id) + " is not finite");
+    if (absurd(n.position)) {
+      throw InputError("stroke graph: node " + std::to_string(n.id) + " is not finite or beyond 1e6 px");
+    }
   }
   std::map<int, std::multiset<int>> ends;
   for (const auto& s : strokes) {
@@ -100,8 +109,8 @@ void StrokeGraph::validate() const {
     if (!node_ids.count(s.from) || !node_ids.count(s.to)) throw InputError(name + " ends at an unknown node");
     if (s.points.size() < 2) throw InputError(name + " has fewer than 2 points");
     for (const auto& v : s.points) {
-      if (!finite(v.position) || !std::isfinite(v.thickness) || v.thickness < 0) {
-        throw InputError(name + " has a non-finite point or a negative thickness");
+      if (absurd(v.position) || !std::isfinite(v.thickness) || v.thickness < 0 || v.thickness > kMaxStrokeCoordinate) {
+        throw InputError(name + " has a point that is not finite or beyond 1e6 px, or a thickness out of range");
       }
     }
     ends[s.from].insert(s.id);

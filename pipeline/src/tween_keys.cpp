@@ -21,6 +21,10 @@ constexpr double kEndMerge = 1.5;  // px: polyline ends this close are one node
 
 StrokeGraph stroke_graph_from_svg(const std::filesystem::path& path, double thickness) {
   const SvgPolylines svg = read_svg_polylines(path);
+  if (svg.polylines.size() > kMaxSvgKeyPaths) {
+    throw InputError(path.string() + ": " + std::to_string(svg.polylines.size()) + " paths, over the limit of " +
+                     std::to_string(kMaxSvgKeyPaths) + " for a key");
+  }
   StrokeGraph g;
   g.width = static_cast<int>(std::lround(svg.view_box.width));
   g.height = static_cast<int>(std::lround(svg.view_box.height));
@@ -44,6 +48,11 @@ StrokeGraph stroke_graph_from_svg(const std::filesystem::path& path, double thic
   }
   if (g.strokes.empty()) throw InputError(path.string() + ": no centrelines in this SVG");
   g.order_strokes_ccw();
+  try {
+    g.validate();
+  } catch (const InputError& e) {
+    throw InputError(path.string() + ": " + e.what());
+  }
   return g;
 }
 

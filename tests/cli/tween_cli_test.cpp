@@ -43,6 +43,12 @@ TEST(TweenCli, BadInputIsOneLineAndWritesNothing) {
   const auto dir = test::scratch_dir("tween_errors");
   write_image(dir / "small.png", cv::Mat(100, 80, CV_8U, cv::Scalar(255)));
   std::ofstream(dir / "bad_edits.json") << R"({"breakdown": {"t": 2, "key": "x.json"}})";
+  // SVG keys beyond the stroke graph's limits: a canvas of a million pixels square, a point
+  // at 1e300 (which would be drawn and written as it is).
+  std::ofstream(dir / "vast.svg") << R"(<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 1000000 1000000">)"
+                                  << R"(<path d="M1 1 L2 2"/></svg>)";
+  std::ofstream(dir / "far.svg") << R"(<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 100 100">)"
+                                 << R"(<path d="M1e300 1 L2 2"/><path d="M10 10 L20 20"/></svg>)";
   const fs::path out = dir / "out";
   const auto tween = [&](const std::string& key_b, const std::string& extra) {
     return "tween " + kid("lineart/frame_0000.png") + " " + key_b + " " + extra + " -o " + out.string();
@@ -50,7 +56,11 @@ TEST(TweenCli, BadInputIsOneLineAndWritesNothing) {
   test::expect_input_errors({{tween(kid("lineart/frame_0060.png"), "--timing 1.5"), "timing"},
                              {tween((dir / "small.png").string(), ""), "small.png"},
                              {tween(kid("lineart/frame_0060.png"), "--edits " + (dir / "bad_edits.json").string()),
-                              "bad_edits.json"}},
+                              "bad_edits.json"},
+                             {"tween " + (dir / "vast.svg").string() + " " + (dir / "vast.svg").string() + " -o " + out.string(),
+                              "vast.svg"},
+                             {"tween " + (dir / "far.svg").string() + " " + (dir / "far.svg").string() + " -o " + out.string(),
+                              "far.svg"}},
                             out);
 }
 

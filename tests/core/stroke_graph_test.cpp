@@ -97,6 +97,21 @@ TEST(StrokeGraph, InconsistentGraphsAreInputErrors) {
   StrokeGraph negative = plus_sign();
   negative.strokes[2].points[3].thickness = -1;
   EXPECT_THROW(negative.validate(), InputError);
+  // The limits: 100 megapixels, coordinates and thicknesses within 1e6 px.
+  StrokeGraph vast = plus_sign();
+  vast.width = vast.height = 10001;
+  EXPECT_THROW(vast.validate(), InputError);
+  vast.width = vast.height = 10000;
+  EXPECT_NO_THROW(vast.validate());
+  StrokeGraph far = plus_sign();
+  far.strokes[0].points[1].position.x = 2e6;
+  EXPECT_THROW(far.validate(), InputError);
+  StrokeGraph far_node = plus_sign();
+  far_node.nodes[1].position.y = -2e6;
+  EXPECT_THROW(far_node.validate(), InputError);
+  StrokeGraph thick = plus_sign();
+  thick.strokes[0].points[0].thickness = 2e6;
+  EXPECT_THROW(thick.validate(), InputError);
 
   const auto dir = test::scratch_dir("stroke_graph_bad");
   std::ofstream(dir / "bad.json") << R"({"width": 10, "height": 10, "nodes": [], "strokes": [{"id": 0}]})";

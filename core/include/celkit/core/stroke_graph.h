@@ -13,6 +13,11 @@
 
 namespace celkit {
 
+// What a stroke graph may hold (validate()): a drawing of at most 100 megapixels, with every
+// coordinate and thickness within 1e6 px. Beyond them a file is malformed, not a drawing.
+inline constexpr double kMaxStrokeCanvasPixels = 100e6;
+inline constexpr double kMaxStrokeCoordinate = 1e6;
+
 struct StrokeVertex {
   cv::Point2d position;  // pixels of the source image, x right, y down
   double thickness = 1;  // full width of the line there, pixels
@@ -72,7 +77,8 @@ struct StrokeGraph {
   // Throws InputError naming the fault: duplicate or unknown ids, a stroke with fewer than 2
   // points, a non-finite or negative value, a node list that does not match the strokes' ends,
   // a chain with an unknown stroke, a stroke in two chains, or consecutive chain strokes that
-  // share no node, or an appearance out of range (darkness in (0, 1], edge blur in [0, 8] px).
+  // share no node, or an appearance out of range (darkness in (0, 1], edge blur in [0, 8] px),
+  // or a size or a value beyond the limits above.
   void validate() const;
 };
 

@@ -13,6 +13,9 @@
 namespace celkit::pipeline {
 
 inline constexpr double kSvgStrokeThickness = 2.0;  // px: SVG centrelines carry no width here
+// An SVG key of more paths than this is refused: joining their ends into nodes compares every
+// end with every node, and no drawn key has so many strokes.
+inline constexpr std::size_t kMaxSvgKeyPaths = 20000;
 
 // By extension: .json, .svg, anything else an image. Throws InputError naming the file.
 StrokeGraph read_tween_key(const std::filesystem::path& path);
@@ -21,7 +24,8 @@ StrokeGraph read_tween_key(const std::filesystem::path& path);
 // InputError naming the file if it is not of the keys' size.
 std::optional<StrokeGraph> read_breakdown_key(const tween::TweenEdits& edits, const StrokeGraph& key);
 
-// SVG centrelines as a stroke graph of the viewBox's size (rounded).
+// SVG centrelines as a stroke graph of the viewBox's size (rounded), validated (the stroke
+// graph's limits: 100 megapixels, coordinates within 1e6 px).
 StrokeGraph stroke_graph_from_svg(const std::filesystem::path& path, double thickness = kSvgStrokeThickness);
 
 }  // namespace celkit::pipeline
