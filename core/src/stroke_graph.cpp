@@ -22,17 +22,19 @@ double screen_angle(cv::Point2d d) { return std::atan2(-d.y, d.x); }
 
 bool finite(cv::Point2d p) { return std::isfinite(p.x) && std::isfinite(p.y); }
 
-void validate_chains(const StrokeGraph& g, const std::set<int>& stroke_ids) {
+void validate_chains(const StrokeGraph& g) {
+  std::map<int, const Stroke*> by_id;
+  for (const auto& s : g.strokes) by_id[s.id] = &s;
   std::set<int> chain_ids, chained;
   for (const auto& c : g.chains) {
     const std::string name = "stroke graph: chain " + std::to_string(c.id);
     if (!chain_ids.insert(c.id).second) throw InputError(name + " appears twice");
     if (c.strokes.empty()) throw InputError(name + " has no strokes");
     for (std::size_t i = 0; i < c.strokes.size(); ++i) {
-      if (!stroke_ids.count(c.strokes[i])) throw InputError(name + " names an unknown stroke");
+      if (!by_id.count(c.strokes[i])) throw InputError(name + " names an unknown stroke");
       if (!chained.insert(c.strokes[i]).second) throw InputError(name + ": a stroke is in two chains");
       if (i == 0) continue;
-      const Stroke &a = g.stroke(c.strokes[i - 1]), &b = g.stroke(c.strokes[i]);
+      const Stroke &a = *by_id.at(c.strokes[i - 1]), &b = *by_id.at(c.strokes[i]);
       if (a.from != b.from && a.from != b.to && a.to != b.from && a.to != b.to)
         throw InputError(name + ": strokes " + std::to_string(a.id) + " and " + std::to_string(b.id) + " share no node");
     }
@@ -121,7 +123,7 @@ void StrokeGraph::validate() const {
       throw InputError("stroke graph: node " + std::to_string(n.id) + " does not list the strokes that end at it");
     }
   }
-  validate_chains(*this, stroke_ids);
+  validate_chains(*this);
   const auto& a = appearance;
   if (!(a.darkness > 0 && a.darkness <= 1) || !(a.edge_blur_px >= 0 && a.edge_blur_px <= kMaxEdgeBlur)) {
     throw InputError("stroke graph: appearance out of range (darkness in (0, 1], edge_blur_px in [0, 8])");

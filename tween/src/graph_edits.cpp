@@ -32,8 +32,6 @@ std::optional<double> crossing(cv::Point2d p, cv::Point2d p2, cv::Point2d q, cv:
   return c->along_first;
 }
 
-}  // namespace
-
 bool touches(const Stroke& s, int node) { return s.from == node || s.to == node; }
 
 // After `first` (from `first_from`) was split into itself and `second` (to `second_to`), the
@@ -49,6 +47,8 @@ void keep_chain_through_split(StrokeGraph& g, int first, int first_from, int sec
     return;
   }
 }
+
+}  // namespace
 
 int split_stroke(StrokeGraph& g, cv::Point2d point) {
   double best = std::numeric_limits<double>::infinity();
