@@ -248,8 +248,7 @@ VectorizationComparison compare_vectorization(const std::filesystem::path& scan,
     vectorize::VectorizeOptions vectorizing;
     vectorizing.consolidate = options.consolidate;
     c.report.emplace();
-    ours = vectorize::vectorize_ink(ink, vectorizing, &*c.report);
-    ours.appearance = vectorize::fit_line_appearance(ours, image);
+    ours = vectorize::vectorize_image(image, ink, vectorizing, &*c.report);
   } else {
     ours = read_stroke_graph(options.graph);
   }

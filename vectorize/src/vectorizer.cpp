@@ -227,7 +227,12 @@ StrokeGraph vectorize_ink(const cv::Mat& ink, const VectorizeOptions& options, V
 }
 
 StrokeGraph vectorize_image(const cv::Mat& image, const VectorizeOptions& options, VectorizeReport* report) {
-  StrokeGraph graph = vectorize_ink(ink_mask(image), options, report);
+  return vectorize_image(image, ink_mask(image), options, report);
+}
+
+StrokeGraph vectorize_image(const cv::Mat& image, const cv::Mat& ink, const VectorizeOptions& options,
+                            VectorizeReport* report) {
+  StrokeGraph graph = vectorize_ink(ink, options, report);
   graph.appearance = fit_line_appearance(graph, image);
   return graph;
 }

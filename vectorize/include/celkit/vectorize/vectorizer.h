@@ -34,8 +34,10 @@ struct VectorizeReport {
 StrokeGraph vectorize_ink(const cv::Mat& ink, const VectorizeOptions& options = {}, VectorizeReport* report = nullptr);
 
 // From a scan or photograph: ink_mask() then vectorize_ink(), and the lines' look fitted to the
-// scan (line_appearance.h).
+// scan (line_appearance.h). The second form takes the scan's ink mask already found.
 StrokeGraph vectorize_image(const cv::Mat& image, const VectorizeOptions& options = {}, VectorizeReport* report = nullptr);
+StrokeGraph vectorize_image(const cv::Mat& image, const cv::Mat& ink, const VectorizeOptions& options = {},
+                            VectorizeReport* report = nullptr);
 
 // The graph's chains per 100 line widths of its strokes' length: how often its lines break.
 double lines_per_100_widths(const StrokeGraph& graph, double line_width);
