@@ -1,7 +1,7 @@
 // celkit eval segment --masks DIR --truth DIR [--threshold X] [--json]
 // celkit eval vectorize --scan S --truth T.svg [--graph G.json] [--visible-only] [--json]
 // celkit eval inbetween KEY_A KEY_B --layers-a LA --layers-b LB --truth T [--t 0.5] [--json]
-// celkit eval tween KEY_A KEY_B --truth T [--t 0.5] [--edits E] [--json]
+// celkit eval tween KEY_A KEY_B --truth T [--t 0.5] [--edits E] [--skeleton-a SA [--skeleton-b SB]] [--json]
 // Each evaluation runs in pipeline/; this file parses its options and prints its result.
 #include <cstdio>
 #include <nlohmann/json.hpp>
@@ -115,13 +115,13 @@ void run_inbetween_eval(const InbetweenEvalArguments& a) {
 }
 
 struct TweenEvalArguments {
-  std::filesystem::path key_a, key_b, edits, truth;
+  std::filesystem::path key_a, key_b, edits, truth, skeleton_a, skeleton_b;
   double t = 0.5;
   bool json = false;
 };
 
 void run_tween_eval(const TweenEvalArguments& a) {
-  const pipeline::TweenComparison c = pipeline::compare_tween(a.key_a, a.key_b, a.truth, a.t, a.edits);
+  const pipeline::TweenComparison c = pipeline::compare_tween(a.key_a, a.key_b, a.truth, a.t, a.edits, a.skeleton_a, a.skeleton_b);
   if (a.json) return print_json(pipeline::to_json(c));
   std::printf("%s at t = %.3g between %s (%zu strokes) and %s (%zu); %zu matched\n", a.truth.c_str(), a.t,
               a.key_a.c_str(), c.strokes_a, a.key_b.c_str(), c.strokes_b, c.matched);
@@ -170,6 +170,7 @@ void add_tween_eval(CLI::App* eval) {
   add_keys(cmd, a->key_a, a->key_b, ".json stroke graph, .svg centrelines, or a scan");
   add_truth_at_t(cmd, a->truth, "The true line art at t", a->t, a->json);
   cmd->add_option("--edits", a->edits, "Edits JSON, as for celkit tween")->check(CLI::ExistingFile);
+  add_skeleton_options(cmd, a->skeleton_a, a->skeleton_b);
 }
 
 }  // namespace

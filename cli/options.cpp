@@ -22,6 +22,16 @@ void add_keys(CLI::App* cmd, std::filesystem::path& key_a, std::filesystem::path
   cmd->add_option("key_b", key_b, "Key B")->required()->check(CLI::ExistingFile);
 }
 
+void add_skeleton_options(CLI::App* cmd, std::filesystem::path& skeleton_a, std::filesystem::path& skeleton_b) {
+  cmd->add_option("--skeleton-a", skeleton_a,
+                  "Skeletal interpolation (TweenMaker): key A's skeleton JSON (joints, bones, optional joint paths; "
+                  "see the README)")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--skeleton-b", skeleton_b,
+                  "Key B's skeleton, with key A's ids (default: fitted by least squares from the stroke correspondence)")
+      ->check(CLI::ExistingFile);
+}
+
 void add_layer_inputs(CLI::App* cmd, pipeline::LayerKeyFiles& f, ContourChoices& in) {
   add_keys(cmd, f.key_a, f.key_b, "an image (a cutout)");
   cmd->add_option("--layers-a", f.layers_a, "Key A's layer partition: label PNG, value k = layer k, 0 = none")

@@ -36,6 +36,9 @@ void add_timing(CLI::App* command, std::string& timing, const std::string& fallb
 void add_output_folder(CLI::App* command, std::filesystem::path& output);
 void add_json_flag(CLI::App* command, bool& json);
 
+// --skeleton-a and --skeleton-b: skeletal interpolation (tween/skeleton.h).
+void add_skeleton_options(CLI::App* command, std::filesystem::path& skeleton_a, std::filesystem::path& skeleton_b);
+
 // --consolidate auto|on|off, --bundle-gap and --overshoot.
 void add_consolidate_options(CLI::App* command, vectorize::ConsolidateOptions& options);
 

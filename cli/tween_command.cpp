@@ -1,4 +1,4 @@
-// celkit tween KEY_A KEY_B --timing T [--edits E.json] -o OUTDIR
+// celkit tween KEY_A KEY_B --timing T [--edits E.json] [--skeleton-a SA.json [--skeleton-b SB.json]] -o OUTDIR
 #include <cstdio>
 
 #include <celkit/pipeline/tween_job.h>
@@ -18,6 +18,7 @@ void run_tween(const pipeline::TweenJobOptions& o) {
   const pipeline::TweenJobSummary s = pipeline::run_tween_job(o);
   std::printf("%zu of %zu strokes matched to key B's %zu in %d traversal(s), %.3f s; %zu inbetweens in %.3f s\n",
               s.matched, s.strokes_a, s.strokes_b, s.traversals, s.match_seconds, s.ts.size(), s.tween_seconds);
+  if (!o.skeleton_a.empty() && o.skeleton_b.empty()) std::printf("key B's skeleton fitted: %s\n", (o.output / "skeleton_b.json").c_str());
   std::printf("outputs in %s (tween_NN.json/.svg/.png, manifest.json); look at %s\n", o.output.c_str(), s.sheet.c_str());
 }
 
@@ -34,7 +35,9 @@ void add_tween_command(CLI::App& app) {
   cmd->add_option("--vertex-spacing", o->tween.vertex_spacing, "Corresponding vertices at most this far apart, px")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  cmd->add_flag("--linear", o->tween.linear, "Straight vertex trajectories instead of spirals (the baseline)");
+  add_skeleton_options(cmd, o->skeleton_a, o->skeleton_b);
+  cmd->add_flag("--linear", o->tween.linear, "Straight vertex trajectories instead of spirals (the baseline)")
+      ->excludes("--skeleton-a");
   add_output_folder(cmd, o->output);
 }
 

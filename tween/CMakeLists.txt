@@ -2,7 +2,11 @@ celkit_module(NAME tween
   SOURCES
     src/correspondence_tracing.cpp
     src/graph_edits.cpp
+    src/joint_motion.cpp
     src/segmented_tween.cpp
+    src/skeletal_interpolation.cpp
+    src/skeleton.cpp
+    src/skeleton_fit.cpp
     src/spiral_motion.cpp
     src/stroke_deformation.cpp
     src/stroke_similarity.cpp

@@ -43,7 +43,8 @@ double animeinbet_chamfer(const cv::Mat& predicted, const cv::Mat& truth) {
 }
 
 TweenComparison compare_tween(const std::filesystem::path& key_a, const std::filesystem::path& key_b,
-                              const std::filesystem::path& truth_path, double t, const std::filesystem::path& edits_path) {
+                              const std::filesystem::path& truth_path, double t, const std::filesystem::path& edits_path,
+                              const std::filesystem::path& skeleton_a, const std::filesystem::path& skeleton_b) {
   const StrokeGraph ka = read_tween_key(key_a), kb = read_tween_key(key_b);
   const cv::Mat truth = read_image(truth_path);
   if (truth.cols != ka.width || truth.rows != ka.height || kb.width != ka.width || kb.height != ka.height) {
@@ -54,6 +55,8 @@ TweenComparison compare_tween(const std::filesystem::path& key_a, const std::fil
   const tween::TweenEdits edits = edits_path.empty() ? tween::TweenEdits{} : tween::read_tween_edits(edits_path);
   const std::optional<StrokeGraph> breakdown = read_breakdown_key(edits, ka);
   const StrokeGraph* bd = breakdown ? &*breakdown : nullptr;
+  tween::TweenOptions skeletal;
+  skeletal.skeletal = read_skeletons(skeleton_a, skeleton_b, ka, edits, edits_path);
   tween::TweenOptions linear;
   linear.linear = true;
   const tween::SegmentedTween ours(ka, kb, {}, edits, bd), straight(ka, kb, linear, edits, bd);
@@ -68,11 +71,16 @@ TweenComparison compare_tween(const std::filesystem::path& key_a, const std::fil
   c.linear = animeinbet_chamfer(render_line_art(straight.at(t)), truth);
   c.dissolve = animeinbet_chamfer(dissolve, truth);
   c.nearest = animeinbet_chamfer(t < 0.5 ? ra : rb, truth);
+  if (skeletal.skeletal) c.skeletal = animeinbet_chamfer(render_line_art(tween::SegmentedTween(ka, kb, skeletal, edits, bd).at(t)), truth);
   return c;
 }
 
 std::vector<std::pair<std::string, double>> TweenComparison::methods() const {
-  return {{"celkit (spirals)", celkit}, {"linear trajectories", linear}, {"cross-dissolve", dissolve}, {"nearest key", nearest}};
+  std::vector<std::pair<std::string, double>> rows;
+  if (skeletal) rows.emplace_back("celkit (skeletal)", *skeletal);
+  rows.insert(rows.end(), {{"celkit (spirals)", celkit}, {"linear trajectories", linear}, {"cross-dissolve", dissolve},
+                           {"nearest key", nearest}});
+  return rows;
 }
 
 nlohmann::json to_json(const TweenComparison& c) {

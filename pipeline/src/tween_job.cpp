@@ -20,8 +20,52 @@ namespace celkit::pipeline {
 namespace fs = std::filesystem;
 namespace {
 
+const cv::Scalar kBoneColours[] = {{160, 60, 200}, {255, 140, 0}, {0, 120, 160}, {220, 60, 60},
+                                   {170, 170, 0}, {200, 0, 140}, {40, 120, 40}, {170, 90, 0}};
+
+cv::Point subpixel(cv::Point2d p) { return {cvRound(p.x * 16), cvRound(p.y * 16)}; }
+
+void draw_skeleton(cv::Mat& sheet, const tween::Skeleton& s, cv::Scalar colour, int width) {
+  for (const auto& bone : s.bones) cv::line(sheet, subpixel(s.from(bone)), subpixel(s.to(bone)), colour, width, cv::LINE_AA, 4);
+  for (const auto& joint : s.joints) cv::circle(sheet, subpixel(joint.position), 3 * 16, colour, width, cv::LINE_AA, 4);
+}
+
+// The skeletons of the keys (darker blue, red) and inbetweens (grey), and key A's matched
+// vertices in the colour of their bones.
+void draw_skeletal(cv::Mat& sheet, const tween::StrokeTween& direct, const std::vector<double>& ts) {
+  const tween::SkeletalInterpolation& sk = *direct.skeletal();
+  const auto attachment = sk.attachment();
+  for (std::size_t c = 0; c < attachment.size(); ++c) {
+    const Polyline line = sk.stroke_at(c, 0);
+    for (std::size_t i = 0; i < line.size(); ++i) {
+      cv::circle(sheet, subpixel(line[i]), 16, kBoneColours[attachment[c][i] % std::size(kBoneColours)], cv::FILLED, cv::LINE_AA, 4);
+    }
+  }
+  for (double t : ts) draw_skeleton(sheet, sk.skeleton_at(t), {150, 150, 150}, 1);
+  draw_skeleton(sheet, sk.skeleton_a(), {30, 90, 200}, 2);
+  draw_skeleton(sheet, sk.skeleton_b(), {200, 40, 40}, 2);
+}
+
+// {"a", "b", "b_fitted", "attachment": [{"stroke", "bones": [{"bone", "from", "to"}]}]}: the
+// vertex runs are of the matched stroke resampled for the tween (key A's side).
+nlohmann::json skeletal_json(const tween::StrokeTween& direct) {
+  const tween::SkeletalInterpolation& sk = *direct.skeletal();
+  nlohmann::json runs = nlohmann::json::array();
+  const auto attachment = sk.attachment();
+  for (std::size_t c = 0; c < attachment.size(); ++c) {
+    nlohmann::json bones = nlohmann::json::array();
+    for (std::size_t i = 0; i < attachment[c].size(); ++i) {
+      if (i == 0 || attachment[c][i] != attachment[c][i - 1]) bones.push_back({{"bone", sk.skeleton_a().bones[attachment[c][i]].id}, {"from", i}});
+      bones.back()["to"] = i;
+    }
+    runs.push_back({{"stroke", direct.matching().matches()[c].a}, {"bones", bones}});
+  }
+  return {{"a", tween::skeleton_json(sk.skeleton_a())}, {"b", tween::skeleton_json(sk.skeleton_b())},
+          {"b_fitted", sk.fitted_b()}, {"attachment", runs}};
+}
+
 // Keys and inbetweens drawn over one another on white, then every trajectory on top.
-cv::Mat onion_sheet(const tween::SegmentedTween& tween, const std::vector<StrokeGraph>& frames) {
+cv::Mat onion_sheet(const tween::SegmentedTween& tween, const std::vector<StrokeGraph>& frames, const std::vector<double>& ts) {
   const StrokeGraph& a = tween.key_a();
   cv::Mat sheet(a.height, a.width, CV_8UC3, cv::Scalar(255, 255, 255));
   const auto paint = [&](const StrokeGraph& g, cv::Scalar colour) {
@@ -35,6 +79,7 @@ cv::Mat onion_sheet(const tween::SegmentedTween& tween, const std::vector<Stroke
     for (const auto& p : path) points.emplace_back(cvRound(p.x * 16), cvRound(p.y * 16));
     cv::polylines(sheet, points, false, cv::Scalar(30, 170, 60), 1, cv::LINE_AA, 4);
   }
+  if (tween.direct().skeletal()) draw_skeletal(sheet, tween.direct(), ts);
   return sheet;
 }
 
@@ -52,8 +97,10 @@ TweenJobSummary run_tween_job(const TweenJobOptions& o) {
                      " (the keys must have one size)");
   }
   const std::optional<StrokeGraph> breakdown = read_breakdown_key(edits, a);
+  tween::TweenOptions options = o.tween;
+  options.skeletal = read_skeletons(o.skeleton_a, o.skeleton_b, a, edits, o.edits);
   auto start = SteadyClock::now();
-  const tween::SegmentedTween tween(a, b, o.tween, edits, breakdown ? &*breakdown : nullptr);
+  const tween::SegmentedTween tween(a, b, options, edits, breakdown ? &*breakdown : nullptr);
   summary.match_seconds = seconds_since(start);
   summary.strokes_a = a.strokes.size(), summary.strokes_b = b.strokes.size();
   summary.matched = tween.direct().matching().matches().size();
@@ -78,8 +125,14 @@ TweenJobSummary run_tween_job(const TweenJobOptions& o) {
   outputs.push_back({{"path", "key_a.json"}, {"kind", "key"}});
   outputs.push_back({{"path", "key_b.json"}, {"kind", "key"}});
   summary.sheet = o.output / "onion.png";
-  write_image(summary.sheet, onion_sheet(tween, frames));
+  write_image(summary.sheet, onion_sheet(tween, frames, summary.ts));
   outputs.push_back({{"path", "onion.png"}, {"kind", "preview"}});
+  nlohmann::json skeletal = nullptr;
+  if (const auto* sk = tween.direct().skeletal()) {
+    write_json(o.output / "skeleton_b.json", tween::skeleton_json(sk->skeleton_b()));
+    outputs.push_back({{"path", "skeleton_b.json"}, {"kind", sk->fitted_b() ? "skeleton (fitted)" : "skeleton"}});
+    skeletal = skeletal_json(tween.direct());
+  }
   double error = 0;
   for (const auto& m : tween.direct().matching().matches()) error += m.error;
   write_json(o.output / "manifest.json",
@@ -94,6 +147,8 @@ TweenJobSummary run_tween_job(const TweenJobOptions& o) {
                }()},
               {"mean_similarity_error", summary.matched ? error / summary.matched : 0.0},
               {"unmatched", "held from the nearer key (key A's before t = 1/2, key B's from t = 1/2)"},
+              {"path_model", options.skeletal ? "skeletal" : options.linear ? "linear" : "spirals"},
+              {"skeletal", skeletal},
               {"match_seconds", summary.match_seconds}, {"tween_seconds", summary.tween_seconds},
               {"outputs", outputs}});
   return summary;

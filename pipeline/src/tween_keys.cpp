@@ -1,5 +1,6 @@
 #include <celkit/pipeline/tween_keys.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -54,6 +55,34 @@ StrokeGraph stroke_graph_from_svg(const std::filesystem::path& path, double thic
     throw InputError(path.string() + ": " + e.what());
   }
   return g;
+}
+
+std::optional<tween::SkeletalOptions> read_skeletons(const std::filesystem::path& skeleton_a,
+                                                     const std::filesystem::path& skeleton_b, const StrokeGraph& key_a,
+                                                     const tween::TweenEdits& edits,
+                                                     const std::filesystem::path& edits_path) {
+  if (skeleton_a.empty()) {
+    if (!skeleton_b.empty()) throw InputError(skeleton_b.string() + ": key B's skeleton needs key A's (--skeleton-a)");
+    return std::nullopt;
+  }
+  tween::SkeletalOptions o{tween::read_skeleton(skeleton_a), std::nullopt, edits.attach};
+  if (o.a.bones.empty()) throw InputError(skeleton_a.string() + ": the skeleton has no bones");
+  if (!skeleton_b.empty()) {
+    o.b = tween::read_skeleton(skeleton_b);
+    tween::check_same_rig(o.a, *o.b, skeleton_b);
+  }
+  for (const auto& [stroke, bones] : o.attach) {
+    if (!std::any_of(key_a.strokes.begin(), key_a.strokes.end(), [&](const Stroke& s) { return s.id == stroke; })) {
+      throw InputError(edits_path.string() + ": attach: key A has no stroke " + std::to_string(stroke));
+    }
+    for (const std::string& bone : bones) {
+      if (o.a.bone_index(bone) < 0) {
+        throw InputError(edits_path.string() + ": attach: stroke " + std::to_string(stroke) + " names the bone \"" + bone +
+                         "\", which " + skeleton_a.string() + " does not have");
+      }
+    }
+  }
+  return o;
 }
 
 StrokeGraph read_tween_key(const std::filesystem::path& path) {

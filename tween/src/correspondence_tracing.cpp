@@ -49,6 +49,12 @@ StrokeMatching::StrokeMatching(const StrokeGraph& a, const StrokeGraph& b, const
   }
   compute_similarities();
   if (options.proximity > 0) estimate_global_motion();
+  if (options.carry) {
+    for (std::size_t i = 0; i < a.strokes.size(); ++i) {
+      placed_a_[i] = shapes_a_[i];
+      for (auto& p : placed_a_[i].samples) p = options.carry(a.strokes[i].id, p);
+    }
+  }
   for (const auto& [sa, sb] : options.seeds) {
     if (!ia.count(sa)) throw InputError("tween: seed stroke " + std::to_string(sa) + " is not in key A");
     if (!ib.count(sb)) throw InputError("tween: seed stroke " + std::to_string(sb) + " is not in key B");
@@ -139,6 +145,7 @@ void StrokeMatching::estimate_global_motion() {
   const cv::Mat m = cv::estimateAffinePartial2D(from, to, cv::noArray(), cv::RANSAC, reach);
   if (m.empty()) return;
   global_motion_ = cv::Matx23d(m);
+  global_motion_found_ = true;
   for (auto& shape : placed_a_)
     for (auto& p : shape.samples) p = global_motion_ * cv::Vec3d(p.x, p.y, 1);
 }

@@ -19,6 +19,7 @@ SegmentedTween::SegmentedTween(StrokeGraph a, StrokeGraph b, const TweenOptions&
   o.matching.removed_b.insert(o.matching.removed_b.end(), edits.remove_b.begin(), edits.remove_b.end());
   if (!edits.lasso.empty()) o.matching.lasso = edits.lasso;
   o.trajectories.insert(o.trajectories.end(), edits.trajectories.begin(), edits.trajectories.end());
+  if (o.skeletal) o.skeletal->attach.insert(edits.attach.begin(), edits.attach.end());
   if (!breakdown) {
     direct_ = std::make_unique<StrokeTween>(a, b, o);
     return;
@@ -26,6 +27,7 @@ SegmentedTween::SegmentedTween(StrokeGraph a, StrokeGraph b, const TweenOptions&
   breakdown_t_ = edits.breakdown_t;
   // The chain A -> breakdown -> B: strokes matched on both sides go through the breakdown.
   TweenOptions plain = options;
+  plain.skeletal.reset();
   const StrokeTween first(a, *breakdown, plain), second(*breakdown, b, plain);
   std::set<int> chain_a, chain_b, chain_d;
   for (const auto& m : first.matching().matches()) {
@@ -36,7 +38,15 @@ SegmentedTween::SegmentedTween(StrokeGraph a, StrokeGraph b, const TweenOptions&
   for (const auto& s : breakdown->strokes) {
     if (!chain_d.count(s.id)) to.matching.removed_b.push_back(s.id), from.matching.removed_a.push_back(s.id);
   }
+  // With a skeleton: the breakdown's fitted from key A's, key B's (given or fitted) from it; the
+  // sketched paths run from key A to key B and are not split.
+  if (o.skeletal) to.skeletal = SkeletalOptions{o.skeletal->a, std::nullopt, o.skeletal->attach};
   to_breakdown_ = std::make_unique<StrokeTween>(a, *breakdown, to);
+  if (o.skeletal) {
+    Skeleton at_breakdown = to_breakdown_->skeletal()->skeleton_b();
+    at_breakdown.paths.clear();
+    from.skeletal = SkeletalOptions{at_breakdown, o.skeletal->b, {}};
+  }
   from_breakdown_ = std::make_unique<StrokeTween>(*breakdown, b, from);
   // The direct tween neither matches nor draws what the breakdown carries.
   o.matching.removed_a.insert(o.matching.removed_a.end(), chain_a.begin(), chain_a.end());

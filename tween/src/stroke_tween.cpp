@@ -8,6 +8,7 @@
 #include <opencv2/core.hpp>
 
 #include <celkit/core/error.h>
+#include <celkit/tween/skeleton_fit.h>
 #include <celkit/tween/stroke_deformation.h>
 
 namespace celkit::tween {
@@ -24,6 +25,33 @@ void correspondence_chain(const Stroke& s, bool reversed, int subdivision, int c
   line = resample(p, count, &w, &thickness);
 }
 
+// Key B's skeleton before any correspondence: each bone moved by the motion its own strokes agree
+// on (the matcher's global motion estimated on key A's strokes attached to that bone alone: their
+// most similar, distinctive partners in key B, by RANSAC), the ends of one joint averaged. A bone
+// whose strokes agree on none moves with the whole drawing.
+Skeleton first_skeleton_b(const StrokeGraph& a, const StrokeGraph& b, const SkeletalOptions& skeletal,
+                          const MatchingOptions& base, const cv::Matx23d& global_motion) {
+  std::vector<std::vector<int>> strokes_of_bone(skeletal.a.bones.size());
+  for (const Stroke& s : a.strokes) {
+    const Polyline line = stroke_polyline(s);
+    const cv::Point2d middle = line[line.size() / 2];
+    strokes_of_bone[bone_of_stroke(skeletal, s.id, middle)].push_back(s.id);
+  }
+  std::vector<std::vector<BoneCorrespondence>> ends(skeletal.a.bones.size());
+  for (std::size_t k = 0; k < ends.size(); ++k) {
+    MatchingOptions m = base;
+    m.automatic = false, m.seeds.clear();
+    for (std::size_t j = 0; j < ends.size(); ++j)
+      if (j != k) m.removed_a.insert(m.removed_a.end(), strokes_of_bone[j].begin(), strokes_of_bone[j].end());
+    const StrokeMatching own(a, b, m);
+    const cv::Matx23d motion = own.global_motion_found() ? own.global_motion() : global_motion;
+    const auto& bone = skeletal.a.bones[k];
+    for (const auto& [s, p] : {std::pair{cv::Point2d(0, 0), skeletal.a.from(bone)}, std::pair{cv::Point2d(1, 0), skeletal.a.to(bone)}})
+      ends[k].push_back({s, cv::Point2d(motion * cv::Vec3d(p.x, p.y, 1))});
+  }
+  return fit_skeleton(skeletal.a, ends, global_motion);
+}
+
 StrokeGraph validated(const StrokeGraph& g) {
   g.validate();
   return g;
@@ -32,21 +60,51 @@ StrokeGraph validated(const StrokeGraph& g) {
 }  // namespace
 
 StrokeTween::StrokeTween(const StrokeGraph& a, const StrokeGraph& b, const TweenOptions& options)
-    : a_(validated(a)), b_(validated(b)), options_(options), matching_(a_, b_, options.matching) {
+    : a_(validated(a)), b_(validated(b)), options_(options) {
   if (a_.width != b_.width || a_.height != b_.height) {
     throw InputError("tween: the keys differ in size (" + std::to_string(a_.width) + "x" + std::to_string(a_.height) +
                      " and " + std::to_string(b_.width) + "x" + std::to_string(b_.height) + ")");
   }
-  // Sec. 3.3: equal vertex counts, spacing at most vertex_spacing on the longer stroke.
-  for (const StrokeMatch& m : matching_.matches()) {
+  matching_ = std::make_unique<StrokeMatching>(a_, b_, options.matching);
+  build_pairs();
+  if (options.skeletal) match_by_skeleton(*options.skeletal);
+  build_motions();
+}
+
+// The skeleton carries key A's strokes to where key B should have them, and the matching runs
+// again with its proximity measured there. Key B's skeleton, unless given, is fitted from the
+// correspondence found so far, and once more from the new one.
+void StrokeTween::match_by_skeleton(const SkeletalOptions& skeletal) {
+  const auto corresponding = [&] {
+    std::vector<CorrespondingStroke> strokes;
+    for (const Pair& p : pairs_) strokes.push_back({p.a, &p.pa, &p.pb});
+    return strokes;
+  };
+  SkeletalOptions known = skeletal;
+  if (!known.b) known.b = first_skeleton_b(a_, b_, skeletal, options_.matching, matching_->global_motion());
+  for (int round = 0; round < kSkeletonMatchingRounds; ++round) {
+    MatchingOptions m = options_.matching;
+    m.carry = [&known](int stroke, cv::Point2d p) { return carry_by_skeleton(known, stroke, p); };
+    matching_ = std::make_unique<StrokeMatching>(a_, b_, m);
+    build_pairs();
+    if (skeletal.b) break;
+    known.b = SkeletalInterpolation(skeletal, corresponding(), matching_->global_motion(), &*known.b).skeleton_b();
+  }
+  skeletal_.emplace(skeletal, corresponding(), matching_->global_motion(), known.b ? &*known.b : nullptr);
+}
+
+// Sec. 3.3: equal vertex counts, spacing at most vertex_spacing on the longer stroke.
+void StrokeTween::build_pairs() {
+  pairs_.clear(), motions_.clear(), motion_of_nodes_.clear();
+  for (const StrokeMatch& m : matching_->matches()) {
     Pair p;
     p.a = m.a, p.b = m.b;
     const Stroke &sa = a_.stroke(m.a), &sb = b_.stroke(m.b);
     const double longest = std::max(arc_length(stroke_polyline(sa)), arc_length(stroke_polyline(sb)));
-    const int count = std::max(3, static_cast<int>(std::ceil(longest / options.vertex_spacing)) + 1);
-    correspondence_chain(sa, false, options.subdivision, count, p.pa, p.ta);
-    correspondence_chain(sb, m.reversed, options.subdivision, count, p.pb, p.tb);
-    p.visible_a = !options.hidden_a.count(m.a), p.visible_b = !options.hidden_b.count(m.b);
+    const int count = std::max(3, static_cast<int>(std::ceil(longest / options_.vertex_spacing)) + 1);
+    correspondence_chain(sa, false, options_.subdivision, count, p.pa, p.ta);
+    correspondence_chain(sb, m.reversed, options_.subdivision, count, p.pb, p.tb);
+    p.visible_a = !options_.hidden_a.count(m.a), p.visible_b = !options_.hidden_b.count(m.b);
     // The nodes each end moves between, in key A and key B.
     const int b_from = m.reversed ? sb.to : sb.from, b_to = m.reversed ? sb.from : sb.to;
     for (const auto& [na, nb] : {std::pair{sa.from, b_from}, std::pair{sa.to, b_to}}) {
@@ -59,6 +117,9 @@ StrokeTween::StrokeTween(const StrokeGraph& a, const StrokeGraph& b, const Tween
     p.motion_to = motion_of_nodes_.at({sa.to, b_to});
     pairs_.push_back(std::move(p));
   }
+}
+
+void StrokeTween::build_motions() {
   // Sec. 3.4.1: per pair of corresponding nodes, its matched strokes (eq. 1) give the spiral.
   std::vector<std::vector<IncidentStroke>> incident(motions_.size());
   // A closed stroke's far end is its own start; its middle vertex gives the direction instead.
@@ -75,9 +136,9 @@ StrokeTween::StrokeTween(const StrokeGraph& a, const StrokeGraph& b, const Tween
   for (const auto& [nodes, index] : motion_of_nodes_) {
     const cv::Point2d start = a_.node(nodes.first).position, end = b_.node(nodes.second).position;
     motions_[index] = spiral_motion(start, end, incident[index]);
-    if (options.linear) motions_[index].linear = true;
+    if (options_.linear) motions_[index].linear = true;
   }
-  for (const Polyline& guide : options.trajectories) {
+  for (const Polyline& guide : options_.trajectories) {
     if (guide.size() < 2 || motions_.empty()) continue;
     std::size_t nearest = 0;
     double best = std::numeric_limits<double>::infinity();
@@ -91,6 +152,7 @@ StrokeTween::StrokeTween(const StrokeGraph& a, const StrokeGraph& b, const Tween
 
 // Sec. 3.4.2 on one pair: intrinsic shape from A_t, fitted onto B_t, twisted to the tangents.
 Polyline StrokeTween::inbetween(const Pair& p, double t) const {
+  if (skeletal_) return skeletal_->stroke_at(static_cast<std::size_t>(&p - pairs_.data()), t);
   const cv::Point2d start = motions_[p.motion_from].at(t), end = motions_[p.motion_to].at(t);
   if (options_.linear) {
     Polyline out(p.pa.size());
@@ -156,7 +218,7 @@ StrokeGraph StrokeTween::at(double t, bool held_strokes) const {
   const int offset = t < 0.5 ? 0 : shift;
   for (const Stroke& s : held.strokes) {
     if (!held_strokes) break;
-    if ((t < 0.5 ? matching_.match_of_a(s.id) : matching_.match_of_b(s.id)) || hidden.count(s.id)) continue;
+    if ((t < 0.5 ? matching_->match_of_a(s.id) : matching_->match_of_b(s.id)) || hidden.count(s.id)) continue;
     const Polyline line = stroke_polyline(s);
     std::vector<double> w;
     for (const auto& v : s.points) w.push_back(v.thickness);
@@ -171,11 +233,14 @@ StrokeGraph StrokeTween::at(double t, bool held_strokes) const {
 
 std::vector<Polyline> StrokeTween::trajectories(int samples) const {
   std::vector<Polyline> out;
-  for (const SpiralMotion& m : motions_) {
-    if (cv::norm(m.end - m.start) < 0.5) continue;
+  const std::size_t moving = skeletal_ ? skeletal_->skeleton_a().joints.size() : motions_.size();
+  for (std::size_t k = 0; k < moving; ++k) {
     Polyline path;
-    for (int i = 0; i < samples; ++i) path.push_back(m.at(static_cast<double>(i) / (samples - 1)));
-    out.push_back(std::move(path));
+    for (int i = 0; i < samples; ++i) {
+      const double t = static_cast<double>(i) / (samples - 1);
+      path.push_back(skeletal_ ? skeletal_->skeleton_at(t).joints[k].position : motions_[k].at(t));
+    }
+    if (cv::norm(path.back() - path.front()) >= 0.5) out.push_back(std::move(path));
   }
   for (const Pair& p : pairs_) {
     Polyline path;

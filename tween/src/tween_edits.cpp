@@ -1,5 +1,7 @@
 #include <celkit/tween/tween_edits.h>
 
+#include <stdexcept>
+
 #include <nlohmann/json.hpp>
 
 #include <celkit/core/error.h>
@@ -64,6 +66,20 @@ TweenEdits read_tween_edits(const std::filesystem::path& path) {
       if (!(e.breakdown_t > 0 && e.breakdown_t < 1)) throw InputError(path.string() + ": breakdown: t must lie in (0, 1)");
       e.breakdown_key = path.parent_path() / j->at("key").get<std::string>();
     }
+    if (const auto* j = field("attach")) {
+      at = "attach";
+      for (const auto& [stroke, bones] : j->items()) {
+        std::size_t used = 0;
+        const int id = std::stoi(stroke, &used);
+        if (used != stroke.size()) throw InputError(path.string() + ": attach: \"" + stroke + "\" is not a stroke id");
+        e.attach[id] = bones.is_string() ? std::vector<std::string>{bones.get<std::string>()} : bones.get<std::vector<std::string>>();
+        if (e.attach[id].empty()) throw InputError(path.string() + ": attach: stroke " + stroke + " names no bone");
+      }
+    }
+  } catch (const std::invalid_argument&) {
+    throw InputError(path.string() + ": attach: a key that is not a stroke id");
+  } catch (const std::out_of_range&) {
+    throw InputError(path.string() + ": attach: a stroke id out of range");
   } catch (const nlohmann::json::exception& x) {
     throw InputError(path.string() + ": " + at + ": " + x.what());
   }

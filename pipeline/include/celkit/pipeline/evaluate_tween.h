@@ -5,6 +5,7 @@
 // the distance to the nearest true ink, each divided by the image diagonal, the two averaged and
 // reported times 1e5.
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -23,17 +24,21 @@ double animeinbet_chamfer(const cv::Mat& predicted, const cv::Mat& truth);
 // celkit's inbetween of two keys (any form read_tween_key takes) at t, and in the same run the
 // baselines: linear vertex trajectories on the same correspondence, the cross-dissolve of the key
 // rasters (the scans, or the vector keys drawn), the nearest key; each scored against `truth`.
+// Given key A's skeleton (and key B's, else fitted), skeletal interpolation too, on the same
+// correspondence.
 struct TweenComparison {
   std::filesystem::path key_a, key_b, truth;
   double t = 0.5;
   std::size_t strokes_a = 0, strokes_b = 0, matched = 0;
   double celkit = 0, linear = 0, dissolve = 0, nearest = 0;  // animeinbet_chamfer
+  std::optional<double> skeletal;                           // with a skeleton
 
-  // The four methods with their distances, celkit first: the rows of every report.
+  // The methods with their distances, celkit's first: the rows of every report.
   std::vector<std::pair<std::string, double>> methods() const;
 };
 TweenComparison compare_tween(const std::filesystem::path& key_a, const std::filesystem::path& key_b,
-                              const std::filesystem::path& truth, double t, const std::filesystem::path& edits = {});
+                              const std::filesystem::path& truth, double t, const std::filesystem::path& edits = {},
+                              const std::filesystem::path& skeleton_a = {}, const std::filesystem::path& skeleton_b = {});
 
 // {"key_a", "key_b", "truth", "t", "strokes_a", "strokes_b", "matched",
 //  "methods": [{"method", "chamfer_x1e5"}]}

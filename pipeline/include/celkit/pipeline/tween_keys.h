@@ -8,6 +8,7 @@
 #include <opencv2/core/mat.hpp>
 
 #include <celkit/core/stroke_graph.h>
+#include <celkit/tween/skeletal_interpolation.h>
 #include <celkit/tween/tween_edits.h>
 
 namespace celkit::pipeline {
@@ -23,6 +24,15 @@ StrokeGraph read_tween_key(const std::filesystem::path& path);
 // The edits' breakdown key, if they name one (read like the keys), else nullopt. Throws
 // InputError naming the file if it is not of the keys' size.
 std::optional<StrokeGraph> read_breakdown_key(const tween::TweenEdits& edits, const StrokeGraph& key);
+
+// The skeletons for skeletal interpolation: key A's from `skeleton_a`, key B's from `skeleton_b`
+// if given (else fitted later), and the edits' attachments. nullopt if `skeleton_a` is empty.
+// Throws InputError naming the file and the id: key B's skeleton with other ids, an attachment to
+// a stroke key A does not have or to a missing bone, anything read_skeleton refuses.
+std::optional<tween::SkeletalOptions> read_skeletons(const std::filesystem::path& skeleton_a,
+                                                     const std::filesystem::path& skeleton_b, const StrokeGraph& key_a,
+                                                     const tween::TweenEdits& edits,
+                                                     const std::filesystem::path& edits_path);
 
 // SVG centrelines as a stroke graph of the viewBox's size (rounded), validated (the stroke
 // graph's limits: 100 megapixels, coordinates within 1e6 px).

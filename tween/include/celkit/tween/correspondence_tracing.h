@@ -5,6 +5,7 @@
 // where the connectivity differs (nodes of different degree) or the strokes are dissimilar
 // (E >= T_E). Automatic seeding takes the most similar pair among the strokes not yet matched,
 // traces from it, and repeats until no pair with E < T_E is left.
+#include <functional>
 #include <map>
 #include <optional>
 #include <vector>
@@ -35,6 +36,10 @@ struct MatchingOptions {
   std::vector<cv::Point2d> lasso;           // if 3 or more points: only strokes inside this polygon
                                             // (half their points or more, in either key) take part
   bool automatic = true;                    // after the seeds, seed automatically until none is left
+  // Where a point of a key A stroke (by id) is expected on key B: when set, the proximity term
+  // is measured after this motion instead of the global one (a skeleton carries each stroke by
+  // its bones, so that a limb that swings still finds its own strokes).
+  std::function<cv::Point2d(int stroke_a, cv::Point2d)> carry;
 };
 
 class StrokeMatching {
@@ -47,6 +52,7 @@ class StrokeMatching {
   std::optional<StrokeMatch> match_of_b(int stroke_b) const;
   int traversals() const { return traversals_; }  // CTA runs (seeds, given or automatic)
   const cv::Matx23d& global_motion() const { return global_motion_; }  // A -> B, pixels
+  bool global_motion_found() const { return global_motion_found_; }  // else the identity, by default
 
  private:
   void trace(int seed_a, int seed_b);
@@ -68,6 +74,7 @@ class StrokeMatching {
   std::vector<StrokeMatch> matches_;
   int traversals_ = 0;
   cv::Matx23d global_motion_ = cv::Matx23d(1, 0, 0, 0, 1, 0);
+  bool global_motion_found_ = false;
 };
 
 }  // namespace celkit::tween

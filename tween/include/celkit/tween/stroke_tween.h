@@ -9,14 +9,20 @@
 // t >= 1/2 (so every stroke of the drawing is in the inbetween, and a pop shows where matching
 // failed). Hidden strokes (occlusion guide substrokes, Sec. 4) take part but are not drawn.
 #include <map>
+#include <memory>
+#include <optional>
 #include <set>
 #include <vector>
 
 #include <celkit/core/stroke_graph.h>
 #include <celkit/tween/correspondence_tracing.h>
+#include <celkit/tween/skeletal_interpolation.h>
 #include <celkit/tween/spiral_motion.h>
 
 namespace celkit::tween {
+
+// With a skeleton, the matching runs this many more times, guided by the skeleton's motion.
+inline constexpr int kSkeletonMatchingRounds = 2;
 
 struct TweenOptions {
   MatchingOptions matching;
@@ -27,6 +33,9 @@ struct TweenOptions {
   // guide, retrofit to its two key positions.
   std::vector<Polyline> trajectories;
   std::set<int> hidden_a, hidden_b;  // stroke ids present for matching but never drawn
+  // Skeletal interpolation (TweenMaker) instead of spirals: the matched strokes moved by the
+  // skeleton, on the same correspondence.
+  std::optional<SkeletalOptions> skeletal;
 };
 
 class StrokeTween {
@@ -38,13 +47,15 @@ class StrokeTween {
   // the matched strokes.
   StrokeGraph at(double t, bool held = true) const;
 
-  // The paths of every moving node and of every matched stroke's middle vertex, sampled at
-  // `samples` times from 0 to 1 (BetweenIT Fig. 7, right).
+  // The paths of every moving node (with a skeleton: of every moving joint) and of every matched
+  // stroke's middle vertex, sampled at `samples` times from 0 to 1 (BetweenIT Fig. 7, right).
   std::vector<Polyline> trajectories(int samples = 24) const;
 
-  const StrokeMatching& matching() const { return matching_; }
+  const StrokeMatching& matching() const { return *matching_; }
   const StrokeGraph& key_a() const { return a_; }
   const StrokeGraph& key_b() const { return b_; }
+  // The skeleton and its attachments when options.skeletal is set, else null.
+  const SkeletalInterpolation* skeletal() const { return skeletal_ ? &*skeletal_ : nullptr; }
 
  private:
   struct Pair {
@@ -54,14 +65,18 @@ class StrokeTween {
     int motion_from = 0, motion_to = 0;  // indices into motions_
     bool visible_a = true, visible_b = true;
   };
+  void build_pairs();
+  void build_motions();
+  void match_by_skeleton(const SkeletalOptions& skeletal);
   Polyline inbetween(const Pair& pair, double t) const;
 
   StrokeGraph a_, b_;
   TweenOptions options_;
-  StrokeMatching matching_;
+  std::unique_ptr<StrokeMatching> matching_;
   std::vector<Pair> pairs_;
   std::vector<SpiralMotion> motions_;
   std::map<std::pair<int, int>, int> motion_of_nodes_;  // (node in A, node in B) -> motions_ index
+  std::optional<SkeletalInterpolation> skeletal_;        // its strokes are pairs_, in order
 };
 
 }  // namespace celkit::tween

@@ -8,9 +8,11 @@
 //    "trajectories": [[[x, y], ...], ...],                  a path for the node nearest its first point
 //    "occlusions": [{"key": "a", "points": [[x, y], ...],   a stroke drawn through an occlusion,
 //                    "visible": [false, true, ...]}],       split where it crosses the drawing
-//    "breakdown": {"t": 0.5, "key": "file"}}                a breakdown key (path relative to this file)
+//    "breakdown": {"t": 0.5, "key": "file"},               a breakdown key (path relative to this file)
+//    "attach": {"12": "forearm", "13": ["arm", "hand"]}}   skeletal: the bones a stroke of A attaches to
 // Every field is optional. Stroke ids are the keys' own (before any split).
 #include <filesystem>
+#include <map>
 #include <string>
 #include <utility>
 #include <vector>
@@ -39,6 +41,7 @@ struct TweenEdits {
   std::vector<Occlusion> occlusions;
   double breakdown_t = 0;
   std::filesystem::path breakdown_key;  // empty: none
+  std::map<int, std::vector<std::string>> attach;  // key A stroke id -> bone ids (skeletal interpolation)
 };
 
 // Throws InputError naming the file and the field at fault.
