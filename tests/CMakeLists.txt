@@ -43,6 +43,7 @@ celkit_test(register_tests
   register/navier_lame_solver_test.cpp)
 celkit_test(tween_tests
   tween/correspondence_tracing_test.cpp
+  tween/skeletal_interpolation_test.cpp
   tween/spiral_motion_test.cpp
   tween/stroke_similarity_test.cpp
   tween/stroke_tween_test.cpp
@@ -57,6 +58,7 @@ celkit_test(vectorize_tests
 celkit_test(pipeline_tests
   pipeline/build_library_test.cpp
   pipeline/kid_inbetween_test.cpp
+  pipeline/skeletal_tween_test.cpp
   pipeline/tween_quality_test.cpp
   pipeline/vectorize_quality_test.cpp)
 celkit_test(cli_tests

@@ -1,5 +1,6 @@
 #include <celkit/tween/joint_motion.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -11,10 +12,39 @@ namespace celkit::tween {
 namespace {
 
 constexpr int kPathSamples = 64;
+constexpr int kBezierRounds = 8;  // parameter refinements of the Bezier fit
 
 cv::Point2d bezier(const std::array<cv::Point2d, 4>& c, double u) {
   const double v = 1 - u;
   return v * v * v * c[0] + 3 * v * v * u * c[1] + 3 * v * u * u * c[2] + u * u * u * c[3];
+}
+
+cv::Point2d derivative(const std::array<cv::Point2d, 4>& c, double u) {
+  const double v = 1 - u;
+  return 3 * v * v * (c[1] - c[0]) + 6 * v * u * (c[2] - c[1]) + 3 * u * u * (c[3] - c[2]);
+}
+
+cv::Point2d second_derivative(const std::array<cv::Point2d, 4>& c, double u) {
+  return 6 * (1 - u) * (c[2] - 2 * c[1] + c[0]) + 6 * u * (c[3] - 2 * c[2] + c[1]);
+}
+
+// The normal equations of the two inner control points at the samples' parameters, the ends
+// held. False if they are singular.
+bool fit_inner_points(const Polyline& sketch, const std::vector<double>& u, std::array<cv::Point2d, 4>& c) {
+  cv::Matx22d m = cv::Matx22d::zeros();
+  cv::Point2d r1(0, 0), r2(0, 0);
+  for (std::size_t i = 0; i < sketch.size(); ++i) {
+    const double v = 1 - u[i];
+    const double b0 = v * v * v, b1 = 3 * v * v * u[i], b2 = 3 * v * u[i] * u[i], b3 = u[i] * u[i] * u[i];
+    const cv::Point2d r = sketch[i] - b0 * c[0] - b3 * c[3];
+    m(0, 0) += b1 * b1, m(0, 1) += b1 * b2, m(1, 1) += b2 * b2;
+    r1 += b1 * r, r2 += b2 * r;
+  }
+  const double det = m(0, 0) * m(1, 1) - m(0, 1) * m(0, 1);
+  if (std::abs(det) < 1e-12) return false;
+  c[1] = (m(1, 1) * r1 - m(0, 1) * r2) / det;
+  c[2] = (m(0, 0) * r2 - m(0, 1) * r1) / det;
+  return true;
 }
 
 }  // namespace
@@ -24,21 +54,18 @@ std::array<cv::Point2d, 4> fit_cubic_bezier(const Polyline& sketch) {
   std::array<cv::Point2d, 4> c{p0, p0 + (p3 - p0) / 3, p0 + 2 * (p3 - p0) / 3, p3};
   const std::vector<double> s = arc_lengths(sketch);
   if (sketch.size() < 3 || s.back() <= 0) return c;
-  // Normal equations of the two inner control points, the ends held.
-  cv::Matx22d m = cv::Matx22d::zeros();
-  cv::Point2d r1(0, 0), r2(0, 0);
-  for (std::size_t i = 0; i < sketch.size(); ++i) {
-    const double u = s[i] / s.back(), v = 1 - u;
-    const double b0 = v * v * v, b1 = 3 * v * v * u, b2 = 3 * v * u * u, b3 = u * u * u;
-    const cv::Point2d r = sketch[i] - b0 * p0 - b3 * p3;
-    m(0, 0) += b1 * b1, m(0, 1) += b1 * b2, m(1, 1) += b2 * b2;
-    r1 += b1 * r, r2 += b2 * r;
+  std::vector<double> u;
+  for (double length : s) u.push_back(length / s.back());
+  for (int round = 0; round < kBezierRounds; ++round) {
+    if (!fit_inner_points(sketch, u, c)) return c;
+    // Newton's step on each parameter towards the curve's point nearest its sample.
+    for (std::size_t i = 1; i + 1 < u.size(); ++i) {
+      const cv::Point2d r = bezier(c, u[i]) - sketch[i], d1 = derivative(c, u[i]), d2 = second_derivative(c, u[i]);
+      const double denominator = d1.dot(d1) + r.dot(d2);
+      if (std::abs(denominator) > 1e-12) u[i] = std::clamp(u[i] - r.dot(d1) / denominator, 0.0, 1.0);
+    }
   }
-  m(1, 0) = m(0, 1);
-  const double det = m(0, 0) * m(1, 1) - m(0, 1) * m(1, 0);
-  if (std::abs(det) < 1e-12) return c;
-  c[1] = (m(1, 1) * r1 - m(0, 1) * r2) / det;
-  c[2] = (m(0, 0) * r2 - m(1, 0) * r1) / det;
+  fit_inner_points(sketch, u, c);
   return c;
 }
 

@@ -18,7 +18,8 @@
 namespace celkit::tween {
 
 // The cubic Bezier curve whose ends are the sketch's and whose two inner control points fit the
-// sketch's points in the least-squares sense at their chord-length parameters.
+// sketch's points in the least-squares sense: from their chord-length parameters, each then moved
+// by Newton's method to the curve's point nearest its sample, and the points fitted again.
 std::array<cv::Point2d, 4> fit_cubic_bezier(const Polyline& sketch);
 Polyline sample_bezier(const std::array<cv::Point2d, 4>& curve, int samples);
 
