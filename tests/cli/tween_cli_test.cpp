@@ -1,6 +1,7 @@
 // `celkit tween` end to end on the kid's scans, and its answers to bad input.
 #include <algorithm>
 #include <fstream>
+#include <set>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -10,6 +11,7 @@
 #include <celkit/core/json_io.h>
 #include <celkit/core/stroke_graph.h>
 #include <celkit/pipeline/evaluate_tween.h>
+#include <celkit/tween/skeleton.h>
 
 #include "support/test_support.h"
 
@@ -61,6 +63,64 @@ TEST(TweenCli, BadInputIsOneLineAndWritesNothing) {
                               "vast.svg"},
                              {"tween " + (dir / "far.svg").string() + " " + (dir / "far.svg").string() + " -o " + out.string(),
                               "far.svg"}},
+                            out);
+}
+
+std::string jostc(const std::string& rest) { return (test::data_dir() / "jostc/clean" / rest).string(); }
+
+TEST(TweenCli, SkeletalInterpolationWritesTheFittedSkeletonAndAttachments) {
+  const auto dir = test::scratch_dir("tween_skeletal");
+  const auto r = run_celkit("tween " + jostc("raster/2-0.png") + " " + jostc("raster/2-2.png") + " --skeleton-a " +
+                            jostc("skeletons/2-0.json") + " --timing 0.8 -o " + (dir / "out").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("skeleton_b.json"), std::string::npos) << r.output;
+  const tween::Skeleton b = tween::read_skeleton(dir / "out" / "skeleton_b.json");  // validates
+  ASSERT_EQ(b.joints.size(), 4u);
+  // The elbow barely moves between these keys; the fingertip swings about 100 px left.
+  const tween::Skeleton a = tween::read_skeleton(jostc("skeletons/2-0.json"));
+  EXPECT_LT(cv::norm(b.joints[1].position - a.joints[1].position), 25);
+  EXPECT_GT(a.joints[3].position.x - b.joints[3].position.x, 60);
+  const auto manifest = read_json(dir / "out" / "manifest.json");
+  EXPECT_EQ(manifest["path_model"], "skeletal");
+  EXPECT_TRUE(manifest["skeletal"]["b_fitted"].get<bool>());
+  std::set<std::string> bones;
+  for (const auto& stroke : manifest["skeletal"]["attachment"])
+    for (const auto& run : stroke["bones"]) bones.insert(run["bone"].get<std::string>());
+  EXPECT_EQ(bones, (std::set<std::string>{"upper_arm", "forearm", "hand"}));
+  // eval tween puts the skeletal method beside the others.
+  const auto e = run_celkit("eval tween " + jostc("raster/2-0.png") + " " + jostc("raster/2-2.png") + " --truth " +
+                            jostc("raster/2-1.png") + " --t 0.8 --skeleton-a " + jostc("skeletons/2-0.json"));
+  ASSERT_EQ(e.exit_code, 0) << e.output;
+  EXPECT_NE(e.output.find("celkit (skeletal)"), std::string::npos) << e.output;
+}
+
+TEST(TweenCli, BadSkeletonsAreOneLineNamingTheFileAndTheId) {
+  const auto dir = test::scratch_dir("tween_skeleton_errors");
+  const auto write = [&](const std::string& name, const std::string& json) {
+    std::ofstream(dir / name) << json;
+    return (dir / name).string();
+  };
+  const std::string joints = R"("joints": [{"id": "s", "x": 400, "y": 320}, {"id": "e", "x": 318, "y": 372}])";
+  const std::string good = write("good.json", "{" + joints + R"(, "bones": [{"id": "upper", "joints": ["s", "e"]}]})");
+  const std::string missing = write("missing.json", "{" + joints + R"(, "bones": [{"id": "upper", "joints": ["s", "wrist"]}]})");
+  const std::string zero = write("zero.json", R"({"joints": [{"id": "s", "x": 4, "y": 3}, {"id": "e", "x": 4, "y": 3}],
+                                                  "bones": [{"id": "upper", "joints": ["s", "e"]}]})");
+  const std::string other = write("other.json", "{" + joints + R"(, "bones": [{"id": "humerus", "joints": ["s", "e"]}]})");
+  const std::string path = write("path.json", "{" + joints + R"(, "bones": [{"id": "upper", "joints": ["s", "e"]}],
+                                                             "paths": {"knee": [[0, 0], [5, 5]]}})");
+  const std::string attach = write("attach.json", R"({"attach": {"0": "tail"}})");
+  const std::string no_stroke = write("no_stroke.json", R"({"attach": {"100000": "upper"}})");
+  const fs::path out = dir / "out";
+  const auto tween = [&](const std::string& extra) {
+    return "tween " + jostc("raster/2-0.png") + " " + jostc("raster/2-2.png") + " " + extra + " -o " + out.string();
+  };
+  test::expect_input_errors({{tween("--skeleton-a " + missing), "missing.json: bone \"upper\" names the missing joint \"wrist\""},
+                             {tween("--skeleton-a " + zero), "zero.json: bone \"upper\" has length 0"},
+                             {tween("--skeleton-a " + good + " --skeleton-b " + other), "other.json: bone \"humerus\""},
+                             {tween("--skeleton-a " + path), "path.json: a path for the unknown joint \"knee\""},
+                             {tween("--skeleton-a " + good + " --edits " + attach), "attach.json: attach: stroke 0 names the bone \"tail\""},
+                             {tween("--skeleton-a " + good + " --edits " + no_stroke), "no_stroke.json: attach: key A has no stroke 100000"},
+                             {tween("--skeleton-b " + good), "needs key A's"}},
                             out);
 }
 
