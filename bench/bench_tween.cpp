@@ -2,7 +2,12 @@
 // targets <= 50 ms matching, <= 5 ms per inbetween (the paper: about 1 s per automated result)").
 // Keys: the kid's true centrelines at frames 0 and 60. Matching is compared with the paper's E
 // alone (no proximity term) in the same run; the spiral inbetween with linear trajectories.
+// Skeletal interpolation (issue 16: "<= 5 ms per frame for ~300 strokes, beside spirals in one
+// run"): the kid's scans at frames 0 and 60 vectorized (about 330 strokes), with the skeleton of
+// data/kid/skeletons (arm, body, head; key B's fitted), against spirals and linear trajectories
+// on the same keys.
 #include <celkit/pipeline/tween_keys.h>
+#include <celkit/tween/skeleton.h>
 #include <celkit/tween/stroke_tween.h>
 
 #include <cstdio>
@@ -22,6 +27,31 @@ const StrokeGraph& key(int frame) {
   return frame == 0 ? a : b;
 }
 
+const StrokeGraph& scan(int frame) {
+  static const StrokeGraph a = pipeline::read_tween_key(fs::path(CELKIT_DATA_DIR) / "kid/lineart/frame_0000.png");
+  static const StrokeGraph b = pipeline::read_tween_key(fs::path(CELKIT_DATA_DIR) / "kid/lineart/frame_0060.png");
+  return frame == 0 ? a : b;
+}
+
+// Arg: 0 linear, 1 spirals, 2 skeletal.
+tween::TweenOptions path_model(int model) {
+  tween::TweenOptions o;
+  o.linear = model == 0;
+  if (model == 2) o.skeletal = tween::SkeletalOptions{tween::read_skeleton(fs::path(CELKIT_DATA_DIR) / "kid/skeletons/frame_0000.json")};
+  return o;
+}
+
+void BM_ScanInbetween(benchmark::State& state) {
+  const tween::StrokeTween tween(scan(0), scan(60), path_model(static_cast<int>(state.range(0))));
+  for (auto _ : state) benchmark::DoNotOptimize(tween.at(0.5).strokes.data());
+  state.counters["strokes"] = static_cast<double>(scan(0).strokes.size());
+}
+
+void BM_ScanMatching(benchmark::State& state) {
+  const tween::TweenOptions o = path_model(static_cast<int>(state.range(0)));
+  for (auto _ : state) benchmark::DoNotOptimize(tween::StrokeTween(scan(0), scan(60), o).matching().matches().size());
+}
+
 void BM_Matching(benchmark::State& state) {
   tween::MatchingOptions o;
   o.proximity = state.range(0) ? o.proximity : 0.0;
@@ -39,6 +69,8 @@ void BM_Inbetween(benchmark::State& state) {
 
 BENCHMARK(BM_Matching)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_Inbetween)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_ScanInbetween)->Arg(2)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_ScanMatching)->Arg(2)->Arg(1)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 
 }  // namespace
 
@@ -51,6 +83,16 @@ int main(int argc, char** argv) {
   if (m.count("BM_Inbetween/1") && m.count("BM_Inbetween/0")) {
     std::printf("one inbetween: %.3f ms along spirals, %.3f ms linear: %.2fx (target <= 5 ms)\n", m["BM_Inbetween/1"],
                 m["BM_Inbetween/0"], m["BM_Inbetween/1"] / m["BM_Inbetween/0"]);
+  }
+  if (m.count("BM_ScanInbetween/2") && m.count("BM_ScanInbetween/1") && m.count("BM_ScanInbetween/0")) {
+    std::printf("one inbetween of %zu strokes: %.3f ms skeletal, %.3f ms along spirals (%.2fx), %.3f ms linear (target <= 5 ms)\n",
+                scan(0).strokes.size(), m["BM_ScanInbetween/2"], m["BM_ScanInbetween/1"],
+                m["BM_ScanInbetween/2"] / m["BM_ScanInbetween/1"], m["BM_ScanInbetween/0"]);
+  }
+  if (m.count("BM_ScanMatching/2") && m.count("BM_ScanMatching/1")) {
+    std::printf("matching and set-up: %.1f ms with the skeleton (fitted, %d guided rounds), %.1f ms without: %.2fx\n",
+                m["BM_ScanMatching/2"], tween::kSkeletonMatchingRounds, m["BM_ScanMatching/1"],
+                m["BM_ScanMatching/2"] / m["BM_ScanMatching/1"]);
   }
   return 0;
 }
