@@ -9,6 +9,7 @@ add_executable(celkit
   options.cpp
   progress_bar.cpp
   segment_command.cpp
+  skeleton_command.cpp
   tween_command.cpp
   vectorize_command.cpp)
 target_link_libraries(celkit PRIVATE celkit::pipeline celkit::core CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -15,6 +15,7 @@ void add_contour_command(CLI::App& app);
 void add_inbetween_command(CLI::App& app);
 void add_vectorize_command(CLI::App& app);
 void add_tween_command(CLI::App& app);
+void add_skeleton_command(CLI::App& app);
 void add_eval_command(CLI::App& app);
 void add_demo_command(CLI::App& app, const std::string& default_data_dir);
 

@@ -13,10 +13,11 @@ celkit_module(NAME pipeline
     src/layer_preview.cpp
     src/library_manifest.cpp
     src/preview.cpp
+    src/skeleton_proposal.cpp
     src/raster_inbetween.cpp
     src/train_job.cpp
     src/tween_job.cpp
     src/tween_keys.cpp
     src/vectorize_job.cpp
   PUBLIC_DEPS celkit::core celkit::segment celkit::contour celkit::register celkit::tween celkit::vectorize
-  PRIVATE_DEPS opencv_imgproc opencv_video nlohmann_json::nlohmann_json TBB::tbb)
+  PRIVATE_DEPS opencv_imgproc opencv_video opencv_ximgproc nlohmann_json::nlohmann_json TBB::tbb)

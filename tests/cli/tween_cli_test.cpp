@@ -124,5 +124,20 @@ TEST(TweenCli, BadSkeletonsAreOneLineNamingTheFileAndTheId) {
                             out);
 }
 
+TEST(SkeletonCli, ProposeWritesASkeletonTweenReadsAndAPreview) {
+  const auto dir = test::scratch_dir("skeleton_propose");
+  const auto r = run_celkit("skeleton propose " + jostc("raster/2-0.png") + " -o " + (dir / "arm.json").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("3 bones"), std::string::npos) << r.output;
+  EXPECT_EQ(read_image(dir / "arm.png").size(), cv::Size(480, 480));
+  const auto t = run_celkit("tween " + jostc("raster/2-0.png") + " " + jostc("raster/2-2.png") + " --skeleton-a " +
+                            (dir / "arm.json").string() + " -o " + (dir / "out").string());
+  EXPECT_EQ(t.exit_code, 0) << t.output;
+  write_image(dir / "blank.png", cv::Mat(64, 64, CV_8U, cv::Scalar(255)));
+  test::expect_input_errors({{"skeleton propose " + (dir / "blank.png").string() + " -o " + (dir / "x.json").string(), "blank.png"},
+                             {"skeleton propose " + jostc("raster/2-0.png") + " -o " + (dir / "x.txt").string(), "x.txt"}},
+                            dir / "x.json");
+}
+
 }  // namespace
 }  // namespace celkit

@@ -14,6 +14,7 @@
 #include <celkit/core/json_io.h>
 #include <celkit/core/stroke_raster.h>
 #include <celkit/pipeline/evaluate_tween.h>
+#include <celkit/pipeline/skeleton_proposal.h>
 #include <celkit/pipeline/tween_keys.h>
 #include <celkit/tween/segmented_tween.h>
 #include <celkit/tween/skeleton.h>
@@ -138,6 +139,42 @@ TEST(SkeletalTween, JostcArmBendingAtTheElbow) {
   EXPECT_LT(best_skeletal, 12.5);
   EXPECT_LT(best_skeletal, best_linear);
   EXPECT_LT(best_skeletal, best_spirals);
+}
+
+TEST(SkeletonProposal, FindsTheArmOfJostc2AndTheBonesMostlyWhereAHandPutsThem) {
+  // The proposal against the hand-placed skeleton of the same key. Measured: 3 bones and 4 joints,
+  // as placed by hand; fingertip 4 px, elbow 3 px and shoulder 23 px from the hand's (the
+  // proposal's shoulder is where the sleeve's open end was closed); its wrist lies at the
+  // knuckles, 67 px from the hand's, the one joint to correct.
+  const fs::path d = test::data_dir() / "jostc/clean";
+  const SkeletonProposal p = propose_skeleton(read_tween_key(d / "raster/2-0.png"));
+  const tween::Skeleton hand = tween::read_skeleton(d / "skeletons/2-0.json");
+  EXPECT_EQ(p.skeleton.bones.size(), 3u);
+  EXPECT_EQ(p.skeleton.joints.size(), 4u);
+  const auto nearest = [&](const std::string& id) {
+    double best = 1e9;
+    for (const auto& j : p.skeleton.joints) best = std::min(best, cv::norm(j.position - hand.joints[hand.joint_index(id)].position));
+    std::printf("%s: nearest proposed joint %.1f px away\n", id.c_str(), best);
+    return best;
+  };
+  EXPECT_LT(nearest("fingertip"), 10);
+  EXPECT_LT(nearest("elbow"), 10);
+  EXPECT_LT(nearest("shoulder"), 30);
+  nearest("wrist");
+}
+
+TEST(SkeletonProposal, AnUncorrectedProposalStillBeatsLinearTrajectoriesOnJostc2) {
+  // Measured at t = 1/2 with the proposed skeleton of key 0 as it is: 48.30 (the hand-placed
+  // one: 57.55; the nearest key 49.30); at t = 0.75, 15.86 (hand-placed 13.91, linear 17.22).
+  const fs::path d = test::data_dir() / "jostc/clean";
+  const fs::path dir = test::scratch_dir("proposal");
+  run_skeleton_proposal(d / "raster/2-0.png", dir / "s.json");
+  EXPECT_TRUE(fs::exists(dir / "s.png"));
+  const TweenComparison half = compare_tween(d / "raster/2-0.png", d / "raster/2-2.png", d / "raster/2-1.png", 0.5, {}, dir / "s.json");
+  const TweenComparison late = compare_tween(d / "raster/2-0.png", d / "raster/2-2.png", d / "raster/2-1.png", 0.75, {}, dir / "s.json");
+  std::printf("proposed skeleton: %.2f at t = 1/2 (nearest key %.2f), %.2f at t = 0.75 (linear %.2f)\n", *half.skeletal,
+              half.nearest, *late.skeletal, late.linear);
+  EXPECT_LT(*late.skeletal, late.linear);
 }
 
 }  // namespace
