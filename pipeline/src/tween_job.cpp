@@ -83,6 +83,31 @@ cv::Mat onion_sheet(const tween::SegmentedTween& tween, const std::vector<Stroke
   return sheet;
 }
 
+// Every output but the manifest, each atomically: the inbetweens, the keys as edited, the onion
+// sheet and, with a skeleton, key B's. Returns their records for the manifest.
+nlohmann::json write_tween_outputs(const fs::path& out, const tween::SegmentedTween& tween, const std::vector<StrokeGraph>& frames,
+                                   const std::vector<double>& ts) {
+  nlohmann::json outputs = nlohmann::json::array();
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    write_stroke_graph(out / numbered("tween", i, "json"), frames[i]);
+    write_text_atomically(out / numbered("tween", i, "svg"), stroke_graph_svg(frames[i]));
+    write_image(out / numbered("tween", i, "png"), render_line_art(frames[i]));
+    for (const char* ext : {"json", "svg", "png"})
+      outputs.push_back({{"path", numbered("tween", i, ext)}, {"kind", std::string("inbetween ") + ext}, {"t", ts[i]}});
+  }
+  write_stroke_graph(out / "key_a.json", tween.key_a());
+  write_stroke_graph(out / "key_b.json", tween.key_b());
+  outputs.push_back({{"path", "key_a.json"}, {"kind", "key"}});
+  outputs.push_back({{"path", "key_b.json"}, {"kind", "key"}});
+  write_image(out / "onion.png", onion_sheet(tween, frames, ts));
+  outputs.push_back({{"path", "onion.png"}, {"kind", "preview"}});
+  if (const auto* sk = tween.direct().skeletal()) {
+    write_json(out / "skeleton_b.json", tween::skeleton_json(sk->skeleton_b()));
+    outputs.push_back({{"path", "skeleton_b.json"}, {"kind", sk->fitted_b() ? "skeleton (fitted)" : "skeleton"}});
+  }
+  return outputs;
+}
+
 }  // namespace
 
 TweenJobSummary run_tween_job(const TweenJobOptions& o) {
@@ -112,27 +137,9 @@ TweenJobSummary run_tween_job(const TweenJobOptions& o) {
   summary.tween_seconds = seconds_since(start);
 
   fs::create_directories(o.output);
-  nlohmann::json outputs = nlohmann::json::array();
-  for (std::size_t i = 0; i < frames.size(); ++i) {
-    write_stroke_graph(o.output / numbered("tween", i, "json"), frames[i]);
-    write_text_atomically(o.output / numbered("tween", i, "svg"), stroke_graph_svg(frames[i]));
-    write_image(o.output / numbered("tween", i, "png"), render_line_art(frames[i]));
-    for (const char* ext : {"json", "svg", "png"})
-      outputs.push_back({{"path", numbered("tween", i, ext)}, {"kind", std::string("inbetween ") + ext}, {"t", summary.ts[i]}});
-  }
-  write_stroke_graph(o.output / "key_a.json", tween.key_a());
-  write_stroke_graph(o.output / "key_b.json", tween.key_b());
-  outputs.push_back({{"path", "key_a.json"}, {"kind", "key"}});
-  outputs.push_back({{"path", "key_b.json"}, {"kind", "key"}});
   summary.sheet = o.output / "onion.png";
-  write_image(summary.sheet, onion_sheet(tween, frames, summary.ts));
-  outputs.push_back({{"path", "onion.png"}, {"kind", "preview"}});
-  nlohmann::json skeletal = nullptr;
-  if (const auto* sk = tween.direct().skeletal()) {
-    write_json(o.output / "skeleton_b.json", tween::skeleton_json(sk->skeleton_b()));
-    outputs.push_back({{"path", "skeleton_b.json"}, {"kind", sk->fitted_b() ? "skeleton (fitted)" : "skeleton"}});
-    skeletal = skeletal_json(tween.direct());
-  }
+  const nlohmann::json outputs = write_tween_outputs(o.output, tween, frames, summary.ts);
+  const auto* sk = tween.direct().skeletal();
   double error = 0;
   for (const auto& m : tween.direct().matching().matches()) error += m.error;
   write_json(o.output / "manifest.json",
@@ -148,7 +155,7 @@ TweenJobSummary run_tween_job(const TweenJobOptions& o) {
               {"mean_similarity_error", summary.matched ? error / summary.matched : 0.0},
               {"unmatched", "held from the nearer key (key A's before t = 1/2, key B's from t = 1/2)"},
               {"path_model", options.skeletal ? "skeletal" : options.linear ? "linear" : "spirals"},
-              {"skeletal", skeletal},
+              {"skeletal", sk ? skeletal_json(tween.direct()) : nlohmann::json(nullptr)},
               {"match_seconds", summary.match_seconds}, {"tween_seconds", summary.tween_seconds},
               {"outputs", outputs}});
   return summary;

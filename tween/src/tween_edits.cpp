@@ -18,6 +18,19 @@ Polyline points_of(const nlohmann::json& j) {
 
 cv::Point2d point_of(const nlohmann::json& j) { return {j.at(0).get<double>(), j.at(1).get<double>()}; }
 
+// {"<stroke id>": "bone" | ["bone", ...]}.
+std::map<int, std::vector<std::string>> attachments(const nlohmann::json& j, const std::filesystem::path& path) {
+  std::map<int, std::vector<std::string>> out;
+  for (const auto& [stroke, bones] : j.items()) {
+    std::size_t used = 0;
+    const int id = std::stoi(stroke, &used);
+    if (used != stroke.size()) throw InputError(path.string() + ": attach: \"" + stroke + "\" is not a stroke id");
+    out[id] = bones.is_string() ? std::vector<std::string>{bones.get<std::string>()} : bones.get<std::vector<std::string>>();
+    if (out[id].empty()) throw InputError(path.string() + ": attach: stroke " + stroke + " names no bone");
+  }
+  return out;
+}
+
 }  // namespace
 
 TweenEdits read_tween_edits(const std::filesystem::path& path) {
@@ -66,16 +79,7 @@ TweenEdits read_tween_edits(const std::filesystem::path& path) {
       if (!(e.breakdown_t > 0 && e.breakdown_t < 1)) throw InputError(path.string() + ": breakdown: t must lie in (0, 1)");
       e.breakdown_key = path.parent_path() / j->at("key").get<std::string>();
     }
-    if (const auto* j = field("attach")) {
-      at = "attach";
-      for (const auto& [stroke, bones] : j->items()) {
-        std::size_t used = 0;
-        const int id = std::stoi(stroke, &used);
-        if (used != stroke.size()) throw InputError(path.string() + ": attach: \"" + stroke + "\" is not a stroke id");
-        e.attach[id] = bones.is_string() ? std::vector<std::string>{bones.get<std::string>()} : bones.get<std::vector<std::string>>();
-        if (e.attach[id].empty()) throw InputError(path.string() + ": attach: stroke " + stroke + " names no bone");
-      }
-    }
+    if (const auto* j = field("attach")) at = "attach", e.attach = attachments(*j, path);
   } catch (const std::invalid_argument&) {
     throw InputError(path.string() + ": attach: a key that is not a stroke id");
   } catch (const std::out_of_range&) {
