@@ -12,7 +12,9 @@ namespace celkit::tween {
 namespace {
 
 constexpr double kShortestFittedBone = 0.5;  // px: a fitted bone shorter than this keeps key A's coordinates
-constexpr int kClosestPointRounds = 5;
+// Closest-point rounds of the fit: until no joint moves kSettledPx or more, at most this many.
+constexpr int kClosestPointRounds = 30;
+constexpr double kSettledPx = 0.05;
 
 double distance_to_segment(cv::Point2d p, cv::Point2d a, cv::Point2d b) {
   const cv::Point2d d = b - a;
@@ -119,7 +121,8 @@ SkeletalInterpolation::SkeletalInterpolation(const SkeletalOptions& o, const std
 // each point's partner is its corresponding vertex. From a guess, the fit is iterated as closest
 // points: each point carried by the skeleton fitted so far is paired with the nearest point of
 // its matched stroke, so that vertices that slide along their stroke (the two keys' strokes
-// seldom end at the same places) do not pull the bones along it.
+// seldom end at the same places) do not pull the bones along it. The rounds stop once no joint
+// moves 0.05 px, after 30 at most.
 Skeleton SkeletalInterpolation::fit_b(const std::vector<CorrespondingStroke>& strokes, const cv::Matx23d& global_motion,
                                       const Skeleton* guess) const {
   std::vector<std::vector<BoneCorrespondence>> attached(a_.bones.size());
@@ -140,7 +143,11 @@ Skeleton SkeletalInterpolation::fit_b(const std::vector<CorrespondingStroke>& st
         attached[f.bone].push_back({f.sa, nearest_point(*strokes[c].b, from_skeletal_coordinates(f.sa, b.from(bone), b.to(bone)))});
       }
     }
-    b = fit_skeleton(a_, attached, global_motion, &b);
+    const Skeleton next = fit_skeleton(a_, attached, global_motion, &b);
+    double moved = 0;
+    for (std::size_t j = 0; j < b.joints.size(); ++j) moved = std::max(moved, cv::norm(next.joints[j].position - b.joints[j].position));
+    b = next;
+    if (moved < kSettledPx) break;
   }
   return b;
 }
