@@ -46,8 +46,10 @@ void draw_skeletal(cv::Mat& sheet, const tween::StrokeTween& direct, const std::
   draw_skeleton(sheet, sk.skeleton_b(), {200, 40, 40}, 2);
 }
 
-// {"a", "b", "b_fitted", "attachment": [{"stroke", "bones": [{"bone", "from", "to"}]}]}: the
-// vertex runs are of the matched stroke resampled for the tween (key A's side).
+// {"a", "b", "b_fitted", "attachment": [{"stroke", "bones": [{"bone", "from", "to"}]}],
+// "joint_paths": {"<joint id>": [[x, y], ...]}}: the vertex runs are of the matched stroke
+// resampled for the tween (key A's side); each joint's path sampled at 24 even times.
+constexpr int kJointPathSamples = 24;
 nlohmann::json skeletal_json(const tween::StrokeTween& direct) {
   const tween::SkeletalInterpolation& sk = *direct.skeletal();
   nlohmann::json runs = nlohmann::json::array();
@@ -60,8 +62,13 @@ nlohmann::json skeletal_json(const tween::StrokeTween& direct) {
     }
     runs.push_back({{"stroke", direct.matching().matches()[c].a}, {"bones", bones}});
   }
+  nlohmann::json paths = nlohmann::json::object();
+  for (int i = 0; i < kJointPathSamples; ++i) {
+    const tween::Skeleton at = sk.skeleton_at(static_cast<double>(i) / (kJointPathSamples - 1));
+    for (const auto& j : at.joints) paths[j.id].push_back({j.position.x, j.position.y});
+  }
   return {{"a", tween::skeleton_json(sk.skeleton_a())}, {"b", tween::skeleton_json(sk.skeleton_b())},
-          {"b_fitted", sk.fitted_b()}, {"attachment", runs}};
+          {"b_fitted", sk.fitted_b()}, {"attachment", runs}, {"joint_paths", paths}};
 }
 
 // Keys and inbetweens drawn over one another on white, then every trajectory on top.
