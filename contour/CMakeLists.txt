@@ -1,3 +1,12 @@
+# The module's file formats (layer partitions and their names, the edits): a library of their
+# own, so that what only reads them (the fuzz targets) does not build the geometry.
+celkit_module(NAME contour_formats
+  SOURCES
+    src/layer_edits.cpp
+    src/layer_partition.cpp
+  PUBLIC_DEPS celkit::core opencv_core
+  PRIVATE_DEPS nlohmann_json::nlohmann_json opencv_imgproc)
+
 # OpenVDB and CGAL stay inside this module's sources (docs/ARCHITECTURE.md, "Boundaries").
 celkit_module(NAME contour
   SOURCES
@@ -5,13 +14,11 @@ celkit_module(NAME contour
     src/character_inbetween.cpp
     src/implicit_mesh.cpp
     src/layer_alignment.cpp
-    src/layer_edits.cpp
     src/layer_inbetween.cpp
-    src/layer_partition.cpp
     src/polygon_raster.cpp
     src/rbf_interpolant.cpp
     src/signed_distance.cpp
-  PUBLIC_DEPS celkit::core opencv_core
+  PUBLIC_DEPS celkit::core celkit::contour_formats opencv_core
   PRIVATE_DEPS nlohmann_json::nlohmann_json opencv_imgproc Eigen3::Eigen TBB::tbb OpenVDB::openvdb)
 
 # CGAL's target adds -frounding-math to whatever it compiles, which keeps GCC from vectorising

@@ -53,6 +53,10 @@ cv::Mat read_image(const std::filesystem::path& path) {
   const OIIO::ImageSpec& spec = input->spec();
   if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
     throw InputError(path.string() + ": image has no pixels");
+  if (static_cast<double>(spec.width) * spec.height > kMaxImagePixels) {
+    throw InputError(path.string() + ": " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
+                     " pixels, over the limit of 100 megapixels");
+  }
   const int channels = std::min(spec.nchannels, 4);
   const auto [depth, type] = depth_for(spec.format);
   cv::Mat image(spec.height, spec.width, CV_MAKETYPE(depth, channels));

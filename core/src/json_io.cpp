@@ -19,6 +19,9 @@ nlohmann::json read_json(const std::filesystem::path& path) {
     return nlohmann::json::parse(buffer.str());
   } catch (const nlohmann::json::parse_error& e) {
     throw InputError(path.string() + ": not valid JSON (byte " + std::to_string(e.byte) + ")");
+  } catch (const nlohmann::json::exception& e) {  // a number beyond a double's range, say
+    const std::string what = e.what();
+    throw InputError(path.string() + ": not valid JSON (" + what.substr(what.find(']') + 2) + ")");
   }
 }
 

@@ -13,8 +13,13 @@
 
 namespace celkit {
 
+// An image may declare at most this many pixels (a 10,000 x 10,000 scan); a file that declares
+// more is refused before any pixel is allocated.
+inline constexpr double kMaxImagePixels = 100e6;
+
 // Reads the first subimage. More than four channels: the first four are kept.
-// Throws InputError naming the file if it is missing or cannot be decoded.
+// Throws InputError naming the file if it is missing, cannot be decoded, or declares more than
+// kMaxImagePixels.
 cv::Mat read_image(const std::filesystem::path& path);
 
 // Writes an image atomically (temporary name, then rename); the format follows the extension.
