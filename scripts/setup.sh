@@ -9,6 +9,7 @@ packages=(
   libopencv-dev libsvm-dev libeigen3-dev libopenimageio-dev openimageio-tools
   libopenvdb-dev libboost-iostreams-dev libtbb-dev libcgal-dev libpotrace-dev
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev
+  clang libclang-rt-14-dev
 )
 missing=()
 for p in "${packages[@]}"; do
