@@ -79,6 +79,17 @@ TEST(CliErrors, UnreadableFrameFailsTheRunButKeepsTheOthers) {
   EXPECT_FALSE(fs::exists(dir / "out" / "masks" / "broken.png"));
 }
 
+TEST(CliErrors, JsonNumbersBeyondADoubleAreBadJsonNamingTheFile) {
+  // Found by the stroke-graph fuzz target: the number escaped the JSON reader as an internal
+  // error (exit 1).
+  const auto dir = test::scratch_dir("json_overflow");
+  std::ofstream(dir / "key.json") << R"({"width": 2e0772})";
+  test::expect_input_errors({{"tween " + (dir / "key.json").string() + " " + (dir / "key.json").string() + " -o " +
+                                  (dir / "out").string(),
+                              "key.json: not valid JSON (number overflow"}},
+                            dir / "out");
+}
+
 TEST(CliErrors, UsageErrorsExitTwoAndHelpExitsZero) {
   EXPECT_EQ(run_celkit("library build").exit_code, 2);
   EXPECT_EQ(run_celkit("no-such-command").exit_code, 2);

@@ -54,5 +54,25 @@ TEST(ImageIo, MissingAndCorruptFilesNameTheFile) {
   EXPECT_THROW(read_image(dir / "corrupt.png"), InputError);
 }
 
+TEST(ImageIo, AHugeDeclaredSizeIsRefusedBeforeAnyPixelIsRead) {
+  // A 24-byte file whose header declares 20,000 x 6,000 grey pixels (120 megapixels).
+  const auto dir = test::scratch_dir("huge");
+  std::ofstream(dir / "huge.pgm", std::ios::binary) << "P5\n20000 6000\n255\n" << std::string(5, '\0');
+  try {
+    read_image(dir / "huge.pgm");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("huge.pgm: 20000x6000 pixels, over the limit"), std::string::npos) << e.what();
+  }
+  // Under the limit, the same header with too few pixels is a truncated file, refused too.
+  std::ofstream(dir / "short.pgm", std::ios::binary) << "P5\n2000 600\n255\n" << std::string(5, '\0');
+  EXPECT_THROW(read_image(dir / "short.pgm"), InputError);
+  // Odd shapes read as they are: 1 x N and N x 1.
+  for (const cv::Size size : {cv::Size(1, 7), cv::Size(7, 1)}) {
+    write_image(dir / "thin.png", cv::Mat(size, CV_8U, cv::Scalar(9)));
+    EXPECT_EQ(read_image(dir / "thin.png").size(), size);
+  }
+}
+
 }  // namespace
 }  // namespace celkit
