@@ -7,6 +7,7 @@ celkit_module(NAME core
     src/json_io.cpp
     src/mask_metrics.cpp
     src/nearest_points.cpp
+    src/output_lock.cpp
     src/polyline.cpp
     src/rgba.cpp
     src/segment_crossing.cpp

@@ -65,8 +65,10 @@ celkit_test(cli_tests
   cli/cli_errors_test.cpp
   cli/contour_cli_test.cpp
   cli/demo_cli_test.cpp
+  cli/disk_fault_test.cpp
   cli/eval_cli_test.cpp
   cli/inbetween_cli_test.cpp
+  cli/kill_test.cpp
   cli/resume_test.cpp
   cli/tween_cli_test.cpp
   cli/vectorize_cli_test.cpp)

@@ -18,6 +18,7 @@
 #include <celkit/core/atomic_write.h>
 #include <celkit/core/error.h>
 #include <celkit/core/image_io.h>
+#include <celkit/core/output_lock.h>
 #include <celkit/core/stopwatch.h>
 #include <celkit/pipeline/library_manifest.h>
 #include <celkit/pipeline/preview.h>
@@ -302,9 +303,7 @@ LibraryBuildSummary build_library(const LibraryBuildOptions& options) {
   const std::unique_ptr<segment::Segmenter> segmenter = model_segmenter(options);
   const std::string settings = settings_text(options, *segmenter);
 
-  std::error_code ec;
-  fs::create_directories(options.output, ec);
-  if (ec) throw InputError(options.output.string() + ": cannot create folder: " + ec.message());
+  const OutputLock lock(options.output);
   for (const char* sub : {"", "masks", "cutouts"})
     if (fs::exists(options.output / sub)) remove_stale_temporaries(options.output / sub);
 

@@ -10,6 +10,7 @@
 #include <celkit/core/atomic_write.h>
 #include <celkit/core/image_io.h>
 #include <celkit/core/json_io.h>
+#include <celkit/core/output_lock.h>
 #include <celkit/core/stopwatch.h>
 #include <celkit/core/timing.h>
 #include <celkit/pipeline/layer_preview.h>
@@ -161,7 +162,7 @@ ContourJobSummary run_contour_job(const ContourJobOptions& o) {
   for (double t : summary.ts) frames.push_back(character.at(t));
   summary.slice_seconds = seconds_since(slice_start);
 
-  fs::create_directories(o.output);
+  const OutputLock lock(o.output);
   nlohmann::json outputs = write_frames(o.output, frames, character.layers());
   summary.overlay = o.output / "overlay.png";
   write_image(summary.overlay, overlay_sheet(keys.key_a, keys.key_b, frames, character));

@@ -8,6 +8,7 @@
 
 #include <celkit/core/image_io.h>
 #include <celkit/core/json_io.h>
+#include <celkit/core/output_lock.h>
 #include <celkit/core/rgba.h>
 #include <celkit/core/stopwatch.h>
 #include <celkit/core/timing.h>
@@ -118,7 +119,7 @@ InbetweenJobSummary run_inbetween_job(const InbetweenJobOptions& o) {
   for (double t : summary.ts) frames.push_back(inbetween.at(t));
   summary.render_seconds = seconds_since(render_start);
 
-  fs::create_directories(o.output);
+  const OutputLock lock(o.output);
   const std::string ext = key_a.depth() == CV_32F ? "exr" : "png";
   nlohmann::json outputs = nlohmann::json::array();
   for (std::size_t i = 0; i < frames.size(); ++i) {

@@ -8,6 +8,7 @@
 #include <celkit/core/error.h>
 #include <celkit/core/image_io.h>
 #include <celkit/core/json_io.h>
+#include <celkit/core/output_lock.h>
 #include <celkit/core/stopwatch.h>
 #include <celkit/core/stroke_raster.h>
 #include <celkit/core/timing.h>
@@ -143,7 +144,7 @@ TweenJobSummary run_tween_job(const TweenJobOptions& o) {
   for (double t : summary.ts) frames.push_back(tween.at(t));
   summary.tween_seconds = seconds_since(start);
 
-  fs::create_directories(o.output);
+  const OutputLock lock(o.output);
   summary.sheet = o.output / "onion.png";
   const nlohmann::json outputs = write_tween_outputs(o.output, tween, frames, summary.ts);
   const auto* sk = tween.direct().skeletal();

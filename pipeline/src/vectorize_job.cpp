@@ -1,5 +1,6 @@
 #include <celkit/pipeline/vectorize_job.h>
 
+#include <optional>
 
 #include <nlohmann/json.hpp>
 #include <opencv2/imgproc.hpp>
@@ -8,6 +9,7 @@
 #include <celkit/core/error.h>
 #include <celkit/core/image_io.h>
 #include <celkit/core/json_io.h>
+#include <celkit/core/output_lock.h>
 #include <celkit/core/stopwatch.h>
 #include <celkit/pipeline/layer_preview.h>
 #include <celkit/pipeline/preview.h>
@@ -36,6 +38,7 @@ std::vector<VectorizedScan> run_vectorize_job(const VectorizeJobOptions& o) {
                      " (give a folder instead)");
   }
   std::vector<VectorizedScan> done;
+  std::optional<OutputLock> lock;  // a folder is locked from its first write (output_lock.h)
   nlohmann::json outputs = nlohmann::json::array();
   for (std::size_t i = 0; i < o.scans.size(); ++i) {
     const fs::path& scan = o.scans[i];
@@ -57,6 +60,7 @@ std::vector<VectorizedScan> run_vectorize_job(const VectorizeJobOptions& o) {
     r.graph = single ? o.output : fs::path(base.string() + ".json");
     r.svg = base.string() + ".svg";
     r.overlay = base.string() + "_overlay.png";
+    if (!single && !lock) lock.emplace(o.output);
     write_stroke_graph(r.graph, graph);
     write_text_atomically(r.svg, stroke_graph_svg(graph));
     write_image(r.overlay, stroke_overlay(image, graph));

@@ -1,0 +1,95 @@
+// Writing into a full filesystem or a read-only one: one line naming the file and the fault, exit
+// 2, no partial file, and the earlier outputs as they were. Each test mounts its own small tmpfs
+// and removes it; where mounting is not allowed (not root, or no mount namespace), it is skipped
+// with that reason.
+#include <fstream>
+#include <map>
+#include <sys/mount.h>
+
+#include <gtest/gtest.h>
+
+#include "support/test_support.h"
+
+namespace celkit {
+namespace fs = std::filesystem;
+namespace {
+
+// A tmpfs of `kilobytes` at a fresh folder, unmounted at the end.
+class Tmpfs {
+ public:
+  explicit Tmpfs(const std::string& name, int kilobytes) : dir_(test::scratch_dir(name) / "mnt") {
+    fs::create_directories(dir_);
+    const std::string options = "size=" + std::to_string(kilobytes) + "k";
+    mounted_ = ::mount("tmpfs", dir_.c_str(), "tmpfs", 0, options.c_str()) == 0;
+  }
+  ~Tmpfs() {
+    if (mounted_) ::umount2(dir_.c_str(), MNT_DETACH);
+  }
+  bool mounted() const { return mounted_; }
+  bool read_only() { return ::mount("tmpfs", dir_.c_str(), "tmpfs", MS_REMOUNT | MS_RDONLY, nullptr) == 0; }
+  const fs::path& dir() const { return dir_; }
+
+ private:
+  fs::path dir_;
+  bool mounted_ = false;
+};
+
+std::string tween_into(const fs::path& out, const std::string& timing) {
+  const std::string kid = (test::data_dir() / "kid/lineart").string();
+  return "tween " + kid + "/frame_0000.png " + kid + "/frame_0060.png --timing " + timing + " -o " + out.string();
+}
+
+// Every file under `dir` with its bytes, but the run lock (which holds the last run's pid).
+std::map<fs::path, std::string> contents(const fs::path& dir) {
+  std::map<fs::path, std::string> out;
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    if (!e.is_regular_file() || e.path().filename() == ".celkit.lock") continue;
+    std::ifstream in(e.path(), std::ios::binary);
+    out[e.path()] = std::string(std::istreambuf_iterator<char>(in), {});
+  }
+  return out;
+}
+
+void expect_one_line_error(const test::CommandResult& r, const std::string& fault) {
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("celkit: error: "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(fault), std::string::npos) << r.output;
+  EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+}
+
+TEST(DiskFaults, AFullDiskFailsInOneLineAndKeepsTheEarlierOutputs) {
+  Tmpfs disk("disk_full", 2048);
+  if (!disk.mounted()) GTEST_SKIP() << "cannot mount a tmpfs here (needs root in a mount namespace)";
+  const fs::path out = disk.dir() / "out";
+  ASSERT_EQ(test::run_celkit(tween_into(out, "0.5")).exit_code, 0);
+  const auto before = contents(out);
+  // Fill the disk but for 8 KB, less than any one inbetween's files.
+  {
+    std::ofstream filler(disk.dir() / "filler", std::ios::binary);
+    const std::string block(4096, 'x');
+    while (filler.write(block.data(), block.size())) {
+    }
+  }
+  fs::resize_file(disk.dir() / "filler", fs::file_size(disk.dir() / "filler") - 8192);
+  const auto r = test::run_celkit(tween_into(out, "0.25,0.5,0.75"));
+  expect_one_line_error(r, out.string());
+  EXPECT_EQ(contents(out), before);  // no partial file, no temporary, the earlier run's files intact
+}
+
+TEST(DiskFaults, AReadOnlyFolderFailsInOneLineAndKeepsTheEarlierOutputs) {
+  Tmpfs disk("read_only", 4096);
+  if (!disk.mounted()) GTEST_SKIP() << "cannot mount a tmpfs here (needs root in a mount namespace)";
+  const fs::path out = disk.dir() / "out";
+  ASSERT_EQ(test::run_celkit(tween_into(out, "0.5")).exit_code, 0);
+  const auto before = contents(out);
+  ASSERT_TRUE(disk.read_only());
+  expect_one_line_error(test::run_celkit(tween_into(out, "0.5")), "Read-only file system");
+  EXPECT_EQ(contents(out), before);
+  // A new folder on it cannot even be made.
+  const fs::path fresh = disk.dir() / "fresh";
+  expect_one_line_error(test::run_celkit(tween_into(fresh, "0.5")), fresh.string());
+  EXPECT_FALSE(fs::exists(fresh));
+}
+
+}  // namespace
+}  // namespace celkit

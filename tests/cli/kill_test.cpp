@@ -1,0 +1,130 @@
+// Every folder-writing command killed with SIGKILL part-way leaves, under the final names, only
+// complete files (the earlier run's or this one's), and a rerun succeeds and leaves no temporary
+// behind. Each command runs once to learn how long it takes; it is then killed at 20, 40, 60, 80
+// and 95 % of that time, into the same folder, each kill checked. The library build has its own,
+// frame-exact kill test (resume_test.cpp).
+#include <chrono>
+#include <csignal>
+#include <string>
+#include <sys/wait.h>
+#include <thread>
+#include <unistd.h>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include <celkit/core/error.h>
+#include <celkit/core/image_io.h>
+#include <celkit/core/json_io.h>
+#include <celkit/core/svg_polylines.h>
+
+#include "support/test_support.h"
+
+namespace celkit {
+namespace fs = std::filesystem;
+namespace {
+
+std::string kid(const std::string& rest) { return (test::data_dir() / "kid" / rest).string(); }
+
+// Runs celkit with `arguments` (split on spaces), SIGKILLed after `after` unless it ends first.
+// Returns the exit code, or -1 if it was killed.
+int run_and_kill(const std::string& arguments, std::chrono::milliseconds after) {
+  std::vector<std::string> words{CELKIT_BINARY};
+  for (std::size_t at = 0, next; at < arguments.size(); at = next + 1) {
+    next = arguments.find(' ', at);
+    if (next == std::string::npos) next = arguments.size();
+    if (next > at) words.push_back(arguments.substr(at, next - at));
+  }
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    std::vector<char*> argv;
+    for (auto& w : words) argv.push_back(w.data());
+    argv.push_back(nullptr);
+    if (!::freopen("/dev/null", "w", stdout) || !::freopen("/dev/null", "w", stderr)) ::_exit(127);
+    ::execv(argv[0], argv.data());
+    ::_exit(127);
+  }
+  int status = 0;
+  const auto end = std::chrono::steady_clock::now() + after;
+  while (::waitpid(pid, &status, WNOHANG) == 0) {
+    if (std::chrono::steady_clock::now() >= end) {
+      ::kill(pid, SIGKILL);
+      ::waitpid(pid, &status, 0);
+      return -1;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// Every visible file of the folder reads whole; returns how many there are.
+int expect_complete_files(const fs::path& out) {
+  int files = 0;
+  if (!fs::exists(out)) return 0;
+  for (const auto& e : fs::recursive_directory_iterator(out)) {
+    const std::string name = e.path().filename().string();
+    if (!e.is_regular_file() || name.front() == '.') continue;
+    ++files;
+    const std::string ext = e.path().extension().string();
+    try {
+      if (ext == ".json") read_json(e.path());
+      else if (ext == ".png") read_image(e.path());
+      else if (ext == ".svg") read_svg_polylines(e.path());
+    } catch (const InputError& x) {
+      ADD_FAILURE() << "a half-written file under its final name: " << x.what();
+    }
+  }
+  return files;
+}
+
+void expect_no_temporaries(const fs::path& out) {
+  for (const auto& e : fs::recursive_directory_iterator(out))
+    EXPECT_EQ(e.path().filename().string().find(".celkit-tmp-"), std::string::npos) << e.path();
+}
+
+void kill_at_several_points(const std::string& name, const std::string& arguments_without_output) {
+  const fs::path out = test::scratch_dir("kill_" + name) / "out";
+  const std::string arguments = arguments_without_output + " -o " + out.string();
+  const auto start = std::chrono::steady_clock::now();
+  ASSERT_EQ(run_and_kill(arguments, std::chrono::minutes(5)), 0) << name;
+  const auto took = std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::steady_clock::now() - start);
+  fs::remove_all(out);
+  int killed = 0;
+  for (double share : {0.2, 0.4, 0.6, 0.8, 0.95}) {
+    const auto after = std::chrono::milliseconds(static_cast<long>(share * took.count()));
+    killed += run_and_kill(arguments, after) == -1;
+    SCOPED_TRACE(name + " killed at " + std::to_string(after.count()) + " ms");
+    expect_complete_files(out);
+  }
+  EXPECT_GT(killed, 0) << name << ": never killed, every run ended before its kill";
+  ASSERT_EQ(run_and_kill(arguments, std::chrono::minutes(5)), 0) << name << ": the rerun failed";
+  EXPECT_GT(expect_complete_files(out), 0);
+  expect_no_temporaries(out);
+}
+
+TEST(KilledJobs, VectorizeLeavesCompleteFilesAndRerunsCleanly) {
+  kill_at_several_points("vectorize", "vectorize " + kid("lineart/frame_0000.png") + " " + kid("lineart/frame_0030.png") +
+                                          " " + kid("lineart/frame_0060.png"));
+}
+
+TEST(KilledJobs, TweenLeavesCompleteFilesAndRerunsCleanly) {
+  kill_at_several_points("tween", "tween " + kid("lineart/frame_0000.png") + " " + kid("lineart/frame_0060.png") +
+                                      " --timing even:5");
+}
+
+TEST(KilledJobs, ContourLeavesCompleteFilesAndRerunsCleanly) {
+  kill_at_several_points("contour", "contour " + kid("rgba/frame_0000.png") + " " + kid("rgba/frame_0060.png") +
+                                        " --layers-a " + kid("layers/frame_0000.png") + " --layers-b " +
+                                        kid("layers/frame_0060.png") + " --layer-names " + kid("layers/layers.json") +
+                                        " --timing 0.25,0.5,0.75");
+}
+
+TEST(KilledJobs, InbetweenLeavesCompleteFilesAndRerunsCleanly) {
+  kill_at_several_points("inbetween", "inbetween " + kid("rgba/frame_0000.png") + " " + kid("rgba/frame_0060.png") +
+                                          " --layers-a " + kid("layers/frame_0000.png") + " --layers-b " +
+                                          kid("layers/frame_0060.png") + " --layer-names " + kid("layers/layers.json") +
+                                          " --timing 0.5");
+}
+
+}  // namespace
+}  // namespace celkit
