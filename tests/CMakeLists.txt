@@ -19,6 +19,7 @@ celkit_test(core_tests
   core/image_io_test.cpp
   core/stroke_graph_test.cpp
   core/stroke_raster_test.cpp
+  core/svg_polylines_test.cpp
   core/timing_test.cpp)
 celkit_test(segment_tests
   segment/decision_table_test.cpp

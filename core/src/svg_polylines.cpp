@@ -4,7 +4,6 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
-#include <regex>
 #include <sstream>
 
 #include <celkit/core/error.h>
@@ -29,10 +28,33 @@ std::vector<double> numbers(const std::string& text) {
   return out;
 }
 
+// The value of attribute `name` of one element's tag, empty if it has none. Scanned by hand:
+// std::regex recurses once per character and overflows the stack on a path of some 100 kB.
 std::string attribute(const std::string& element, const std::string& name) {
-  const std::regex re("\\s" + name + "=\"([^\"]*)\"");
-  std::smatch m;
-  return std::regex_search(element, m, re) ? m[1].str() : std::string();
+  const std::string key = name + "=\"";
+  for (std::size_t at = element.find(key); at != std::string::npos; at = element.find(key, at + 1)) {
+    if (at == 0 || !std::isspace(static_cast<unsigned char>(element[at - 1]))) continue;
+    const std::size_t begin = at + key.size(), end = element.find('"', begin);
+    if (end == std::string::npos) return {};
+    return element.substr(begin, end - begin);
+  }
+  return {};
+}
+
+// Every tag `<name ...>` of the text (the name followed by a space, '/' or '>'), whole.
+std::vector<std::string> tags(const std::string& text, const std::string& name) {
+  std::vector<std::string> out;
+  const std::string open = "<" + name;
+  for (std::size_t at = text.find(open); at != std::string::npos; at = text.find(open, at + 1)) {
+    const std::size_t after = at + open.size();
+    if (after >= text.size()) break;
+    const char c = text[after];
+    if (!std::isspace(static_cast<unsigned char>(c)) && c != '>' && c != '/') continue;
+    const std::size_t end = text.find('>', after);
+    if (end == std::string::npos) break;
+    out.push_back(text.substr(at, end + 1 - at));
+  }
+  return out;
 }
 
 cv::Point2d bezier(cv::Point2d a, cv::Point2d b, cv::Point2d c, cv::Point2d d, double t) {
@@ -55,7 +77,10 @@ cv::Matx23d path_transform(const std::string& element, const std::filesystem::pa
 // Beziers are sampled about every `step` units of their control polygon.
 class PathTracer {
  public:
-  PathTracer(const cv::Matx23d& transform, double step, SvgPolylines& out) : transform_(transform), step_(step), out_(out) {}
+  // `points` counts the points of the whole file, over its paths.
+  PathTracer(const cv::Matx23d& transform, double step, SvgPolylines& out, const std::filesystem::path& file,
+             std::size_t& points)
+      : transform_(transform), step_(step), out_(out), file_(file), points_(points) {}
 
   void trace(const std::string& data, const std::filesystem::path& file) {
     std::size_t i = 0;
@@ -99,7 +124,15 @@ class PathTracer {
 
   void line_to(cv::Point2d p) {
     pen_ = p;
-    line_.push_back(place(p));
+    add(place(p));
+  }
+
+  // Every point the tracer makes: within kMaxSvgCoordinate, and kMaxSvgPoints in all.
+  void add(cv::Point2d p) {
+    if (!(std::abs(p.x) <= kMaxSvgCoordinate && std::abs(p.y) <= kMaxSvgCoordinate))
+      throw InputError(file_.string() + ": a coordinate that is not finite or beyond 1e6");
+    if (++points_ > kMaxSvgPoints) throw InputError(file_.string() + ": more than 20 million points once curves are flattened");
+    line_.push_back(p);
   }
 
   // The first pair starts a new polyline; later pairs are line-tos.
@@ -115,8 +148,10 @@ class PathTracer {
     for (std::size_t k = 0; k + 5 < v.size(); k += 6) {
       const cv::Point2d p1 = at(v[k], v[k + 1]), p2 = at(v[k + 2], v[k + 3]), p3 = at(v[k + 4], v[k + 5]);
       const double length = cv::norm(p1 - pen_) + cv::norm(p2 - p1) + cv::norm(p3 - p2);
-      const int n = std::max(1, static_cast<int>(std::ceil(length / step_)));
-      for (int s = 1; s <= n; ++s) line_.push_back(place(bezier(pen_, p1, p2, p3, static_cast<double>(s) / n)));
+      if (!(length <= 8 * kMaxSvgCoordinate)) throw InputError(file_.string() + ": a curve with a coordinate that is not finite or beyond 1e6");
+      const long n = std::max(1L, static_cast<long>(std::ceil(length / step_)));
+      if (points_ + n > kMaxSvgPoints) throw InputError(file_.string() + ": more than 20 million points once curves are flattened");
+      for (long s = 1; s <= n; ++s) add(place(bezier(pen_, p1, p2, p3, static_cast<double>(s) / n)));
       pen_ = p3;
     }
   }
@@ -133,6 +168,8 @@ class PathTracer {
   cv::Matx23d transform_;
   double step_;
   SvgPolylines& out_;
+  std::filesystem::path file_;
+  std::size_t& points_;
   std::vector<cv::Point2d> line_;
   cv::Point2d pen_{0, 0}, start_{0, 0};
   bool relative_ = false;
@@ -147,19 +184,17 @@ SvgPolylines read_svg_polylines(const std::filesystem::path& path, double step) 
   buffer << file.rdbuf();
   const std::string text = buffer.str();
   SvgPolylines out;
-  const std::regex svg_tag("<svg[^>]*>");
-  std::smatch m;
-  if (!std::regex_search(text, m, svg_tag)) throw InputError(path.string() + ": no <svg> element");
-  const auto box = numbers(attribute(m[0].str(), "viewBox"));
-  if (box.size() != 4 || box[2] <= 0 || box[3] <= 0) throw InputError(path.string() + ": no usable viewBox");
+  const std::vector<std::string> svg = tags(text, "svg");
+  if (svg.empty()) throw InputError(path.string() + ": no <svg> element");
+  const auto box = numbers(attribute(svg.front(), "viewBox"));
+  const auto usable = [](double v) { return std::isfinite(v) && std::abs(v) <= kMaxSvgCoordinate; };
+  if (box.size() != 4 || !(box[2] > 0 && box[3] > 0) || !usable(box[0]) || !usable(box[1]) || !usable(box[2]) || !usable(box[3]))
+    throw InputError(path.string() + ": no usable viewBox");
   out.view_origin = {box[0], box[1]};
   out.view_box = {box[2], box[3]};
-
-  const std::regex path_tag("<path[^>]*>");
-  for (auto it = std::sregex_iterator(text.begin(), text.end(), path_tag); it != std::sregex_iterator(); ++it) {
-    const std::string element = it->str();
-    PathTracer(path_transform(element, path), step, out).trace(attribute(element, "d"), path);
-  }
+  std::size_t points = 0;
+  for (const std::string& element : tags(text, "path"))
+    PathTracer(path_transform(element, path), step, out, path, points).trace(attribute(element, "d"), path);
   return out;
 }
 

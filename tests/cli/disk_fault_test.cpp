@@ -2,6 +2,7 @@
 // 2, no partial file, and the earlier outputs as they were. Each test mounts its own small tmpfs
 // and removes it; where mounting is not allowed (not root, or no mount namespace), it is skipped
 // with that reason.
+#include <algorithm>
 #include <fstream>
 #include <map>
 #include <sys/mount.h>

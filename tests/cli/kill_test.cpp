@@ -5,6 +5,7 @@
 // frame-exact kill test (resume_test.cpp).
 #include <chrono>
 #include <csignal>
+#include <fcntl.h>
 #include <string>
 #include <sys/wait.h>
 #include <thread>
@@ -12,6 +13,7 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <celkit/core/error.h>
 #include <celkit/core/image_io.h>
@@ -35,15 +37,19 @@ int run_and_kill(const std::string& arguments, std::chrono::milliseconds after) 
     if (next == std::string::npos) next = arguments.size();
     if (next > at) words.push_back(arguments.substr(at, next - at));
   }
+  // Everything the child needs is made before the fork: between fork and exec it may call only
+  // async-signal-safe functions (this process has threads, whose locks the child inherits).
+  std::vector<char*> argv;
+  for (auto& w : words) argv.push_back(w.data());
+  argv.push_back(nullptr);
+  const int null = ::open("/dev/null", O_WRONLY | O_CLOEXEC);
   const pid_t pid = ::fork();
   if (pid == 0) {
-    std::vector<char*> argv;
-    for (auto& w : words) argv.push_back(w.data());
-    argv.push_back(nullptr);
-    if (!::freopen("/dev/null", "w", stdout) || !::freopen("/dev/null", "w", stderr)) ::_exit(127);
+    ::dup2(null, STDOUT_FILENO), ::dup2(null, STDERR_FILENO);
     ::execv(argv[0], argv.data());
     ::_exit(127);
   }
+  ::close(null);
   int status = 0;
   const auto end = std::chrono::steady_clock::now() + after;
   while (::waitpid(pid, &status, WNOHANG) == 0) {

@@ -3,6 +3,7 @@
 // every <path> as a polyline, cubic Béziers flattened. This reads the subset such files use -
 // path commands M, L, C, H, V, Z in absolute or relative form, and a translate() or matrix()
 // transform on the path - not SVG in general (no groups' transforms, arcs or styles).
+#include <cstddef>
 #include <filesystem>
 #include <vector>
 
@@ -17,8 +18,13 @@ struct SvgPolylines {
   std::vector<bool> closed;                         // whether each subpath ended with Z
 };
 
+// What an SVG may hold: coordinates (and the viewBox) within 1e6 units, and 20 million points once
+// its curves are flattened. Beyond them a file is malformed, not a drawing.
+inline constexpr double kMaxSvgCoordinate = 1e6;
+inline constexpr std::size_t kMaxSvgPoints = 20'000'000;
+
 // Béziers are flattened to segments of at most `step` viewBox units. Throws InputError naming the
-// file for a missing file, no viewBox, or a path command outside the subset.
+// file for a missing file, no viewBox, a path command outside the subset, or beyond the limits.
 SvgPolylines read_svg_polylines(const std::filesystem::path& path, double step = 0.5);
 
 // A point in viewBox units on a raster of `size` whose viewBox covers it edge to edge, in
