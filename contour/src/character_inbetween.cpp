@@ -38,6 +38,10 @@ CharacterInbetween::CharacterInbetween(const LayerPartition& a, const LayerParti
                        ") is in key B but not in key A; give it in both keys or leave it out of both");
     }
   }
+  if (layers_.empty()) {
+    throw InputError("contour: no layer covers " + std::to_string(kMinComponentArea) +
+                     " pixels or more in the keys; there is nothing to inbetween");
+  }
   fits_.resize(layers_.size());
   std::atomic<std::size_t> done{0};
   tbb::parallel_for(std::size_t{0}, layers_.size(), [&](std::size_t i) {

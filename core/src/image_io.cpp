@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include <OpenImageIO/imageio.h>
+#include <opencv2/core.hpp>
 
 #include <celkit/core/atomic_write.h>
 #include <celkit/core/error.h>
@@ -66,6 +67,12 @@ cv::Mat read_image(const std::filesystem::path& path) {
                      (message.empty() ? "truncated or corrupt" : message.substr(0, message.find('\n'))));
   }
   input->close();
+  // No stage has a meaning for NaN or infinity, and each would carry it into its outputs.
+  cv::Point bad;
+  if (depth == CV_32F && !cv::checkRange(image.reshape(1), true, &bad)) {
+    throw InputError(path.string() + ": pixel (" + std::to_string(bad.x / channels) + ", " + std::to_string(bad.y) +
+                     ") is not a finite number (NaN or infinity)");
+  }
   return image;
 }
 

@@ -1,9 +1,12 @@
 #include <celkit/pipeline/layer_keys.h>
 
+#include <algorithm>
 #include <string>
 
 #include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
 
+#include <celkit/contour/boundary_trace.h>
 #include <celkit/core/error.h>
 #include <celkit/core/image_io.h>
 
@@ -40,6 +43,15 @@ LayerKeys read_layer_keys(const LayerKeyFiles& f) {
   keys.layers_b = contour::read_layer_partition(f.layers_b, f.layer_names);
   check_same_size(a, f.key_a, keys.layers_a.labels, f.layers_a, "a key and its layer image must have one size");
   check_same_size(b, f.key_b, keys.layers_b.labels, f.layers_b, "a key and its layer image must have one size");
+  for (const auto& [partition, file] : {std::pair{&keys.layers_a, &f.layers_a}, std::pair{&keys.layers_b, &f.layers_b}}) {
+    const bool any = std::any_of(partition->layers.begin(), partition->layers.end(), [&](const contour::LayerInfo& l) {
+      return cv::countNonZero(contour::layer_mask(*partition, l.id)) >= contour::kMinComponentArea;
+    });
+    if (!any) {
+      throw InputError(file->string() + ": no layer covers " + std::to_string(contour::kMinComponentArea) +
+                       " pixels or more; there is nothing to inbetween");
+    }
+  }
   if (!f.edits.empty()) keys.edits = contour::read_layer_edits(f.edits);
   return keys;
 }

@@ -2,6 +2,7 @@
 #include <celkit/core/image_io.h>
 
 #include <fstream>
+#include <limits>
 
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>
@@ -72,6 +73,22 @@ TEST(ImageIo, AHugeDeclaredSizeIsRefusedBeforeAnyPixelIsRead) {
     write_image(dir / "thin.png", cv::Mat(size, CV_8U, cv::Scalar(9)));
     EXPECT_EQ(read_image(dir / "thin.png").size(), size);
   }
+}
+
+TEST(ImageIo, NanOrInfinityInAFloatImageIsRefusedNamingThePixel) {
+  const auto dir = test::scratch_dir("nan");
+  cv::Mat image(6, 9, CV_32FC3, cv::Scalar(0.5, 0.5, 0.5));
+  image.at<cv::Vec3f>(4, 7)[1] = std::numeric_limits<float>::quiet_NaN();
+  write_image(dir / "nan.exr", image);
+  try {
+    read_image(dir / "nan.exr");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("nan.exr: pixel (7, 4) is not a finite number"), std::string::npos) << e.what();
+  }
+  image.at<cv::Vec3f>(4, 7)[1] = -std::numeric_limits<float>::infinity();
+  write_image(dir / "inf.tif", image);
+  EXPECT_THROW(read_image(dir / "inf.tif"), InputError);
 }
 
 }  // namespace

@@ -18,8 +18,8 @@ namespace celkit {
 inline constexpr double kMaxImagePixels = 100e6;
 
 // Reads the first subimage. More than four channels: the first four are kept.
-// Throws InputError naming the file if it is missing, cannot be decoded, or declares more than
-// kMaxImagePixels.
+// Throws InputError naming the file if it is missing, cannot be decoded, declares more than
+// kMaxImagePixels, or (a float image) holds a NaN or an infinity.
 cv::Mat read_image(const std::filesystem::path& path);
 
 // Writes an image atomically (temporary name, then rename); the format follows the extension.
