@@ -15,8 +15,12 @@ for seeds in fuzz/corpus/*/; do
   corpus="build-fuzz/corpus/$name"
   mkdir -p "$corpus" && cp -n "$seeds"* "$corpus"/
   log="build-fuzz/findings/$name.log"
-  # Whole stacks at each allocation, so that a leak is attributed to the library it is in.
-  if ! ASAN_OPTIONS=fast_unwind_on_malloc=0 LSAN_OPTIONS="suppressions=fuzz/lsan.supp" "build-fuzz/fuzz/fuzz_$name" "$corpus" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+  # The targets that decode images run without leak checks: OpenImageIO's PNG reader leaks on
+  # corrupt files (fuzz/lsan.supp), and telling its leaks from celkit's takes whole stacks at
+  # every allocation, which made them 5-10x slower. celkit's own code is leak-checked by the
+  # others and by the ASan suite.
+  case "$name" in image | labels | layer_partition) leaks=0 ;; *) leaks=1 ;; esac
+  if ! ASAN_OPTIONS="detect_leaks=$leaks" LSAN_OPTIONS="suppressions=fuzz/lsan.supp" "build-fuzz/fuzz/fuzz_$name" "$corpus" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
       -print_final_stats=1 -artifact_prefix="build-fuzz/findings/$name-" > "$log" 2>&1; then
     echo "fuzz: $name found a fault; its input and log are in build-fuzz/findings/"
     grep -E "ERROR|SUMMARY|what\(\)" "$log" | head -5
