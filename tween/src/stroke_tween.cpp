@@ -66,14 +66,15 @@ StrokeTween::StrokeTween(const StrokeGraph& a, const StrokeGraph& b, const Tween
                      " and " + std::to_string(b_.width) + "x" + std::to_string(b_.height) + ")");
   }
   matching_ = std::make_unique<StrokeMatching>(a_, b_, options.matching);
-  build_pairs();
   if (options.skeletal) match_by_skeleton(*options.skeletal);
+  else build_pairs();
   build_motions();
 }
 
 // The skeleton carries key A's strokes to where key B should have them, and the matching runs
-// again with its proximity measured there. Key B's skeleton, unless given, is fitted from the
-// correspondence found so far, and once more from the new one.
+// again with its proximity measured there. Key B's skeleton, unless given, starts from each
+// bone's own motion (first_skeleton_b) and is fitted to the guided correspondence, which is
+// then found again with it: kSkeletonMatchingRounds times.
 void StrokeTween::match_by_skeleton(const SkeletalOptions& skeletal) {
   const auto corresponding = [&] {
     std::vector<CorrespondingStroke> strokes;
