@@ -1,7 +1,7 @@
 // Writing into a full filesystem or a read-only one: one line naming the file and the fault, exit
 // 2, no partial file, and the earlier outputs as they were. Each test mounts its own small tmpfs
-// and removes it; where mounting is not allowed (not root, or no mount namespace), it is skipped
-// with that reason.
+// and removes it, which needs root (the README's test command runs as root); without it the test
+// fails saying so.
 #include <algorithm>
 #include <fstream>
 #include <map>
@@ -51,6 +51,13 @@ std::map<fs::path, std::string> contents(const fs::path& dir) {
   return out;
 }
 
+// A first run into `out` on the mounted disk; returns its files.
+std::map<fs::path, std::string> earlier_outputs(const Tmpfs& disk, const fs::path& out) {
+  EXPECT_TRUE(disk.mounted()) << "cannot mount a tmpfs at " << disk.dir() << ": the test needs root";
+  EXPECT_EQ(test::run_celkit(tween_into(out, "0.5")).exit_code, 0);
+  return fs::exists(out) ? contents(out) : std::map<fs::path, std::string>{};
+}
+
 void expect_one_line_error(const test::CommandResult& r, const std::string& fault) {
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("celkit: error: "), std::string::npos) << r.output;
@@ -60,10 +67,9 @@ void expect_one_line_error(const test::CommandResult& r, const std::string& faul
 
 TEST(DiskFaults, AFullDiskFailsInOneLineAndKeepsTheEarlierOutputs) {
   Tmpfs disk("disk_full", 2048);
-  if (!disk.mounted()) GTEST_SKIP() << "cannot mount a tmpfs here (needs root in a mount namespace)";
   const fs::path out = disk.dir() / "out";
-  ASSERT_EQ(test::run_celkit(tween_into(out, "0.5")).exit_code, 0);
-  const auto before = contents(out);
+  const auto before = earlier_outputs(disk, out);
+  ASSERT_FALSE(before.empty());
   // Fill the disk but for 8 KB, less than any one inbetween's files.
   {
     std::ofstream filler(disk.dir() / "filler", std::ios::binary);
@@ -79,10 +85,9 @@ TEST(DiskFaults, AFullDiskFailsInOneLineAndKeepsTheEarlierOutputs) {
 
 TEST(DiskFaults, AReadOnlyFolderFailsInOneLineAndKeepsTheEarlierOutputs) {
   Tmpfs disk("read_only", 4096);
-  if (!disk.mounted()) GTEST_SKIP() << "cannot mount a tmpfs here (needs root in a mount namespace)";
   const fs::path out = disk.dir() / "out";
-  ASSERT_EQ(test::run_celkit(tween_into(out, "0.5")).exit_code, 0);
-  const auto before = contents(out);
+  const auto before = earlier_outputs(disk, out);
+  ASSERT_FALSE(before.empty());
   ASSERT_TRUE(disk.read_only());
   expect_one_line_error(test::run_celkit(tween_into(out, "0.5")), "Read-only file system");
   EXPECT_EQ(contents(out), before);
