@@ -33,7 +33,7 @@ void add_demo_command(CLI::App& app, const std::string& default_data_dir) {
   o->data = default_data_dir;
   demo->add_option("-o,--output", o->output, "Output folder")->capture_default_str();
   demo->add_option("--data", o->data, "The demo data folder (the repository's data/)")->capture_default_str();
-  demo->add_option("-j,--jobs", o->jobs, "Frames in parallel (0 = all cores)")->check(CLI::NonNegativeNumber);
+  demo->add_option("-j,--jobs", o->jobs, "Frames in parallel (0 = all cores)")->check(CLI::Range(0, 256));
 }
 
 }  // namespace celkit::cli

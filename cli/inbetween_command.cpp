@@ -47,10 +47,10 @@ void add_inbetween_command(CLI::App& app) {
       ->capture_default_str();
   registration::ElasticOptions& elastic = args->job.inbetween.elastic;
   cmd->add_option("--mu", elastic.mu, "Lame's mu of the elastic registration")
-      ->check(CLI::PositiveNumber)
+      ->check(CLI::Range(1e-3, 1e3))
       ->capture_default_str();
   cmd->add_option("--lambda", elastic.lambda, "Lame's lambda of the elastic registration")
-      ->check(CLI::NonNegativeNumber)
+      ->check(CLI::Range(0.0, 1e3))
       ->capture_default_str();
 }
 

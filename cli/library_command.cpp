@@ -49,7 +49,7 @@ void add_library_command(CLI::App& app) {
   add_output_folder(build, o.output);
   build->add_option("frames", a->frames, "Frames: files, folders, or quoted glob patterns, in sequence order")
       ->required();
-  build->add_option("-j,--jobs", o.jobs, "Frames in parallel (0 = all cores)")->check(CLI::NonNegativeNumber);
+  build->add_option("-j,--jobs", o.jobs, "Frames in parallel (0 = all cores)")->check(CLI::Range(0, 256));
   build->add_flag("--force", o.force, "Redo frames already done");
   build->add_flag("--largest-only", o.morphology.largest_only, "Keep only the largest region of each mask");
   build->add_option("--min-area", o.morphology.min_area,
@@ -68,11 +68,11 @@ void add_library_command(CLI::App& app) {
   build->add_option("--paper-cut-cost", o.line_art.paper_cut_cost,
                     "line-art: cost of cutting through paper against 1 beside the ink; a gap in an outline closes "
                     "when the ink around the pocket behind it is longer than this + 1 times the gap")
-      ->check(CLI::PositiveNumber)
+      ->check(CLI::Range(1e-3, 1e6))
       ->capture_default_str();
   build->add_option("--outline-margin", o.line_art.outline_margin,
                     "line-art: pixels the silhouette is drawn outside the ink's outer edge")
-      ->check(CLI::NonNegativeNumber)
+      ->check(CLI::Range(0, 100))
       ->capture_default_str();
   build->add_option("--min-confidence", o.min_confidence,
                     "Flag frames (low_confidence) whose confidence is below this: the fraction of the mask that "

@@ -49,7 +49,7 @@ void add_layer_inputs(CLI::App* cmd, pipeline::LayerKeyFiles& f, ContourChoices&
       ->check(CLI::IsMember({"best", "centroid", "icp", "none"}))
       ->capture_default_str();
   cmd->add_option("--key-spacing", in.key_spacing, "Distance between the key planes of the implicit surface, px")
-      ->check(CLI::PositiveNumber)
+      ->check(CLI::Range(1.0, 1e5))
       ->capture_default_str();
 }
 

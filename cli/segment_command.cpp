@@ -59,7 +59,7 @@ void add_segment_command(CLI::App& app) {
       ->check(CLI::IsMember({"rgb", "rgb+flow"}))
       ->capture_default_str();
   train->add_option("--flow-scale", o.flow_scale, "Flow magnitude (px/frame) that maps to feature value 1")
-      ->check(CLI::PositiveNumber)
+      ->check(CLI::Range(1e-2, 1e3))
       ->capture_default_str();
   train->add_option("--folds", o.grid.folds, "Cross-validation folds")->check(CLI::Range(2, 50))->capture_default_str();
   train->add_option("--grid", a->grid,

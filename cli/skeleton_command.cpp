@@ -34,11 +34,11 @@ void add_skeleton_command(CLI::App& app) {
   cmd->add_option("-o,--output", a->output, "The skeleton JSON to write (a preview .png is written beside it)")->required();
   cmd->add_option("--spur-radii", a->options.spur_radii,
                   "Prune end branches shorter than this many half widths of the silhouette where they leave")
-      ->check(CLI::PositiveNumber)
+      ->check(CLI::Range(0.0, 1e3))
       ->capture_default_str();
   cmd->add_option("--bend-radii", a->options.bend_radii,
                   "Split a branch into bones where it strays from straight by more than this many of its half widths")
-      ->check(CLI::PositiveNumber)
+      ->check(CLI::Range(0.05, 1e3))
       ->capture_default_str();
 }
 

@@ -33,7 +33,7 @@ void add_tween_command(CLI::App& app) {
                   "breakdown key, timing (see the README)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--vertex-spacing", o->tween.vertex_spacing, "Corresponding vertices at most this far apart, px")
-      ->check(CLI::PositiveNumber)
+      ->check(CLI::Range(0.05, 100.0))
       ->capture_default_str();
   add_skeleton_options(cmd, o->skeleton_a, o->skeleton_b);
   cmd->add_flag("--linear", o->tween.linear, "Straight vertex trajectories instead of spirals (the baseline)")

@@ -102,5 +102,21 @@ TEST(CliErrors, UsageErrorsExitTwoAndHelpExitsZero) {
   EXPECT_NE(run_celkit("--version").output.find("celkit "), std::string::npos);
 }
 
+TEST(CliErrors, AbsurdNumericOptionsAreRefusedBeforeAnyWork) {
+  // Each was accepted as a positive number and ended in std::bad_alloc or a NumericError (exit 1):
+  // a vertex every micron of every stroke, a surface a billion pixels deep, an elastic
+  // registration that diverged.
+  const std::string kid = (test::data_dir() / "kid").string();
+  const std::string keys = kid + "/rgba/frame_0000.png " + kid + "/rgba/frame_0060.png --layers-a " + kid +
+                           "/layers/frame_0000.png --layers-b " + kid + "/layers/frame_0060.png";
+  const auto out = test::scratch_dir("absurd") / "out";
+  const std::string lines = kid + "/lineart/frame_0000.png " + kid + "/lineart/frame_0060.png";
+  test::expect_input_errors({{"tween " + lines + " --vertex-spacing 1e-6 -o " + out.string(), "--vertex-spacing"},
+                             {"contour " + keys + " --key-spacing 1e9 -o " + out.string(), "--key-spacing"},
+                             {"inbetween " + keys + " --mu 1e300 -o " + out.string(), "--mu"},
+                             {"library build --model m.json -j 100000 -o " + out.string() + " " + kid, "--jobs"}},
+                            out);
+}
+
 }  // namespace
 }  // namespace celkit
