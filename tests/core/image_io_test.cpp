@@ -75,6 +75,21 @@ TEST(ImageIo, AHugeDeclaredSizeIsRefusedBeforeAnyPixelIsRead) {
   }
 }
 
+TEST(ImageIo, AnExrHeaderAttributeLargerThanTheFileIsRefusedAtOnce) {
+  // Found by fuzzing: OpenEXR allocated and filled the 1.6 GB string this header declares (6 s,
+  // 1.7 GB) before failing.
+  const auto dir = test::scratch_dir("exr");
+  std::string file("\x76\x2f\x31\x01\x02\x00\x00\x00", 8);
+  file += std::string("comments\0string\0", 16) + std::string("\x04\x00\x00\x60", 4) + "short";
+  std::ofstream(dir / "huge_attribute.exr", std::ios::binary) << file;
+  try {
+    read_image(dir / "huge_attribute.exr");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("huge_attribute.exr: corrupt EXR header"), std::string::npos) << e.what();
+  }
+}
+
 TEST(ImageIo, NanOrInfinityInAFloatImageIsRefusedNamingThePixel) {
   const auto dir = test::scratch_dir("nan");
   cv::Mat image(6, 9, CV_32FC3, cv::Scalar(0.5, 0.5, 0.5));
