@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Builds the fuzz targets (build-fuzz/: clang with ASan, UBSan and libFuzzer) and runs each for
-# SECONDS (default 30) from a copy of its seed corpus (fuzz/corpus/<target>/). Fails on the first
+# SECONDS (default 30) from a copy of its seed corpus (fuzz/corpus/<target>/, and the inputs that
+# once found a fault, fuzz/regressions/<target>/). Fails on the first
 # crash, hang (an input that takes over 10 s), memory blow-up (over 2 GB) or sanitizer report;
 # the input that did it is left in build-fuzz/findings/. Prints each target's executions per
 # second and the coverage it reached.
@@ -14,6 +15,8 @@ for seeds in fuzz/corpus/*/; do
   name=$(basename "$seeds")
   corpus="build-fuzz/corpus/$name"
   mkdir -p "$corpus" && cp -n "$seeds"* "$corpus"/
+  # Inputs that once found a fault (fuzz/regressions/<target>/) are seeds too.
+  if [ -d "fuzz/regressions/$name" ]; then cp -n "fuzz/regressions/$name"/* "$corpus"/; fi
   log="build-fuzz/findings/$name.log"
   # The targets that decode images run without leak checks: OpenImageIO's PNG reader leaks on
   # corrupt files (fuzz/lsan.supp), and telling its leaks from celkit's takes whole stacks at
