@@ -23,8 +23,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const auto path = fuzz::input_file(data + 1, size - 1, name);
   // Declared sizes from 4 to 100 megapixels are read as they are, which allocates up to 1.6 GB
   // for a file of a few bytes: legitimate, and too slow to fuzz. Below and above (refused before
-  // any allocation) every input is read.
-  if (auto probe = OIIO::ImageInput::open(path.string())) {
+  // any allocation) every input is read. EXR files skip the probe: opening them raw is what
+  // celkit's reader guards against (a header that declares a huge attribute).
+  if (auto probe = name == "image.exr" ? nullptr : OIIO::ImageInput::open(path.string())) {
     const double pixels = static_cast<double>(probe->spec().width) * probe->spec().height;
     if (pixels > 4e6 && pixels <= kMaxImagePixels) return 0;
   }
