@@ -16,21 +16,21 @@ constexpr double kShortestFittedBone = 0.5;  // px: a fitted bone shorter than t
 constexpr int kClosestPointRounds = 30;
 constexpr double kSettledPx = 0.05;
 
-double distance_to_segment(cv::Point2d p, cv::Point2d a, cv::Point2d b) {
+// The point of the segment from a to b nearest p.
+cv::Point2d closest_on_segment(cv::Point2d p, cv::Point2d a, cv::Point2d b) {
   const cv::Point2d d = b - a;
-  const double u = std::clamp((p - a).dot(d) / d.dot(d), 0.0, 1.0);
-  return cv::norm(p - (a + u * d));
+  const double l2 = d.dot(d);
+  return l2 > 0 ? a + std::clamp((p - a).dot(d) / l2, 0.0, 1.0) * d : a;
 }
+
+double distance_to_segment(cv::Point2d p, cv::Point2d a, cv::Point2d b) { return cv::norm(p - closest_on_segment(p, a, b)); }
 
 // The point of the polyline nearest p.
 cv::Point2d nearest_point(const Polyline& line, cv::Point2d p) {
   cv::Point2d best = line.front();
-  double least = cv::norm(p - best);
   for (std::size_t i = 0; i + 1 < line.size(); ++i) {
-    const cv::Point2d d = line[i + 1] - line[i];
-    const double l2 = d.dot(d);
-    const cv::Point2d q = l2 > 0 ? line[i] + std::clamp((p - line[i]).dot(d) / l2, 0.0, 1.0) * d : line[i];
-    if (cv::norm(p - q) < least) least = cv::norm(p - q), best = q;
+    const cv::Point2d q = closest_on_segment(p, line[i], line[i + 1]);
+    if (cv::norm(p - q) < cv::norm(p - best)) best = q;
   }
   return best;
 }
