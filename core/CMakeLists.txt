@@ -3,6 +3,7 @@ celkit_module(NAME core
     src/atomic_write.cpp
     src/chamfer.cpp
     src/frame_sequence.cpp
+    src/image_headers.cpp
     src/image_io.cpp
     src/json_io.cpp
     src/mask_metrics.cpp

@@ -3,6 +3,7 @@
 // must come back as an image or as InputError.
 #include <OpenImageIO/imageio.h>
 
+#include <celkit/core/error.h>
 #include <celkit/core/image_io.h>
 
 #include "fuzz_input.h"
@@ -21,17 +22,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   static const char* const kNames[] = {"image.png", "image.tif", "image.jpg", "image.exr", "image.bmp", "image.pnm"};
   const std::string name = kNames[data[0] % std::size(kNames)];
   const auto path = fuzz::input_file(data + 1, size - 1, name);
-  // Declared sizes from 4 to 100 megapixels are read as they are, which allocates up to 1.6 GB
-  // for a file of a few bytes: legitimate, and too slow to fuzz. Below and above (refused before
-  // any allocation) every input is read. EXR files skip the probe: opening them raw is what
-  // celkit's reader guards against (a header that declares a huge attribute).
-  if (auto probe = name == "image.exr" ? nullptr : OIIO::ImageInput::open(path.string())) {
-    const double pixels = static_cast<double>(probe->spec().width) * probe->spec().height;
-    if (pixels > 4e6 && pixels <= kMaxImagePixels) return 0;
-  }
-  OIIO::geterror();  // the probe's message, if it failed, is not the reader's
   fuzz::expect_clean([&] {
-    const cv::Mat image = read_image(path);
+    // Declared sizes from 4 to 100 megapixels would be read as they are, up to 1.6 GB for a
+    // file of a few bytes: legitimate, and too slow to fuzz. The harness refuses them from the
+    // header, as a caller that knows its frame size does; below and above, every input is read.
+    const cv::Mat image = read_image(path, [](const ImageHeader& header) {
+      const double pixels = static_cast<double>(header.size.width) * header.size.height;
+      if (pixels > 4e6) throw InputError("4-100 megapixels");
+    });
     if (image.empty() || image.total() > kMaxImagePixels) __builtin_trap();
   });
   return 0;

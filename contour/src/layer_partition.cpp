@@ -20,10 +20,10 @@ namespace {
 }  // namespace
 
 LayerPartition read_layer_partition(const std::filesystem::path& labels, const std::filesystem::path& names) {
-  const cv::Mat image = read_image(labels);
-  if (image.channels() != 1 || (image.depth() != CV_8U && image.depth() != CV_16U)) {
-    bad(labels, "not a layer label image (needs one channel of 8 or 16 bits)");
-  }
+  const cv::Mat image = read_image(labels, [&](const ImageHeader& header) {
+    if (header.channels != 1 || (header.depth != CV_8U && header.depth != CV_16U))
+      bad(labels, "not a layer label image (needs one channel of 8 or 16 bits)");
+  });
   LayerPartition partition;
   partition.depth = image.depth();
   image.convertTo(partition.labels, CV_16U);

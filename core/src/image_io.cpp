@@ -1,15 +1,14 @@
 #include <celkit/core/image_io.h>
 
 #include <algorithm>
-#include <cstdint>
-#include <cstring>
-#include <fstream>
 
 #include <OpenImageIO/imageio.h>
 #include <opencv2/core.hpp>
 
 #include <celkit/core/atomic_write.h>
 #include <celkit/core/error.h>
+
+#include "image_headers.h"
 
 namespace celkit {
 namespace {
@@ -38,44 +37,6 @@ std::string oiio_message(const std::string& fallback) {
   return message.empty() ? fallback : message;
 }
 
-// OpenEXR reads each header attribute at the size the file declares for it, allocating and
-// filling that much first: a 700-byte file declaring a 1.7 GB string took 6 s and 1.7 GB before
-// failing (found by fuzzing). An attribute cannot be larger than the file, so the headers are
-// walked first (up to their first megabyte) and such a file refused.
-void check_exr_headers(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::string head(1 << 20, '\0');
-  in.read(head.data(), static_cast<std::streamsize>(head.size()));
-  head.resize(static_cast<std::size_t>(in.gcount()));
-  const std::uintmax_t file_size = std::filesystem::file_size(path);
-  if (head.size() < 8 || head.compare(0, 4, "\x76\x2f\x31\x01") != 0) return;  // not EXR: OIIO says why
-  std::size_t at = 8;
-  const auto name = [&] {  // a null-terminated string; false at the buffer's end
-    const std::size_t end = head.find('\0', at);
-    if (end == std::string::npos) return std::string::npos;
-    const std::size_t length = end - at;
-    at = end + 1;
-    return length;
-  };
-  while (at < head.size()) {
-    const std::size_t attribute = name();
-    if (attribute == std::string::npos) return;
-    if (attribute == 0) {  // the end of a header; an empty one ends a multi-part file's list
-      if (at < head.size() && head[at] == '\0') return;
-      continue;
-    }
-    if (name() == std::string::npos || at + 4 > head.size()) return;
-    std::int32_t size = 0;
-    std::memcpy(&size, head.data() + at, 4);  // little-endian, as x86 and ARM store it
-    at += 4;
-    if (size < 0 || static_cast<std::uintmax_t>(size) > file_size - std::min<std::uintmax_t>(file_size, at)) {
-      throw InputError(path.string() + ": corrupt EXR header (an attribute of " + std::to_string(size) +
-                       " bytes in a file of " + std::to_string(file_size) + ")");
-    }
-    at += static_cast<std::size_t>(size);
-  }
-}
-
 }  // namespace
 
 double full_scale(int depth) {
@@ -86,9 +47,11 @@ double full_scale(int depth) {
   }
 }
 
-cv::Mat read_image(const std::filesystem::path& path) {
+cv::Mat read_image(const std::filesystem::path& path) { return read_image(path, [](const ImageHeader&) {}); }
+
+cv::Mat read_image(const std::filesystem::path& path, const std::function<void(const ImageHeader&)>& accept) {
   if (!std::filesystem::is_regular_file(path)) throw InputError(path.string() + ": no such file");
-  check_exr_headers(path);
+  check_declared_sizes(path);
   OIIO::ImageSpec config;
   config.attribute("oiio:UnassociatedAlpha", 1);
   auto input = OIIO::ImageInput::open(path.string(), &config);
@@ -102,6 +65,7 @@ cv::Mat read_image(const std::filesystem::path& path) {
   }
   const int channels = std::min(spec.nchannels, 4);
   const auto [depth, type] = depth_for(spec.format);
+  accept({cv::Size(spec.width, spec.height), channels, depth});
   cv::Mat image(spec.height, spec.width, CV_MAKETYPE(depth, channels));
   if (!input->read_image(0, 0, 0, channels, type, image.data)) {
     const std::string message = input->geterror();

@@ -26,12 +26,13 @@ void collect_scribble(const cv::Mat& image, FrameLabels& labels) {
 }
 
 FrameLabels read_scribble(const fs::path& path, cv::Size frame_size) {
-  const cv::Mat image = read_image(path);
-  if (image.channels() < 3) throw InputError(path.string() + ": a scribble must be an RGB image");
-  if (!frame_size.empty() && image.size() != frame_size)
-    throw InputError(path.string() + ": scribble is " + std::to_string(image.cols) + "x" +
-                     std::to_string(image.rows) + " but its frame is " + std::to_string(frame_size.width) +
-                     "x" + std::to_string(frame_size.height));
+  const cv::Mat image = read_image(path, [&](const ImageHeader& header) {
+    if (header.channels < 3) throw InputError(path.string() + ": a scribble must be an RGB image");
+    if (!frame_size.empty() && header.size != frame_size)
+      throw InputError(path.string() + ": scribble is " + std::to_string(header.size.width) + "x" +
+                       std::to_string(header.size.height) + " but its frame is " +
+                       std::to_string(frame_size.width) + "x" + std::to_string(frame_size.height));
+  });
   FrameLabels labels;
   switch (image.depth()) {
     case CV_8U: collect_scribble<std::uint8_t>(image, labels); break;

@@ -64,6 +64,15 @@ TEST(LayerPartition, BadFilesNameTheFault) {
   EXPECT_THROW(read_layer_partition(png, write_text("e.json", R"({"1": "a", "2": "b", "paint_order": [1]})")), InputError);
   EXPECT_THROW(read_layer_partition(png, write_text("f.json", "[1, 2]")), InputError);
   EXPECT_THROW(read_layer_partition(scratch() / "missing.png"), InputError);
+  // A colour file is refused from its header: this one declares 9,000 x 9,000 16-bit RGB in a
+  // few bytes, and the message says what it is, not that its pixels could not be decoded.
+  std::ofstream(scratch() / "huge.ppm", std::ios::binary) << "P6\n9000 9000\n65535\n" << std::string(5, '\0');
+  try {
+    read_layer_partition(scratch() / "huge.ppm");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("huge.ppm: not a layer label image"), std::string::npos) << e.what();
+  }
 }
 
 TEST(CharacterInbetween, ComposesLayersInPaintOrderAndRefusesOneSidedLayers) {

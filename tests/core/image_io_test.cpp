@@ -2,6 +2,7 @@
 #include <celkit/core/image_io.h>
 
 #include <fstream>
+#include <iterator>
 #include <limits>
 
 #include <gtest/gtest.h>
@@ -88,6 +89,26 @@ TEST(ImageIo, AnExrHeaderAttributeLargerThanTheFileIsRefusedAtOnce) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("huge_attribute.exr: corrupt EXR header"), std::string::npos) << e.what();
   }
+}
+
+TEST(ImageIo, APngChunkLargerThanTheFileIsRefusedAtOnce) {
+  // Found by fuzzing: libpng allocated the 1.7 GB that a tEXt chunk declared (10 s, 1.8 GB)
+  // before failing. The chunk goes after a real PNG's IHDR (8 + 25 bytes).
+  const auto dir = test::scratch_dir("png");
+  write_image(dir / "real.png", cv::Mat(6, 9, CV_8UC3, cv::Scalar(10, 20, 30)));
+  std::ifstream in(dir / "real.png", std::ios::binary);
+  const std::string png((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string chunk = std::string("\x66\x66\x66\x66tEXt", 8) + "key";
+  std::ofstream(dir / "huge_chunk.png", std::ios::binary) << png.substr(0, 33) + chunk + png.substr(33);
+  try {
+    read_image(dir / "huge_chunk.png");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("huge_chunk.png: corrupt PNG header (a chunk of 1717986918 bytes"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(read_image(dir / "real.png").size(), cv::Size(9, 6));  // its chunks all fit
 }
 
 TEST(ImageIo, NanOrInfinityInAFloatImageIsRefusedNamingThePixel) {

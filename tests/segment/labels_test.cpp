@@ -50,5 +50,19 @@ TEST(Labels, BadLabelsAreInputErrors) {
   EXPECT_THROW(read_labels(dir / "broken.json", {10, 10}), InputError);  // not JSON
 }
 
+TEST(Labels, AScribbleOfAnotherSizeIsRefusedFromItsHeaderBeforeItsPixelsAreDecoded) {
+  // Found by fuzzing: a few bytes declaring a 9,000 x 9,000 16-bit RGB image were decoded
+  // (486 MB, more as float) before their size was compared with the frame's.
+  const auto dir = test::scratch_dir("huge");
+  std::ofstream(dir / "huge.ppm", std::ios::binary) << "P6\n9000 9000\n65535\n" << std::string(5, '\0');
+  try {
+    read_labels(dir / "huge.ppm", {12, 10});
+    FAIL() << "no error";
+  } catch (const InputError& e) {  // the size, not "cannot decode": the pixels were never read
+    EXPECT_NE(std::string(e.what()).find("huge.ppm: scribble is 9000x9000 but its frame is 12x10"), std::string::npos)
+        << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace celkit::segment

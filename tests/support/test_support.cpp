@@ -9,6 +9,27 @@
 #include <gtest/gtest.h>
 
 namespace celkit::test {
+namespace {
+
+// The scratch folders this process made. They are removed when every test of the run passed,
+// and kept (for a look at what a failing test wrote) when one failed.
+std::vector<std::filesystem::path>& scratch_folders() {
+  static std::vector<std::filesystem::path> folders;
+  return folders;
+}
+
+class ScratchCleanup : public ::testing::Environment {
+ public:
+  void TearDown() override {
+    if (!::testing::UnitTest::GetInstance()->Passed()) return;
+    std::error_code ignored;
+    for (const auto& dir : scratch_folders()) std::filesystem::remove_all(dir, ignored);
+  }
+};
+
+[[maybe_unused]] const auto* const kScratchCleanup = ::testing::AddGlobalTestEnvironment(new ScratchCleanup);
+
+}  // namespace
 
 std::filesystem::path scratch_dir(const std::string& name) {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
@@ -17,6 +38,8 @@ std::filesystem::path scratch_dir(const std::string& name) {
                    ("celkit-" + test + "-" + name + "-" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
+  if (std::find(scratch_folders().begin(), scratch_folders().end(), dir) == scratch_folders().end())
+    scratch_folders().push_back(dir);
   return dir;
 }
 

@@ -8,6 +8,7 @@
 //    (half, float, 32-bit) CV_32F with 1.0 = white;
 //  - alpha is straight (unassociated) on read and on write, whatever the file format's habit.
 #include <filesystem>
+#include <functional>
 
 #include <opencv2/core/mat.hpp>
 
@@ -21,6 +22,19 @@ inline constexpr double kMaxImagePixels = 100e6;
 // Throws InputError naming the file if it is missing, cannot be decoded, declares more than
 // kMaxImagePixels, or (a float image) holds a NaN or an infinity.
 cv::Mat read_image(const std::filesystem::path& path);
+
+// What a file declares, before its pixels are decoded: its size, its channel count (at most
+// four are kept) and the celkit depth it will be read at.
+struct ImageHeader {
+  cv::Size size;
+  int channels = 0;
+  int depth = 0;
+};
+
+// As above, with `accept` shown the header first: a caller that knows what it needs (the
+// frame's size, one channel) throws from it, and the file is refused before any pixel is
+// allocated. A 64x48 scribble is not read as the 100-megapixel float image its file declares.
+cv::Mat read_image(const std::filesystem::path& path, const std::function<void(const ImageHeader&)>& accept);
 
 // Writes an image atomically (temporary name, then rename); the format follows the extension.
 // Accepts CV_8U, CV_16U and CV_32F with 1 to 4 channels; 4 channels are written as RGBA with
