@@ -41,6 +41,7 @@ if(CELKIT_FUZZ)
 endif()
 add_subdirectory(register)
 add_subdirectory(vectorize)
+add_subdirectory(calm)
 add_subdirectory(pipeline)
 add_subdirectory(cli)
 

@@ -1,5 +1,6 @@
 # The celkit program: parses, dispatches to pipeline/ and prints (docs/ARCHITECTURE.md).
 add_executable(celkit
+  calm_command.cpp
   contour_command.cpp
   demo_command.cpp
   eval_command.cpp

@@ -16,6 +16,8 @@ void add_inbetween_command(CLI::App& app);
 void add_vectorize_command(CLI::App& app);
 void add_tween_command(CLI::App& app);
 void add_skeleton_command(CLI::App& app);
+void add_calm_command(CLI::App& app);
+void add_calm_eval(CLI::App& eval);  // `eval calm`, beside calm_command.cpp's command
 void add_eval_command(CLI::App& app);
 void add_demo_command(CLI::App& app, const std::string& default_data_dir);
 

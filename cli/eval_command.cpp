@@ -182,6 +182,7 @@ void add_eval_command(CLI::App& app) {
   add_vectorize_eval(eval);
   add_inbetween_eval(eval);
   add_tween_eval(eval);
+  add_calm_eval(*eval);
 }
 
 }  // namespace celkit::cli

@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
   celkit::cli::add_vectorize_command(app);
   celkit::cli::add_tween_command(app);
   celkit::cli::add_skeleton_command(app);
+  celkit::cli::add_calm_command(app);
   celkit::cli::add_eval_command(app);
   celkit::cli::add_demo_command(app, CELKIT_DATA_DIR);
   try {

@@ -1,8 +1,11 @@
 celkit_module(NAME pipeline
   SOURCES
     src/build_library.cpp
+    src/calm_baselines.cpp
+    src/calm_job.cpp
     src/contour_job.cpp
     src/demo_job.cpp
+    src/evaluate_calm.cpp
     src/evaluate_inbetween.cpp
     src/evaluate_segmentation.cpp
     src/evaluate_tween.cpp
@@ -19,5 +22,5 @@ celkit_module(NAME pipeline
     src/tween_job.cpp
     src/tween_keys.cpp
     src/vectorize_job.cpp
-  PUBLIC_DEPS celkit::core celkit::segment celkit::contour celkit::register celkit::tween celkit::vectorize
+  PUBLIC_DEPS celkit::core celkit::segment celkit::contour celkit::register celkit::tween celkit::vectorize celkit::calm
   PRIVATE_DEPS opencv_imgproc opencv_video opencv_ximgproc nlohmann_json::nlohmann_json TBB::tbb)

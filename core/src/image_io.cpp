@@ -39,6 +39,35 @@ std::string oiio_message(const std::string& fallback) {
 
 }  // namespace
 
+void write_animation(const std::filesystem::path& path, const std::vector<cv::Mat>& frames, int fps) {
+  if (frames.empty() || frames[0].empty() || type_for(frames[0].depth()) == OIIO::TypeDesc::UNKNOWN)
+    throw InputError(path.string() + ": no frames to animate");
+  for (const cv::Mat& f : frames)
+    if (f.size() != frames[0].size() || f.type() != frames[0].type())
+      throw InputError(path.string() + ": the animation's frames differ in size or type");
+  const OIIO::TypeDesc type = type_for(frames[0].depth());
+  write_atomically(path, [&](const std::filesystem::path& tmp) {
+    auto output = OIIO::ImageOutput::create(path.string());
+    if (!output || !output->supports("multiimage"))
+      throw InputError(path.string() + ": this format cannot hold an animation");
+    OIIO::ImageSpec spec(frames[0].cols, frames[0].rows, frames[0].channels(), type);
+    const int rate[2] = {fps, 1};
+    spec.attribute("FramesPerSecond", OIIO::TypeRational, rate);
+    spec.attribute("oiio:LoopCount", 0);
+    const std::vector<OIIO::ImageSpec> specs(frames.size(), spec);
+    bool ok = output->open(tmp.string(), static_cast<int>(specs.size()), specs.data());
+    for (std::size_t i = 0; ok && i < frames.size(); ++i) {
+      const cv::Mat pixels = frames[i].isContinuous() ? frames[i] : frames[i].clone();
+      if (i > 0) ok = output->open(tmp.string(), spec, OIIO::ImageOutput::AppendSubimage);
+      ok = ok && output->write_image(type, pixels.data);
+    }
+    if (!ok || !output->close()) {
+      const std::string message = output->geterror();
+      throw InputError(path.string() + ": cannot write animation: " + message.substr(0, message.find('\n')));
+    }
+  });
+}
+
 double full_scale(int depth) {
   switch (depth) {
     case CV_8U: return 255.0;

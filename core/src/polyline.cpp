@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <opencv2/core.hpp>
 
@@ -62,6 +63,47 @@ Polyline subdivide(const Polyline& line, int rounds, std::vector<double>* values
 
 double angle_between(cv::Point2d a, cv::Point2d b) {
   return std::acos(std::clamp(a.dot(b) / std::max(1e-9, cv::norm(a) * cv::norm(b)), -1.0, 1.0));
+}
+
+double nearest_position(const Polyline& line, cv::Point2d p, double* distance) {
+  double best = std::numeric_limits<double>::infinity(), position = 0;
+  for (std::size_t i = 0; i + 1 < line.size(); ++i) {
+    const cv::Point2d d = line[i + 1] - line[i];
+    const double length2 = d.dot(d);
+    const double f = length2 > 0 ? std::clamp((p - line[i]).dot(d) / length2, 0.0, 1.0) : 0.0;
+    const cv::Point2d q = line[i] + f * d;
+    const double gap = (p - q).dot(p - q);
+    if (gap < best) best = gap, position = static_cast<double>(i) + f;
+  }
+  if (line.size() == 1) best = (p - line[0]).dot(p - line[0]);
+  if (distance) *distance = std::sqrt(best);
+  return position;
+}
+
+Polyline polyline_piece(const Polyline& line, double from, double to, const std::vector<double>* values,
+                        std::vector<double>* piece_values) {
+  const bool backwards = from > to;
+  const double lo = std::clamp(std::min(from, to), 0.0, line.size() - 1.0);
+  const double hi = std::clamp(std::max(from, to), 0.0, line.size() - 1.0);
+  const auto at = [&](double position, const auto& of) {
+    const std::size_t i = std::min(static_cast<std::size_t>(position), line.size() - 2);
+    const double f = position - static_cast<double>(i);
+    return (1 - f) * of(i) + f * of(i + 1);
+  };
+  const auto point = [&](std::size_t i) { return line[i]; };
+  const auto value = [&](std::size_t i) { return (*values)[i]; };
+  Polyline out{line.size() == 1 ? line[0] : at(lo, point)};
+  std::vector<double> w;
+  if (values) w.push_back(line.size() == 1 ? (*values)[0] : at(lo, value));
+  for (std::size_t i = static_cast<std::size_t>(std::floor(lo)) + 1; static_cast<double>(i) < hi; ++i) {
+    out.push_back(line[i]);
+    if (values) w.push_back((*values)[i]);
+  }
+  out.push_back(line.size() == 1 ? line[0] : at(hi, point));
+  if (values) w.push_back(line.size() == 1 ? (*values)[0] : at(hi, value));
+  if (backwards) std::reverse(out.begin(), out.end()), std::reverse(w.begin(), w.end());
+  if (piece_values) *piece_values = std::move(w);
+  return out;
 }
 
 }  // namespace celkit

@@ -1,6 +1,7 @@
 #include <celkit/tween/stroke_deformation.h>
 
 #include <cmath>
+#include <complex>
 
 #include <opencv2/core.hpp>
 
@@ -86,6 +87,36 @@ Polyline tangent_warp(const Polyline& curve, double start_direction, double end_
   }
   out.front() = curve.front(), out.back() = curve.back();
   return out;
+}
+
+namespace {
+
+// The interpolated direction of the edge from vertex i to vertex j.
+double tangent_at(const Polyline& a, const Polyline& b, double t, std::size_t i, std::size_t j) {
+  const double da = direction(a[i], a[j]);
+  return da + t * angle_difference(direction(b[i], b[j]), da);
+}
+
+}  // namespace
+
+Polyline deform_stroke(const Polyline& a, const Polyline& b, double t, cv::Point2d start, cv::Point2d end) {
+  const std::size_t n = a.size();
+  const Polyline fitted = curve_fit(intrinsic_interpolation(a, b, t, start), end);
+  return tangent_warp(fitted, tangent_at(a, b, t, 0, 1), tangent_at(a, b, t, n - 2, n - 1));
+}
+
+Polyline deform_closed_stroke(const Polyline& a, const Polyline& b, double t, cv::Point2d node, cv::Point2d node_a,
+                              cv::Point2d node_b) {
+  using C = std::complex<double>;
+  const std::size_t n = a.size(), mid = n / 2;
+  const C v0(a[mid].x - node_a.x, a[mid].y - node_a.y), v1(b[mid].x - node_b.x, b[mid].y - node_b.y);
+  C vt = v0 + t * (v1 - v0);
+  if (std::abs(v0) > 1e-9 && std::abs(v1) > 1e-9) {
+    const C m = v1 / v0;
+    vt = std::pow(std::abs(m), t) * std::polar(1.0, t * std::arg(m)) * v0;
+  }
+  const Polyline fitted = closed_curve_fit(intrinsic_interpolation(a, b, t, node), node + cv::Point2d(vt.real(), vt.imag()));
+  return tangent_warp(fitted, tangent_at(a, b, t, 0, 1), tangent_at(a, b, t, n - 2, n - 1));
 }
 
 }  // namespace celkit::tween

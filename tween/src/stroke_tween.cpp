@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <complex>
 #include <limits>
 
 #include <opencv2/core.hpp>
@@ -13,17 +12,6 @@
 
 namespace celkit::tween {
 namespace {
-
-// The smooth version of a stroke resampled to `count` vertices, with its thickness.
-void correspondence_chain(const Stroke& s, bool reversed, int subdivision, int count, Polyline& line,
-                          std::vector<double>& thickness) {
-  Polyline p = stroke_polyline(s);
-  std::vector<double> w;
-  for (const auto& v : s.points) w.push_back(v.thickness);
-  if (reversed) std::reverse(p.begin(), p.end()), std::reverse(w.begin(), w.end());
-  p = subdivide(p, subdivision, &w);
-  line = resample(p, count, &w, &thickness);
-}
 
 // Key B's skeleton before any correspondence: each bone moved by the motion its own strokes agree
 // on (the matcher's global motion estimated on key A's strokes attached to that bone alone: their
@@ -57,7 +45,28 @@ StrokeGraph validated(const StrokeGraph& g) {
   return g;
 }
 
+// The smooth version of a stroke resampled to `count` vertices, with its thickness.
+void correspondence_chain(const Stroke& s, bool reversed, int subdivision, int count, Polyline& line,
+                          std::vector<double>& thickness) {
+  Polyline p = stroke_polyline(s);
+  std::vector<double> w;
+  for (const auto& v : s.points) w.push_back(v.thickness);
+  if (reversed) std::reverse(p.begin(), p.end()), std::reverse(w.begin(), w.end());
+  p = subdivide(p, subdivision, &w);
+  line = resample(p, count, &w, &thickness);
+}
+
 }  // namespace
+
+CorrespondingPair corresponding_pair(const Stroke& a, const Stroke& b, bool reversed, double vertex_spacing,
+                                     int subdivision) {
+  const double longest = std::max(arc_length(stroke_polyline(a)), arc_length(stroke_polyline(b)));
+  const int count = std::max(3, static_cast<int>(std::ceil(longest / vertex_spacing)) + 1);
+  CorrespondingPair pair;
+  correspondence_chain(a, false, subdivision, count, pair.a, pair.thickness_a);
+  correspondence_chain(b, reversed, subdivision, count, pair.b, pair.thickness_b);
+  return pair;
+}
 
 StrokeTween::StrokeTween(const StrokeGraph& a, const StrokeGraph& b, const TweenOptions& options)
     : a_(validated(a)), b_(validated(b)), options_(options) {
@@ -101,10 +110,9 @@ void StrokeTween::build_pairs() {
     Pair p;
     p.a = m.a, p.b = m.b;
     const Stroke &sa = a_.stroke(m.a), &sb = b_.stroke(m.b);
-    const double longest = std::max(arc_length(stroke_polyline(sa)), arc_length(stroke_polyline(sb)));
-    const int count = std::max(3, static_cast<int>(std::ceil(longest / options_.vertex_spacing)) + 1);
-    correspondence_chain(sa, false, options_.subdivision, count, p.pa, p.ta);
-    correspondence_chain(sb, m.reversed, options_.subdivision, count, p.pb, p.tb);
+    CorrespondingPair resampled = corresponding_pair(sa, sb, m.reversed, options_.vertex_spacing, options_.subdivision);
+    p.pa = std::move(resampled.a), p.pb = std::move(resampled.b);
+    p.ta = std::move(resampled.thickness_a), p.tb = std::move(resampled.thickness_b);
     p.visible_a = !options_.hidden_a.count(m.a), p.visible_b = !options_.hidden_b.count(m.b);
     // The nodes each end moves between, in key A and key B.
     const int b_from = m.reversed ? sb.to : sb.from, b_to = m.reversed ? sb.from : sb.to;
@@ -161,30 +169,9 @@ Polyline StrokeTween::inbetween(const Pair& p, double t) const {
     out.front() = start, out.back() = end;
     return out;
   }
-  const std::size_t n = p.pa.size();
-  const auto tangent = [&](std::size_t i, std::size_t j) {
-    const double da = direction(p.pa[i], p.pa[j]);
-    return da + t * angle_difference(direction(p.pb[i], p.pb[j]), da);
-  };
-  const Polyline shape = intrinsic_interpolation(p.pa, p.pb, t, start);
-  Polyline fitted;
-  if (p.motion_from == p.motion_to) {
-    // A closed stroke: its middle vertex turns and scales about the node along its own spiral,
-    // from where it is in key A to where it is in key B.
-    using C = std::complex<double>;
-    const std::size_t mid = n / 2;
-    const cv::Point2d a0 = motions_[p.motion_from].start, a1 = motions_[p.motion_from].end;
-    const C v0(p.pa[mid].x - a0.x, p.pa[mid].y - a0.y), v1(p.pb[mid].x - a1.x, p.pb[mid].y - a1.y);
-    C vt = v0 + t * (v1 - v0);
-    if (std::abs(v0) > 1e-9 && std::abs(v1) > 1e-9) {
-      const C m = v1 / v0;
-      vt = std::pow(std::abs(m), t) * std::polar(1.0, t * std::arg(m)) * v0;
-    }
-    fitted = closed_curve_fit(shape, start + cv::Point2d(vt.real(), vt.imag()));
-  } else {
-    fitted = curve_fit(shape, end);
-  }
-  return tangent_warp(fitted, tangent(0, 1), tangent(n - 2, n - 1));
+  if (p.motion_from == p.motion_to)
+    return deform_closed_stroke(p.pa, p.pb, t, start, motions_[p.motion_from].start, motions_[p.motion_from].end);
+  return deform_stroke(p.pa, p.pb, t, start, end);
 }
 
 StrokeGraph StrokeTween::at(double t, bool held_strokes) const {

@@ -9,6 +9,7 @@
 //  - alpha is straight (unassociated) on read and on write, whatever the file format's habit.
 #include <filesystem>
 #include <functional>
+#include <vector>
 
 #include <opencv2/core/mat.hpp>
 
@@ -40,6 +41,11 @@ cv::Mat read_image(const std::filesystem::path& path, const std::function<void(c
 // Accepts CV_8U, CV_16U and CV_32F with 1 to 4 channels; 4 channels are written as RGBA with
 // straight alpha. Throws InputError if the extension is unknown or the write fails.
 void write_image(const std::filesystem::path& path, const cv::Mat& image);
+
+// Writes frames of one size and type as one animated image (an animated GIF: the format must
+// hold several subimages), at `fps` frames per second, looping; atomically. Throws InputError
+// if the frames are empty or differ, or the format cannot hold an animation.
+void write_animation(const std::filesystem::path& path, const std::vector<cv::Mat>& frames, int fps);
 
 // The value of full intensity for a celkit image depth: 255, 65535 or 1.0.
 double full_scale(int depth);

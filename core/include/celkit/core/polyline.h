@@ -22,6 +22,17 @@ Polyline resample(const Polyline& line, int count, const std::vector<double>* va
 // The angle between two directions, radians in [0, pi] (pi / 2 if either is zero).
 double angle_between(cv::Point2d a, cv::Point2d b);
 
+// The point of the line nearest to p, as a position along it: the index of the vertex it follows
+// plus the fraction of the way to the next one, from 0 to size() - 1. `distance`, if given, gets
+// how far p is from it.
+double nearest_position(const Polyline& line, cv::Point2d p, double* distance = nullptr);
+
+// The stretch of the line between two positions along it (as nearest_position gives them),
+// running backwards if from > to. `values`, if given, are per-vertex scalars (thickness)
+// interpolated alongside into `piece_values`.
+Polyline polyline_piece(const Polyline& line, double from, double to, const std::vector<double>* values = nullptr,
+                        std::vector<double>* piece_values = nullptr);
+
 // Chaikin corner cutting, `rounds` times, the two ends held: the smooth version of a stroke.
 // Commutes with every similarity transform. Values per vertex are subdivided alongside.
 Polyline subdivide(const Polyline& line, int rounds, std::vector<double>* values = nullptr);

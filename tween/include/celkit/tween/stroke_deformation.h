@@ -37,4 +37,15 @@ Polyline closed_curve_fit(const Polyline& curve, cv::Point2d middle);
 // directions) to `start_direction` and `end_direction`. The ends stay where they are.
 Polyline tangent_warp(const Polyline& curve, double start_direction, double end_direction);
 
+// The three steps on one pair of corresponding strokes (equal vertex counts, b oriented like a)
+// whose ends have moved to `start` and `end` at t: the stroke at t, its end tangents
+// interpolated between the keys'.
+Polyline deform_stroke(const Polyline& a, const Polyline& b, double t, cv::Point2d start, cv::Point2d end);
+
+// The same for a closed pair, whose ends are one node that moves from `node_a` to `node_b` and is
+// at `node` at t: the middle vertex turns and scales about the node along its own spiral, from
+// where it is in key A to where it is in key B.
+Polyline deform_closed_stroke(const Polyline& a, const Polyline& b, double t, cv::Point2d node, cv::Point2d node_a,
+                              cv::Point2d node_b);
+
 }  // namespace celkit::tween

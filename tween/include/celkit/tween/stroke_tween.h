@@ -38,6 +38,16 @@ struct TweenOptions {
   std::optional<SkeletalOptions> skeletal;
 };
 
+// Sec. 3.3 on one pair of corresponding strokes: their smooth versions (`subdivision` Chaikin
+// rounds) resampled to one vertex count, at most `vertex_spacing` px apart on the longer, with
+// their thicknesses; b's reversed when it runs the other way.
+struct CorrespondingPair {
+  Polyline a, b;
+  std::vector<double> thickness_a, thickness_b;
+};
+CorrespondingPair corresponding_pair(const Stroke& a, const Stroke& b, bool reversed, double vertex_spacing,
+                                     int subdivision);
+
 class StrokeTween {
  public:
   // Throws InputError if a graph is invalid or the keys differ in size.

@@ -1,0 +1,128 @@
+#include <celkit/calm/create_inbetweens.h>
+
+#include <algorithm>
+#include <map>
+#include <set>
+
+#include <celkit/core/error.h>
+#include <celkit/tween/stroke_deformation.h>
+#include <celkit/tween/stroke_tween.h>
+
+namespace celkit::calm {
+namespace {
+
+// px: a shrinking or growing stroke shorter than this is not drawn.
+constexpr double kShortestGrowingStroke = 0.5;
+
+StrokeGraph validated(const StrokeGraph& g) {
+  g.validate();
+  return g;
+}
+
+// A stroke with its own nodes (one for a closed stroke): sketch strokes share none.
+void add_stroke(StrokeGraph& out, const Polyline& line, const std::vector<double>& thickness, bool closed) {
+  Stroke s;
+  s.id = static_cast<int>(out.strokes.size());
+  s.from = static_cast<int>(out.nodes.size()), s.to = closed ? s.from : s.from + 1;
+  for (std::size_t i = 0; i < line.size(); ++i) s.points.push_back({line[i], thickness[i]});
+  out.nodes.push_back({s.from, line.front(), {}});
+  if (!closed) out.nodes.push_back({s.to, line.back(), {}});
+  out.strokes.push_back(std::move(s));
+}
+
+std::vector<double> thickness_of(const Stroke& s) {
+  std::vector<double> w;
+  for (const auto& v : s.points) w.push_back(v.thickness);
+  return w;
+}
+
+// The stretch of a stroke between two positions along it, as a stroke of its own.
+Stroke stroke_piece(const Stroke& s, double from, double to) {
+  const std::vector<double> w = thickness_of(s);
+  std::vector<double> piece_w;
+  const Polyline line = polyline_piece(stroke_polyline(s), from, to, &w, &piece_w);
+  Stroke out;
+  out.id = s.id, out.from = 0, out.to = 1;
+  for (std::size_t i = 0; i < line.size(); ++i) out.points.push_back({line[i], piece_w[i]});
+  return out;
+}
+
+bool whole(const Stroke& s, double from, double to) {
+  const double last = static_cast<double>(s.points.size() - 1);
+  return std::min(from, to) == 0 && std::max(from, to) == last;
+}
+
+}  // namespace
+
+CreateInbetweens::CreateInbetweens(const StrokeGraph& frame_1, const StrokeGraph& frame_2,
+                                   const InbetweenOptions& options)
+    : frame_1_(validated(frame_1)), frame_2_(validated(frame_2)) {
+  motion_ = extract_motion(frame_1_, frame_2_, options.motion);  // line 4: F^1 = D(M, F1)
+  correspondences_ = match_strokes(motion_.deform(frame_1_), frame_2_, options.matching);  // line 5
+  std::set<int> matched_1, matched_2;
+  for (const StrokeCorrespondence& c : correspondences_) {
+    const Stroke &sa = frame_1_.stroke(c.a), &sb = frame_2_.stroke(c.b);
+    // A stroke counts as matched only where it is interpolated whole; one matched only in part
+    // (a stretch of it against a shorter stroke) is held too, so none of it goes missing.
+    if (whole(sa, c.a_from, c.a_to)) matched_1.insert(c.a);
+    if (whole(sb, c.b_from, c.b_to)) matched_2.insert(c.b);
+    tween::CorrespondingPair resampled =
+        tween::corresponding_pair(stroke_piece(sa, c.a_from, c.a_to), stroke_piece(sb, c.b_from, c.b_to), false,
+                                  options.vertex_spacing, options.subdivision);
+    Pair p;
+    p.a = std::move(resampled.a), p.b = std::move(resampled.b);
+    p.thickness_a = std::move(resampled.thickness_a), p.thickness_b = std::move(resampled.thickness_b);
+    p.closed = sa.from == sa.to && sb.from == sb.to && whole(sa, c.a_from, c.a_to) && whole(sb, c.b_from, c.b_to);
+    const double la = arc_length(p.a), lb = arc_length(p.b);
+    const std::size_t mid = p.a.size() / 2;
+    if (p.closed) {
+      p.start = tween::spiral_motion(p.a.front(), p.b.front(), {{p.a[mid], p.b[mid], la, lb}});
+    } else {
+      p.start = tween::spiral_motion(p.a.front(), p.b.front(), {{p.a.back(), p.b.back(), la, lb}});
+      p.end = tween::spiral_motion(p.a.back(), p.b.back(), {{p.a.front(), p.b.front(), la, lb}});
+    }
+    pairs_.push_back(std::move(p));
+  }
+  for (std::size_t i = 0; i < frame_1_.strokes.size(); ++i)
+    if (!matched_1.count(frame_1_.strokes[i].id)) unmatched_1_.push_back(static_cast<int>(i));
+  for (std::size_t j = 0; j < frame_2_.strokes.size(); ++j)
+    if (!matched_2.count(frame_2_.strokes[j].id)) unmatched_2_.push_back(static_cast<int>(j));
+}
+
+StrokeGraph CreateInbetweens::at(double t) const {
+  if (!(t >= 0 && t <= 1)) throw InputError("inbetween: time " + std::to_string(t) + " is outside [0, 1]");
+  StrokeGraph out;
+  out.width = frame_1_.width, out.height = frame_1_.height;
+  out.appearance = {(1 - t) * frame_1_.appearance.darkness + t * frame_2_.appearance.darkness,
+                    (1 - t) * frame_1_.appearance.edge_blur_px + t * frame_2_.appearance.edge_blur_px};
+  for (const Pair& p : pairs_) {  // lines 7-10
+    const cv::Point2d start = p.start.at(t);
+    const Polyline line = p.closed ? tween::deform_closed_stroke(p.a, p.b, t, start, p.start.start, p.start.end)
+                                   : tween::deform_stroke(p.a, p.b, t, start, p.end.at(t));
+    std::vector<double> w(line.size());
+    for (std::size_t i = 0; i < w.size(); ++i) w[i] = (1 - t) * p.thickness_a[i] + t * p.thickness_b[i];
+    add_stroke(out, line, w, p.closed);
+  }
+  // A stroke without a counterpart cannot pop in or out without a jump in the animation: frame
+  // 1's shrink to their middle as t goes to 1 and frame 2's grow from theirs, carried by the
+  // motion field meanwhile (frame 2's back, the field at their own position standing for its
+  // inverse).
+  for (const bool first : {true, false}) {
+    const double share = first ? 1 - t : t;  // of the stroke's length drawn
+    const StrokeGraph& frame = first ? frame_1_ : frame_2_;
+    for (int i : first ? unmatched_1_ : unmatched_2_) {
+      const Stroke& s = frame.strokes[i];
+      const double middle = 0.5 * static_cast<double>(s.points.size() - 1);
+      const double half = share * middle;
+      if (share <= 0 || (share < 1 && arc_length(stroke_polyline(s)) * share < kShortestGrowingStroke)) continue;
+      const Stroke piece = share < 1 ? stroke_piece(s, middle - half, middle + half) : s;
+      Polyline line = stroke_polyline(piece);
+      for (auto& v : line) v += (first ? t : t - 1) * (motion_(v) - v);
+      add_stroke(out, line, thickness_of(piece), share == 1 && s.from == s.to);
+    }
+  }
+  out.order_strokes_ccw();
+  return out;
+}
+
+}  // namespace celkit::calm

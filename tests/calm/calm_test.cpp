@@ -1,0 +1,190 @@
+// Temporal noise control's parts on constructed drawings with exact or stated answers.
+#include <celkit/calm/create_inbetweens.h>
+#include <celkit/calm/hausdorff_matching.h>
+#include <celkit/calm/motion_extraction.h>
+#include <celkit/calm/noise_control.h>
+
+#include <cmath>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include <celkit/core/error.h>
+
+namespace celkit::calm {
+namespace {
+
+// A drawing of separate strokes on a canvas, each 2 px wide.
+StrokeGraph drawing(const std::vector<Polyline>& lines, int width = 240, int height = 200) {
+  StrokeGraph g;
+  g.width = width, g.height = height;
+  for (const Polyline& line : lines) {
+    Stroke s;
+    s.id = static_cast<int>(g.strokes.size());
+    s.from = 2 * s.id, s.to = 2 * s.id + 1;
+    for (const auto& p : line) s.points.push_back({p, 2.0});
+    g.nodes.push_back({s.from, line.front(), {}});
+    g.nodes.push_back({s.to, line.back(), {}});
+    g.strokes.push_back(std::move(s));
+  }
+  g.order_strokes_ccw();
+  return g;
+}
+
+Polyline arc(cv::Point2d centre, double radius, double from, double to, int n = 40) {
+  Polyline out;
+  for (int i = 0; i < n; ++i) {
+    const double a = from + (to - from) * i / (n - 1);
+    out.push_back(centre + radius * cv::Point2d(std::cos(a), std::sin(a)));
+  }
+  return out;
+}
+
+Polyline segment(cv::Point2d a, cv::Point2d b, int n = 30) {
+  Polyline out;
+  for (int i = 0; i < n; ++i) out.push_back(a + (b - a) * (static_cast<double>(i) / (n - 1)));
+  return out;
+}
+
+// A face-like drawing: a head arc, two eyes, a mouth, a line below.
+std::vector<Polyline> figure(cv::Point2d at) {
+  return {arc(at, 50, 0.2, 2 * CV_PI - 0.2, 80), arc(at + cv::Point2d(-18, -12), 7, 0, 2 * CV_PI - 0.5),
+          arc(at + cv::Point2d(18, -12), 7, 0, 2 * CV_PI - 0.5), arc(at + cv::Point2d(0, 10), 22, 0.4, CV_PI - 0.4),
+          segment(at + cv::Point2d(-60, 70), at + cv::Point2d(60, 70))};
+}
+
+std::vector<Polyline> moved(std::vector<Polyline> lines, cv::Point2d by) {
+  for (auto& l : lines)
+    for (auto& p : l) p += by;
+  return lines;
+}
+
+// The mean distance from the vertices of `g` to the nearest point of `truth`'s lines.
+double mean_distance(const StrokeGraph& g, const std::vector<Polyline>& truth) {
+  double sum = 0;
+  int n = 0;
+  for (const Stroke& s : g.strokes) {
+    for (const auto& v : s.points) {
+      double best = 1e9;
+      for (const Polyline& line : truth) {
+        double d = 0;
+        nearest_position(line, v.position, &d);
+        best = std::min(best, d);
+      }
+      sum += best, ++n;
+    }
+  }
+  return sum / n;
+}
+
+TEST(HausdorffMatching, DirectedDistancesAndTheirProductAreExact) {
+  const Polyline a{{0, 0}, {10, 0}}, b{{0, 3}, {10, 3}, {20, 3}};
+  EXPECT_DOUBLE_EQ(directed_hausdorff(a, b), 3.0);
+  EXPECT_DOUBLE_EQ(directed_hausdorff(b, a), std::hypot(10.0, 3.0));  // (20, 3) to (10, 0)
+  EXPECT_DOUBLE_EQ(correspondence_measure(a, b), 3.0 * std::hypot(10.0, 3.0));
+  EXPECT_DOUBLE_EQ(correspondence_measure(a, a), 0.0);
+}
+
+TEST(HausdorffMatching, EachStrokeFindsItsOwnAndAShortStrokeTheStretchOfALongOneBesideIt) {
+  const StrokeGraph one = drawing(figure({120, 100}));
+  const StrokeGraph two = drawing(moved(figure({120, 100}), {1.5, -1}));
+  const auto pairs = match_strokes(one, two);
+  ASSERT_EQ(pairs.size(), one.strokes.size());
+  for (const auto& c : pairs) {
+    EXPECT_EQ(c.a, c.b);
+    EXPECT_LT(c.b_from, c.b_to);  // same direction
+    EXPECT_LT(std::sqrt(c.measure), 2.0);
+  }
+  // A stroke along the middle third of a long one, 1 px off: it corresponds to that third,
+  // from vertex 10 to vertex 20 of the 31 (positions along the long stroke).
+  const StrokeGraph short_one = drawing({segment({110, 101}, {120, 101}, 11)});
+  const StrokeGraph long_one = drawing({segment({100, 100}, {130, 100}, 31)});
+  const auto stretch = match_strokes(short_one, long_one);
+  ASSERT_EQ(stretch.size(), 1u);
+  EXPECT_NEAR(stretch[0].b_from, 10.0, 1e-9);
+  EXPECT_NEAR(stretch[0].b_to, 20.0, 1e-9);
+  EXPECT_NEAR(std::sqrt(stretch[0].measure), 1.0, 1e-9);
+  // Too far apart to be one line: no correspondence.
+  EXPECT_TRUE(match_strokes(short_one, drawing({segment({110, 140}, {120, 140}, 11)})).empty());
+}
+
+TEST(MotionExtraction, RecoversATranslationOfTheStrokesWithinAFifthOfAPixel) {
+  const cv::Point2d shift(4, -3);
+  const StrokeGraph one = drawing(figure({120, 100})), two = drawing(moved(figure({120, 100}), shift));
+  const MotionField motion = extract_motion(one, two);
+  double error = 0;
+  int n = 0;
+  for (const Stroke& s : one.strokes)
+    for (const auto& v : s.points) error += cv::norm(motion(v.position) - (v.position + shift)), ++n;
+  EXPECT_LT(error / n, 0.2);
+  EXPECT_THROW(extract_motion(one, drawing(figure({120, 100}), 200, 200)), InputError);
+}
+
+TEST(CreateInbetweens, IdenticalFramesComeBackAndATranslationIsFollowedHalfway) {
+  const auto lines = figure({120, 100});
+  const StrokeGraph one = drawing(lines);
+  const CreateInbetweens same(one, one);
+  for (double t : {0.0, 0.5, 1.0}) EXPECT_LT(mean_distance(same.at(t), lines), 0.05) << t;
+  const cv::Point2d shift(6, 2);
+  const CreateInbetweens moving(one, drawing(moved(lines, shift)));
+  EXPECT_EQ(moving.correspondences().size(), one.strokes.size());
+  EXPECT_LT(mean_distance(moving.at(0.5), moved(lines, 0.5 * shift)), 0.1);
+  EXPECT_LT(mean_distance(moving.at(1.0), moved(lines, shift)), 0.05);
+}
+
+TEST(CreateInbetweens, AStrokeWithoutACounterpartShrinksAwayInsteadOfPopping) {
+  auto lines = figure({120, 100});
+  const StrokeGraph one = drawing(lines);
+  lines.push_back(segment({20, 20}, {50, 20}));  // only in frame 2
+  const CreateInbetweens growing(one, drawing(lines));
+  const auto longest_near = [](const StrokeGraph& g) {  // the drawn length of the new stroke
+    double length = 0;
+    for (const Stroke& s : g.strokes)
+      if (s.points.front().position.y < 30) length += arc_length(stroke_polyline(s));
+    return length;
+  };
+  EXPECT_EQ(longest_near(growing.at(0)), 0.0);
+  // t of its vertices are drawn; the motion field, which frame 1 has nothing to register here,
+  // pulls them together a little besides (measured 6.6 px and 21.5 px).
+  EXPECT_NEAR(longest_near(growing.at(0.25)), 0.25 * 30, 1.5);
+  EXPECT_NEAR(longest_near(growing.at(0.75)), 0.75 * 30, 1.5);
+  EXPECT_NEAR(longest_near(growing.at(1)), 30, 1e-9);
+}
+
+TEST(NoiseControl, RepresentativeFramesByWindowOrKeys) {
+  EXPECT_EQ(representative_frames(8, {3, {}}), (std::vector<int>{0, 3, 6, 7}));
+  EXPECT_EQ(representative_frames(8, {7, {5, 2}}), (std::vector<int>{0, 2, 5, 7}));
+  EXPECT_THROW(representative_frames(8, {8, {}}), InputError);    // longer than the sequence
+  EXPECT_THROW(representative_frames(8, {3, {9}}), InputError);   // not in it
+}
+
+TEST(NoiseControl, ASequenceWithNoNoiseComesBackUnchangedAtEveryReduction) {
+  const auto lines = figure({120, 100});
+  const NoiseControl control(std::vector<StrokeGraph>(6, drawing(lines)), {{3, {}}, Timing::even, {}});
+  for (std::size_t i = 0; i < control.size(); ++i)
+    for (double r : {0.0, 0.5, 1.0}) EXPECT_LT(mean_distance(control.at(i, r), lines), 0.05) << i << " " << r;
+  EXPECT_THROW(control.at(0, 1.5), InputError);
+}
+
+// A drawing moving 3 px a frame, each frame's strokes jittered by their own offset of up to
+// 1.5 px: at 100 % the inbetween frames lie on the rigid motion closer than the input does.
+TEST(NoiseControl, JitterOnARigidMotionIsReducedOntoTheMotion) {
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> jitter(-1.5, 1.5);
+  std::vector<StrokeGraph> frames;
+  std::vector<std::vector<Polyline>> truth;
+  for (int i = 0; i < 8; ++i) {
+    truth.push_back(figure({80.0 + 3 * i, 100}));
+    std::vector<Polyline> noisy = truth.back();
+    for (auto& line : noisy) line = moved({line}, {jitter(random), jitter(random)})[0];
+    frames.push_back(drawing(noisy));
+  }
+  const NoiseControl control(frames, {{7, {}}, Timing::even, {}});
+  double input = 0, calmed = 0;
+  for (int i = 1; i < 7; ++i) input += mean_distance(frames[i], truth[i]) / 6, calmed += mean_distance(control.at(i, 1), truth[i]) / 6;
+  EXPECT_GT(input, 0.5);            // measured 0.65 px
+  EXPECT_LT(calmed, 0.75 * input);  // measured 0.41 px, 0.63 of it
+}
+
+}  // namespace
+}  // namespace celkit::calm

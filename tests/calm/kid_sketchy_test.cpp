@@ -1,0 +1,32 @@
+// Temporal noise control on the kid's boiling line art (data/kid/sketchy, 15 of its frames),
+// scored as `celkit eval calm` scores it, against the clean frames it was made from.
+#include <celkit/pipeline/evaluate_calm.h>
+
+#include <gtest/gtest.h>
+
+#include "support/test_support.h"
+
+namespace celkit::pipeline {
+namespace {
+
+TEST(KidSketchy, NoiseFallsWithTheReductionAndFidelityGainsOnTheInputsRedraw) {
+  const auto dir = test::data_dir() / "kid" / "sketchy";
+  std::vector<std::filesystem::path> frames;
+  for (int i = 0; i < 15; ++i) frames.push_back(dir / "frames" / ("frame_00" + std::string(i < 10 ? "0" : "") + std::to_string(i) + ".png"));
+  const CalmComparison c = compare_calm(frames, dir / "truth");
+  ASSERT_EQ(c.frames, 15u);
+  std::vector<CalmScore> celkit;
+  for (const CalmScore& s : c.scores)
+    if (s.method == "celkit") celkit.push_back(s);
+  ASSERT_EQ(celkit.size(), 5u);
+  const CalmScore& input = c.scores.front();
+  for (std::size_t k = 1; k < celkit.size(); ++k) EXPECT_LT(celkit[k].noise, celkit[k - 1].noise) << k;
+  // Measured: input noise 3.65; celkit 4.01 at 0 % (the input redrawn), 2.82, 1.89, 1.05, and
+  // 0.44 at 100 %; fidelity 3.27 at 0 % and 2.79 at 100 % (the input rasters: 2.53).
+  EXPECT_LT(celkit.back().noise, 0.2 * input.noise);
+  EXPECT_LT(celkit.back().fidelity, celkit.front().fidelity - 0.2);
+  EXPECT_LT(c.truth_noise, 0.1);
+}
+
+}  // namespace
+}  // namespace celkit::pipeline
