@@ -17,11 +17,11 @@ TEST(DemoCli, RunsEveryStageAndListsWhatItWrote) {
   const auto dir = test::scratch_dir("demo");
   const auto r = run_celkit("demo -j 2 -o " + (dir / "out").string() + " --data " + test::data_dir().string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  for (int stage = 1; stage <= 7; ++stage)
-    EXPECT_NE(r.output.find("[" + std::to_string(stage) + "/7]"), std::string::npos) << "stage " << stage;
+  for (int stage = 1; stage <= 8; ++stage)
+    EXPECT_NE(r.output.find("[" + std::to_string(stage) + "/8]"), std::string::npos) << "stage " << stage;
   const auto manifest = read_json(dir / "out" / "manifest.json");
   EXPECT_EQ(manifest["format"], "celkit-demo");
-  ASSERT_EQ(manifest["outputs"].size(), 12u);
+  ASSERT_EQ(manifest["outputs"].size(), 15u);
   for (const auto& o : manifest["outputs"]) EXPECT_TRUE(fs::exists(dir / "out" / o["path"].get<std::string>())) << o;
   // The kid library as tests/segment/kid_segmentation_test.cpp measures it: mean IoU 0.981.
   const auto scores = read_json(dir / "out" / "kid_eval.json");
