@@ -21,3 +21,7 @@ target_compile_definitions(bench_register PRIVATE CELKIT_DATA_DIR="${CELKIT_DATA
 add_executable(bench_tween bench_tween.cpp)
 target_link_libraries(bench_tween PRIVATE celkit::pipeline celkit::tween celkit::core benchmark::benchmark)
 target_compile_definitions(bench_tween PRIVATE CELKIT_DATA_DIR="${CELKIT_DATA_DIR}")
+
+add_executable(bench_calm bench_calm.cpp)
+target_link_libraries(bench_calm PRIVATE celkit::pipeline celkit::calm celkit::core benchmark::benchmark)
+target_compile_definitions(bench_calm PRIVATE CELKIT_DATA_DIR="${CELKIT_DATA_DIR}")

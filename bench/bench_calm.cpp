@@ -1,0 +1,76 @@
+// Temporal noise control's speed (issue 17: "<= 1 s per frame and reduction at 576x1008 on 2
+// cores"): both passes on 15 of the kid's sketchy frames (the strokes vectorized beforehand), and
+// one reduction drawn, per frame; against the two baselines of `celkit eval calm` in the same
+// run: neighbourhood averaging (strokes) and the temporal median of the rasters (w = 7).
+#include <celkit/calm/noise_control.h>
+#include <celkit/core/image_io.h>
+#include <celkit/pipeline/calm_baselines.h>
+#include <celkit/pipeline/calm_job.h>
+
+#include <cstdio>
+#include <filesystem>
+
+#include <benchmark/benchmark.h>
+
+#include "median_reporter.h"
+
+namespace {
+namespace fs = std::filesystem;
+using namespace celkit;
+
+constexpr int kFrames = 15;
+
+const std::vector<fs::path>& paths() {
+  static const std::vector<fs::path> p = [] {
+    std::vector<fs::path> out;
+    for (int i = 0; i < kFrames; ++i) {
+      char name[32];
+      std::snprintf(name, sizeof name, "frame_%04d.png", i);
+      out.push_back(fs::path(CELKIT_DATA_DIR) / "kid/sketchy/frames" / name);
+    }
+    return out;
+  }();
+  return p;
+}
+
+const std::vector<StrokeGraph>& strokes() {
+  static const std::vector<StrokeGraph> s = pipeline::read_calm_frames(paths());
+  return s;
+}
+
+void BM_Calm(benchmark::State& state) {
+  for (auto _ : state) {
+    const calm::NoiseControl control(strokes());
+    for (int i = 0; i < kFrames; ++i) benchmark::DoNotOptimize(control.at(i, 1.0));
+  }
+}
+
+void BM_NeighbourhoodAveraging(benchmark::State& state) {
+  for (auto _ : state) benchmark::DoNotOptimize(pipeline::neighbourhood_averaging(strokes()));
+}
+
+void BM_TemporalMedian(benchmark::State& state) {
+  static std::vector<cv::Mat> grey;
+  if (grey.empty())
+    for (const auto& p : paths()) grey.push_back(read_image(p));
+  for (auto _ : state) benchmark::DoNotOptimize(pipeline::temporal_median(grey, 7));
+}
+
+BENCHMARK(BM_Calm)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_NeighbourhoodAveraging)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_TemporalMedian)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  auto m = run_benchmarks_for_medians(argc, argv);
+  if (m.count("BM_Calm") && m.count("BM_NeighbourhoodAveraging") && m.count("BM_TemporalMedian")) {
+    std::printf("per 576x1008 frame, one reduction: calm %.1f ms, neighbourhood averaging %.1f ms (calm %.1fx), "
+                "temporal median %.1f ms (calm %.1fx)\n",
+                m["BM_Calm"] / kFrames, m["BM_NeighbourhoodAveraging"] / kFrames,
+                m["BM_Calm"] / m["BM_NeighbourhoodAveraging"], m["BM_TemporalMedian"] / kFrames,
+                m["BM_Calm"] / m["BM_TemporalMedian"]);
+  }
+  benchmark::Shutdown();
+  return 0;
+}
