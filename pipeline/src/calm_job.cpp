@@ -79,6 +79,29 @@ cv::Mat side_by_side(const std::vector<cv::Mat>& panels) {
   return out;
 }
 
+// The onion sheet and the animated preview: the input's panel, then one per reduction.
+void write_previews(const fs::path& output, const std::vector<StrokeGraph>& frames,
+                    const std::vector<std::vector<StrokeGraph>>& out, const std::vector<std::vector<cv::Mat>>& drawn,
+                    CalmJobSummary& summary) {
+  const std::size_t first = frames.size() > kOnionFrames ? (frames.size() - kOnionFrames) / 2 : 0;
+  const std::size_t count = std::min<std::size_t>(kOnionFrames, frames.size());
+  std::vector<cv::Mat> onion{onion_panel({frames.begin() + first, frames.begin() + first + count})};
+  for (const auto& sequence : out) onion.push_back(onion_panel({sequence.begin() + first, sequence.begin() + first + count}));
+  summary.onion = output / "onion.png";
+  write_image(summary.onion, side_by_side(onion));
+  std::vector<cv::Mat> animation;
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    std::vector<cv::Mat> panels{render_line_art(frames[i])};
+    for (const auto& d : drawn) panels.push_back(d[i]);
+    cv::Mat frame;
+    cv::resize(side_by_side(panels), frame, cv::Size(), 0.5, 0.5, cv::INTER_AREA);
+    cv::cvtColor(frame, frame, cv::COLOR_GRAY2RGB);  // GIF holds colour only
+    animation.push_back(frame);
+  }
+  summary.preview = output / "preview.gif";
+  write_animation(summary.preview, animation, kPreviewFps);
+}
+
 }  // namespace
 
 std::vector<StrokeGraph> read_calm_frames(const std::vector<fs::path>& inputs, std::vector<fs::path>* paths,
@@ -143,24 +166,7 @@ CalmJobSummary run_calm_job(const CalmJobOptions& o) {
         outputs.push_back({{"path", reduction_folder(o.reductions[r]) + "/" + paths[i].stem().string() + "." + ext},
                            {"kind", std::string("frame ") + ext}, {"frame", i}, {"reduction", o.reductions[r]}});
   }
-  // The onion sheet and the preview: the input's panel, then one per reduction.
-  const std::size_t first = frames.size() > kOnionFrames ? (frames.size() - kOnionFrames) / 2 : 0;
-  const std::size_t count = std::min<std::size_t>(kOnionFrames, frames.size());
-  std::vector<cv::Mat> onion{onion_panel({frames.begin() + first, frames.begin() + first + count})};
-  for (const auto& sequence : out) onion.push_back(onion_panel({sequence.begin() + first, sequence.begin() + first + count}));
-  summary.onion = o.output / "onion.png";
-  write_image(summary.onion, side_by_side(onion));
-  std::vector<cv::Mat> animation;
-  for (std::size_t i = 0; i < frames.size(); ++i) {
-    std::vector<cv::Mat> panels{render_line_art(frames[i])};
-    for (const auto& d : drawn) panels.push_back(d[i]);
-    cv::Mat frame;
-    cv::resize(side_by_side(panels), frame, cv::Size(), 0.5, 0.5, cv::INTER_AREA);
-    cv::cvtColor(frame, frame, cv::COLOR_GRAY2RGB);  // GIF holds colour only
-    animation.push_back(frame);
-  }
-  summary.preview = o.output / "preview.gif";
-  write_animation(summary.preview, animation, kPreviewFps);
+  write_previews(o.output, frames, out, drawn, summary);
   outputs.push_back({{"path", "onion.png"}, {"kind", "preview"}});
   outputs.push_back({{"path", "preview.gif"}, {"kind", "preview"}});
   nlohmann::json inputs = nlohmann::json::array();
