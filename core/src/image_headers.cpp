@@ -26,12 +26,21 @@ void check_exr_headers(const std::filesystem::path& path, std::ifstream& in, std
   in.seekg(0);
   in.read(head.data(), static_cast<std::streamsize>(head.size()));
   head.resize(static_cast<std::size_t>(in.gcount()));
+  std::uint32_t version = 0;
+  std::memcpy(&version, head.data() + 4, 4);
+  // Names are read as OpenEXR reads them: up to 32 characters (256 with the long-names flag),
+  // stopping after a null or at the limit, so that a longer name is split where OpenEXR splits
+  // it and the size it then reads is the one checked (found by fuzzing: a 44-character name
+  // made OpenEXR read the type's letters as a 1.7 GB size).
+  const std::size_t limit = (version & 0x400) ? 256 : 32;
   std::size_t at = 8;
-  const auto name = [&] {  // a null-terminated string's length; npos at the buffer's end
-    const std::size_t end = head.find('\0', at);
-    if (end == std::string::npos) return std::string::npos;
-    const std::size_t length = end - at;
-    at = end + 1;
+  const auto name = [&] {  // a name's length; npos at the buffer's end
+    std::size_t length = 0;
+    while (length < limit) {
+      if (at >= head.size()) return std::string::npos;
+      if (head[at++] == '\0') return length;
+      ++length;
+    }
     return length;
   };
   while (at < head.size()) {

@@ -91,6 +91,24 @@ TEST(ImageIo, AnExrHeaderAttributeLargerThanTheFileIsRefusedAtOnce) {
   }
 }
 
+TEST(ImageIo, AnExrNameLongerThanOpenExrReadsIsSplitWhereOpenExrSplitsIt) {
+  // Found by fuzzing: OpenEXR reads at most 32 characters of a name, so the rest of this 36-letter
+  // one is the type, and the type "string" is read as the size, 1.77 GB, which it allocated.
+  const auto dir = test::scratch_dir("exr_name");
+  std::string file("\x76\x2f\x31\x01\x02\x00\x00\x00", 8);
+  file += "abcdefghijklmnopqrstuvwxyz012345" + std::string("type\0string\0", 12) + std::string("\x05\x00\x00\x00", 4) +
+          "hello" + std::string(1, '\0');
+  std::ofstream(dir / "long_name.exr", std::ios::binary) << file;
+  try {
+    read_image(dir / "long_name.exr");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("long_name.exr: corrupt EXR header (an attribute of 1769108595 bytes"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(ImageIo, APngChunkLargerThanTheFileIsRefusedAtOnce) {
   // Found by fuzzing: libpng allocated the 1.7 GB that a tEXt chunk declared (10 s, 1.8 GB)
   // before failing. The chunk goes after a real PNG's IHDR (8 + 25 bytes).
