@@ -92,6 +92,8 @@ void add_calm_command(CLI::App& app) {
   cmd->add_option("--keys", a->job.keys, "Representative frames by stem (comma-separated), instead of --window")
       ->delimiter(',')
       ->excludes("--window");
+  cmd->add_option("--edits", a->job.edits, "Edits JSON: motion pins between representative frames (see the README)")
+      ->check(CLI::ExistingFile);
   add_output_folder(cmd, a->job.output);
 }
 

@@ -59,6 +59,12 @@ seed skeleton paths.json <<'JSON'
  "bones": [{"id": "ab", "joints": ["a", "b"]}], "paths": {"b": [[10, 0], [5, 5], [0, 10]]}}
 JSON
 
+# Calm edits: motion pins.
+seed calm_edits pins.json <<'JSON'
+{"pins": [{"from_frame": "frame_0000", "to_frame": "frame_0007", "from": [300, 400], "to": [302.5, 398]},
+          {"from_frame": "frame_0007", "to_frame": "frame_0014", "from": [10, 20], "to": [11, 20]}]}
+JSON
+
 # Contour edits; layer partitions (labels 0, names 1).
 seed contour_edits all.json <<'JSON'
 {"layers": {"1": {"icp_pairs": [[[10, 10], [12, 11]], [[40, 10], [42, 12]]], "constraints": [{"t": 0.5, "point": [20, 30]}]}}}

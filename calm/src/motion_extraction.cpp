@@ -11,6 +11,37 @@
 #include <celkit/register/elastic_registration.h>
 
 namespace celkit::calm {
+namespace {
+
+// Each pin's miss spread by a Gaussian about it, the weights solved so that all pins hold at
+// once where their Gaussians overlap (one row a pin).
+void apply_pins(cv::Mat& positions, const std::vector<MotionPin>& pins, double radius) {
+  if (pins.empty()) return;
+  const MotionField registered(positions.clone());
+  const int n = static_cast<int>(pins.size());
+  const auto gauss = [radius](cv::Point2d a, cv::Point2d b) {
+    const cv::Point2d d = a - b;
+    return std::exp(-d.dot(d) / (2 * radius * radius));
+  };
+  cv::Mat kernel(n, n, CV_64F), miss(n, 2, CV_64F), weights;
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) kernel.at<double>(i, j) = gauss(pins[i].from, pins[j].from);
+    const cv::Point2d d = pins[i].to - registered(pins[i].from);
+    miss.at<double>(i, 0) = d.x, miss.at<double>(i, 1) = d.y;
+  }
+  cv::solve(kernel, miss, weights, cv::DECOMP_SVD);
+  for (int y = 0; y < positions.rows; ++y) {
+    auto* row = positions.ptr<cv::Point2f>(y);
+    for (int x = 0; x < positions.cols; ++x) {
+      cv::Point2d add(0, 0);
+      for (int i = 0; i < n; ++i) add += gauss({static_cast<double>(x), static_cast<double>(y)}, pins[i].from) *
+                                         cv::Point2d(weights.at<double>(i, 0), weights.at<double>(i, 1));
+      row[x] += cv::Point2f(add);
+    }
+  }
+}
+
+}  // namespace
 cv::Mat stroke_distance_field(const StrokeGraph& frame, double radius) {
   const cv::Mat ink = render_strokes(frame, cv::Size(frame.width, frame.height));
   cv::Mat distance;
@@ -61,6 +92,7 @@ MotionField extract_motion(const StrokeGraph& frame_1, const StrokeGraph& frame_
     for (int x = 0; x < positions.cols; ++x)
       row[x] = cv::Point2f(static_cast<float>((row[x].x + 0.5) * sx - 0.5), static_cast<float>((row[x].y + 0.5) * sy - 0.5));
   }
+  apply_pins(positions, options.pins, options.pin_radius);
   return MotionField(std::move(positions));
 }
 

@@ -1,5 +1,6 @@
 #include <celkit/calm/noise_control.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <set>
@@ -48,6 +49,12 @@ NoiseControl::NoiseControl(std::vector<StrokeGraph> frames, const CalmOptions& o
                        std::to_string(input_[0].height));
   }
   representatives_ = representative_frames(static_cast<int>(input_.size()), options.sampling);
+  for (const auto& [frames, pins] : options.pins) {
+    const auto at = std::find(representatives_.begin(), representatives_.end(), frames.first);
+    if (at == representatives_.end() || at + 1 == representatives_.end() || *(at + 1) != frames.second)
+      throw InputError("calm: pins between frames " + std::to_string(frames.first) + " and " +
+                       std::to_string(frames.second) + ", which are not consecutive representative frames");
+  }
   noise_free_ = input_;
   second_pass_.resize(input_.size());
   const std::size_t total = input_.size() + (representatives_.size() - 1);
@@ -57,7 +64,9 @@ NoiseControl::NoiseControl(std::vector<StrokeGraph> frames, const CalmOptions& o
   tbb::parallel_for(std::size_t{0}, representatives_.size() - 1, [&](std::size_t k) {
     const int k0 = representatives_[k], k1 = representatives_[k + 1];
     if (k1 - k0 > 1) {
-      const CreateInbetweens interval(input_[k0], input_[k1], options.inbetween);
+      InbetweenOptions pinned = options.inbetween;
+      if (const auto it = options.pins.find({k0, k1}); it != options.pins.end()) pinned.motion.pins = it->second;
+      const CreateInbetweens interval(input_[k0], input_[k1], pinned);
       for (int i = k0 + 1; i < k1; ++i)
         noise_free_[i] = interval.at(interval_time(static_cast<double>(i - k0) / (k1 - k0), options.timing));
     }

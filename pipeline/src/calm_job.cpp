@@ -17,6 +17,7 @@
 #include <celkit/core/output_lock.h>
 #include <celkit/core/stopwatch.h>
 #include <celkit/core/stroke_raster.h>
+#include <celkit/calm/calm_edits.h>
 #include <celkit/pipeline/tween_keys.h>
 #include <celkit/vectorize/vectorizer.h>
 
@@ -139,6 +140,14 @@ CalmJobSummary run_calm_job(const CalmJobOptions& o) {
     options.sampling.keys.push_back(static_cast<int>(it - paths.begin()));
   }
   if (frames.size() < 2) throw InputError("calm: a sequence needs two frames at least");
+  const auto index_of = [&](const std::string& stem) {
+    const auto it = std::find_if(paths.begin(), paths.end(), [&](const fs::path& p) { return p.stem() == stem; });
+    if (it == paths.end()) throw InputError(o.edits.string() + ": a pin names frame " + stem + ", which is not in the sequence");
+    return static_cast<int>(it - paths.begin());
+  };
+  if (!o.edits.empty())
+    for (const calm::FramePin& p : calm::read_calm_edits(o.edits))
+      options.pins[{index_of(p.from_frame), index_of(p.to_frame)}].push_back(p.pin);
   start = SteadyClock::now();
   const calm::NoiseControl control(frames, options, o.progress);
   std::vector<std::vector<StrokeGraph>> out(o.reductions.size(), std::vector<StrokeGraph>(frames.size()));

@@ -120,6 +120,17 @@ TEST(MotionExtraction, RecoversATranslationOfTheStrokesWithinAFifthOfAPixel) {
   EXPECT_THROW(extract_motion(one, drawing(figure({120, 100}), 200, 200)), InputError);
 }
 
+TEST(MotionExtraction, APinHoldsExactlyAndLeavesTheFieldFarFromItAlone) {
+  const StrokeGraph one = drawing(figure({120, 100})), two = drawing(moved(figure({120, 100}), {4, -3}));
+  const MotionField free = extract_motion(one, two);
+  MotionOptions pinned;
+  pinned.pins = {{{100, 90}, {110, 95}}, {{140, 90}, {141, 87}}};  // the first against the motion
+  pinned.pin_radius = 10;
+  const MotionField held = extract_motion(one, two, pinned);
+  for (const MotionPin& p : pinned.pins) EXPECT_LT(cv::norm(held(p.from) - p.to), 0.01);
+  EXPECT_LT(cv::norm(held({60, 180}) - free({60, 180})), 0.01);  // 9 sigmas from the pins
+}
+
 TEST(CreateInbetweens, IdenticalFramesComeBackAndATranslationIsFollowedHalfway) {
   const auto lines = figure({120, 100});
   const StrokeGraph one = drawing(lines);

@@ -31,7 +31,11 @@ std::string sketchy_frames(int count) {
 
 TEST(CalmCli, WritesEveryFrameAtEveryReductionWithOnionSheetPreviewAndManifest) {
   const auto dir = test::scratch_dir("calm");
-  const auto r = run_celkit("calm" + sketchy_frames(8) + " --reductions 0,1 --window 4 -o " + (dir / "out").string());
+  // A pin where the registration needs none: the run takes it and stays as good.
+  std::ofstream(dir / "edits.json") << R"({"pins": [{"from_frame": "frame_0000", "to_frame": "frame_0004",
+                                            "from": [300, 400], "to": [300.5, 400]}]})";
+  const auto r = run_celkit("calm" + sketchy_frames(8) + " --reductions 0,1 --window 4 --edits " +
+                            (dir / "edits.json").string() + " -o " + (dir / "out").string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   for (const char* f : {"reduction_000/frame_0000.json", "reduction_100/frame_0005.svg", "reduction_100/frame_0007.png",
                         "onion.png", "preview.gif", "manifest.json"})
@@ -68,7 +72,17 @@ TEST(CalmCli, BadInputIsOneLineAndWritesNothing) {
   write_image(dir / "small.png", cv::Mat(100, 80, CV_8U, cv::Scalar(255)));
   const fs::path out = dir / "out";
   const std::string frames = sketchy_frames(4), o = " -o " + out.string();
-  test::expect_input_errors({{"calm" + frames + " " + (dir / "small.png").string() + o, "small.png"},
+  std::ofstream(dir / "not_consecutive.json") << R"({"pins": [{"from_frame": "frame_0000", "to_frame": "frame_0002",
+                                                    "from": [10, 10], "to": [12, 10]}]})";
+  std::ofstream(dir / "unknown.json") << R"({"pins": [{"from_frame": "frame_0000", "to_frame": "frame_0042",
+                                            "from": [10, 10], "to": [12, 10]}]})";
+  std::ofstream(dir / "bad_point.json") << R"({"pins": [{"from_frame": "frame_0000", "to_frame": "frame_0003",
+                                              "from": [10], "to": [12, 10]}]})";
+  test::expect_input_errors({{"calm" + frames + " --window 3 --edits " + (dir / "not_consecutive.json").string() + o,
+                              "not consecutive representative frames"},
+                             {"calm" + frames + " --window 3 --edits " + (dir / "unknown.json").string() + o, "frame_0042"},
+                             {"calm" + frames + " --window 3 --edits " + (dir / "bad_point.json").string() + o, "bad_point.json"},
+                             {"calm" + frames + " " + (dir / "small.png").string() + o, "small.png"},
                              {"calm" + frames + " --window 6" + o, "window"},
                              {"calm" + frames + " --keys frame_0009" + o, "frame_0009"},
                              {"calm" + frames + " --reduction 1.5" + o, "--reduction"},

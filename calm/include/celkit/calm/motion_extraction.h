@@ -6,6 +6,11 @@
 // al. 2009); celkit registers the same fields with its elastic registration (register/: a
 // rigid pre-alignment, then Navier-Lame, coarse to fine), which the issue allows where it
 // measures as good (the figures are in the README).
+//
+// User pins (the paper's drag-and-drop of a control point, fixed with a large weight as in Wang
+// et al. 2008) move a point of frame 1 to where the user says it is in frame 2: the registered
+// field is corrected by a sum of Gaussians about the pins whose weights make every pin hold
+// exactly, so the field far from the pins is unchanged.
 
 #include <vector>
 
@@ -16,6 +21,10 @@
 
 namespace celkit::calm {
 
+struct MotionPin {
+  cv::Point2d from, to;  // a point of frame 1, and where it is in frame 2 (px)
+};
+
 struct MotionOptions {
   // The distance (px) at which a stroke's field saturates: about the boil's amplitude and the
   // gaps between a sketch's strokes, a few line widths. Beyond it the field is flat and gives no
@@ -24,6 +33,8 @@ struct MotionOptions {
   // The registration runs at 1/2^scale of the frame (the fields are smooth, so nothing of them
   // is lost), the motion scaled back up.
   int scale = 1;
+  std::vector<MotionPin> pins;
+  double pin_radius = 40.0;  // px: the reach of a pin's correction (its Gaussian's sigma)
 };
 
 // A frame's strokes as a distance field: 0 on the strokes rising to 1 at `radius` px and beyond,

@@ -9,6 +9,7 @@
 // The representative frames are their own noise-free counterparts, kept as drawn at every
 // reduction.
 #include <cstddef>
+#include <map>
 #include <optional>
 #include <vector>
 
@@ -36,13 +37,17 @@ struct CalmOptions {
   SamplingOptions sampling;
   Timing timing = Timing::even;
   InbetweenOptions inbetween;
+  // User pins for the motion between two consecutive representative frames (by index, in
+  // order), where the registration went astray (Sec. 3.3.1).
+  std::map<std::pair<int, int>, std::vector<MotionPin>> pins;
 };
 
 class NoiseControl {
  public:
   // Runs both passes' set-up: pass 1 in full, and pass 2's motion and matching per frame, so
   // that any reduction is then a cheap evaluation. `progress` counts the frames. Throws
-  // InputError for frames of different sizes or a sampling that does not fit them.
+  // InputError for frames of different sizes, a sampling that does not fit them, or pins
+  // between frames that are not consecutive representative frames.
   NoiseControl(std::vector<StrokeGraph> frames, const CalmOptions& options = {}, const Progress& progress = {});
 
   std::size_t size() const { return input_.size(); }

@@ -22,6 +22,7 @@ struct CalmJobOptions {
   std::filesystem::path output;
   std::vector<double> reductions{1.0};  // each in [0, 1]
   std::vector<std::string> keys;        // stems of the representative frames; empty: the window
+  std::filesystem::path edits;          // optional calm edits (calm/calm_edits.h): motion pins
   calm::CalmOptions calm;
   Progress progress;
 };
