@@ -103,6 +103,22 @@ void write_previews(const fs::path& output, const std::vector<StrokeGraph>& fram
   write_animation(summary.preview, animation, kPreviewFps);
 }
 
+// The options with the keys and the pins' frames, which the user names by stem, as indices.
+calm::CalmOptions frames_named(const CalmJobOptions& o, const std::vector<fs::path>& paths) {
+  const auto index_of = [&](const std::string& stem, const std::string& what) {
+    const auto it = std::find_if(paths.begin(), paths.end(), [&](const fs::path& p) { return p.stem() == stem; });
+    if (it == paths.end()) throw InputError(what + stem + ", which is not in the sequence");
+    return static_cast<int>(it - paths.begin());
+  };
+  calm::CalmOptions options = o.calm;
+  for (const std::string& stem : o.keys) options.sampling.keys.push_back(index_of(stem, "calm: key frame "));
+  if (o.edits.empty()) return options;
+  const std::string pin = o.edits.string() + ": a pin names frame ";
+  for (const calm::FramePin& p : calm::read_calm_edits(o.edits))
+    options.pins[{index_of(p.from_frame, pin), index_of(p.to_frame, pin)}].push_back(p.pin);
+  return options;
+}
+
 }  // namespace
 
 std::vector<StrokeGraph> read_calm_frames(const std::vector<fs::path>& inputs, std::vector<fs::path>* paths,
@@ -133,21 +149,8 @@ CalmJobSummary run_calm_job(const CalmJobOptions& o) {
   const std::vector<StrokeGraph> frames = read_calm_frames(o.frames, &paths, o.progress);
   summary.read_seconds = seconds_since(start);
   summary.frames = frames.size();
-  calm::CalmOptions options = o.calm;
-  for (const std::string& stem : o.keys) {
-    const auto it = std::find_if(paths.begin(), paths.end(), [&](const fs::path& p) { return p.stem() == stem; });
-    if (it == paths.end()) throw InputError("calm: key frame " + stem + " is not in the sequence");
-    options.sampling.keys.push_back(static_cast<int>(it - paths.begin()));
-  }
   if (frames.size() < 2) throw InputError("calm: a sequence needs two frames at least");
-  const auto index_of = [&](const std::string& stem) {
-    const auto it = std::find_if(paths.begin(), paths.end(), [&](const fs::path& p) { return p.stem() == stem; });
-    if (it == paths.end()) throw InputError(o.edits.string() + ": a pin names frame " + stem + ", which is not in the sequence");
-    return static_cast<int>(it - paths.begin());
-  };
-  if (!o.edits.empty())
-    for (const calm::FramePin& p : calm::read_calm_edits(o.edits))
-      options.pins[{index_of(p.from_frame), index_of(p.to_frame)}].push_back(p.pin);
+  const calm::CalmOptions options = frames_named(o, paths);
   start = SteadyClock::now();
   const calm::NoiseControl control(frames, options, o.progress);
   std::vector<std::vector<StrokeGraph>> out(o.reductions.size(), std::vector<StrokeGraph>(frames.size()));
