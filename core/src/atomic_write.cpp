@@ -61,7 +61,7 @@ void write_text_atomically(const fs::path& path, std::string_view text) {
 int remove_stale_temporaries(const fs::path& dir) {
   std::error_code ec;
   int removed = 0;
-  for (const auto& entry : fs::directory_iterator(dir, ec)) {
+  for (const auto& entry : fs::recursive_directory_iterator(dir, ec)) {
     const std::string name = entry.path().filename().string();
     if (name.starts_with(".") && name.find(kTempMarker) != std::string::npos &&
         fs::remove(entry.path(), ec)) {

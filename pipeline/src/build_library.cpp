@@ -303,9 +303,7 @@ LibraryBuildSummary build_library(const LibraryBuildOptions& options) {
   const std::unique_ptr<segment::Segmenter> segmenter = model_segmenter(options);
   const std::string settings = settings_text(options, *segmenter);
 
-  const OutputLock lock(options.output);
-  for (const char* sub : {"", "masks", "cutouts"})
-    if (fs::exists(options.output / sub)) remove_stale_temporaries(options.output / sub);
+  const OutputLock lock(options.output);  // which removes stale temporaries, masks/ and cutouts/ too
 
   LibraryBuild build(options, *segmenter, settings);
   if (!options.force)

@@ -75,7 +75,7 @@ int expect_complete_files(const fs::path& out) {
     const std::string ext = e.path().extension().string();
     try {
       if (ext == ".json") read_json(e.path());
-      else if (ext == ".png") read_image(e.path());
+      else if (ext == ".png" || ext == ".gif") read_image(e.path());
       else if (ext == ".svg") read_svg_polylines(e.path());
     } catch (const InputError& x) {
       ADD_FAILURE() << "a half-written file under its final name: " << x.what();
@@ -131,6 +131,12 @@ TEST(KilledJobs, InbetweenLeavesCompleteFilesAndRerunsCleanly) {
                                           " --layers-a " + kid("layers/frame_0000.png") + " --layers-b " +
                                           kid("layers/frame_0060.png") + " --layer-names " + kid("layers/layers.json") +
                                           " --timing 0.5");
+}
+
+TEST(KilledJobs, CalmLeavesCompleteFilesAndRerunsCleanly) {
+  std::string frames;
+  for (int i = 0; i < 8; ++i) frames += " " + kid("sketchy/frames/frame_000" + std::to_string(i) + ".png");
+  kill_at_several_points("calm", "calm" + frames + " --window 4 --reductions 0.5,1");
 }
 
 }  // namespace

@@ -42,8 +42,12 @@ TEST(AtomicWrite, StaleTemporariesAreRemoved) {
   const auto dir = test::scratch_dir("stale");
   std::ofstream(dir / ".mask.celkit-tmp-123-0.png") << "x";
   std::ofstream(dir / "keep.png") << "x";
-  EXPECT_EQ(remove_stale_temporaries(dir), 1);
-  EXPECT_EQ(files_in(dir), 1);
+  std::filesystem::create_directories(dir / "reduction_100");  // a job's subfolder
+  std::ofstream(dir / "reduction_100" / ".frame.celkit-tmp-123-1.png") << "x";
+  std::ofstream(dir / "reduction_100" / "frame.png") << "x";
+  EXPECT_EQ(remove_stale_temporaries(dir), 2);
+  EXPECT_EQ(files_in(dir), 2);  // keep.png and the subfolder
+  EXPECT_EQ(files_in(dir / "reduction_100"), 1);
 }
 
 }  // namespace

@@ -17,8 +17,8 @@ void write_atomically(const std::filesystem::path& path,
 // Writes text (e.g. JSON, SVG) atomically.
 void write_text_atomically(const std::filesystem::path& path, std::string_view text);
 
-// Removes temporaries left in `dir` (not recursive) by a process that was killed while writing.
-// Returns how many were removed.
+// Removes temporaries left in `dir` and its subfolders by a process that was killed while
+// writing. Returns how many were removed.
 int remove_stale_temporaries(const std::filesystem::path& dir);
 
 }  // namespace celkit
