@@ -35,10 +35,26 @@ class Tmpfs {
   bool mounted_ = false;
 };
 
-std::string tween_into(const fs::path& out, const std::string& timing) {
+// A folder-writing job: its command line into `out`, a small run and a larger one.
+struct Job {
+  std::string name;
+  int disk_kilobytes;
+  std::string (*into)(const fs::path& out, bool larger);
+};
+
+std::string tween_into(const fs::path& out, bool larger) {
   const std::string kid = (test::data_dir() / "kid/lineart").string();
-  return "tween " + kid + "/frame_0000.png " + kid + "/frame_0060.png --timing " + timing + " -o " + out.string();
+  return "tween " + kid + "/frame_0000.png " + kid + "/frame_0060.png --timing " + (larger ? "0.25,0.5,0.75" : "0.5") +
+         " -o " + out.string();
 }
+
+std::string calm_into(const fs::path& out, bool larger) {
+  std::string frames;
+  for (int i = 0; i < 4; ++i) frames += " " + (test::data_dir() / "kid/sketchy/frames").string() + "/frame_000" + std::to_string(i) + ".png";
+  return "calm" + frames + " --window 3 --reductions " + (larger ? "0,0.5,1" : "1") + " -o " + out.string();
+}
+
+const Job kJobs[] = {{"tween", 2048, tween_into}, {"calm", 8192, calm_into}};
 
 // Every file under `dir` with its bytes, but the run lock (which holds the last run's pid).
 std::map<fs::path, std::string> contents(const fs::path& dir) {
@@ -52,9 +68,9 @@ std::map<fs::path, std::string> contents(const fs::path& dir) {
 }
 
 // A first run into `out` on the mounted disk; returns its files.
-std::map<fs::path, std::string> earlier_outputs(const Tmpfs& disk, const fs::path& out) {
+std::map<fs::path, std::string> earlier_outputs(const Tmpfs& disk, const Job& job, const fs::path& out) {
   EXPECT_TRUE(disk.mounted()) << "cannot mount a tmpfs at " << disk.dir() << ": the test needs root";
-  EXPECT_EQ(test::run_celkit(tween_into(out, "0.5")).exit_code, 0);
+  EXPECT_EQ(test::run_celkit(job.into(out, false)).exit_code, 0) << job.name;
   return fs::exists(out) ? contents(out) : std::map<fs::path, std::string>{};
 }
 
@@ -66,35 +82,40 @@ void expect_one_line_error(const test::CommandResult& r, const std::string& faul
 }
 
 TEST(DiskFaults, AFullDiskFailsInOneLineAndKeepsTheEarlierOutputs) {
-  Tmpfs disk("disk_full", 2048);
-  const fs::path out = disk.dir() / "out";
-  const auto before = earlier_outputs(disk, out);
-  ASSERT_FALSE(before.empty());
-  // Fill the disk but for 8 KB, less than any one inbetween's files.
-  {
-    std::ofstream filler(disk.dir() / "filler", std::ios::binary);
-    const std::string block(4096, 'x');
-    while (filler.write(block.data(), block.size())) {
+  for (const Job& job : kJobs) {
+    SCOPED_TRACE(job.name);
+    Tmpfs disk("disk_full_" + job.name, job.disk_kilobytes);
+    const fs::path out = disk.dir() / "out";
+    const auto before = earlier_outputs(disk, job, out);
+    ASSERT_FALSE(before.empty());
+    // Fill the disk but for 8 KB, less than any one output file.
+    {
+      std::ofstream filler(disk.dir() / "filler", std::ios::binary);
+      const std::string block(4096, 'x');
+      while (filler.write(block.data(), block.size())) {
+      }
     }
+    fs::resize_file(disk.dir() / "filler", fs::file_size(disk.dir() / "filler") - 8192);
+    expect_one_line_error(test::run_celkit(job.into(out, true)), out.string());
+    EXPECT_EQ(contents(out), before);  // no partial file, no temporary, the earlier run's files intact
   }
-  fs::resize_file(disk.dir() / "filler", fs::file_size(disk.dir() / "filler") - 8192);
-  const auto r = test::run_celkit(tween_into(out, "0.25,0.5,0.75"));
-  expect_one_line_error(r, out.string());
-  EXPECT_EQ(contents(out), before);  // no partial file, no temporary, the earlier run's files intact
 }
 
 TEST(DiskFaults, AReadOnlyFolderFailsInOneLineAndKeepsTheEarlierOutputs) {
-  Tmpfs disk("read_only", 4096);
-  const fs::path out = disk.dir() / "out";
-  const auto before = earlier_outputs(disk, out);
-  ASSERT_FALSE(before.empty());
-  ASSERT_TRUE(disk.read_only());
-  expect_one_line_error(test::run_celkit(tween_into(out, "0.5")), "Read-only file system");
-  EXPECT_EQ(contents(out), before);
-  // A new folder on it cannot even be made.
-  const fs::path fresh = disk.dir() / "fresh";
-  expect_one_line_error(test::run_celkit(tween_into(fresh, "0.5")), fresh.string());
-  EXPECT_FALSE(fs::exists(fresh));
+  for (const Job& job : kJobs) {
+    SCOPED_TRACE(job.name);
+    Tmpfs disk("read_only_" + job.name, job.disk_kilobytes);
+    const fs::path out = disk.dir() / "out";
+    const auto before = earlier_outputs(disk, job, out);
+    ASSERT_FALSE(before.empty());
+    ASSERT_TRUE(disk.read_only());
+    expect_one_line_error(test::run_celkit(job.into(out, false)), "Read-only file system");
+    EXPECT_EQ(contents(out), before);
+    // A new folder on it cannot even be made.
+    const fs::path fresh = disk.dir() / "fresh";
+    expect_one_line_error(test::run_celkit(job.into(fresh, false)), fresh.string());
+    EXPECT_FALSE(fs::exists(fresh));
+  }
 }
 
 }  // namespace
