@@ -30,15 +30,9 @@ void add_stroke(StrokeGraph& out, const Polyline& line, const std::vector<double
   out.strokes.push_back(std::move(s));
 }
 
-std::vector<double> thickness_of(const Stroke& s) {
-  std::vector<double> w;
-  for (const auto& v : s.points) w.push_back(v.thickness);
-  return w;
-}
-
 // The stretch of a stroke between two positions along it, as a stroke of its own.
 Stroke stroke_piece(const Stroke& s, double from, double to) {
-  const std::vector<double> w = thickness_of(s);
+  const std::vector<double> w = stroke_thickness(s);
   std::vector<double> piece_w;
   const Polyline line = polyline_piece(stroke_polyline(s), from, to, &w, &piece_w);
   Stroke out;
@@ -118,7 +112,7 @@ StrokeGraph CreateInbetweens::at(double t) const {
       const Stroke piece = share < 1 ? stroke_piece(s, middle - half, middle + half) : s;
       Polyline line = stroke_polyline(piece);
       for (auto& v : line) v += (first ? t : t - 1) * (motion_(v) - v);
-      add_stroke(out, line, thickness_of(piece), share == 1 && s.from == s.to);
+      add_stroke(out, line, stroke_thickness(piece), share == 1 && s.from == s.to);
     }
   }
   out.order_strokes_ccw();

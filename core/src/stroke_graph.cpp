@@ -60,6 +60,12 @@ Polyline stroke_polyline(const Stroke& stroke) {
   return line;
 }
 
+std::vector<double> stroke_thickness(const Stroke& stroke) {
+  std::vector<double> thickness;
+  for (const auto& v : stroke.points) thickness.push_back(v.thickness);
+  return thickness;
+}
+
 const StrokeNode& StrokeGraph::node(int id) const {
   for (const auto& n : nodes)
     if (n.id == id) return n;

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <sys/mount.h>
 
 #include <gtest/gtest.h>
@@ -81,42 +82,48 @@ void expect_one_line_error(const test::CommandResult& r, const std::string& faul
   EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
 }
 
-TEST(DiskFaults, AFullDiskFailsInOneLineAndKeepsTheEarlierOutputs) {
-  for (const Job& job : kJobs) {
-    SCOPED_TRACE(job.name);
-    Tmpfs disk("disk_full_" + job.name, job.disk_kilobytes);
-    const fs::path out = disk.dir() / "out";
-    const auto before = earlier_outputs(disk, job, out);
-    ASSERT_FALSE(before.empty());
-    // Fill the disk but for 8 KB, less than any one output file.
-    {
-      std::ofstream filler(disk.dir() / "filler", std::ios::binary);
-      const std::string block(4096, 'x');
-      while (filler.write(block.data(), block.size())) {
-      }
-    }
-    fs::resize_file(disk.dir() / "filler", fs::file_size(disk.dir() / "filler") - 8192);
-    expect_one_line_error(test::run_celkit(job.into(out, true)), out.string());
-    EXPECT_EQ(contents(out), before);  // no partial file, no temporary, the earlier run's files intact
+// Each job on its own small disk, with the earlier run's outputs on it.
+class DiskFaults : public ::testing::TestWithParam<Job> {
+ protected:
+  void SetUp() override {
+    disk_ = std::make_unique<Tmpfs>(std::string(test_info()->name()).substr(0, 9) + "_" + GetParam().name,
+                                    GetParam().disk_kilobytes);
+    out_ = disk_->dir() / "out";
+    before_ = earlier_outputs(*disk_, GetParam(), out_);
+    ASSERT_FALSE(before_.empty());
   }
+  const ::testing::TestInfo* test_info() const { return ::testing::UnitTest::GetInstance()->current_test_info(); }
+
+  std::unique_ptr<Tmpfs> disk_;
+  fs::path out_;
+  std::map<fs::path, std::string> before_;
+};
+
+TEST_P(DiskFaults, AFullDiskFailsInOneLineAndKeepsTheEarlierOutputs) {
+  // Fill the disk but for 8 KB, less than any one output file.
+  {
+    std::ofstream filler(disk_->dir() / "filler", std::ios::binary);
+    const std::string block(4096, 'x');
+    while (filler.write(block.data(), block.size())) {
+    }
+  }
+  fs::resize_file(disk_->dir() / "filler", fs::file_size(disk_->dir() / "filler") - 8192);
+  expect_one_line_error(test::run_celkit(GetParam().into(out_, true)), out_.string());
+  EXPECT_EQ(contents(out_), before_);  // no partial file, no temporary, the earlier run's files intact
 }
 
-TEST(DiskFaults, AReadOnlyFolderFailsInOneLineAndKeepsTheEarlierOutputs) {
-  for (const Job& job : kJobs) {
-    SCOPED_TRACE(job.name);
-    Tmpfs disk("read_only_" + job.name, job.disk_kilobytes);
-    const fs::path out = disk.dir() / "out";
-    const auto before = earlier_outputs(disk, job, out);
-    ASSERT_FALSE(before.empty());
-    ASSERT_TRUE(disk.read_only());
-    expect_one_line_error(test::run_celkit(job.into(out, false)), "Read-only file system");
-    EXPECT_EQ(contents(out), before);
-    // A new folder on it cannot even be made.
-    const fs::path fresh = disk.dir() / "fresh";
-    expect_one_line_error(test::run_celkit(job.into(fresh, false)), fresh.string());
-    EXPECT_FALSE(fs::exists(fresh));
-  }
+TEST_P(DiskFaults, AReadOnlyFolderFailsInOneLineAndKeepsTheEarlierOutputs) {
+  ASSERT_TRUE(disk_->read_only());
+  expect_one_line_error(test::run_celkit(GetParam().into(out_, false)), "Read-only file system");
+  EXPECT_EQ(contents(out_), before_);
+  // A new folder on it cannot even be made.
+  const fs::path fresh = disk_->dir() / "fresh";
+  expect_one_line_error(test::run_celkit(GetParam().into(fresh, false)), fresh.string());
+  EXPECT_FALSE(fs::exists(fresh));
 }
+
+INSTANTIATE_TEST_SUITE_P(FolderJobs, DiskFaults, ::testing::ValuesIn(kJobs),
+                         [](const ::testing::TestParamInfo<Job>& info) { return info.param.name; });
 
 }  // namespace
 }  // namespace celkit

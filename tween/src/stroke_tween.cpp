@@ -49,8 +49,7 @@ StrokeGraph validated(const StrokeGraph& g) {
 void correspondence_chain(const Stroke& s, bool reversed, int subdivision, int count, Polyline& line,
                           std::vector<double>& thickness) {
   Polyline p = stroke_polyline(s);
-  std::vector<double> w;
-  for (const auto& v : s.points) w.push_back(v.thickness);
+  std::vector<double> w = stroke_thickness(s);
   if (reversed) std::reverse(p.begin(), p.end()), std::reverse(w.begin(), w.end());
   p = subdivide(p, subdivision, &w);
   line = resample(p, count, &w, &thickness);
@@ -208,8 +207,7 @@ StrokeGraph StrokeTween::at(double t, bool held_strokes) const {
     if (!held_strokes) break;
     if ((t < 0.5 ? matching_->match_of_a(s.id) : matching_->match_of_b(s.id)) || hidden.count(s.id)) continue;
     const Polyline line = stroke_polyline(s);
-    std::vector<double> w;
-    for (const auto& v : s.points) w.push_back(v.thickness);
+    const std::vector<double> w = stroke_thickness(s);
     for (int id : {s.from, s.to})
       if (!nodes.count(id + offset)) nodes[id + offset] = held.node(id).position;
     add(s.id + (t < 0.5 ? 0 : stroke_shift), s.from + offset, s.to + offset, line, w);

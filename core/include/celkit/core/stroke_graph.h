@@ -86,8 +86,9 @@ struct StrokeGraph {
 // vertex at least `reach` px away, or its far end if none is (not normalised).
 cv::Point2d leaving_direction(const Stroke& stroke, bool at_start, double reach = 1.0);
 
-// A stroke's vertices as a polyline, from its `from` end to its `to` end.
+// A stroke's vertices as a polyline, from its `from` end to its `to` end, and their thicknesses.
 Polyline stroke_polyline(const Stroke& stroke);
+std::vector<double> stroke_thickness(const Stroke& stroke);
 
 // The stroke-graph JSON (README.md, "File formats"):
 //   {"width": W, "height": H, "nodes": [{"id", "x", "y", "strokes": [...]}],
