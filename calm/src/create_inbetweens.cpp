@@ -1,7 +1,6 @@
 #include <celkit/calm/create_inbetweens.h>
 
 #include <algorithm>
-#include <map>
 #include <set>
 
 #include <celkit/core/error.h>

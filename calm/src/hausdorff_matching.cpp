@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <array>
+#include <limits>
 #include <map>
 #include <optional>
 
@@ -57,19 +57,26 @@ std::optional<std::array<double, 5>> stretch_pair(const Sampled& whole, const Sa
   return std::array<double, 5>{0.0, whole.line.size() - 1.0, from, to, measure};
 }
 
-// For each stroke of `from`, the index of its best partner in `to` and the measure, or -1.
-std::vector<std::pair<int, double>> best_partners(const std::vector<Sampled>& from, const std::vector<Sampled>& to,
-                                                  double limit) {
-  std::vector<std::pair<int, double>> out(from.size(), {-1, limit * limit});
-  for (std::size_t i = 0; i < from.size(); ++i) {
-    for (std::size_t j = 0; j < to.size(); ++j) {
-      const double gap = box_gap(from[i].box, to[j].box);
-      if (gap * gap >= out[i].second) continue;
-      const double m = correspondence_measure(from[i].points, to[j].points);
-      if (m < out[i].second) out[i] = {static_cast<int>(j), m};
+struct BestPartners {
+  std::vector<std::pair<int, double>> of_one, of_two;  // per stroke: its partner's index (or -1), measure
+};
+
+// For each stroke of either frame, its best partner in the other by the measure, which is
+// symmetric, so each pair is measured once for both directions. A pair is skipped when its
+// bounding boxes are too far apart to beat what both its strokes already have.
+BestPartners best_partners(const std::vector<Sampled>& one, const std::vector<Sampled>& two, double limit) {
+  BestPartners best{std::vector<std::pair<int, double>>(one.size(), {-1, limit * limit}),
+                    std::vector<std::pair<int, double>>(two.size(), {-1, limit * limit})};
+  for (std::size_t i = 0; i < one.size(); ++i) {
+    for (std::size_t j = 0; j < two.size(); ++j) {
+      const double gap = box_gap(one[i].box, two[j].box);
+      if (gap * gap >= std::max(best.of_one[i].second, best.of_two[j].second)) continue;
+      const double m = correspondence_measure(one[i].points, two[j].points);
+      if (m < best.of_one[i].second) best.of_one[i] = {static_cast<int>(j), m};
+      if (m < best.of_two[j].second) best.of_two[j] = {static_cast<int>(i), m};
     }
   }
-  return out;
+  return best;
 }
 
 }  // namespace
@@ -100,14 +107,15 @@ std::vector<StrokeCorrespondence> match_strokes(const StrokeGraph& deformed_1, c
   // a short stroke along a long one measures its own distance times the long one's overhang).
   const double search = 8 * limits.max_distance;
   std::map<std::pair<int, int>, StrokeCorrespondence> pairs;  // by indices (frame 1, frame 2)
-  const auto forward = best_partners(one, two, search);
+  const BestPartners best = best_partners(one, two, search);
+  const auto& forward = best.of_one;
   for (std::size_t i = 0; i < one.size(); ++i) {
     if (forward[i].first < 0) continue;
     const Sampled& b = two[forward[i].first];
     if (const auto s = stretch_pair(one[i], b, limits.sample_spacing, limits.max_distance))
       pairs[{static_cast<int>(i), forward[i].first}] = {one[i].id, b.id, (*s)[0], (*s)[1], (*s)[2], (*s)[3], (*s)[4]};
   }
-  const auto backward = best_partners(two, one, search);
+  const auto& backward = best.of_two;
   for (std::size_t j = 0; j < backward.size(); ++j) {
     if (backward[j].first < 0 || pairs.count({backward[j].first, static_cast<int>(j)})) continue;
     const Sampled& a = one[backward[j].first];

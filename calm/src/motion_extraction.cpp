@@ -42,6 +42,7 @@ void apply_pins(cv::Mat& positions, const std::vector<MotionPin>& pins, double r
 }
 
 }  // namespace
+
 cv::Mat stroke_distance_field(const StrokeGraph& frame, double radius) {
   const cv::Mat ink = render_strokes(frame, cv::Size(frame.width, frame.height));
   cv::Mat distance;

@@ -30,8 +30,8 @@ struct StrokeCorrespondence {
 
 struct MatchingLimits {
   // A pair whose stretches are further apart than this (the square root of their measure) is no
-  // correspondence: the stroke has no counterpart (it appears or disappears) and is held
-  // instead of flying across the frame.
+  // correspondence: the stroke has no counterpart (it appears or disappears) and shrinks away
+  // or grows in place (create_inbetweens.h) instead of flying across the frame.
   double max_distance = 8.0;    // px
   double sample_spacing = 1.0;  // px between the points the distances are taken on, at most
 };

@@ -11,7 +11,6 @@
 // et al. 2008) move a point of frame 1 to where the user says it is in frame 2: the registered
 // field is corrected by a sum of Gaussians about the pins whose weights make every pin hold
 // exactly, so the field far from the pins is unchanged.
-
 #include <vector>
 
 #include <opencv2/core/mat.hpp>
