@@ -20,6 +20,16 @@ cv::Mat round_trip(const cv::Mat& image, const std::string& file) {
   return read_image(dir / file);
 }
 
+// read_image refuses the file with an InputError whose message holds `message`.
+void expect_refused(const std::filesystem::path& path, const std::string& message) {
+  try {
+    read_image(path);
+    ADD_FAILURE() << path << ": no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
+  }
+}
+
 TEST(ImageIo, RgbaPngKeepsStraightAlpha) {
   cv::Mat rgba(4, 5, CV_8UC4, cv::Scalar(200, 100, 50, 128));
   rgba.at<cv::Vec4b>(0, 0) = {10, 20, 30, 0};  // colour under zero alpha survives too
@@ -46,12 +56,7 @@ TEST(ImageIo, FloatExrIsKept) {
 
 TEST(ImageIo, MissingAndCorruptFilesNameTheFile) {
   const auto dir = test::scratch_dir("bad");
-  try {
-    read_image(dir / "missing.png");
-    FAIL() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("missing.png"), std::string::npos);
-  }
+  expect_refused(dir / "missing.png", "missing.png");
   std::ofstream(dir / "corrupt.png") << "not a png at all";
   EXPECT_THROW(read_image(dir / "corrupt.png"), InputError);
 }
@@ -60,12 +65,7 @@ TEST(ImageIo, AHugeDeclaredSizeIsRefusedBeforeAnyPixelIsRead) {
   // A 24-byte file whose header declares 20,000 x 6,000 grey pixels (120 megapixels).
   const auto dir = test::scratch_dir("huge");
   std::ofstream(dir / "huge.pgm", std::ios::binary) << "P5\n20000 6000\n255\n" << std::string(5, '\0');
-  try {
-    read_image(dir / "huge.pgm");
-    FAIL() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("huge.pgm: 20000x6000 pixels, over the limit"), std::string::npos) << e.what();
-  }
+  expect_refused(dir / "huge.pgm", "huge.pgm: 20000x6000 pixels, over the limit");
   // Under the limit, the same header with too few pixels is a truncated file, refused too.
   std::ofstream(dir / "short.pgm", std::ios::binary) << "P5\n2000 600\n255\n" << std::string(5, '\0');
   EXPECT_THROW(read_image(dir / "short.pgm"), InputError);
@@ -83,12 +83,7 @@ TEST(ImageIo, AnExrHeaderAttributeLargerThanTheFileIsRefusedAtOnce) {
   std::string file("\x76\x2f\x31\x01\x02\x00\x00\x00", 8);
   file += std::string("comments\0string\0", 16) + std::string("\x04\x00\x00\x60", 4) + "short";
   std::ofstream(dir / "huge_attribute.exr", std::ios::binary) << file;
-  try {
-    read_image(dir / "huge_attribute.exr");
-    FAIL() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("huge_attribute.exr: corrupt EXR header"), std::string::npos) << e.what();
-  }
+  expect_refused(dir / "huge_attribute.exr", "huge_attribute.exr: corrupt EXR header");
 }
 
 TEST(ImageIo, AnExrNameLongerThanOpenExrReadsIsSplitWhereOpenExrSplitsIt) {
@@ -99,14 +94,7 @@ TEST(ImageIo, AnExrNameLongerThanOpenExrReadsIsSplitWhereOpenExrSplitsIt) {
   file += "abcdefghijklmnopqrstuvwxyz012345" + std::string("type\0string\0", 12) + std::string("\x05\x00\x00\x00", 4) +
           "hello" + std::string(1, '\0');
   std::ofstream(dir / "long_name.exr", std::ios::binary) << file;
-  try {
-    read_image(dir / "long_name.exr");
-    FAIL() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("long_name.exr: corrupt EXR header (an attribute of 1769108595 bytes"),
-              std::string::npos)
-        << e.what();
-  }
+  expect_refused(dir / "long_name.exr", "long_name.exr: corrupt EXR header (an attribute of 1769108595 bytes");
 }
 
 TEST(ImageIo, APngChunkLargerThanTheFileIsRefusedAtOnce) {
@@ -118,14 +106,7 @@ TEST(ImageIo, APngChunkLargerThanTheFileIsRefusedAtOnce) {
   const std::string png((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const std::string chunk = std::string("\x66\x66\x66\x66tEXt", 8) + "key";
   std::ofstream(dir / "huge_chunk.png", std::ios::binary) << png.substr(0, 33) + chunk + png.substr(33);
-  try {
-    read_image(dir / "huge_chunk.png");
-    FAIL() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("huge_chunk.png: corrupt PNG header (a chunk of 1717986918 bytes"),
-              std::string::npos)
-        << e.what();
-  }
+  expect_refused(dir / "huge_chunk.png", "huge_chunk.png: corrupt PNG header (a chunk of 1717986918 bytes");
   EXPECT_EQ(read_image(dir / "real.png").size(), cv::Size(9, 6));  // its chunks all fit
 }
 
@@ -134,12 +115,7 @@ TEST(ImageIo, NanOrInfinityInAFloatImageIsRefusedNamingThePixel) {
   cv::Mat image(6, 9, CV_32FC3, cv::Scalar(0.5, 0.5, 0.5));
   image.at<cv::Vec3f>(4, 7)[1] = std::numeric_limits<float>::quiet_NaN();
   write_image(dir / "nan.exr", image);
-  try {
-    read_image(dir / "nan.exr");
-    FAIL() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("nan.exr: pixel (7, 4) is not a finite number"), std::string::npos) << e.what();
-  }
+  expect_refused(dir / "nan.exr", "nan.exr: pixel (7, 4) is not a finite number");
   image.at<cv::Vec3f>(4, 7)[1] = -std::numeric_limits<float>::infinity();
   write_image(dir / "inf.tif", image);
   EXPECT_THROW(read_image(dir / "inf.tif"), InputError);
