@@ -42,6 +42,7 @@ if(CELKIT_FUZZ)
 endif()
 add_subdirectory(register)
 add_subdirectory(vectorize)
+add_subdirectory(resequence)
 add_subdirectory(pipeline)
 add_subdirectory(cli)
 

@@ -11,6 +11,7 @@ namespace celkit::cli {
 
 void add_segment_command(CLI::App& app);
 void add_library_command(CLI::App& app);
+void add_resequence_command(CLI::App& app);
 void add_contour_command(CLI::App& app);
 void add_inbetween_command(CLI::App& app);
 void add_vectorize_command(CLI::App& app);

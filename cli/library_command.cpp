@@ -1,9 +1,11 @@
 // celkit library build --model MODEL.json -o OUTDIR FRAME... | DIR [--jobs N] [--force]
+// celkit library index LIB [--neighbours K] [--force]
 #include <cstdio>
 
 #include <celkit/core/error.h>
 #include <celkit/core/frame_sequence.h>
 #include <celkit/pipeline/build_library.h>
+#include <celkit/pipeline/library_index.h>
 
 #include "commands.h"
 #include "options.h"
@@ -36,6 +38,35 @@ void run_build(BuildArguments& a) {
   if (s.failed)
     throw InputError(std::to_string(s.failed) + " of " + std::to_string(s.frames) +
                      " frames failed; their errors are in " + (o.output / "manifest.json").string());
+}
+
+constexpr const char* kAboutIndex =
+    "Index a library for re-sequencing: each frame's nearest frames by the Hausdorff distance between "
+    "silhouettes, the neighbour graph and its Isomap embedding, cached in LIB/index.json (rebuilt when frames "
+    "change), and the default jump threshold";
+
+struct IndexArguments {
+  std::filesystem::path library;
+  pipeline::LibraryIndexOptions index;
+};
+
+void run_index(IndexArguments& a) {
+  a.index.progress = terminal_progress("index");
+  const pipeline::CharacterLibrary library(a.library);
+  const pipeline::LibraryIndex index = pipeline::library_index(library, a.index);
+  std::size_t usable = 0, edges = 0;
+  for (std::size_t i = 0; i < library.size(); ++i) {
+    usable += library.unusable(i).empty();
+    edges += index.graph.edges[i].size();
+  }
+  std::printf("%zu frames (%zu usable), %zu graph edges, %d component%s; %s in %.2f s\n", library.size(), usable,
+              edges / 2, index.embedding.components, index.embedding.components == 1 ? "" : "s",
+              index.rebuilt ? "built" : "read from the cache", index.seconds);
+  if (index.rebuilt)
+    std::printf("%zu exact distances; neighbours proven exact for %zu frames\n", index.exact_distances, index.exact_frames);
+  std::printf("default jump threshold %.2f px (90th percentile of %zu consecutive-frame distances)\n",
+              index.default_max_jump, index.consecutive.size());
+  std::printf("index in %s\n", (a.library / "index.json").c_str());
 }
 
 }  // namespace
@@ -80,6 +111,10 @@ void add_library_command(CLI::App& app) {
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
   build->add_flag("--libsvm", a->libsvm, "Classify with libsvm's svm_predict per pixel (slow; for checking)");
+
+  const auto [index, ia] = add_command<IndexArguments>(*library, "index", kAboutIndex, run_index);
+  index->add_option("library", ia->library, "The library folder (celkit library build)")->required();
+  add_library_index_options(index, ia->index);
 }
 
 }  // namespace celkit::cli

@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   celkit::cli::add_segment_command(app);
   celkit::cli::add_library_command(app);
+  celkit::cli::add_resequence_command(app);
   celkit::cli::add_contour_command(app);
   celkit::cli::add_inbetween_command(app);
   celkit::cli::add_vectorize_command(app);

@@ -88,4 +88,11 @@ void add_consolidate_options(CLI::App* cmd, vectorize::ConsolidateOptions& o) {
       ->check(CLI::Range(0.0, 100.0));
 }
 
+void add_library_index_options(CLI::App* command, pipeline::LibraryIndexOptions& o) {
+  command->add_option("--neighbours", o.index.neighbours, "Nearest frames kept per frame (the graph's k)")
+      ->check(CLI::Range(1, 100))
+      ->capture_default_str();
+  command->add_flag("--reindex", o.force, "Rebuild the index even if LIB/index.json is current");
+}
+
 }  // namespace celkit::cli

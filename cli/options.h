@@ -7,6 +7,7 @@
 
 #include <celkit/pipeline/contour_job.h>
 #include <celkit/pipeline/layer_keys.h>
+#include <celkit/pipeline/library_index.h>
 #include <celkit/vectorize/consolidation.h>
 
 namespace CLI {
@@ -38,6 +39,9 @@ void add_json_flag(CLI::App* command, bool& json);
 
 // --skeleton-a and --skeleton-b: skeletal interpolation (tween/skeleton.h).
 void add_skeleton_options(CLI::App* command, std::filesystem::path& skeleton_a, std::filesystem::path& skeleton_b);
+
+// --neighbours and --reindex: the frame index (library_index.h).
+void add_library_index_options(CLI::App* command, pipeline::LibraryIndexOptions& options);
 
 // --consolidate auto|on|off, --bundle-gap and --overshoot.
 void add_consolidate_options(CLI::App* command, vectorize::ConsolidateOptions& options);

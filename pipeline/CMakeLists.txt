@@ -3,6 +3,7 @@ celkit_module(NAME pipeline
     src/build_library.cpp
     src/calm_baselines.cpp
     src/calm_job.cpp
+    src/character_library.cpp
     src/contour_job.cpp
     src/demo_job.cpp
     src/evaluate_calm.cpp
@@ -14,13 +15,16 @@ celkit_module(NAME pipeline
     src/inbetween_job.cpp
     src/layer_keys.cpp
     src/layer_preview.cpp
+    src/library_index.cpp
     src/library_manifest.cpp
     src/preview.cpp
+    src/resequence_job.cpp
+    src/sequence_map.cpp
     src/skeleton_proposal.cpp
     src/raster_inbetween.cpp
     src/train_job.cpp
     src/tween_job.cpp
     src/tween_keys.cpp
     src/vectorize_job.cpp
-  PUBLIC_DEPS celkit::core celkit::segment celkit::contour celkit::register celkit::tween celkit::vectorize celkit::calm
+  PUBLIC_DEPS celkit::core celkit::segment celkit::contour celkit::register celkit::tween celkit::vectorize celkit::calm celkit::resequence
   PRIVATE_DEPS opencv_imgproc opencv_video opencv_ximgproc nlohmann_json::nlohmann_json TBB::tbb)

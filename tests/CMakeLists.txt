@@ -4,7 +4,7 @@ include(GoogleTest)
 # One test executable per module; tests read data/ and, for CLI tests, run the celkit binary.
 function(celkit_test NAME)
   add_executable(${NAME} ${ARGN} support/test_support.cpp)
-  target_link_libraries(${NAME} PRIVATE celkit::pipeline celkit::calm celkit::contour celkit::register celkit::tween celkit::vectorize celkit::segment celkit::core GTest::gtest_main
+  target_link_libraries(${NAME} PRIVATE celkit::pipeline celkit::resequence celkit::calm celkit::contour celkit::register celkit::tween celkit::vectorize celkit::segment celkit::core GTest::gtest_main
                         opencv_imgproc nlohmann_json::nlohmann_json Threads::Threads)
   target_include_directories(${NAME} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
   target_compile_definitions(${NAME} PRIVATE CELKIT_TEST_DATA_DIR="${CELKIT_DATA_DIR}"
@@ -42,6 +42,8 @@ celkit_test(contour_tests
 celkit_test(calm_tests
   calm/calm_test.cpp
   calm/kid_sketchy_test.cpp)
+celkit_test(resequence_tests
+  resequence/resequence_test.cpp)
 celkit_test(register_tests
   register/elastic_registration_test.cpp
   register/navier_lame_solver_test.cpp)
@@ -73,6 +75,7 @@ celkit_test(cli_tests
   cli/eval_cli_test.cpp
   cli/inbetween_cli_test.cpp
   cli/kill_test.cpp
+  cli/resequence_cli_test.cpp
   cli/resume_test.cpp
   cli/calm_cli_test.cpp
   cli/tween_cli_test.cpp

@@ -8,6 +8,7 @@
 namespace celkit::pipeline {
 
 constexpr const char* kFormat = "celkit-library-manifest";
+constexpr int kVersion = 1;
 
 nlohmann::json to_json(const FrameRecord& r) {
   nlohmann::json doc = {
@@ -82,7 +83,7 @@ void write_manifest(const std::filesystem::path& outdir, const LibraryManifest& 
   }
   for (const std::string& path : extra_outputs) outputs.push_back({{"path", path}, {"kind", "preview"}});
   const nlohmann::json doc = {{"format", kFormat},
-                              {"version", 1},
+                              {"version", kVersion},
                               {"settings", nlohmann::json::parse(manifest.settings)},
                               {"frames", frames},
                               {"outputs", outputs}};
@@ -95,6 +96,9 @@ std::optional<LibraryManifest> read_manifest(const std::filesystem::path& outdir
   const nlohmann::json doc = read_json(path);
   try {
     if (doc.value("format", "") != kFormat) throw InputError(path.string() + ": not a celkit library manifest");
+    if (doc.value("version", 0) != kVersion)
+      throw InputError(path.string() + ": a library of manifest version " + doc.value("version", nlohmann::json(0)).dump() +
+                       "; this celkit reads version " + std::to_string(kVersion) + " (rebuild it with --force)");
     LibraryManifest manifest;
     manifest.settings = doc.at("settings").dump();
     for (const auto& frame : doc.at("frames")) manifest.frames.push_back(frame_record_from_json(frame));

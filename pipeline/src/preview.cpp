@@ -71,6 +71,8 @@ cv::Mat mask_overlay(const cv::Mat& frame, const cv::Mat& mask) {
 
 cv::Mat over_checkerboard(const cv::Mat& rgba) { return composite(unit_rgba(rgba), checkerboard(rgba.size())); }
 
+cv::Mat over_backdrop(const cv::Mat& rgba, const cv::Mat& backdrop) { return composite(unit_rgba(rgba), backdrop); }
+
 cv::Mat contact_sheet(const std::vector<SheetTile>& tiles, int columns, int image_height) {
   constexpr int kGap = 8, kCaption = 22;
   std::vector<cv::Mat> rendered;

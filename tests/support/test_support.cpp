@@ -7,6 +7,11 @@
 #include <unistd.h>
 
 #include <gtest/gtest.h>
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <celkit/core/image_io.h>
+#include <celkit/pipeline/library_manifest.h>
 
 namespace celkit::test {
 namespace {
@@ -68,6 +73,36 @@ void expect_input_errors(const std::vector<BadInput>& cases, const std::filesyst
     SCOPED_TRACE(c.arguments);
     expect_input_error(run_celkit(c.arguments), c.expect, output);
   }
+}
+
+std::filesystem::path kid_truth_library(const std::filesystem::path& dir, int step) {
+  const std::filesystem::path kid = data_dir() / "kid/scanned";
+  pipeline::LibraryManifest manifest;
+  manifest.settings = "{}";
+  for (int i = 0; i <= 60; i += step) {
+    char stem[32];
+    std::snprintf(stem, sizeof stem, "frame_%04d", i);
+    const cv::Mat scan = read_image(kid / "frames" / (std::string(stem) + ".jpg"));
+    const cv::Mat mask = read_image(kid / "truth" / (std::string(stem) + ".png")) > 127;
+    cv::Mat cutout;
+    cv::cvtColor(scan, cutout, cv::COLOR_RGB2RGBA);
+    cv::insertChannel(mask, cutout, 3);
+    cutout.setTo(cv::Scalar::all(0), mask == 0);
+    pipeline::FrameRecord r;
+    r.input = (kid / "frames" / (std::string(stem) + ".jpg")).string();
+    r.mask = "masks/" + std::string(stem) + ".png";
+    r.cutout = "cutouts/" + std::string(stem) + ".png";
+    r.width = mask.cols, r.height = mask.rows;
+    r.area = cv::countNonZero(mask);
+    const cv::Rect box = cv::boundingRect(mask);
+    r.bbox[0] = box.x, r.bbox[1] = box.y, r.bbox[2] = box.width, r.bbox[3] = box.height;
+    r.method = "truth";
+    write_image(dir / r.mask, mask);
+    write_image(dir / r.cutout, cutout);
+    manifest.frames.push_back(r);
+  }
+  pipeline::write_manifest(dir, manifest);
+  return dir;
 }
 
 }  // namespace celkit::test

@@ -31,4 +31,9 @@ struct BadInput {
 };
 void expect_input_errors(const std::vector<BadInput>& cases, const std::filesystem::path& output);
 
+// A character library of the kid's scanned frames 0, step, 2 step, ... up to 60, made from the
+// true masks without segmenting: DIR/masks, DIR/cutouts (the scans, alpha the true mask) and
+// DIR/manifest.json as `celkit library build` writes them. Returns DIR.
+std::filesystem::path kid_truth_library(const std::filesystem::path& dir, int step);
+
 }  // namespace celkit::test

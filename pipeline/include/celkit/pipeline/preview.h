@@ -17,6 +17,9 @@ cv::Mat mask_overlay(const cv::Mat& frame, const cv::Mat& mask);
 // An RGBA image over a grey checkerboard, so transparency shows.
 cv::Mat over_checkerboard(const cv::Mat& rgba);
 
+// An RGBA image over an 8-bit RGB backdrop of its size.
+cv::Mat over_backdrop(const cv::Mat& rgba, const cv::Mat& backdrop);
+
 // One tile of a sheet: images shown side by side at a common height, a caption below;
 // `highlight` draws a red frame around the tile (e.g. a frame that wants touch-up).
 struct SheetTile {

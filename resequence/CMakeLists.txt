@@ -1,0 +1,9 @@
+celkit_module(NAME resequence
+  SOURCES
+    src/frame_index.cpp
+    src/isomap_embedding.cpp
+    src/neighbour_graph.cpp
+    src/sequence_path.cpp
+    src/silhouette_shape.cpp
+  PUBLIC_DEPS celkit::core opencv_core
+  PRIVATE_DEPS opencv_imgproc Eigen3::Eigen TBB::tbb)

@@ -1,0 +1,132 @@
+// `celkit library index` and `celkit resequence` end to end on a library of the kid's scanned
+// frames, and their answers to bad input.
+#include <fstream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <celkit/core/image_io.h>
+#include <celkit/core/json_io.h>
+#include <celkit/core/mask_metrics.h>
+#include <celkit/pipeline/library_manifest.h>
+
+#include "support/test_support.h"
+
+namespace celkit {
+namespace fs = std::filesystem;
+namespace {
+
+using test::run_celkit;
+
+class ResequenceCli : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { library_ = new fs::path(test::kid_truth_library(test::scratch_dir("library"), 2)); }
+  static void TearDownTestSuite() { delete library_; }
+  static fs::path* library_;
+};
+fs::path* ResequenceCli::library_ = nullptr;
+
+TEST_F(ResequenceCli, EveryStepOfTheClipIsWithinTheThresholdAsMeasuredOnTheWrittenFrames) {
+  const auto out = test::scratch_dir("clip") / "out";
+  const double threshold = 3;
+  const auto r = run_celkit("resequence " + library_->string() + " --from frame_0000 --to frame_0060 --frames 16 " +
+                            "--max-jump 3 -o " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* f : {"sequence.json", "map.png", "contact_sheet.png", "preview.gif", "manifest.json"})
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  const nlohmann::json sequence = read_json(out / "sequence.json");
+  ASSERT_EQ(sequence["frames"].size(), 16u) << "the length asked for";
+  EXPECT_EQ(sequence["frames"][0]["stem"], "frame_0000");
+  EXPECT_EQ(sequence["frames"][15]["stem"], "frame_0060");
+  int inbetweens = 0;
+  cv::Mat previous;
+  for (const auto& f : sequence["frames"]) {
+    const cv::Mat frame = read_image(out / f["file"].get<std::string>());
+    ASSERT_EQ(frame.channels(), 4);
+    inbetweens += f.contains("inbetween");
+    if (!previous.empty()) {
+      const double measured = hausdorff_distance(mask_from_image(previous), mask_from_image(frame));
+      EXPECT_LE(measured, threshold + 1e-9) << f["file"];
+      EXPECT_NEAR(f["jump_px"].get<double>(), measured, 1.0) << f["file"];
+    }
+    previous = frame;
+  }
+  EXPECT_GT(inbetweens, 0);
+  bool jump_filled = false;
+  for (const auto& s : sequence["filled_steps"]) jump_filled |= s["above_threshold"] && s["filled"];
+  EXPECT_TRUE(jump_filled) << "a jump above the threshold was filled";
+}
+
+TEST_F(ResequenceCli, TheIndexIsCachedAndRebuiltWhenAFrameChanges) {
+  const auto lib = test::scratch_dir("cached");
+  fs::copy(*library_, lib, fs::copy_options::recursive | fs::copy_options::overwrite_existing);
+  fs::remove(lib / "index.json");
+  auto r = run_celkit("library index " + lib.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("built in"), std::string::npos) << r.output;
+  r = run_celkit("library index " + lib.string());
+  EXPECT_NE(r.output.find("read from the cache"), std::string::npos) << r.output;
+  const cv::Mat mask = read_image(lib / "masks/frame_0010.png");
+  write_image(lib / "masks/frame_0010.png", 255 - mask);  // a frame remade
+  r = run_celkit("library index " + lib.string());
+  EXPECT_NE(r.output.find("built in"), std::string::npos) << r.output;
+  const nlohmann::json index = read_json(lib / "index.json");
+  EXPECT_EQ(index["neighbours"].size(), 31u);
+  EXPECT_GT(index["default_max_jump"].get<double>(), 1.0);
+}
+
+TEST_F(ResequenceCli, BadInputIsRefusedInOneLineWithNothingWritten) {
+  const auto dir = test::scratch_dir("bad");
+  // A library with a failed frame, and one of another manifest version.
+  const auto failed = dir / "failed";
+  fs::copy(*library_, failed, fs::copy_options::recursive);
+  nlohmann::json manifest = read_json(failed / "manifest.json");
+  manifest["frames"][3]["error"] = "cannot decode";
+  std::ofstream(failed / "manifest.json") << manifest.dump();
+  const auto old = dir / "old";
+  fs::copy(*library_, old, fs::copy_options::recursive);
+  manifest = read_json(old / "manifest.json");
+  manifest["version"] = 7;
+  std::ofstream(old / "manifest.json") << manifest.dump();
+  const std::string lib = library_->string(), out = " -o " + (dir / "out").string();
+  test::expect_input_errors(
+      {{"resequence " + lib + " --from frame_0000 --to frame_9999" + out, "no frame frame_9999"},
+       {"resequence " + failed.string() + " --from frame_0006 --to frame_0060" + out, "frame_0006 cannot be a stop"},
+       {"resequence " + old.string() + " --from frame_0000 --to frame_0060" + out, "manifest version 7"},
+       {"resequence " + (dir / "nowhere").string() + " --from frame_0000 --to frame_0060" + out, "not a celkit library"},
+       {"resequence " + lib + " --from frame_0000 --to frame_0060 --fill 0" + out, "--fill takes"},
+       {"resequence " + lib + " --from frame_0000 --to frame_0060 --background " + (dir / "none.png").string() + out,
+        "none.png"}},
+      dir / "out");
+}
+
+TEST(ResequenceGraph, StopsInTwoComponentsAreRefusedNamingTheComponents) {
+  // Two groups of discs far apart: with two neighbours each, the graph falls in two.
+  const auto lib = test::scratch_dir("two_groups");
+  pipeline::LibraryManifest manifest;
+  manifest.settings = "{}";
+  for (int i = 0; i < 8; ++i) {
+    const std::string stem = "disc_" + std::to_string(i);
+    cv::Mat mask(200, 400, CV_8U, cv::Scalar(0));
+    cv::circle(mask, {i < 4 ? 60 + 3 * i : 300 + 3 * i, 100}, 25, 255, cv::FILLED);
+    cv::Mat cutout(200, 400, CV_8UC4, cv::Scalar(200, 100, 50, 0));
+    cutout.setTo(cv::Scalar(200, 100, 50, 255), mask);
+    pipeline::FrameRecord r;
+    r.input = stem + ".png", r.mask = "masks/" + stem + ".png", r.cutout = "cutouts/" + stem + ".png";
+    r.width = 400, r.height = 200, r.area = cv::countNonZero(mask);
+    const cv::Rect box = cv::boundingRect(mask);
+    r.bbox[0] = box.x, r.bbox[1] = box.y, r.bbox[2] = box.width, r.bbox[3] = box.height;
+    write_image(lib / r.mask, mask);
+    write_image(lib / r.cutout, cutout);
+    manifest.frames.push_back(r);
+  }
+  pipeline::write_manifest(lib, manifest);
+  test::expect_input_error(run_celkit("resequence " + lib.string() + " --from disc_0 --to disc_7 --neighbours 2 -o " +
+                                      (lib / "out").string()),
+                           "component 1: disc_0..disc_3 (4 frames); component 2: disc_4..disc_7 (4 frames)", lib / "out");
+}
+
+}  // namespace
+}  // namespace celkit
