@@ -6,6 +6,7 @@ add_executable(celkit
   eval_command.cpp
   inbetween_command.cpp
   library_command.cpp
+  repair_command.cpp
   resequence_command.cpp
   main.cpp
   options.cpp

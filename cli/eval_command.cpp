@@ -183,6 +183,7 @@ void add_eval_command(CLI::App& app) {
   add_inbetween_eval(eval);
   add_tween_eval(eval);
   add_calm_eval(*eval);
+  add_repair_eval(*eval);
 }
 
 }  // namespace celkit::cli

@@ -1,5 +1,5 @@
 // celkit library build --model MODEL.json -o OUTDIR FRAME... | DIR [--jobs N] [--force]
-// celkit library index LIB [--neighbours K] [--force]
+// celkit library index LIB [--neighbours K] [--reindex]; `library repair` is in repair_command.cpp
 #include <cstdio>
 
 #include <celkit/core/error.h>
@@ -115,6 +115,7 @@ void add_library_command(CLI::App& app) {
   const auto [index, ia] = add_command<IndexArguments>(*library, "index", kAboutIndex, run_index);
   index->add_option("library", ia->library, "The library folder (celkit library build)")->required();
   add_library_index_options(index, ia->index);
+  add_library_repair(*library);
 }
 
 }  // namespace celkit::cli

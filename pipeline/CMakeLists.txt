@@ -8,6 +8,7 @@ celkit_module(NAME pipeline
     src/demo_job.cpp
     src/evaluate_calm.cpp
     src/evaluate_inbetween.cpp
+    src/evaluate_repair.cpp
     src/evaluate_segmentation.cpp
     src/evaluate_tween.cpp
     src/evaluate_vectorization.cpp
@@ -18,6 +19,7 @@ celkit_module(NAME pipeline
     src/library_index.cpp
     src/library_manifest.cpp
     src/preview.cpp
+    src/repair_job.cpp
     src/resequence_job.cpp
     src/sequence_map.cpp
     src/skeleton_proposal.cpp

@@ -101,14 +101,16 @@ InbetweenComparison compare_inbetween(const LayerKeyFiles& files, const std::fil
   return c;
 }
 
+nlohmann::json to_json(const std::vector<MethodScores>& methods) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const auto& [method, s] : methods)
+    list.push_back({{"method", method}, {"iou", s.iou}, {"psnr_db", s.psnr}, {"ssim", s.ssim}, {"edge_chamfer_px", s.edge_chamfer}});
+  return list;
+}
+
 nlohmann::json to_json(const InbetweenComparison& c) {
-  nlohmann::json doc = {{"key_a", c.keys.key_a.string()}, {"key_b", c.keys.key_b.string()},
-                        {"truth", c.truth.string()}, {"t", c.t}};
-  for (const auto& [method, s] : c.methods) {
-    doc["methods"].push_back(
-        {{"method", method}, {"iou", s.iou}, {"psnr_db", s.psnr}, {"ssim", s.ssim}, {"edge_chamfer_px", s.edge_chamfer}});
-  }
-  return doc;
+  return {{"key_a", c.keys.key_a.string()}, {"key_b", c.keys.key_b.string()}, {"truth", c.truth.string()}, {"t", c.t},
+          {"methods", to_json(c.methods)}};
 }
 
 }  // namespace celkit::pipeline

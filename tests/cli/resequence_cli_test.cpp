@@ -130,3 +130,77 @@ TEST(ResequenceGraph, StopsInTwoComponentsAreRefusedNamingTheComponents) {
 
 }  // namespace
 }  // namespace celkit
+
+namespace celkit {
+namespace {
+
+using test::run_celkit;
+
+class RepairCli : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { library_ = new fs::path(test::kid_truth_library(test::scratch_dir("library"), 2)); }
+  static void TearDownTestSuite() { delete library_; }
+  static fs::path* library_;
+};
+fs::path* RepairCli::library_ = nullptr;
+
+TEST_F(RepairCli, AFlaggedFrameIsRemadeFromItsGoodNeighboursIntoANewLibrary) {
+  const auto dir = test::scratch_dir("repair");
+  const auto lib = dir / "lib";
+  fs::copy(*library_, lib, fs::copy_options::recursive);
+  nlohmann::json manifest = read_json(lib / "manifest.json");
+  manifest["frames"][15]["flags"] = {"area_jump"};      // frame_0030
+  manifest["frames"][16]["error"] = "cannot decode";   // frame_0032
+  std::ofstream(lib / "manifest.json") << manifest.dump();
+  const auto r = run_celkit("library repair " + lib.string() + " -o " + (dir / "out").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const nlohmann::json report = read_json(dir / "out/repair.json");
+  ASSERT_EQ(report["frames"].size(), 2u);
+  EXPECT_EQ(report["frames"][0]["a"], "frame_0028");
+  EXPECT_EQ(report["frames"][0]["b"], "frame_0034");
+  EXPECT_NEAR(report["frames"][0]["t"].get<double>(), 1.0 / 3, 1e-9);
+  const nlohmann::json out = read_json(dir / "out/manifest.json");
+  ASSERT_EQ(out["frames"].size(), 31u);
+  EXPECT_EQ(out["frames"][16]["method"], "repair");
+  EXPECT_FALSE(out["frames"][16].contains("error") && !out["frames"][16]["error"].get<std::string>().empty());
+  for (const char* f : {"masks/frame_0000.png", "cutouts/frame_0060.png", "masks/frame_0032.png", "contact_sheet.png"})
+    EXPECT_TRUE(fs::exists(dir / "out" / f)) << f;
+  // The remade frame 30 is the true frame 30's silhouette within a few percent.
+  const cv::Mat remade = mask_from_image(read_image(dir / "out/masks/frame_0030.png"));
+  const cv::Mat truth = mask_from_image(read_image(test::data_dir() / "kid/scanned/truth/frame_0030.png"));
+  EXPECT_GT(iou(remade, truth), 0.95);
+}
+
+TEST_F(RepairCli, EvalScoresTheRepairOfAFiveFrameHoleBesideTheBaselines) {
+  // Frames 26..34 damaged (five library frames), the middle one scored against the clean frame 30.
+  const auto r = run_celkit("eval repair " + library_->string() + " --truth " + (test::data_dir() / "kid/rgba").string() +
+                            " --frames frame_0026 frame_0028 frame_0030 frame_0032 frame_0034 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const nlohmann::json doc = nlohmann::json::parse(r.output);
+  ASSERT_EQ(doc["frames"].size(), 1u);
+  EXPECT_EQ(doc["frames"][0]["a"], "frame_0024");
+  EXPECT_EQ(doc["frames"][0]["b"], "frame_0036");
+  const auto& m = doc["frames"][0]["methods"];
+  ASSERT_EQ(m.size(), 5u);
+  EXPECT_EQ(m[0]["method"], "celkit");
+  EXPECT_EQ(m[4]["method"], "DIS flow midpoint");
+  // Measured: celkit IoU 0.978, PSNR 16.16 dB; holding the nearer frame 0.961, 13.43 dB.
+  EXPECT_GT(m[0]["iou"].get<double>(), 0.97);
+  EXPECT_GT(m[0]["psnr_db"].get<double>(), 15.5);
+  EXPECT_GT(m[0]["iou"].get<double>(), m[1]["iou"].get<double>() + 0.01) << "better than holding a frame";
+  EXPECT_GT(m[0]["psnr_db"].get<double>(), m[1]["psnr_db"].get<double>() + 1.0);
+}
+
+TEST_F(RepairCli, BadInputIsRefusedInOneLineWithNothingWritten) {
+  const auto dir = test::scratch_dir("bad");
+  const std::string lib = library_->string(), out = " -o " + (dir / "out").string();
+  test::expect_input_errors({{"library repair " + lib + " --frames frame_9999" + out, "no frame frame_9999"},
+                             {"library repair " + lib + out, "no frame is flagged"},
+                             {"eval repair " + lib + " --truth " + dir.string() + " --frames frame_0030", "no true frame"}},
+                            dir / "out");
+  test::expect_input_error(run_celkit("library repair " + lib + " --frames frame_0030 -o " + lib), "another folder",
+                           dir / "out");
+}
+
+}  // namespace
+}  // namespace celkit

@@ -25,6 +25,7 @@ class CharacterLibrary {
 
   const std::filesystem::path& folder() const { return folder_; }
   const std::vector<FrameRecord>& frames() const { return manifest_.frames; }
+  const std::string& settings() const { return manifest_.settings; }  // the build's, as JSON text
   const std::string& stem(std::size_t i) const { return stems_[i]; }
   std::size_t size() const { return stems_.size(); }
 

@@ -41,7 +41,10 @@ struct InbetweenComparison {
 InbetweenComparison compare_inbetween(const LayerKeyFiles& keys, const std::filesystem::path& truth, double t,
                                       const RasterInbetweenOptions& options = {});
 
-// {"key_a", "key_b", "truth", "t", "methods": [{"method", "iou", "psnr_db", "ssim", "edge_chamfer_px"}]}
+// [{"method", "iou", "psnr_db", "ssim", "edge_chamfer_px"}, ...]
+nlohmann::json to_json(const std::vector<MethodScores>& methods);
+
+// {"key_a", "key_b", "truth", "t", "methods": [...]}
 nlohmann::json to_json(const InbetweenComparison& comparison);
 
 }  // namespace celkit::pipeline
