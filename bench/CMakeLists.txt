@@ -25,3 +25,7 @@ target_compile_definitions(bench_tween PRIVATE CELKIT_DATA_DIR="${CELKIT_DATA_DI
 add_executable(bench_calm bench_calm.cpp)
 target_link_libraries(bench_calm PRIVATE celkit::pipeline celkit::calm celkit::core benchmark::benchmark)
 target_compile_definitions(bench_calm PRIVATE CELKIT_DATA_DIR="${CELKIT_DATA_DIR}")
+
+add_executable(bench_resequence bench_resequence.cpp)
+target_link_libraries(bench_resequence PRIVATE celkit::resequence celkit::core benchmark::benchmark opencv_imgproc)
+target_compile_definitions(bench_resequence PRIVATE CELKIT_DATA_DIR="${CELKIT_DATA_DIR}")

@@ -13,6 +13,7 @@
 #include <celkit/pipeline/evaluate_segmentation.h>
 #include <celkit/pipeline/calm_job.h>
 #include <celkit/pipeline/inbetween_job.h>
+#include <celkit/pipeline/resequence_job.h>
 #include <celkit/pipeline/train_job.h>
 #include <celkit/pipeline/tween_job.h>
 #include <celkit/pipeline/vectorize_job.h>
@@ -41,12 +42,12 @@ std::vector<DemoOutput> character_library_stage(const DemoJobOptions& o) {
   for (const char* n : {"0000", "0030", "0060"})
     train.frames.push_back({kid / "frames" / ("frame_" + std::string(n) + ".jpg"),
                         kid / "scribbles" / ("frame_" + std::string(n) + ".png")});
-  say(o, "[1/8] training the SVM colour model on scribbles of frames 0, 30, 60");
+  say(o, "[1/9] training the SVM colour model on scribbles of frames 0, 30, 60");
   const segment::SegmentationModel model = run_train_job(train).model;
   say(o, "      C = 2^%g, gamma = 2^%g, CV accuracy %.4f, %d support vectors", std::log2(model.svm.c),
       std::log2(model.svm.gamma), model.svm.cv_accuracy, model.svm.support_vectors);
 
-  say(o, "[2/8] building the character library of %s", (kid / "frames").c_str());
+  say(o, "[2/9] building the character library of %s", (kid / "frames").c_str());
   LibraryBuildOptions options;
   options.model = train.output;
   options.output = o.output / "kid_library";
@@ -58,7 +59,7 @@ std::vector<DemoOutput> character_library_stage(const DemoJobOptions& o) {
   say(o, "      %zu frames in %.2f s (%.1f frames/s), %zu flagged for a look", s.frames, s.seconds, s.frames / s.seconds,
       s.flagged);
 
-  say(o, "[3/8] scoring the masks against the true masks");
+  say(o, "[3/9] scoring the masks against the true masks");
   const SegmentationScores scores = evaluate_segmentation(options.output, kid / "truth", 0.95);
   write_json(o.output / "kid_eval.json", to_json(scores));
   say(o, "      mean IoU %.4f, min IoU %.4f (%s)", scores.mean_iou, scores.min_iou, scores.min_frame.c_str());
@@ -77,7 +78,7 @@ LayerKeyFiles kid_keys(const fs::path& data) {
 
 // Stage 4: contour inbetweens of the kid's layers between keys 0 and 60.
 std::vector<DemoOutput> contour_stage(const DemoJobOptions& o) {
-  say(o, "[4/8] contour inbetweens of the kid's layers between keys 0 and 60, t = 0.25, 0.5, 0.75");
+  say(o, "[4/9] contour inbetweens of the kid's layers between keys 0 and 60, t = 0.25, 0.5, 0.75");
   ContourJobOptions options;
   options.keys = kid_keys(o.data);
   options.timing = kDemoTiming;
@@ -90,7 +91,7 @@ std::vector<DemoOutput> contour_stage(const DemoJobOptions& o) {
 
 // Stage 5: raster inbetweens of the kid between keys 0 and 60.
 std::vector<DemoOutput> inbetween_stage(const DemoJobOptions& o) {
-  say(o, "[5/8] raster inbetweens of the kid between keys 0 and 60 (contours + elastic registration), t = 0.25, 0.5, "
+  say(o, "[5/9] raster inbetweens of the kid between keys 0 and 60 (contours + elastic registration), t = 0.25, 0.5, "
          "0.75");
   InbetweenJobOptions options;
   options.keys = kid_keys(o.data);
@@ -104,7 +105,7 @@ std::vector<DemoOutput> inbetween_stage(const DemoJobOptions& o) {
 
 // Stage 6: the kid's key 0 line art as a stroke graph.
 std::vector<DemoOutput> vectorize_stage(const DemoJobOptions& o) {
-  say(o, "[6/8] vectorizing the kid's key 0 line art into a stroke graph");
+  say(o, "[6/9] vectorizing the kid's key 0 line art into a stroke graph");
   VectorizeJobOptions options;
   options.scans = {o.data / "kid" / "lineart" / "frame_0000.png"};
   options.output = o.output / "kid_vector";
@@ -116,7 +117,7 @@ std::vector<DemoOutput> vectorize_stage(const DemoJobOptions& o) {
 
 // Stage 7: vector inbetweens of the kid's line art between keys 0 and 60 (scans, vectorized on the way).
 std::vector<DemoOutput> tween_stage(const DemoJobOptions& o) {
-  say(o, "[7/8] vector inbetweens of the kid's line art between keys 0 and 60 along spirals, t = 0.25, 0.5, 0.75");
+  say(o, "[7/9] vector inbetweens of the kid's line art between keys 0 and 60 along spirals, t = 0.25, 0.5, 0.75");
   TweenJobOptions options;
   options.key_a = o.data / "kid" / "lineart" / "frame_0000.png";
   options.key_b = o.data / "kid" / "lineart" / "frame_0060.png";
@@ -130,7 +131,7 @@ std::vector<DemoOutput> tween_stage(const DemoJobOptions& o) {
 
 // Stage 8: the boil of the kid's sketchy line art calmed (the first 22 frames, 3 intervals).
 std::vector<DemoOutput> calm_stage(const DemoJobOptions& o) {
-  say(o, "[8/8] calming the boil of the kid's sketchy line art, 22 frames, reductions 0.5 and 1");
+  say(o, "[8/9] calming the boil of the kid's sketchy line art, 22 frames, reductions 0.5 and 1");
   CalmJobOptions options;
   for (const auto& f : list_frames(o.data / "kid" / "sketchy" / "frames"))
     if (options.frames.size() < kDemoCalmFrames) options.frames.push_back(f);
@@ -142,11 +143,28 @@ std::vector<DemoOutput> calm_stage(const DemoJobOptions& o) {
   return {{"kid_calm/manifest.json", "calmed frames"}, {"kid_calm/preview.gif", "preview"}, {"kid_calm/onion.png", "preview"}};
 }
 
+// Stage 9: a new clip from the kid library of stage 2, no step above 3 px, its jumps filled.
+std::vector<DemoOutput> resequence_stage(const DemoJobOptions& o) {
+  say(o, "[9/9] re-sequencing the kid library: frame_0000 to frame_0060 via frame_0040, 24 frames, no step above 3 px");
+  ResequenceOptions options;
+  options.library = o.output / "kid_library";
+  options.output = o.output / "kid_resequence";
+  options.from = "frame_0000", options.to = "frame_0060", options.via = {"frame_0040"};
+  options.frames = 24;
+  options.max_jump = 3;
+  const ResequenceSummary s = run_resequence_job(options);
+  say(o, "      %zu frames (%zu inbetweens), %zu jumps above 3 px, %zu filled; largest step %.2f px; %.2f s", s.frames,
+      s.inbetweens, s.jumps, s.filled, s.largest_step, s.index_seconds + s.fill_seconds + s.write_seconds);
+  return {{"kid_resequence/sequence.json", "re-sequenced clip"}, {"kid_resequence/map.png", "preview"},
+          {"kid_resequence/preview.gif", "preview"}};
+}
+
 }  // namespace
 
 std::vector<DemoOutput> run_demo_job(const DemoJobOptions& o) {
   std::vector<DemoOutput> outputs;
-  for (const auto stage : {character_library_stage, contour_stage, inbetween_stage, vectorize_stage, tween_stage, calm_stage}) {
+  for (const auto stage : {character_library_stage, contour_stage, inbetween_stage, vectorize_stage, tween_stage, calm_stage,
+                            resequence_stage}) {
     const std::vector<DemoOutput> written = stage(o);
     outputs.insert(outputs.end(), written.begin(), written.end());
   }

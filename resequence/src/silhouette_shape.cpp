@@ -79,10 +79,14 @@ double hausdorff(const SilhouetteShape& a, const SilhouetteShape& b, const Shape
 
 double hausdorff_lower_bound(const SilhouetteShape& a, const SilhouetteShape& b) {
   if (a.empty() || b.empty()) return at_or_infinity(0, a.empty(), b.empty());
-  int worst = 0;
-  for (std::size_t i = 0; i < a.descriptor.size(); ++i)
-    worst = std::max(worst, std::abs(int{a.descriptor[i]} - int{b.descriptor[i]}));
-  return std::max(0, worst - 1);
+  // Bytes throughout, so that the compiler can take 16 or 32 of them at a time.
+  const std::uint8_t *p = a.descriptor.data(), *q = b.descriptor.data();
+  std::uint8_t worst = 0;
+  for (std::size_t i = 0; i < a.descriptor.size(); ++i) {
+    const std::uint8_t d = p[i] > q[i] ? static_cast<std::uint8_t>(p[i] - q[i]) : static_cast<std::uint8_t>(q[i] - p[i]);
+    worst = std::max(worst, d);
+  }
+  return std::max(0, int{worst} - 1);
 }
 
 }  // namespace celkit::resequence
