@@ -80,7 +80,7 @@ std::string component_list(const CharacterLibrary& library, const resequence::Em
 bool filled_well(const Gap& g, const ResequenceOptions& o) { return o.fill != FillMode::None && g.problem.empty(); }
 
 std::string frame_file(std::size_t i) {
-  char name[32];
+  char name[48];
   std::snprintf(name, sizeof name, "frames/frame_%04zu.png", i);
   return name;
 }
