@@ -95,6 +95,7 @@ nlohmann::json texture_records(const std::vector<RasterFrame>& frames) {
     nlohmann::json layers = nlohmann::json::array();
     for (const auto& l : frame.layers) {
       layers.push_back({{"id", l.id}, {"texture", direction_name(l.used)},
+                        {"registration", l.whole_character ? "character" : "layer"},
                         {"hausdorff_er1_px", l.hausdorff_ab}, {"hausdorff_er2_px", l.hausdorff_ba}});
     }
     per_t.push_back({{"t", frame.t}, {"layers", layers}});

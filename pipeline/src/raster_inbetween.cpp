@@ -51,6 +51,15 @@ void check_keys(const cv::Mat& a, const cv::Mat& b, const contour::LayerPartitio
   }
 }
 
+// The Hausdorff distance of the texture a choice used.
+double closest(const registration::TextureChoice& c) {
+  switch (c.used) {
+    case registration::TextureDirection::AToB: return c.hausdorff_ab;
+    case registration::TextureDirection::BToA: return c.hausdorff_ba;
+    default: return std::min(c.hausdorff_ab, c.hausdorff_ba);
+  }
+}
+
 }  // namespace
 
 RasterInbetween::RasterInbetween(const cv::Mat& key_a, const cv::Mat& key_b, const contour::LayerPartition& a,
@@ -63,12 +72,15 @@ RasterInbetween::RasterInbetween(const cv::Mat& key_a, const cv::Mat& key_b, con
   const cv::Mat pa = premultiply(straight_rgba(key_a)), pb = premultiply(straight_rgba(key_b));
   const auto& layers = contours_.layers();
   registrations_.resize(layers.size());
+  const bool whole = layers.size() > 1;  // with one layer the character's registration is the layer's
   std::atomic<std::size_t> done{0};
-  tbb::parallel_for(std::size_t{0}, layers.size(), [&](std::size_t i) {
+  tbb::parallel_for(std::size_t{0}, layers.size() + whole, [&](std::size_t i) {
     const auto start = SteadyClock::now();
-    LayerRegistration& r = registrations_[i];
-    r.id = layers[i].id;
-    const cv::Mat ma = contour::layer_mask(a, r.id), mb = contour::layer_mask(b, r.id);
+    const bool character = i == layers.size();
+    LayerRegistration& r = character ? whole_ : registrations_[i];
+    r.id = character ? 0 : layers[i].id;
+    const cv::Mat ma = character ? a.labels > 0 : contour::layer_mask(a, r.id);
+    const cv::Mat mb = character ? b.labels > 0 : contour::layer_mask(b, r.id);
     r.crop = layer_crop(ma, mb);
     r.texture_a = layer_texture(pa, ma, r.crop);
     r.texture_b = layer_texture(pb, mb, r.crop);
@@ -77,8 +89,26 @@ RasterInbetween::RasterInbetween(const cv::Mat& key_a, const cv::Mat& key_b, con
     r.a_to_b = registration::register_elastic(la, lb, options_.elastic);
     r.b_to_a = registration::register_elastic(lb, la, options_.elastic);
     r.seconds = seconds_since(start);
-    progress(++done, layers.size());
+    if (!character) progress(++done, layers.size());
   });
+  if (!whole) return;
+  // Each layer's pixels on the character's crop, for the character's registration to carry.
+  layer_in_whole_.resize(layers.size());
+  tbb::parallel_for(std::size_t{0}, layers.size(), [&](std::size_t i) {
+    layer_in_whole_[i] = {layer_texture(pa, contour::layer_mask(a, layers[i].id), whole_.crop),
+                          layer_texture(pb, contour::layer_mask(b, layers[i].id), whole_.crop)};
+  });
+}
+
+registration::TextureChoice RasterInbetween::layer_texture_at(std::size_t i, double t, const cv::Mat& contour,
+                                                              cv::Rect roi, bool character) const {
+  const LayerRegistration& r = character ? whole_ : registrations_[i];
+  const cv::Mat& ta = character ? layer_in_whole_[i].first : r.texture_a;
+  const cv::Mat& tb = character ? layer_in_whole_[i].second : r.texture_b;
+  const cv::Rect local = roi - r.crop.tl();
+  const cv::Mat er1 = registration::warp_texture(ta, registration::intermediate_positions(r.a_to_b, t, local));
+  const cv::Mat er2 = registration::warp_texture(tb, registration::intermediate_positions(r.b_to_a, 1 - t, local));
+  return registration::choose_texture(er1, er2, contour, t, options_.direction);
 }
 
 RasterFrame RasterInbetween::at(double t) const {
@@ -92,14 +122,19 @@ RasterFrame RasterInbetween::at(double t) const {
     const auto& [id, slice] = frame.contours.layers[i];
     const LayerRegistration& r = registrations_[i];
     if (cv::countNonZero(slice.mask) == 0) continue;
-    // Everything the contour and both keys' layer cover, in image pixels and in the crop's frame.
+    // Everything the contour and both keys' layer cover, in image pixels (the character's
+    // registration is evaluated there too: its crop holds the layer's).
+    const bool whole = !layer_in_whole_.empty() && options_.direction == registration::TextureDirection::Closer;
     const cv::Rect roi = (cv::boundingRect(slice.mask) | r.crop) & image;
-    const cv::Rect local = roi - r.crop.tl();
-    const cv::Mat er1 = registration::warp_texture(r.texture_a, registration::intermediate_positions(r.a_to_b, t, local));
-    const cv::Mat er2 =
-        registration::warp_texture(r.texture_b, registration::intermediate_positions(r.b_to_a, 1 - t, local));
     const cv::Mat contour = slice.mask(roi);
-    const registration::TextureChoice choice = registration::choose_texture(er1, er2, contour, t, options_.direction);
+    // Sec. 4.3's rule over the layer's two registrations, and over the character's two when it
+    // has more than one layer: the texture whose silhouette is closest to the contour.
+    registration::TextureChoice choice = layer_texture_at(i, t, contour, roi, false);
+    bool character = false;
+    if (whole) {
+      registration::TextureChoice other = layer_texture_at(i, t, contour, roi, true);
+      if (closest(other) < closest(choice)) choice = std::move(other), character = true;
+    }
     const cv::Mat filled = premultiply(registration::fill_contour(choice.texture, contour));
     cv::Mat target = canvas(roi);
     over(filled, target).copyTo(target);
@@ -107,7 +142,7 @@ RasterFrame RasterInbetween::at(double t) const {
     for (auto& polygon : local_polygons)
       for (auto& p : polygon) p -= cv::Point2d(roi.tl());
     coverage(roi) += contour::polygon_coverage(local_polygons, roi.size());
-    frame.layers.push_back({id, choice.used, choice.hausdorff_ab, choice.hausdorff_ba});
+    frame.layers.push_back({id, choice.used, character, choice.hausdorff_ab, choice.hausdorff_ba});
   }
   // The layers were clipped to their contours pixel by pixel; the edge of the whole character is
   // antialiased by the contours' coverage (layers meeting along an edge sum to 1 there), with

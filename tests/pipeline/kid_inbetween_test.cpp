@@ -63,13 +63,18 @@ TEST(KidInbetween, BeatsTheShapeAndDissolveBaselinesOnTheHeldOutMiddleFrame) {
     EXPECT_GT(ours.ssim, s.ssim) << name;
     EXPECT_LT(ours.edge_chamfer, s.edge_chamfer) << name;
   }
-  // What celkit reaches, less a tolerance for floating-point drift (measured 0.9934, 21.36 dB,
-  // 0.885, 0.41 px). DIS optical-flow midpoint warping does better on every figure here (22.6 dB,
-  // 0.918, printed above; IoU by 0.0003): see the closing note of issue 4.
+  // What celkit reaches, less a tolerance for floating-point drift (measured 0.9934, 21.46 dB,
+  // 0.892, 0.40 px; with each layer's own registrations only, 21.36 dB, 0.885, 0.41 px). DIS
+  // optical-flow midpoint warping does better on every figure here (22.6 dB, 0.918, printed
+  // above; IoU by 0.0003).
   EXPECT_GT(ours.iou, 0.993);
-  EXPECT_GT(ours.psnr, 21.0);
-  EXPECT_GT(ours.ssim, 0.875);
+  EXPECT_GT(ours.psnr, 21.2);
+  EXPECT_GT(ours.ssim, 0.885);
   EXPECT_LT(ours.edge_chamfer, 0.45);
+  // Sec. 4.3's rule took the character's registration for at least one layer (the body).
+  bool character = false;
+  for (const auto& layer : frame.layers) character |= layer.whole_character;
+  EXPECT_TRUE(character);
 }
 
 // A real character (morevna's Sita, CC0) turned by 0, 8 and 16 degrees about the picture's centre

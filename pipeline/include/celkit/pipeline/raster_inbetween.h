@@ -3,6 +3,12 @@
 // inbetween contour from contour/ (Sec. 4.1-4.2) and the texture from the elastic registration
 // of the layer's two keys in both directions (Sec. 4.3), the closer one clipped to the contour;
 // then the layers composited in paint order into one RGBA image.
+//
+// With more than one layer, the whole character is registered too (both directions), and each
+// layer's texture is the closest to its contour by Sec. 4.3's Hausdorff rule among four: its own
+// ER1 and ER2 and the character's ER1 and ER2 carrying the layer's pixels. A layer registered
+// alone slides freely along its neighbours, which suits large motions; the character's
+// registration keeps the texture continuous across layers, which suits small ones.
 #include <map>
 #include <string>
 #include <vector>
@@ -36,6 +42,7 @@ struct LayerRegistration {
 struct LayerTextureUse {
   int id = 0;
   registration::TextureDirection used = registration::TextureDirection::AToB;
+  bool whole_character = false;               // the character's registration, not the layer's
   double hausdorff_ab = 0, hausdorff_ba = 0;  // px
 };
 
@@ -60,6 +67,8 @@ class RasterInbetween {
 
   const contour::CharacterInbetween& contours() const { return contours_; }
   const std::vector<LayerRegistration>& registrations() const { return registrations_; }  // back to front
+  // The whole character's registration (id 0); empty crops with a single layer.
+  const LayerRegistration& character_registration() const { return whole_; }
 
  private:
   cv::Size size_;
@@ -67,6 +76,12 @@ class RasterInbetween {
   RasterInbetweenOptions options_;
   contour::CharacterInbetween contours_;
   std::vector<LayerRegistration> registrations_;
+  LayerRegistration whole_;
+  std::vector<std::pair<cv::Mat, cv::Mat>> layer_in_whole_;  // per layer, its pixels of each key on whole_.crop
+
+  // Layer i's texture at t from its own registrations or the character's, over `roi` (image px).
+  registration::TextureChoice layer_texture_at(std::size_t i, double t, const cv::Mat& contour, cv::Rect roi,
+                                               bool character) const;
 };
 
 }  // namespace celkit::pipeline
