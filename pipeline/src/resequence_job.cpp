@@ -141,6 +141,10 @@ std::vector<resequence::PathStep> walk(const LibraryIndex& index, const std::vec
   if (o.frames <= 0 || path.empty() || (o.fill != FillMode::None && length <= static_cast<std::size_t>(o.frames)))
     return path;
   options.frames = o.frames;
+  if (static_cast<double>(stops.size()) * index.graph.size() * o.frames > resequence::kMaxWalkStates)
+    throw InputError("resequence: a walk of exactly " + std::to_string(o.frames) + " frames through " +
+                     std::to_string(index.graph.size()) + " frames is too large to plan; ask for fewer frames (the "
+                     "smoothest walk has " + std::to_string(length) + ")");
   return resequence::find_path(index.graph, stops, options);
 }
 

@@ -59,6 +59,29 @@ TEST_F(ResequenceCli, EveryStepOfTheClipIsWithinTheThresholdAsMeasuredOnTheWritt
   EXPECT_TRUE(jump_filled) << "a jump above the threshold was filled";
 }
 
+TEST_F(ResequenceCli, AJumpThatCannotBeFilledIsReportedNotHidden) {
+  // Layer partitions for the first two frames that do not match (three layers, then one): the
+  // raster inbetween refuses them, so the jump between them stays.
+  const auto dir = test::scratch_dir("unfillable");
+  const auto lib = dir / "lib";
+  fs::copy(*library_, lib, fs::copy_options::recursive);
+  const cv::Mat layers = read_image(test::data_dir() / "kid/layers/frame_0000.png");
+  write_image(lib / "layers/frame_0000.png", layers);
+  cv::Mat one;
+  cv::Mat(layers > 0).convertTo(one, CV_8U, 1.0 / 255);
+  write_image(lib / "layers/frame_0002.png", one);
+  const auto r = run_celkit("resequence " + lib.string() + " --from frame_0000 --to frame_0002 --max-jump 1 -o " +
+                            (dir / "out").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("not filled: frame_0000 -> frame_0002: no inbetween"), std::string::npos) << r.output;
+  const nlohmann::json sequence = read_json(dir / "out/sequence.json");
+  ASSERT_EQ(sequence["filled_steps"].size(), 1u);
+  EXPECT_FALSE(sequence["filled_steps"][0]["filled"].get<bool>());
+  EXPECT_TRUE(sequence["filled_steps"][0].contains("problem"));
+  EXPECT_EQ(sequence["frames"].size(), 2u);
+  EXPECT_GT(sequence["frames"][1]["jump_px"].get<double>(), 1.0);
+}
+
 TEST_F(ResequenceCli, TheIndexIsCachedAndRebuiltWhenAFrameChanges) {
   const auto lib = test::scratch_dir("cached");
   fs::copy(*library_, lib, fs::copy_options::recursive | fs::copy_options::overwrite_existing);

@@ -14,6 +14,10 @@
 
 namespace celkit::resequence {
 
+// The walk of a given length holds (stops x frames x length) states of 32 bytes: at most this
+// many are planned.
+inline constexpr double kMaxWalkStates = 5e7;
+
 struct PathOptions {
   double max_jump = 0;  // frame pixels; > 0
   bool fill = true;     // count the inbetweens a jump above max_jump needs in the length
