@@ -39,7 +39,7 @@ void parse_fill(ResequenceArguments& a) {
 
 void run_resequence(ResequenceArguments& a) {
   parse_fill(a);
-  a.job.progress = terminal_progress("resequence");
+  a.job.progress = terminal_progress("resequence (steps filled)");
   const pipeline::ResequenceSummary s = pipeline::run_resequence_job(a.job);
   std::printf("%zu frames: %zu from the library, %zu inbetweens; %zu jumps above %.2f px, %zu filled\n", s.frames,
               s.library_frames, s.inbetweens, s.jumps, s.max_jump, s.filled);

@@ -267,14 +267,17 @@ ResequenceSummary run_resequence_job(const ResequenceOptions& o) {
 
   start = SteadyClock::now();
   std::vector<Gap> gaps = plan_gaps(library, path, o, summary.max_jump);
+  const std::size_t to_fill = std::count_if(gaps.begin(), gaps.end(), [](const Gap& g) { return g.count > 0; });
+  std::atomic<std::size_t> filled{0};
   tbb::parallel_for(std::size_t{0}, gaps.size(), [&](std::size_t s) {
-    if (gaps[s].count > 0) fill_gap(library, o, summary.max_jump, o.fill == FillMode::Auto, gaps[s]);
+    if (gaps[s].count == 0) return;
+    fill_gap(library, o, summary.max_jump, o.fill == FillMode::Auto, gaps[s]);
+    o.progress(++filled, to_fill);
   });
   std::vector<ClipFrame> clip = assemble(library, path, gaps);
   for (std::size_t i = 1; i < clip.size(); ++i) {
     clip[i].jump = step_between(clip[i - 1].rgba, clip[i].rgba);
     summary.largest_step = std::max(summary.largest_step, clip[i].jump);
-    o.progress(i + 1, clip.size());
   }
   summary.fill_seconds = seconds_since(start);
   for (const Gap& g : gaps) {

@@ -37,7 +37,7 @@ struct ResequenceOptions {
   int fps = 12;              // the preview's
   LibraryIndexOptions index;
   RasterInbetweenOptions inbetween;
-  Progress progress;         // one unit per output frame
+  Progress progress;         // one unit per step of the walk filled with inbetweens
 };
 
 struct ResequenceSummary {
