@@ -1,7 +1,12 @@
 #include <celkit/core/image_io.h>
 
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+
 #include <algorithm>
 
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 #include <opencv2/core.hpp>
 
@@ -111,6 +116,22 @@ cv::Mat read_image(const std::filesystem::path& path, const std::function<void(c
   return image;
 }
 
+namespace {
+
+// `bytes` into `tmp`, every step checked: OpenImageIO's own file writers do not report a write
+// that a full disk cuts short, so images are encoded in memory and written here.
+void write_bytes(const std::filesystem::path& path, const std::filesystem::path& tmp,
+                 const std::vector<unsigned char>& bytes) {
+  std::FILE* file = std::fopen(tmp.c_str(), "wb");
+  if (!file) throw InputError(path.string() + ": cannot write: " + std::strerror(errno));
+  const bool wrote = std::fwrite(bytes.data(), 1, bytes.size(), file) == bytes.size();
+  const int write_error = errno;
+  const bool closed = std::fclose(file) == 0;
+  if (!wrote || !closed) throw InputError(path.string() + ": cannot write: " + std::strerror(wrote ? errno : write_error));
+}
+
+}  // namespace
+
 void write_image(const std::filesystem::path& path, const cv::Mat& image) {
   const OIIO::TypeDesc type = type_for(image.depth());
   if (image.empty() || type == OIIO::TypeDesc::UNKNOWN || image.channels() > 4)
@@ -121,10 +142,18 @@ void write_image(const std::filesystem::path& path, const cv::Mat& image) {
     if (!output) throw InputError(path.string() + ": no image format for this extension");
     OIIO::ImageSpec spec(pixels.cols, pixels.rows, pixels.channels(), type);
     spec.attribute("oiio:UnassociatedAlpha", 1);
+    std::vector<unsigned char> bytes;
+    OIIO::Filesystem::IOVecOutput memory(bytes);
+    const bool in_memory = output->supports("ioproxy");
+    if (in_memory) {
+      OIIO::Filesystem::IOProxy* proxy = &memory;
+      spec.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);
+    }
     if (!output->open(tmp.string(), spec) || !output->write_image(type, pixels.data) || !output->close()) {
       const std::string message = output->geterror();
       throw InputError(path.string() + ": cannot write image: " + message.substr(0, message.find('\n')));
     }
+    if (in_memory) write_bytes(path, tmp, bytes);
   });
 }
 

@@ -55,7 +55,18 @@ std::string calm_into(const fs::path& out, bool larger) {
   return "calm" + frames + " --window 3 --reductions " + (larger ? "0,0.5,1" : "1") + " -o " + out.string();
 }
 
-const Job kJobs[] = {{"tween", 2048, tween_into}, {"calm", 8192, calm_into}};
+// A library of the kid's frames 0, 30 and 60, made once (test_support.h).
+const fs::path& kid_library() {
+  static const fs::path library = test::kid_truth_library(test::scratch_dir("resequence_library"), 30);
+  return library;
+}
+
+std::string resequence_into(const fs::path& out, bool larger) {
+  return "resequence " + kid_library().string() + " --from frame_0000 --to frame_0060 --fill none --frames " +
+         (larger ? "4" : "3") + " -o " + out.string();
+}
+
+const Job kJobs[] = {{"tween", 2048, tween_into}, {"calm", 8192, calm_into}, {"resequence", 8192, resequence_into}};
 
 // Every file under `dir` with its bytes, but the run lock (which holds the last run's pid).
 std::map<fs::path, std::string> contents(const fs::path& dir) {
