@@ -44,6 +44,38 @@ std::string oiio_message(const std::string& fallback) {
 
 }  // namespace
 
+namespace {
+
+// Where OpenImageIO encodes an image: memory, when the format allows it, so that the bytes are
+// then written with every step checked (its own file writers do not report a write that a full
+// disk cuts short).
+class EncodedImage {
+ public:
+  // Points `spec` at the memory buffer if `output` can write there.
+  void attach(const OIIO::ImageOutput& output, OIIO::ImageSpec& spec) {
+    in_memory_ = output.supports("ioproxy");
+    if (in_memory_) spec.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &pointer_);
+  }
+  // Writes the encoded bytes to `tmp` (a no-op if OpenImageIO wrote the file itself).
+  void write(const std::filesystem::path& path, const std::filesystem::path& tmp) const {
+    if (!in_memory_) return;
+    std::FILE* file = std::fopen(tmp.c_str(), "wb");
+    if (!file) throw InputError(path.string() + ": cannot write: " + std::strerror(errno));
+    const bool wrote = std::fwrite(bytes_.data(), 1, bytes_.size(), file) == bytes_.size();
+    const int write_error = errno;
+    const bool closed = std::fclose(file) == 0;
+    if (!wrote || !closed) throw InputError(path.string() + ": cannot write: " + std::strerror(wrote ? errno : write_error));
+  }
+
+ private:
+  std::vector<unsigned char> bytes_;
+  OIIO::Filesystem::IOVecOutput proxy_{bytes_};
+  OIIO::Filesystem::IOProxy* pointer_ = &proxy_;
+  bool in_memory_ = false;
+};
+
+}  // namespace
+
 void write_animation(const std::filesystem::path& path, const std::vector<cv::Mat>& frames, int fps) {
   if (frames.empty() || frames[0].empty() || type_for(frames[0].depth()) == OIIO::TypeDesc::UNKNOWN)
     throw InputError(path.string() + ": no frames to animate");
@@ -59,6 +91,8 @@ void write_animation(const std::filesystem::path& path, const std::vector<cv::Ma
     const int rate[2] = {fps, 1};
     spec.attribute("FramesPerSecond", OIIO::TypeRational, rate);
     spec.attribute("oiio:LoopCount", 0);
+    EncodedImage encoded;
+    encoded.attach(*output, spec);
     const std::vector<OIIO::ImageSpec> specs(frames.size(), spec);
     bool ok = output->open(tmp.string(), static_cast<int>(specs.size()), specs.data());
     for (std::size_t i = 0; ok && i < frames.size(); ++i) {
@@ -70,6 +104,7 @@ void write_animation(const std::filesystem::path& path, const std::vector<cv::Ma
       const std::string message = output->geterror();
       throw InputError(path.string() + ": cannot write animation: " + message.substr(0, message.find('\n')));
     }
+    encoded.write(path, tmp);
   });
 }
 
@@ -116,22 +151,6 @@ cv::Mat read_image(const std::filesystem::path& path, const std::function<void(c
   return image;
 }
 
-namespace {
-
-// `bytes` into `tmp`, every step checked: OpenImageIO's own file writers do not report a write
-// that a full disk cuts short, so images are encoded in memory and written here.
-void write_bytes(const std::filesystem::path& path, const std::filesystem::path& tmp,
-                 const std::vector<unsigned char>& bytes) {
-  std::FILE* file = std::fopen(tmp.c_str(), "wb");
-  if (!file) throw InputError(path.string() + ": cannot write: " + std::strerror(errno));
-  const bool wrote = std::fwrite(bytes.data(), 1, bytes.size(), file) == bytes.size();
-  const int write_error = errno;
-  const bool closed = std::fclose(file) == 0;
-  if (!wrote || !closed) throw InputError(path.string() + ": cannot write: " + std::strerror(wrote ? errno : write_error));
-}
-
-}  // namespace
-
 void write_image(const std::filesystem::path& path, const cv::Mat& image) {
   const OIIO::TypeDesc type = type_for(image.depth());
   if (image.empty() || type == OIIO::TypeDesc::UNKNOWN || image.channels() > 4)
@@ -142,18 +161,13 @@ void write_image(const std::filesystem::path& path, const cv::Mat& image) {
     if (!output) throw InputError(path.string() + ": no image format for this extension");
     OIIO::ImageSpec spec(pixels.cols, pixels.rows, pixels.channels(), type);
     spec.attribute("oiio:UnassociatedAlpha", 1);
-    std::vector<unsigned char> bytes;
-    OIIO::Filesystem::IOVecOutput memory(bytes);
-    const bool in_memory = output->supports("ioproxy");
-    if (in_memory) {
-      OIIO::Filesystem::IOProxy* proxy = &memory;
-      spec.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);
-    }
+    EncodedImage encoded;
+    encoded.attach(*output, spec);
     if (!output->open(tmp.string(), spec) || !output->write_image(type, pixels.data) || !output->close()) {
       const std::string message = output->geterror();
       throw InputError(path.string() + ": cannot write image: " + message.substr(0, message.find('\n')));
     }
-    if (in_memory) write_bytes(path, tmp, bytes);
+    encoded.write(path, tmp);
   });
 }
 
