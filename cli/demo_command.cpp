@@ -19,11 +19,13 @@ void run_demo(pipeline::DemoJobOptions& o) {
   const auto at = [&](const char* path) { return (o.output / path).string(); };
   std::printf("done. Look at %s (frame | mask overlay | cutout), %s (keys, inbetween contours, onion skin), %s\n"
               "(keys, RGBA inbetweens, onion skin), %s (strokes on the line art: junctions red, ends blue,\n"
-              "corners green) and %s (vector inbetweens over the keys, trajectories in green); everything is\n"
-              "listed in %s\n",
+              "corners green), %s (vector inbetweens over the keys, trajectories in green), %s (the boil\n"
+              "calmed, animated), %s (the library's embedding and the new clip's walk) and %s (the new\n"
+              "clip); everything is listed in %s\n",
               at("kid_library/contact_sheet.png").c_str(), at("kid_contour/overlay.png").c_str(),
               at("kid_inbetween/preview.png").c_str(), at("kid_vector/frame_0000_overlay.png").c_str(),
-              at("kid_tween/onion.png").c_str(), at("manifest.json").c_str());
+              at("kid_tween/onion.png").c_str(), at("kid_calm/preview.gif").c_str(), at("kid_resequence/map.png").c_str(),
+              at("kid_resequence/preview.gif").c_str(), at("manifest.json").c_str());
 }
 
 }  // namespace

@@ -203,7 +203,7 @@ cv::Mat backdrop(const ResequenceOptions& o, cv::Size size) {
   return fitted;
 }
 
-void write_outputs(const CharacterLibrary& library, const resequence::Embedding& embedding,
+void write_outputs(const CharacterLibrary& library, const resequence::Embedding& embedding, const std::vector<int>& stops,
                    const std::vector<ClipFrame>& clip, const std::vector<Gap>& gaps, const ResequenceOptions& o,
                    double max_jump) {
   const cv::Mat back = backdrop(o, library.frame_size());  // read before anything is written
@@ -224,7 +224,7 @@ void write_outputs(const CharacterLibrary& library, const resequence::Embedding&
   std::vector<int> walk;
   for (const ClipFrame& f : clip)
     if (f.frame >= 0) walk.push_back(f.frame);
-  write_image(o.output / "map.png", sequence_map(library, embedding, walk, marks));
+  write_image(o.output / "map.png", sequence_map(library, embedding, walk, stops, marks));
   std::vector<SheetTile> tiles;
   const std::size_t shown = std::min<std::size_t>(clip.size(), kSheetTiles);
   for (std::size_t k = 0; k < shown; ++k) {
@@ -290,7 +290,7 @@ ResequenceSummary run_resequence_job(const ResequenceOptions& o) {
   summary.frames = clip.size();
   summary.library_frames = clip.size() - summary.inbetweens;
   start = SteadyClock::now();
-  write_outputs(library, index.embedding, clip, gaps, o, summary.max_jump);
+  write_outputs(library, index.embedding, stops, clip, gaps, o, summary.max_jump);
   summary.write_seconds = seconds_since(start);
   return summary;
 }

@@ -14,7 +14,7 @@ const cv::Scalar kPaper(248, 248, 244), kDot(150, 150, 150), kWalk(40, 90, 200),
 }  // namespace
 
 cv::Mat sequence_map(const CharacterLibrary& library, const resequence::Embedding& embedding, const std::vector<int>& walk,
-                     const std::vector<MapJump>& jumps) {
+                     const std::vector<int>& stops, const std::vector<MapJump>& jumps) {
   const auto& p = embedding.position;
   double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
   for (const cv::Point2d& q : p) x0 = std::min(x0, q.x), x1 = std::max(x1, q.x), y0 = std::min(y0, q.y), y1 = std::max(y1, q.y);
@@ -32,11 +32,11 @@ cv::Mat sequence_map(const CharacterLibrary& library, const resequence::Embeddin
     const std::string label = j.filled ? "+" + std::to_string(j.inbetweens) : "!";
     cv::putText(map, label, (at(j.a) + at(j.b)) / 2 + cv::Point(6, -6), cv::FONT_HERSHEY_SIMPLEX, 0.6, colour, 2, cv::LINE_AA);
   }
-  if (!walk.empty()) {
-    for (const auto& [i, colour] : {std::pair{walk.front(), kStart}, std::pair{walk.back(), kEnd}}) {
-      cv::circle(map, at(i), 8, colour, cv::FILLED, cv::LINE_AA);
-      cv::putText(map, library.stem(i), at(i) + cv::Point(10, 18), cv::FONT_HERSHEY_SIMPLEX, 0.5, kInk, 1, cv::LINE_AA);
-    }
+  for (std::size_t s = 0; s < stops.size(); ++s) {
+    const cv::Scalar colour = s == 0 ? kStart : s + 1 == stops.size() ? kEnd : kWalk;
+    cv::circle(map, at(stops[s]), 8, colour, cv::FILLED, cv::LINE_AA);
+    cv::putText(map, library.stem(stops[s]), at(stops[s]) + cv::Point(10, 18), cv::FONT_HERSHEY_SIMPLEX, 0.5, kInk, 1,
+                cv::LINE_AA);
   }
   return map;
 }
