@@ -29,7 +29,8 @@ NeighbourGraph symmetric_graph(const FrameIndex& index) {
   return graph;
 }
 
-std::vector<double> geodesic_distances(const NeighbourGraph& graph, int source, std::vector<int>* predecessor) {
+std::vector<double> geodesic_distances(const NeighbourGraph& graph, int source, std::vector<int>* predecessor,
+                                       const std::function<double(double)>& cost) {
   std::vector<double> distance(graph.size(), kUnreachable);
   if (predecessor) predecessor->assign(graph.size(), -1);
   using Entry = std::pair<double, int>;
@@ -41,7 +42,7 @@ std::vector<double> geodesic_distances(const NeighbourGraph& graph, int source, 
     queue.pop();
     if (d > distance[v]) continue;
     for (const Neighbour& e : graph.edges[v]) {
-      const double through = d + e.distance;
+      const double through = d + (cost ? cost(e.distance) : e.distance);
       if (through < distance[e.frame]) {
         distance[e.frame] = through;
         if (predecessor) (*predecessor)[e.frame] = v;

@@ -2,8 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <functional>
-#include <queue>
 
 namespace celkit::resequence {
 namespace {
@@ -12,33 +10,19 @@ constexpr double kHoldCost = 1;
 
 double step_cost(double jump, double max_jump) { return (jump / max_jump) * (jump / max_jump); }
 
-// The cheapest leg from a to b (Dijkstra on the step costs), a excluded; empty if none.
+// The cheapest leg from a to b (Dijkstra on the step costs), a excluded; {-1} if none.
 std::vector<PathStep> cheapest_leg(const NeighbourGraph& graph, int a, int b, const PathOptions& o) {
-  std::vector<double> cost(graph.size(), kUnreachable);
-  std::vector<int> previous(graph.size(), -1);
-  std::vector<double> jump(graph.size(), 0);
-  using Entry = std::pair<double, int>;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> queue;
-  cost[a] = 0;
-  queue.push({0.0, a});
-  while (!queue.empty()) {
-    const auto [c, v] = queue.top();
-    queue.pop();
-    if (c > cost[v]) continue;
-    if (v == b) break;
-    for (const Neighbour& e : graph.edges[v]) {
-      const double through = c + step_cost(e.distance, o.max_jump);
-      if (through < cost[e.frame]) {
-        cost[e.frame] = through, previous[e.frame] = v, jump[e.frame] = e.distance;
-        queue.push({through, e.frame});
-      }
-    }
-  }
+  std::vector<int> previous;
+  const std::vector<double> cost =
+      geodesic_distances(graph, a, &previous, [&](double jump) { return step_cost(jump, o.max_jump); });
   std::vector<PathStep> leg;
   if (a == b) return leg;
   if (cost[b] == kUnreachable) return {{-1, 0, 0}};
-  for (int v = b; v != a; v = previous[v])
-    leg.push_back({v, jump[v], o.fill ? inbetweens_needed(jump[v], o.max_jump) : 0});
+  for (int v = b; v != a; v = previous[v]) {
+    const auto& edges = graph.edges[previous[v]];
+    const double jump = std::find_if(edges.begin(), edges.end(), [&](const Neighbour& e) { return e.frame == v; })->distance;
+    leg.push_back({v, jump, o.fill ? inbetweens_needed(jump, o.max_jump) : 0});
+  }
   std::reverse(leg.begin(), leg.end());
   return leg;
 }

@@ -20,18 +20,16 @@ namespace {
 
 using test::run_celkit;
 
-class ResequenceCli : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() { library_ = new fs::path(test::kid_truth_library(test::scratch_dir("library"), 2)); }
-  static void TearDownTestSuite() { delete library_; }
-  static fs::path* library_;
-};
-fs::path* ResequenceCli::library_ = nullptr;
+// The kid's frames 0, 2, ..., 60 as a library (test_support.h), made once for both suites.
+const fs::path& kid_library() {
+  static const fs::path library = test::kid_truth_library(test::scratch_dir("library"), 2);
+  return library;
+}
 
-TEST_F(ResequenceCli, EveryStepOfTheClipIsWithinTheThresholdAsMeasuredOnTheWrittenFrames) {
+TEST(ResequenceCli, EveryStepOfTheClipIsWithinTheThresholdAsMeasuredOnTheWrittenFrames) {
   const auto out = test::scratch_dir("clip") / "out";
   const double threshold = 3;
-  const auto r = run_celkit("resequence " + library_->string() + " --from frame_0000 --to frame_0060 --frames 16 " +
+  const auto r = run_celkit("resequence " + kid_library().string() + " --from frame_0000 --to frame_0060 --frames 16 " +
                             "--max-jump 3 -o " + out.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   for (const char* f : {"sequence.json", "map.png", "contact_sheet.png", "preview.gif", "manifest.json"})
@@ -59,12 +57,12 @@ TEST_F(ResequenceCli, EveryStepOfTheClipIsWithinTheThresholdAsMeasuredOnTheWritt
   EXPECT_TRUE(jump_filled) << "a jump above the threshold was filled";
 }
 
-TEST_F(ResequenceCli, AJumpThatCannotBeFilledIsReportedNotHidden) {
+TEST(ResequenceCli, AJumpThatCannotBeFilledIsReportedNotHidden) {
   // Layer partitions for the first two frames that do not match (three layers, then one): the
   // raster inbetween refuses them, so the jump between them stays.
   const auto dir = test::scratch_dir("unfillable");
   const auto lib = dir / "lib";
-  fs::copy(*library_, lib, fs::copy_options::recursive);
+  fs::copy(kid_library(), lib, fs::copy_options::recursive);
   const cv::Mat layers = read_image(test::data_dir() / "kid/layers/frame_0000.png");
   write_image(lib / "layers/frame_0000.png", layers);
   cv::Mat one;
@@ -82,9 +80,9 @@ TEST_F(ResequenceCli, AJumpThatCannotBeFilledIsReportedNotHidden) {
   EXPECT_GT(sequence["frames"][1]["jump_px"].get<double>(), 1.0);
 }
 
-TEST_F(ResequenceCli, TheIndexIsCachedAndRebuiltWhenAFrameChanges) {
+TEST(ResequenceCli, TheIndexIsCachedAndRebuiltWhenAFrameChanges) {
   const auto lib = test::scratch_dir("cached");
-  fs::copy(*library_, lib, fs::copy_options::recursive | fs::copy_options::overwrite_existing);
+  fs::copy(kid_library(), lib, fs::copy_options::recursive | fs::copy_options::overwrite_existing);
   fs::remove(lib / "index.json");
   auto r = run_celkit("library index " + lib.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -100,20 +98,20 @@ TEST_F(ResequenceCli, TheIndexIsCachedAndRebuiltWhenAFrameChanges) {
   EXPECT_GT(index["default_max_jump"].get<double>(), 1.0);
 }
 
-TEST_F(ResequenceCli, BadInputIsRefusedInOneLineWithNothingWritten) {
+TEST(ResequenceCli, BadInputIsRefusedInOneLineWithNothingWritten) {
   const auto dir = test::scratch_dir("bad");
   // A library with a failed frame, and one of another manifest version.
   const auto failed = dir / "failed";
-  fs::copy(*library_, failed, fs::copy_options::recursive);
+  fs::copy(kid_library(), failed, fs::copy_options::recursive);
   nlohmann::json manifest = read_json(failed / "manifest.json");
   manifest["frames"][3]["error"] = "cannot decode";
   std::ofstream(failed / "manifest.json") << manifest.dump();
   const auto old = dir / "old";
-  fs::copy(*library_, old, fs::copy_options::recursive);
+  fs::copy(kid_library(), old, fs::copy_options::recursive);
   manifest = read_json(old / "manifest.json");
   manifest["version"] = 7;
   std::ofstream(old / "manifest.json") << manifest.dump();
-  const std::string lib = library_->string(), out = " -o " + (dir / "out").string();
+  const std::string lib = kid_library().string(), out = " -o " + (dir / "out").string();
   test::expect_input_errors(
       {{"resequence " + lib + " --from frame_0000 --to frame_9999" + out, "no frame frame_9999"},
        {"resequence " + failed.string() + " --from frame_0006 --to frame_0060" + out, "frame_0006 cannot be a stop"},
@@ -159,18 +157,11 @@ namespace {
 
 using test::run_celkit;
 
-class RepairCli : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() { library_ = new fs::path(test::kid_truth_library(test::scratch_dir("library"), 2)); }
-  static void TearDownTestSuite() { delete library_; }
-  static fs::path* library_;
-};
-fs::path* RepairCli::library_ = nullptr;
 
-TEST_F(RepairCli, AFlaggedFrameIsRemadeFromItsGoodNeighboursIntoANewLibrary) {
+TEST(RepairCli, AFlaggedFrameIsRemadeFromItsGoodNeighboursIntoANewLibrary) {
   const auto dir = test::scratch_dir("repair");
   const auto lib = dir / "lib";
-  fs::copy(*library_, lib, fs::copy_options::recursive);
+  fs::copy(kid_library(), lib, fs::copy_options::recursive);
   nlohmann::json manifest = read_json(lib / "manifest.json");
   manifest["frames"][15]["flags"] = {"area_jump"};      // frame_0030
   manifest["frames"][16]["error"] = "cannot decode";   // frame_0032
@@ -194,9 +185,9 @@ TEST_F(RepairCli, AFlaggedFrameIsRemadeFromItsGoodNeighboursIntoANewLibrary) {
   EXPECT_GT(iou(remade, truth), 0.95);
 }
 
-TEST_F(RepairCli, EvalScoresTheRepairOfAFiveFrameHoleBesideTheBaselines) {
+TEST(RepairCli, EvalScoresTheRepairOfAFiveFrameHoleBesideTheBaselines) {
   // Frames 26..34 damaged (five library frames), the middle one scored against the clean frame 30.
-  const auto r = run_celkit("eval repair " + library_->string() + " --truth " + (test::data_dir() / "kid/rgba").string() +
+  const auto r = run_celkit("eval repair " + kid_library().string() + " --truth " + (test::data_dir() / "kid/rgba").string() +
                             " --frames frame_0026 frame_0028 frame_0030 frame_0032 frame_0034 --json");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const nlohmann::json doc = nlohmann::json::parse(r.output);
@@ -214,9 +205,9 @@ TEST_F(RepairCli, EvalScoresTheRepairOfAFiveFrameHoleBesideTheBaselines) {
   EXPECT_GT(m[0]["psnr_db"].get<double>(), m[1]["psnr_db"].get<double>() + 1.0);
 }
 
-TEST_F(RepairCli, BadInputIsRefusedInOneLineWithNothingWritten) {
+TEST(RepairCli, BadInputIsRefusedInOneLineWithNothingWritten) {
   const auto dir = test::scratch_dir("bad");
-  const std::string lib = library_->string(), out = " -o " + (dir / "out").string();
+  const std::string lib = kid_library().string(), out = " -o " + (dir / "out").string();
   test::expect_input_errors({{"library repair " + lib + " --frames frame_9999" + out, "no frame frame_9999"},
                              {"library repair " + lib + out, "no frame is flagged"},
                              {"eval repair " + lib + " --truth " + dir.string() + " --frames frame_0030", "no true frame"}},
