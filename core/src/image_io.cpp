@@ -161,6 +161,13 @@ void write_image(const std::filesystem::path& path, const cv::Mat& image) {
     if (!output) throw InputError(path.string() + ": no image format for this extension");
     OIIO::ImageSpec spec(pixels.cols, pixels.rows, pixels.channels(), type);
     spec.attribute("oiio:UnassociatedAlpha", 1);
+    if (std::string_view(output->format_name()) == "png") {
+      // zlib's run-length strategy over the "up" filter: measured on a 576x1008 RGBA cutout,
+      // 12 ms against 43 ms for libpng's default (every filter tried per row, deflate level 6),
+      // for a file 5 % larger; masks 1.7 ms against 5.3 ms, and smaller. Lossless either way.
+      spec.attribute("compression", "rle");
+      spec.attribute("png:filter", 0x20);  // PNG_FILTER_UP
+    }
     EncodedImage encoded;
     encoded.attach(*output, spec);
     if (!output->open(tmp.string(), spec) || !output->write_image(type, pixels.data) || !output->close()) {
