@@ -5,6 +5,7 @@ add_executable(celkit
   demo_command.cpp
   eval_command.cpp
   inbetween_command.cpp
+  library_build_arguments.cpp
   library_command.cpp
   repair_command.cpp
   resequence_command.cpp
@@ -13,6 +14,7 @@ add_executable(celkit
   progress_bar.cpp
   segment_command.cpp
   skeleton_command.cpp
+  submit_command.cpp
   tween_command.cpp
   vectorize_command.cpp)
 target_link_libraries(celkit PRIVATE celkit::pipeline celkit::core CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -21,6 +21,7 @@ void add_calm_command(CLI::App& app);
 void add_calm_eval(CLI::App& eval);  // `eval calm`, beside calm_command.cpp's command
 void add_library_repair(CLI::App& library);  // `library repair` and `eval repair`: repair_command.cpp
 void add_repair_eval(CLI::App& eval);
+void add_library_scale(CLI::App& library);  // `library merge` and `library submit`: submit_command.cpp
 void add_eval_command(CLI::App& app);
 void add_demo_command(CLI::App& app, const std::string& default_data_dir);
 

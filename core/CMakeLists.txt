@@ -9,6 +9,7 @@ celkit_module(NAME core
     src/mask_metrics.cpp
     src/nearest_points.cpp
     src/output_lock.cpp
+    src/process.cpp
     src/polyline.cpp
     src/rgba.cpp
     src/segment_crossing.cpp

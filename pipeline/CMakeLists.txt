@@ -18,11 +18,14 @@ celkit_module(NAME pipeline
     src/layer_preview.cpp
     src/library_index.cpp
     src/library_manifest.cpp
+    src/library_sequence.cpp
+    src/library_shards.cpp
     src/preview.cpp
     src/repair_job.cpp
     src/resequence_job.cpp
     src/sequence_map.cpp
     src/skeleton_proposal.cpp
+    src/slurm_submit.cpp
     src/raster_inbetween.cpp
     src/train_job.cpp
     src/tween_job.cpp

@@ -10,6 +10,7 @@ packages=(
   libopenvdb-dev libboost-iostreams-dev libtbb-dev libcgal-dev libpotrace-dev
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev
   clang libclang-rt-14-dev
+  slurm-wlm munge
 )
 missing=()
 for p in "${packages[@]}"; do

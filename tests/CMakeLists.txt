@@ -64,10 +64,12 @@ celkit_test(vectorize_tests
 celkit_test(pipeline_tests
   pipeline/build_library_test.cpp
   pipeline/kid_inbetween_test.cpp
+  pipeline/library_shards_test.cpp
   pipeline/skeletal_tween_test.cpp
   pipeline/tween_quality_test.cpp
   pipeline/vectorize_quality_test.cpp)
 celkit_test(cli_tests
+  cli/archive_scale_test.cpp
   cli/cli_errors_test.cpp
   cli/contour_cli_test.cpp
   cli/demo_cli_test.cpp

@@ -11,17 +11,18 @@
 
 #include <nlohmann/json.hpp>
 #include <opencv2/imgproc.hpp>
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
+#include <tbb/parallel_pipeline.h>
 #include <tbb/task_arena.h>
 
 #include <celkit/core/atomic_write.h>
 #include <celkit/core/error.h>
+#include <celkit/core/fnv1a.h>
 #include <celkit/core/image_io.h>
 #include <celkit/core/output_lock.h>
 #include <celkit/core/stopwatch.h>
 #include <celkit/pipeline/library_manifest.h>
-#include <celkit/pipeline/preview.h>
+#include <celkit/pipeline/library_sequence.h>
+#include <celkit/pipeline/library_shards.h>
 #include <celkit/segment/features.h>
 
 namespace celkit::pipeline {
@@ -32,11 +33,9 @@ using Clock = SteadyClock;
 
 std::string fnv1a_of_file(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
-  std::uint64_t hash = 1469598103934665603ull;
-  for (char c; in.get(c);) hash = (hash ^ static_cast<unsigned char>(c)) * 1099511628211ull;
-  std::ostringstream hex;
-  hex << std::hex << hash;
-  return hex.str();
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  return to_hex(fnv1a(bytes.str()));
 }
 
 // Everything that changes the outputs; a rerun with other settings must not mix results.
@@ -82,18 +81,82 @@ cv::Mat cutout_of(const cv::Mat& frame, const cv::Mat& mask) {
   return rgba;
 }
 
+// A frame on its way through the build: decoded (with its neighbours, if the model wants
+// flow), then segmented and written, then recorded.
+struct FrameJob {
+  std::size_t index = 0;
+  std::shared_ptr<const cv::Mat> frame, previous, next;
+  std::string error;  // the frame could not be read
+  FrameRecord record;
+};
+
+// Decodes the frames in sequence order, each once: a frame decoded as a neighbour is kept for
+// its own turn and for its successor's.
+class FrameReader {
+ public:
+  FrameReader(const std::vector<fs::path>& frames, bool neighbours) : frames_(frames), neighbours_(neighbours) {}
+
+  FrameJob read(std::size_t i) {
+    FrameJob job;
+    job.index = i;
+    try {
+      job.frame = decoded(i);
+    } catch (const Error& e) {
+      job.error = e.what();
+      return job;
+    }
+    if (neighbours_) {
+      if (i > 0) job.previous = neighbour(i - 1, job.frame->size());
+      if (i + 1 < frames_.size()) job.next = neighbour(i + 1, job.frame->size());
+    }
+    std::erase_if(cache_, [&](const auto& entry) { return entry.first + 1 < i; });
+    return job;
+  }
+
+ private:
+  std::shared_ptr<const cv::Mat> decoded(std::size_t i) {
+    if (const auto it = cache_.find(i); it != cache_.end()) {
+      if (!it->second) throw InputError(frames_[i].string() + ": cannot be read");
+      return it->second;
+    }
+    std::shared_ptr<const cv::Mat> m;
+    try {
+      m = std::make_shared<const cv::Mat>(read_image(frames_[i]));
+    } catch (const InputError&) {
+      if (neighbours_) cache_[i] = nullptr;
+      throw;
+    }
+    if (neighbours_) cache_[i] = m;
+    return m;
+  }
+
+  std::shared_ptr<const cv::Mat> neighbour(std::size_t i, cv::Size size) {
+    try {
+      std::shared_ptr<const cv::Mat> m = decoded(i);
+      if (m->size() == size) return m;
+    } catch (const InputError&) {
+    }
+    return nullptr;
+  }
+
+  const std::vector<fs::path>& frames_;
+  const bool neighbours_;
+  std::map<std::size_t, std::shared_ptr<const cv::Mat>> cache_;  // null: unreadable
+};
+
 class LibraryBuild {
  public:
   LibraryBuild(const LibraryBuildOptions& options, const segment::Segmenter& segmenter, std::string settings)
       : o_(options), segmenter_(segmenter), records_(options.frames.size()), done_(options.frames.size(), false) {
+    std::tie(begin_, end_) = o_.shard ? shard_frames(*o_.shard, o_.frames.size()) : std::pair{std::size_t{0}, o_.frames.size()};
     manifest_.settings = std::move(settings);
   }
 
   // Reuses records of an earlier run for frames whose input and outputs are unchanged.
-  void resume(const LibraryManifest& earlier) {
+  void resume(const std::vector<FrameRecord>& earlier) {
     std::map<std::string, const FrameRecord*> by_input;
-    for (const FrameRecord& r : earlier.frames) by_input[r.input] = &r;
-    for (std::size_t i = 0; i < o_.frames.size(); ++i) {
+    for (const FrameRecord& r : earlier) by_input[r.input] = &r;
+    for (std::size_t i = begin_; i < end_; ++i) {
       const auto it = by_input.find(o_.frames[i].string());
       if (it == by_input.end() || it->second->failed()) continue;
       const FrameRecord& r = *it->second;
@@ -110,62 +173,75 @@ class LibraryBuild {
   LibraryBuildSummary run() {
     const auto start = Clock::now();
     std::vector<std::size_t> todo;
-    for (std::size_t i = 0; i < records_.size(); ++i)
+    for (std::size_t i = begin_; i < end_; ++i)
       if (!done_[i]) todo.push_back(i);
     finished_ = skipped_;
-    o_.progress(finished_, records_.size());
-    // Frames in parallel, at most `jobs` at once; the classifier and morphology inside a frame
-    // run in the same arena.
-    tbb::task_arena arena(o_.jobs > 0 ? o_.jobs : tbb::task_arena::automatic);
-    arena.execute([&] {
-      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, todo.size(), 1), [&](const auto& range) {
-        for (std::size_t k = range.begin(); k != range.end(); ++k)
-          if (!o_.progress.stop_requested()) build_frame(todo[k]);
-      }, tbb::simple_partitioner());
-    });
-    finish_sequence_flags();
+    o_.progress(finished_, end_ - begin_);
+    stream(todo);
     LibraryBuildSummary summary;
-    summary.frames = records_.size();
+    summary.frames = end_ - begin_;
     summary.skipped = skipped_;
-    for (const FrameRecord& r : records_) {
+    summary.built = built_;
+    std::lock_guard lock(mutex_);
+    if (o_.shard) {
+      save_records(!o_.progress.stop_requested() && finished_ == end_ - begin_);
+    } else {
+      collect_done();
+      finish_library(o_.output, manifest_, o_.area_jump);
+    }
+    for (const FrameRecord& r : manifest_.frames) {  // what was written, sequence flags included
       summary.failed += r.failed();
       summary.flagged += !r.failed() && !r.flags.empty();
     }
-    summary.built = built_;
-    const std::string sheet = write_contact_sheet();
-    std::lock_guard lock(mutex_);
-    save_manifest(sheet.empty() ? std::vector<std::string>{} : std::vector<std::string>{sheet});
     summary.seconds = seconds_since(start);
     return summary;
   }
 
  private:
-  std::optional<cv::Mat> read_neighbour(std::size_t i, cv::Size size) const {
-    try {
-      cv::Mat m = read_image(o_.frames[i]);
-      if (m.size() == size) return m;
-    } catch (const InputError&) {
-    }
-    return std::nullopt;
+  // Decode in order, then segment and write frames in parallel, then record them: at most two
+  // frames per job in flight, so memory stays bounded however long the sequence.
+  void stream(const std::vector<std::size_t>& todo) {
+    FrameReader reader(o_.frames, segmenter_.needs_flow());
+    std::size_t next = 0;
+    tbb::task_arena arena(o_.jobs > 0 ? o_.jobs : tbb::task_arena::automatic);
+    arena.execute([&] {
+      tbb::parallel_pipeline(
+          2 * static_cast<std::size_t>(arena.max_concurrency()),
+          tbb::make_filter<void, std::shared_ptr<FrameJob>>(tbb::filter_mode::serial_in_order,
+                                                            [&](tbb::flow_control& fc) -> std::shared_ptr<FrameJob> {
+                                                              if (next == todo.size() || o_.progress.stop_requested()) {
+                                                                fc.stop();
+                                                                return nullptr;
+                                                              }
+                                                              return std::make_shared<FrameJob>(reader.read(todo[next++]));
+                                                            }) &
+              tbb::make_filter<std::shared_ptr<FrameJob>, std::shared_ptr<FrameJob>>(
+                  tbb::filter_mode::parallel,
+                  [&](std::shared_ptr<FrameJob> job) {
+                    build_frame(*job);
+                    return job;
+                  }) &
+              tbb::make_filter<std::shared_ptr<FrameJob>, void>(tbb::filter_mode::serial_out_of_order,
+                                                                [&](std::shared_ptr<FrameJob> job) { record(*job); }));
+    });
   }
 
-  void build_frame(std::size_t i) {
-    const fs::path& input = o_.frames[i];
-    FrameRecord r;
+  void build_frame(FrameJob& job) {
+    const fs::path& input = o_.frames[job.index];
+    FrameRecord& r = job.record;
     r.input = input.string();
     const InputStamp stamp = stamp_of(input);
     r.input_bytes = stamp.bytes;
     r.input_mtime = stamp.mtime;
     try {
-      const cv::Mat frame = read_image(input);
+      if (!job.frame) throw InputError(job.error);
+      const cv::Mat frame = *job.frame;  // shares the pixels
       cv::Mat flow;
       if (segmenter_.needs_flow()) {
-        std::optional<cv::Mat> previous, next;
-        if (i > 0) previous = read_neighbour(i - 1, frame.size());
-        if (i + 1 < o_.frames.size()) next = read_neighbour(i + 1, frame.size());
-        if (!previous && !next) throw InputError("rgb+flow needs an adjacent frame of the same size");
-        flow = segment::flow_magnitude(previous ? &*previous : nullptr, frame, next ? &*next : nullptr);
+        if (!job.previous && !job.next) throw InputError("rgb+flow needs an adjacent frame of the same size");
+        flow = segment::flow_magnitude(job.previous.get(), frame, job.next.get());
       }
+      job.previous.reset(), job.next.reset();
       segment::SegmentReport report;
       const cv::Mat mask = segmenter_.segment(frame, flow, o_.morphology, &report);
       const std::string stem = input.stem().string();
@@ -182,12 +258,15 @@ class LibraryBuild {
       if (!r.error.starts_with(r.input)) r.error = r.input + ": " + r.error;
       r.flags = {kFlagFailed};
     }
+  }
+
+  void record(FrameJob& job) {
     std::lock_guard lock(mutex_);
-    records_[i] = std::move(r);
-    done_[i] = true;
+    records_[job.index] = std::move(job.record);
+    done_[job.index] = true;
     ++built_;
-    if (Clock::now() - last_save_ >= o_.manifest_interval) save_manifest({});
-    o_.progress(++finished_, records_.size());
+    if (Clock::now() - last_save_ >= o_.manifest_interval) save_records(false);
+    o_.progress(++finished_, end_ - begin_);
   }
 
   void describe(FrameRecord& r, const cv::Mat& frame, const cv::Mat& mask,
@@ -218,57 +297,29 @@ class LibraryBuild {
     if (r.area && r.confidence < o_.min_confidence) r.flags.push_back(kFlagLowConfidence);
   }
 
-  // Flags that need the whole sequence: frame size against the most common one; area against
-  // the median of up to two neighbours on each side.
-  void finish_sequence_flags() {
-    std::map<std::pair<int, int>, int> sizes;
-    for (const FrameRecord& r : records_)
-      if (!r.failed()) ++sizes[{r.width, r.height}];
-    if (sizes.empty()) return;
-    const auto common = std::max_element(sizes.begin(), sizes.end(),
-                                         [](const auto& a, const auto& b) { return a.second < b.second; })->first;
-    for (std::size_t i = 0; i < records_.size(); ++i) {
-      FrameRecord& r = records_[i];
-      std::erase_if(r.flags, [](const std::string& f) { return f == kFlagAreaJump || f == kFlagSizeDiffers; });
-      if (r.failed()) continue;
-      if (std::pair{r.width, r.height} != common) r.flags.push_back(kFlagSizeDiffers);
-      std::vector<long> neighbours;
-      for (std::size_t j = i >= 2 ? i - 2 : 0; j <= std::min(records_.size() - 1, i + 2); ++j)
-        if (j != i && !records_[j].failed()) neighbours.push_back(records_[j].area);
-      if (neighbours.empty()) continue;
-      std::nth_element(neighbours.begin(), neighbours.begin() + neighbours.size() / 2, neighbours.end());
-      const double median = static_cast<double>(neighbours[neighbours.size() / 2]);
-      if (median > 0 && std::abs(r.area - median) > o_.area_jump * median) r.flags.push_back(kFlagAreaJump);
-    }
-  }
-
-  // Up to 12 frames spread over the sequence: frame, mask overlay, cutout. Returns its path.
-  std::string write_contact_sheet() const {
-    std::vector<std::size_t> usable;
-    for (std::size_t i = 0; i < records_.size(); ++i)
-      if (!records_[i].failed()) usable.push_back(i);
-    if (usable.empty()) return {};
-    const std::size_t shown = std::min<std::size_t>(12, usable.size());
-    std::vector<SheetTile> tiles;
-    for (std::size_t k = 0; k < shown; ++k) {
-      const FrameRecord& r = records_[usable[shown == 1 ? 0 : k * (usable.size() - 1) / (shown - 1)]];
-      const cv::Mat frame = read_image(r.input);
-      const cv::Mat mask = read_image(o_.output / r.mask);
-      std::string caption = fs::path(r.input).filename().string();
-      for (const std::string& f : r.flags) caption += " [" + f + "]";
-      tiles.push_back({{to_display(frame), mask_overlay(frame, mask), over_checkerboard(read_image(o_.output / r.cutout))},
-                       caption, !r.flags.empty()});
-    }
-    write_image(o_.output / "contact_sheet.png", contact_sheet(tiles, 3, 220));
-    return "contact_sheet.png";
-  }
-
-  // Caller holds mutex_.
-  void save_manifest(const std::vector<std::string>& extra) {
+  // The records done so far, in sequence order, into manifest_.
+  void collect_done() {
     manifest_.frames.clear();
-    for (std::size_t i = 0; i < records_.size(); ++i)
+    for (std::size_t i = begin_; i < end_; ++i)
       if (done_[i]) manifest_.frames.push_back(records_[i]);
-    write_manifest(o_.output, manifest_, extra);
+  }
+
+  // Caller holds mutex_. A shard writes its own record (library_shards.h), an unsharded build
+  // the manifest; the whole-sequence flags and the contact sheet come at the end.
+  void save_records(bool complete) {
+    collect_done();
+    if (o_.shard) {
+      ShardRecord shard;
+      shard.shard = *o_.shard;
+      shard.total_frames = o_.frames.size();
+      shard.frame_list = frame_list_fingerprint(o_.frames);
+      shard.area_jump = o_.area_jump;
+      shard.complete = complete;
+      shard.manifest = manifest_;
+      write_shard_record(o_.output, shard);
+    } else {
+      write_manifest(o_.output, manifest_);
+    }
     last_save_ = Clock::now();
   }
 
@@ -276,6 +327,7 @@ class LibraryBuild {
   const segment::Segmenter& segmenter_;
   std::vector<FrameRecord> records_;
   std::vector<bool> done_;
+  std::size_t begin_ = 0, end_ = 0;  // the frames this build (or shard) builds
   LibraryManifest manifest_;
   std::mutex mutex_;
   std::size_t finished_ = 0, built_ = 0, skipped_ = 0;
@@ -296,6 +348,8 @@ std::unique_ptr<segment::Segmenter> model_segmenter(const LibraryBuildOptions& o
 
 LibraryBuildSummary build_library(const LibraryBuildOptions& options) {
   if (options.frames.empty()) throw InputError("no frames to build a library from");
+  if (options.shard && (options.shard->count == 0 || options.shard->index >= options.shard->count))
+    throw InputError("shard " + to_string(*options.shard) + ": the index must be below the number of shards");
   std::set<std::string> stems;
   for (const fs::path& f : options.frames)
     if (!stems.insert(f.stem().string()).second)
@@ -303,16 +357,33 @@ LibraryBuildSummary build_library(const LibraryBuildOptions& options) {
   const std::unique_ptr<segment::Segmenter> segmenter = model_segmenter(options);
   const std::string settings = settings_text(options, *segmenter);
 
-  const OutputLock lock(options.output);  // which removes stale temporaries, masks/ and cutouts/ too
+  // A shard shares OUTDIR with the other shards and has its own folder alone; an unsharded build
+  // has OUTDIR alone (which removes stale temporaries, masks/ and cutouts/ too).
+  const OutputLock lock(options.output, options.shard ? OutputLock::Mode::Shared : OutputLock::Mode::Exclusive);
+  const std::optional<OutputLock> shard_lock =
+      options.shard ? std::optional<OutputLock>(std::in_place, shard_folder(options.output, *options.shard)) : std::nullopt;
 
   LibraryBuild build(options, *segmenter, settings);
-  if (!options.force)
-    if (const auto earlier = read_manifest(options.output)) {
-      if (nlohmann::json::parse(earlier->settings) != nlohmann::json::parse(settings))
-        throw InputError((options.output / "manifest.json").string() +
-                         ": this library was built with another model or options; pass --force to rebuild it");
-      build.resume(*earlier);
+  if (!options.force) {
+    const fs::path earlier_path =
+        options.shard ? shard_folder(options.output, *options.shard) / "shard.json" : options.output / "manifest.json";
+    std::optional<LibraryManifest> earlier;
+    if (options.shard) {
+      if (std::optional<ShardRecord> shard = read_shard_record(shard_folder(options.output, *options.shard))) {
+        if (shard->frame_list != frame_list_fingerprint(options.frames))
+          throw InputError(earlier_path.string() + ": this shard was built from another frame list; pass --force to rebuild it");
+        earlier = std::move(shard->manifest);
+      }
+    } else {
+      earlier = read_manifest(options.output);
     }
+    if (earlier) {
+      if (nlohmann::json::parse(earlier->settings) != nlohmann::json::parse(settings))
+        throw InputError(earlier_path.string() +
+                         ": this library was built with another model or options; pass --force to rebuild it");
+      build.resume(earlier->frames);
+    }
+  }
   return build.run();
 }
 

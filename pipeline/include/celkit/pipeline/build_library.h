@@ -10,9 +10,11 @@
 // OUTDIR/contact_sheet.png    frames, mask overlays and cutouts of up to 12 frames
 #include <chrono>
 #include <filesystem>
+#include <optional>
 #include <vector>
 
 #include <celkit/core/progress.h>
+#include <celkit/pipeline/library_shards.h>
 #include <celkit/segment/morphology.h>
 #include <celkit/segment/segmenter.h>
 
@@ -24,6 +26,10 @@ struct LibraryBuildOptions {
   std::vector<std::filesystem::path> frames;    // in sequence order (flow and area checks use it)
   int jobs = 0;                                 // frames in parallel; 0 = hardware threads
   bool force = false;                           // redo frames already done in OUTDIR
+  // Build only this shard's run of frames (library_shards.h), into its shard record; the
+  // sequence flags, contact sheet and manifest wait for `merge_library`. `frames` stays the
+  // whole list, so the flow of a shard's first and last frames sees their neighbours.
+  std::optional<Shard> shard;
   segment::MorphologyOptions morphology;
   segment::Classification classification = segment::Classification::Tabulated;
   segment::Method method = segment::Method::Auto;  // line-art for line drawings, else exposure (README)
