@@ -29,3 +29,8 @@ target_compile_definitions(bench_calm PRIVATE CELKIT_DATA_DIR="${CELKIT_DATA_DIR
 add_executable(bench_resequence bench_resequence.cpp)
 target_link_libraries(bench_resequence PRIVATE celkit::resequence celkit::core benchmark::benchmark opencv_imgproc)
 target_compile_definitions(bench_resequence PRIVATE CELKIT_DATA_DIR="${CELKIT_DATA_DIR}")
+
+add_executable(bench_library bench_library.cpp)
+target_link_libraries(bench_library PRIVATE celkit::pipeline celkit::segment celkit::core benchmark::benchmark
+                      OpenImageIO::OpenImageIO opencv_imgproc TBB::tbb Threads::Threads)
+target_compile_definitions(bench_library PRIVATE CELKIT_DATA_DIR="${CELKIT_DATA_DIR}")

@@ -4,7 +4,7 @@
 //    same 720x480 frame, with the agreement of their labels;
 //  - table build, once per model;
 //  - training with grid search, ~200 and 2000 samples;
-//  - library build of the 61 kid frames on 2 cores, decode and write included;
+//  (the library build's speed is bench_library's);
 //  - the default method (exposure matching) against the paper's on a frame of the kid over wood,
 //    per frame, with the IoU of each over the wood sequence (every 3rd frame);
 //  - the line-art method against the paper's on the four photographed drawings, per
@@ -13,7 +13,6 @@
 #include <celkit/core/frame_sequence.h>
 #include <celkit/core/image_io.h>
 #include <celkit/core/mask_metrics.h>
-#include <celkit/pipeline/build_library.h>
 #include <celkit/segment/features.h>
 #include <celkit/segment/morphology.h>
 #include <celkit/segment/segmenter.h>
@@ -23,7 +22,6 @@
 #include <filesystem>
 #include <memory>
 #include <vector>
-#include <unistd.h>
 
 #include <benchmark/benchmark.h>
 #include "median_reporter.h"
@@ -169,28 +167,12 @@ void BM_TrainGridSearch(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(segment::train_model(kid_training(), options));
 }
 
-void BM_LibraryBuild2Cores(benchmark::State& state) {
-  const fs::path out = fs::temp_directory_path() / ("celkit-bench-library-" + std::to_string(::getpid()));
-  const fs::path model = out.string() + "-model.json";
-  segment::save_model(model, kid_model());
-  pipeline::LibraryBuildOptions options;
-  options.model = model;
-  options.output = out;
-  options.frames = list_frames(kKid / "frames");
-  options.jobs = 2;
-  options.force = true;
-  for (auto _ : state) benchmark::DoNotOptimize(pipeline::build_library(options));
-  fs::remove_all(out);
-  fs::remove(model);
-}
-
 BENCHMARK(BM_ApplyWood)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Repetitions(7)->ReportAggregatesOnly(true);
 BENCHMARK(BM_ApplyDrawings)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Repetitions(7)->ReportAggregatesOnly(true);
 BENCHMARK(BM_ApplyTable)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Repetitions(7)->ReportAggregatesOnly(true);
 BENCHMARK(BM_ApplyLibsvm)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Repetitions(3)->Iterations(2)->ReportAggregatesOnly(true);
 BENCHMARK(BM_TableBuild)->Unit(benchmark::kMillisecond)->Repetitions(3)->ReportAggregatesOnly(true);
 BENCHMARK(BM_TrainGridSearch)->Arg(100)->Arg(1000)->Unit(benchmark::kMillisecond)->Repetitions(3)->Iterations(1)->ReportAggregatesOnly(true);
-BENCHMARK(BM_LibraryBuild2Cores)->Unit(benchmark::kMillisecond)->Repetitions(3)->Iterations(1)->ReportAggregatesOnly(true);
 
 double label_agreement(const segment::SegmentationModel& model) {
   const segment::Segmenter table(model), libsvm(model, segment::Classification::Libsvm);
@@ -232,9 +214,6 @@ int main(int argc, char** argv) {
   if (m.count("BM_TrainGridSearch/100"))
     std::printf("training with grid search: %.0f ms for 200 samples, %.0f ms for 2000 samples\n",
                 m["BM_TrainGridSearch/100"], m["BM_TrainGridSearch/1000"]);
-  if (m.count("BM_LibraryBuild2Cores"))
-    std::printf("library build, 61 frames of 576x1008 on 2 jobs: %.0f ms = %.1f frames/s\n", m["BM_LibraryBuild2Cores"],
-                61000.0 / m["BM_LibraryBuild2Cores"]);
   benchmark::Shutdown();
   return 0;
 }

@@ -265,7 +265,11 @@ class LibraryBuild {
     records_[job.index] = std::move(job.record);
     done_[job.index] = true;
     ++built_;
-    if (Clock::now() - last_save_ >= o_.manifest_interval) save_records(false);
+    // A save rewrites every record so far, so on a long build it is spaced to cost at most a
+    // twentieth of the time (kept at the interval on short ones).
+    const Clock::duration spacing = std::max<Clock::duration>(o_.manifest_interval, 20 * last_save_cost_);
+    if (o_.manifest_interval.count() == 0 || Clock::now() - last_save_ >= spacing)
+      save_records(false);
     o_.progress(++finished_, end_ - begin_);
   }
 
@@ -307,6 +311,7 @@ class LibraryBuild {
   // Caller holds mutex_. A shard writes its own record (library_shards.h), an unsharded build
   // the manifest; the whole-sequence flags and the contact sheet come at the end.
   void save_records(bool complete) {
+    const auto start = Clock::now();
     collect_done();
     if (o_.shard) {
       ShardRecord shard;
@@ -321,6 +326,7 @@ class LibraryBuild {
       write_manifest(o_.output, manifest_);
     }
     last_save_ = Clock::now();
+    last_save_cost_ = last_save_ - start;
   }
 
   const LibraryBuildOptions& o_;
@@ -332,6 +338,7 @@ class LibraryBuild {
   std::mutex mutex_;
   std::size_t finished_ = 0, built_ = 0, skipped_ = 0;
   Clock::time_point last_save_ = Clock::now();
+  Clock::duration last_save_cost_{};
 };
 
 // The model's segmenter; a fault of the model is reported with its file name.

@@ -40,7 +40,8 @@ struct LibraryBuildOptions {
                                                 // this fraction from its neighbours' median
   Progress progress;                            // one unit per frame (skipped ones included)
   // The manifest is rewritten as frames finish, at most this often (0: after every frame, before
-  // its progress is reported), so a killed build resumes from it.
+  // its progress is reported), so a killed build resumes from it. On a long build the rewrites
+  // are spaced further, to at least 20 times the last one's cost.
   std::chrono::milliseconds manifest_interval{500};
 };
 
