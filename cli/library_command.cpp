@@ -1,5 +1,5 @@
 // celkit library build --model MODEL.json -o OUTDIR FRAME... | DIR [--jobs N] [--force] [--shard I/N]
-// celkit library index LIB [--neighbours K] [--reindex]; `library repair` is in repair_command.cpp,
+// celkit library index LIB [--neighbours K] [--reindex] [--shard I/N]; `library repair` is in repair_command.cpp,
 // `library merge` and `library submit` in submit_command.cpp
 #include <cstdio>
 
@@ -53,11 +53,21 @@ constexpr const char* kAboutIndex =
 struct IndexArguments {
   std::filesystem::path library;
   pipeline::LibraryIndexOptions index;
+  std::string shard;  // "I/N", or empty
 };
 
+void run_index_shard(const IndexArguments& a, const pipeline::CharacterLibrary& library) {
+  const pipeline::Shard shard = pipeline::parse_shard(a.shard);
+  const pipeline::IndexShardSummary s = pipeline::index_library_shard(library, a.index, shard);
+  std::printf("neighbours of %zu frames (shard %s), %zu exact distances, in %.2f s\n", s.frames,
+              pipeline::to_string(shard).c_str(), s.exact_distances, s.seconds);
+  std::printf("when every shard is done: celkit library index %s\n", a.library.c_str());
+}
+
 void run_index(IndexArguments& a) {
-  a.index.progress = terminal_progress("index");
+  a.index.progress = terminal_progress(a.shard.empty() ? "index" : "index " + a.shard);
   const pipeline::CharacterLibrary library(a.library);
+  if (!a.shard.empty()) return run_index_shard(a, library);
   const pipeline::LibraryIndex index = pipeline::library_index(library, a.index);
   std::size_t usable = 0, edges = 0;
   for (std::size_t i = 0; i < library.size(); ++i) {
@@ -66,7 +76,8 @@ void run_index(IndexArguments& a) {
   }
   std::printf("%zu frames (%zu usable), %zu graph edges, %d component%s; %s in %.2f s\n", library.size(), usable,
               edges / 2, index.embedding.components, index.embedding.components == 1 ? "" : "s",
-              index.rebuilt ? "built" : "read from the cache", index.seconds);
+              !index.rebuilt ? "read from the cache" : index.from_shards ? "joined from its row shards" : "built",
+              index.seconds);
   if (index.rebuilt)
     std::printf("%zu exact distances; neighbours proven exact for %zu frames\n", index.exact_distances, index.exact_frames);
   std::printf("default jump threshold %.2f px (90th percentile of %zu consecutive-frame distances)\n",
@@ -88,6 +99,9 @@ void add_library_command(CLI::App& app) {
   const auto [index, ia] = add_command<IndexArguments>(*library, "index", kAboutIndex, run_index);
   index->add_option("library", ia->library, "The library folder (celkit library build)")->required();
   add_library_index_options(index, ia->index);
+  index->add_option("--shard", ia->shard,
+                    "Find only the neighbours of shard I of N's frames (counting from 0), into LIB/shards/; a run "
+                    "without --shard then joins the shards' rows instead of searching");
   add_library_repair(*library);
   add_library_scale(*library);
 }

@@ -1,9 +1,11 @@
 // celkit library merge OUTDIR
-// celkit library submit --slurm [--array-size N] [--wait] [--sbatch OPTION]... <library build options> FRAME...
+// celkit library submit --slurm [--array-size N] [--wait] [--index [--neighbours K]] [--sbatch OPTION]...
+//     <library build options> FRAME...
 // Archive scale (README): a library built as shards, on one machine or as a Slurm array job.
 #include <cstdio>
 
 #include <celkit/core/error.h>
+#include <celkit/pipeline/library_index.h>
 #include <celkit/pipeline/library_shards.h>
 #include <celkit/pipeline/slurm_submit.h>
 
@@ -41,6 +43,8 @@ struct SubmitArguments : BuildArguments {
   std::size_t tasks = 0;
   std::vector<std::string> sbatch_options;
   bool wait = false;
+  bool index = false;
+  pipeline::LibraryIndexOptions index_options;
 };
 
 void run_submit(SubmitArguments& a) {
@@ -51,15 +55,21 @@ void run_submit(SubmitArguments& a) {
   o.output = build.output;
   o.frames = build.frames;
   o.build_command = task_command(a);
-  o.merge_command = {o.build_command.front(), "library", "merge", std::filesystem::absolute(o.output).lexically_normal().string()};
+  const std::string library = std::filesystem::absolute(o.output).lexically_normal().string();
+  o.merge_command = {o.build_command.front(), "library", "merge", library};
+  if (a.index)
+    o.index_command = {o.build_command.front(), "library", "index", library, "--neighbours",
+                       std::to_string(a.index_options.index.neighbours)};
   o.tasks = a.tasks;
   o.cpus_per_task = build.jobs > 0 ? build.jobs : 1;
   o.sbatch_options = a.sbatch_options;
   o.wait = a.wait;
   o.progress = terminal_progress("slurm");
   const pipeline::SlurmSubmission s = pipeline::submit_library_build(o);
-  std::printf("submitted %zu frames as Slurm array job %s (%zu tasks), merge job %s after it\n", o.frames.size(),
-              s.build_job.c_str(), s.tasks, s.merge_job.c_str());
+  std::printf("submitted %zu frames as Slurm array job %s (%zu tasks), merge job %s after it", o.frames.size(),
+              s.jobs[0].c_str(), s.tasks, s.jobs[1].c_str());
+  if (s.jobs.size() == 4) std::printf(", then index array job %s and its join %s", s.jobs[2].c_str(), s.jobs[3].c_str());
+  std::printf("\n");
   std::printf("scripts and logs in %s\n", (o.output / "slurm").c_str());
   if (a.wait) std::printf("library built and merged in %.2f s; outputs in %s\n", s.seconds, o.output.c_str());
 }
@@ -78,6 +88,12 @@ void add_library_scale(CLI::App& library) {
                      "An option for both sbatch calls, as sbatch takes it (repeatable), e.g. --sbatch=--partition=big")
       ->allow_extra_args(false);  // one value each time, so frames after it stay frames
   submit->add_flag("--wait", a->wait, "Follow the jobs until the merge ends, with progress; fail if a task fails");
+  submit->add_flag("--index", a->index,
+                   "Then index the library for re-sequencing the same way: an array of row shards (library index "
+                   "--shard), then their join");
+  submit->add_option("--neighbours", a->index_options.index.neighbours, "With --index: nearest frames kept per frame")
+      ->check(CLI::Range(1, 100))
+      ->capture_default_str();
   add_build_options(submit, *a);  // --jobs: frames in parallel within a task, and its --cpus-per-task
 }
 

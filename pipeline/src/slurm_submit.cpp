@@ -1,6 +1,8 @@
 #include <celkit/pipeline/slurm_submit.h>
 
 #include <algorithm>
+#include <optional>
+#include <sstream>
 #include <thread>
 
 #include <nlohmann/json.hpp>
@@ -15,6 +17,7 @@
 
 namespace celkit::pipeline {
 namespace fs = std::filesystem;
+using nlohmann::json;
 namespace {
 
 constexpr std::size_t kFramesPerTask = 500;
@@ -33,27 +36,37 @@ std::string command_line(const std::vector<std::string>& words) {
   return line;
 }
 
-std::string build_script(const SlurmSubmitOptions& o, const fs::path& slurm, std::size_t tasks) {
-  std::vector<std::string> words = o.build_command;
-  words.insert(words.end(), {"--frames-from", (slurm / "frames.txt").string()});
-  return "#!/bin/sh\n"
-         "# celkit library submit: task I of this array builds shard I/" + std::to_string(tasks) +
-         " of the library (celkit library build --shard).\n"
-         "#SBATCH --job-name=celkit-library\n"
-         "#SBATCH --array=0-" + std::to_string(tasks - 1) + "\n"
-         "#SBATCH --cpus-per-task=" + std::to_string(o.cpus_per_task) + "\n"
-         "#SBATCH --chdir=" + fs::current_path().string() + "\n"
-         "#SBATCH --output=" + (slurm / "logs" / "build-%A_%a.out").string() + "\n" +
-         command_line(words) + " --shard \"$SLURM_ARRAY_TASK_ID/" + std::to_string(tasks) + "\"\n";
+// A job of the chain: an array whose task I runs `command --shard I/N`, or one run of `command`.
+struct Stage {
+  std::string name;                  // script and log names
+  std::vector<std::string> command;
+  bool array = false;
+};
+
+std::vector<Stage> stages(const SlurmSubmitOptions& o, const fs::path& slurm) {
+  std::vector<std::string> build = o.build_command;
+  build.insert(build.end(), {"--frames-from", (slurm / "frames.txt").string()});
+  std::vector<Stage> chain = {{"build", build, true}, {"merge", o.merge_command, false}};
+  if (!o.index_command.empty()) {
+    chain.push_back({"index", o.index_command, true});
+    chain.push_back({"index-join", o.index_command, false});
+  }
+  return chain;
 }
 
-std::string merge_script(const SlurmSubmitOptions& o, const fs::path& slurm) {
-  return "#!/bin/sh\n"
-         "# celkit library submit: joins the shards once every task of the array has succeeded.\n"
-         "#SBATCH --job-name=celkit-merge\n"
-         "#SBATCH --chdir=" + fs::current_path().string() + "\n"
-         "#SBATCH --output=" + (slurm / "logs" / "merge-%j.out").string() + "\n" +
-         command_line(o.merge_command) + "\n";
+std::string script(const Stage& stage, const SlurmSubmitOptions& o, const fs::path& slurm, std::size_t tasks) {
+  const std::string n = std::to_string(tasks);
+  std::string text = "#!/bin/sh\n# celkit library submit: ";
+  text += stage.array ? "task I of this array runs shard I/" + n + " of the library's " + stage.name + ".\n"
+                      : "the library's " + stage.name + ", once the job before it has succeeded.\n";
+  text += "#SBATCH --job-name=celkit-" + stage.name + "\n";
+  if (stage.array) text += "#SBATCH --array=0-" + std::to_string(tasks - 1) + "\n";
+  if (stage.array) text += "#SBATCH --cpus-per-task=" + std::to_string(o.cpus_per_task) + "\n";
+  text += "#SBATCH --chdir=" + fs::current_path().string() + "\n";
+  text += "#SBATCH --output=" + (slurm / "logs" / (stage.name + (stage.array ? "-%A_%a.out" : "-%j.out"))).string() + "\n";
+  text += command_line(stage.command);
+  if (stage.array) text += " --shard \"$SLURM_ARRAY_TASK_ID/" + n + "\"";
+  return text + "\n";
 }
 
 // sbatch --parsable prints "JOBID" or "JOBID;CLUSTER".
@@ -89,27 +102,47 @@ std::size_t frames_done(const fs::path& outdir, std::size_t tasks) {
   return done;
 }
 
-// Follows the merge job until it leaves the queue; throws if it, or a task it waits for, fails.
-void follow(const SlurmSubmitOptions& o, const SlurmSubmission& s, const fs::path& slurm) {
-  const std::string logs = (slurm / "logs").string();
+// The first job of the chain that ended badly, with its state, if any.
+std::optional<std::pair<std::size_t, std::string>> failed_job(const std::vector<std::string>& jobs) {
+  for (std::size_t k = 0; k < jobs.size(); ++k) {
+    const ProgramResult r = run_program({"scontrol", "show", "job", "-o", jobs[k]});
+    std::istringstream lines(r.out);
+    for (std::string line; std::getline(lines, line);) {  // one line per array task
+      const std::string state = job_field(" " + line, "JobState");
+      if (!state.empty() && state != "COMPLETED" && state != "PENDING" && state != "RUNNING" && state != "CONFIGURING" &&
+          state != "COMPLETING")
+        return std::pair{k, state};
+    }
+  }
+  return std::nullopt;
+}
+
+// Follows the chain until its last job leaves the queue; throws if a job of it fails.
+void follow(const SlurmSubmitOptions& o, const SlurmSubmission& s, const std::vector<Stage>& chain, const fs::path& slurm) {
+  const std::string logs = (slurm / "logs").string(), last = s.jobs.back();
+  const auto fail = [&](std::size_t k, const std::string& state) {
+    for (std::size_t later = k + 1; later < s.jobs.size(); ++later) run_program({"scancel", s.jobs[later]});
+    throw Error("Slurm job " + s.jobs[k] + " (the " + chain[k].name + ") ended " + state +
+                (k + 1 < s.jobs.size() ? ", so the jobs after it were cancelled" : "") + "; see " + logs + "/" +
+                chain[k].name + "-" + s.jobs[k] + (chain[k].array ? "_*" : "") +
+                ".out and rerun the submit (finished frames are kept)");
+  };
   for (;;) {
     o.progress(std::min(frames_done(o.output, s.tasks), o.frames.size()), o.frames.size());
-    const ProgramResult r = run_program({"scontrol", "show", "job", "-o", s.merge_job});
+    const ProgramResult r = run_program({"scontrol", "show", "job", "-o", last});
     const std::string state = job_field(" " + r.out, "JobState"), reason = job_field(" " + r.out, "Reason");
     if (state == "COMPLETED") return;
     if (r.exit_code != 0 || state.empty()) {
       // Slurm has forgotten the job (MinJobAge): the manifest tells whether the merge ran.
       if (fs::exists(o.output / "manifest.json") && frames_done(o.output, s.tasks) == o.frames.size()) return;
-      throw Error("Slurm job " + s.merge_job + " (the merge) is unknown to scontrol; its log is in " + logs);
+      throw Error("Slurm job " + last + " is unknown to scontrol; the logs are in " + logs);
     }
     if (reason == "DependencyNeverSatisfied") {
-      run_program({"scancel", s.merge_job});
-      throw Error("a task of Slurm array job " + s.build_job + " failed, so the merge was cancelled; see " + logs +
-                  "/build-" + s.build_job + "_*.out and rerun the submit (finished frames are kept)");
+      const auto failed = failed_job(s.jobs);
+      fail(failed ? failed->first : s.jobs.size() - 2, failed ? failed->second : "badly");
     }
     if (state != "PENDING" && state != "RUNNING" && state != "CONFIGURING" && state != "COMPLETING")
-      throw Error("Slurm job " + s.merge_job + " (the merge) ended " + state + "; see " + logs + "/merge-" +
-                  s.merge_job + ".out");
+      fail(s.jobs.size() - 1, state);
     if (o.progress.stop_requested()) return;
     std::this_thread::sleep_for(o.poll_interval);
   }
@@ -126,31 +159,27 @@ SlurmSubmission submit_library_build(const SlurmSubmitOptions& o) {
   s.tasks = o.tasks ? std::min(o.tasks, o.frames.size())
                     : std::clamp<std::size_t>((o.frames.size() + kFramesPerTask - 1) / kFramesPerTask, 1, kMaxTasks);
   const fs::path slurm = fs::absolute(o.output).lexically_normal() / "slurm";
+  const std::vector<Stage> chain = stages(o, slurm);
   {
     const OutputLock lock(o.output);  // no other run is writing OUTDIR while the scripts are written
     std::string list;
     for (const fs::path& f : o.frames) list += f.string() + "\n";
     write_text_atomically(slurm / "frames.txt", list);
-    write_text_atomically(slurm / "build.sbatch", build_script(o, slurm, s.tasks));
-    write_text_atomically(slurm / "merge.sbatch", merge_script(o, slurm));
+    for (const Stage& stage : chain) write_text_atomically(slurm / (stage.name + ".sbatch"), script(stage, o, slurm, s.tasks));
     fs::create_directories(slurm / "logs");
   }
   const auto start = SteadyClock::now();
-  std::vector<std::string> build = {"sbatch", "--parsable"}, merge = build;
-  build.insert(build.end(), o.sbatch_options.begin(), o.sbatch_options.end());
-  build.push_back((slurm / "build.sbatch").string());
-  s.build_job = submit(build);
-  merge.push_back("--dependency=afterok:" + s.build_job);
-  merge.insert(merge.end(), o.sbatch_options.begin(), o.sbatch_options.end());
-  merge.push_back((slurm / "merge.sbatch").string());
-  s.merge_job = submit(merge);
-  write_json(slurm / "jobs.json", {{"build_job", s.build_job},
-                                   {"merge_job", s.merge_job},
-                                   {"tasks", s.tasks},
-                                   {"frames", o.frames.size()},
-                                   {"build_sbatch", build},
-                                   {"merge_sbatch", merge}});
-  if (o.wait) follow(o, s, slurm);
+  json submitted = json::array();
+  for (const Stage& stage : chain) {
+    std::vector<std::string> sbatch = {"sbatch", "--parsable"};
+    if (!s.jobs.empty()) sbatch.push_back("--dependency=afterok:" + s.jobs.back());
+    sbatch.insert(sbatch.end(), o.sbatch_options.begin(), o.sbatch_options.end());
+    sbatch.push_back((slurm / (stage.name + ".sbatch")).string());
+    s.jobs.push_back(submit(sbatch));
+    submitted.push_back({{"stage", stage.name}, {"job", s.jobs.back()}, {"sbatch", sbatch}});
+  }
+  write_json(slurm / "jobs.json", {{"tasks", s.tasks}, {"frames", o.frames.size()}, {"jobs", submitted}});
+  if (o.wait) follow(o, s, chain, slurm);
   s.seconds = seconds_since(start);
   return s;
 }

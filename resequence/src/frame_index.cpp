@@ -9,14 +9,15 @@
 namespace celkit::resequence {
 
 FrameIndex index_frames(const std::vector<SilhouetteShape>& shapes, const ShapeFrame& frame,
-                        const IndexOptions& options, const Progress& progress) {
+                        const IndexOptions& options, const Progress& progress, FrameRows rows) {
   const std::size_t n = shapes.size();
+  const std::size_t first = std::min(rows.begin, n), last = std::clamp(rows.end, first, n);
   FrameIndex index;
   index.neighbours.resize(n);
   const std::size_t k = static_cast<std::size_t>(std::max(1, options.neighbours));
   const std::size_t budget = std::max<std::size_t>(k, options.max_candidates);
   std::atomic<std::size_t> done{0}, exact{0}, proven{0};
-  tbb::parallel_for(std::size_t{0}, n, [&](std::size_t i) {
+  tbb::parallel_for(first, last, [&](std::size_t i) {
     if (!shapes[i].empty()) {
       struct Bound {
         double bound;
@@ -52,7 +53,7 @@ FrameIndex index_frames(const std::vector<SilhouetteShape>& shapes, const ShapeF
       exact += taken;
       proven += proved;
     }
-    progress(++done, n);
+    progress(++done, last - first);
   });
   index.exact_distances = exact;
   index.exact_frames = proven;

@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <celkit/core/frame_sequence.h>
 #include <celkit/pipeline/build_library.h>
@@ -113,6 +114,33 @@ TEST_F(ArchiveScale, AKilledShardResumesAndItsMergeEqualsOneBuild) {
     EXPECT_EQ(entry.path().filename().string().find(".celkit-tmp-"), std::string::npos) << entry.path();
 }
 
+TEST_F(ArchiveScale, IndexRowShardsJoinIntoTheIndexOneSearchMakes) {
+  const fs::path lib = test::scratch_dir("index") / "lib";
+  fs::copy(single(), lib, fs::copy_options::recursive);
+  const auto whole = test::run_celkit("library index " + lib.string());
+  ASSERT_EQ(whole.exit_code, 0) << whole.output;
+  EXPECT_NE(whole.output.find("; built in"), std::string::npos) << whole.output;
+  const std::string searched = bytes_of(lib / "index.json");
+  fs::remove(lib / "index.json");
+  for (const char* shard : {"0/2", "1/2"}) {
+    const auto rows = test::run_celkit("library index " + lib.string() + " --shard " + shard);
+    ASSERT_EQ(rows.exit_code, 0) << rows.output;
+  }
+  EXPECT_NE(test::run_celkit("library index " + lib.string() + " --shard 1/2").output.find("neighbours of 31 frames"),
+            std::string::npos);
+  const auto joined = test::run_celkit("library index " + lib.string());
+  ASSERT_EQ(joined.exit_code, 0) << joined.output;
+  EXPECT_NE(joined.output.find("joined from its row shards"), std::string::npos) << joined.output;
+  EXPECT_TRUE(bytes_of(lib / "index.json") == searched);
+  // Rows of another sharding that is not complete are not joined: the index is searched again.
+  fs::remove(lib / "index.json");
+  fs::remove_all(lib / "shards");
+  ASSERT_EQ(test::run_celkit("library index " + lib.string() + " --shard 0/3").exit_code, 0);
+  const auto partial = test::run_celkit("library index " + lib.string());
+  EXPECT_NE(partial.output.find("; built in"), std::string::npos) << partial.output;
+  EXPECT_TRUE(bytes_of(lib / "index.json") == searched);
+}
+
 TEST_F(ArchiveScale, BadShardsMergesAndSubmitsAreOneLineErrorsWritingNothing) {
   const fs::path out = test::scratch_dir("bad") / "lib";
   test::expect_input_errors({{build(out) + " --shard 3/3", "--shard 3/3: the shard index must be below the number of shards"},
@@ -164,16 +192,27 @@ class SlurmCluster : public ArchiveScale {
 fs::path* SlurmCluster::cluster_ = nullptr;
 bool SlurmCluster::started_ = false;
 
-TEST_F(SlurmCluster, AnArrayJobBuildsTheLibraryOneBuildMakes) {
+// The index's neighbours, graph and embedding, without the frames' stamps (which name each
+// library's own mask files and times).
+nlohmann::json index_without_stamps(const fs::path& library) {
+  nlohmann::json doc = nlohmann::json::parse(bytes_of(library / "index.json"));
+  doc.erase("frames");
+  return doc;
+}
+
+TEST_F(SlurmCluster, ArrayJobsBuildAndIndexTheLibraryOneMachineMakes) {
   const fs::path out = test::scratch_dir("submitted") / "lib";
-  const auto submitted = test::run_celkit("library submit --slurm --array-size 3 --wait --model " + model().string() +
-                                          " -o " + out.string() + " " + frames());
+  const auto submitted = test::run_celkit("library submit --slurm --array-size 3 --wait --index --model " +
+                                          model().string() + " -o " + out.string() + " " + frames());
   ASSERT_EQ(submitted.exit_code, 0) << submitted.output;
   EXPECT_NE(submitted.output.find("(3 tasks)"), std::string::npos) << submitted.output;
-  for (const char* script : {"build.sbatch", "merge.sbatch", "frames.txt", "jobs.json"})
+  for (const char* script : {"build.sbatch", "merge.sbatch", "index.sbatch", "index-join.sbatch", "frames.txt", "jobs.json"})
     EXPECT_TRUE(fs::exists(out / "slurm" / script)) << script;
   EXPECT_NE(bytes_of(out / "slurm" / "build.sbatch").find("#SBATCH --array=0-2"), std::string::npos);
-  expect_same_library(single(), out);
+  ASSERT_FALSE(fs::exists(single() / "index.json"));
+  expect_same_library(single(), out);  // every file of the local build; the index is compared next
+  ASSERT_EQ(test::run_celkit("library index " + single().string()).exit_code, 0);
+  EXPECT_EQ(index_without_stamps(out), index_without_stamps(single()));
 }
 
 TEST_F(SlurmCluster, AFailedTaskCancelsTheMergeAndTheWaitSaysWhere) {
@@ -186,7 +225,8 @@ TEST_F(SlurmCluster, AFailedTaskCancelsTheMergeAndTheWaitSaysWhere) {
                                           " -o " + out.string() + " --sbatch=--begin=now+2 " + frames() +
                                           " 2>&1 & sleep 1; rm '" + doomed.string() + "'; wait $!");
   EXPECT_EQ(submitted.exit_code, 1) << submitted.output;
-  EXPECT_NE(submitted.output.find("failed, so the merge was cancelled"), std::string::npos) << submitted.output;
+  EXPECT_NE(submitted.output.find("(the build) ended FAILED, so the jobs after it were cancelled"), std::string::npos)
+      << submitted.output;
   EXPECT_FALSE(fs::exists(out / "manifest.json"));
 }
 

@@ -16,6 +16,7 @@
 
 #include <celkit/core/progress.h>
 #include <celkit/pipeline/character_library.h>
+#include <celkit/pipeline/library_shards.h>
 #include <celkit/resequence/frame_index.h>
 #include <celkit/resequence/isomap_embedding.h>
 #include <celkit/resequence/neighbour_graph.h>
@@ -40,11 +41,26 @@ struct LibraryIndex {
   double default_max_jump = 0;         // frame px
   std::size_t exact_distances = 0, exact_frames = 0;
   bool rebuilt = false;                // false: read from the cache
+  bool from_shards = false;            // rebuilt from row shards (index_library_shard)
   double seconds = 0;
 };
 
 // Reads LIB/index.json if current, else builds and writes it. Throws InputError as
 // CharacterLibrary does, or if fewer than two frames are usable.
+//
+// To rebuild it, every frame's neighbours come from a complete set of row shards made for this
+// library as it is now with these settings, if there is one; else they are searched here.
 LibraryIndex library_index(const CharacterLibrary& library, const LibraryIndexOptions& options = {});
+
+// Archive scale: the neighbours of one shard's run of frames (library_shards.h) among all frames,
+// into LIB/shards/IIII-of-NNNN/index_rows.json, with the settings and a fingerprint of every
+// frame's stamp. Shards run side by side; `library_index` then joins them instead of searching.
+// The rows are those the whole search finds, so the index is the same either way.
+struct IndexShardSummary {
+  std::size_t frames = 0, exact_distances = 0;
+  double seconds = 0;
+};
+IndexShardSummary index_library_shard(const CharacterLibrary& library, const LibraryIndexOptions& options,
+                                      const Shard& shard);
 
 }  // namespace celkit::pipeline

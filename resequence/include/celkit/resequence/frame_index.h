@@ -33,9 +33,17 @@ struct FrameIndex {
   std::size_t exact_frames = 0;     // frames whose neighbours the bounds proved exact
 };
 
-// Indexes shapes made in one ShapeFrame. Empty shapes (failed or empty frames) are nobody's
-// neighbour. Progress: one unit per frame.
+// The frames whose neighbours are found: [begin, end), clipped to the shapes. Each frame's
+// neighbours depend on nothing but the shapes, so rows found apart (the shards of `celkit
+// library index --shard`) are the rows found together.
+struct FrameRows {
+  std::size_t begin = 0, end = static_cast<std::size_t>(-1);
+};
+
+// Indexes shapes made in one ShapeFrame: the neighbours of the frames in `rows` among all frames
+// (the other frames' lists stay empty). Empty shapes (failed or empty frames) are nobody's
+// neighbour. Progress: one unit per frame of `rows`.
 FrameIndex index_frames(const std::vector<SilhouetteShape>& shapes, const ShapeFrame& frame,
-                        const IndexOptions& options = {}, const Progress& progress = {});
+                        const IndexOptions& options = {}, const Progress& progress = {}, FrameRows rows = {});
 
 }  // namespace celkit::resequence
