@@ -39,7 +39,7 @@ void run_build(ShardedBuildArguments& a) {
   // A shard records a frame that failed and ends well, so that its Slurm task does not hold the
   // merge back; the merge reports every failed frame.
   if (s.failed && o.shard)
-    std::printf("%zu frames failed; recorded in the shard, and the merge will report them\n", s.failed);
+    std::printf("%zu of the shard's frames failed; recorded, and the merge will report them\n", s.failed);
   else if (s.failed)
     throw InputError(std::to_string(s.failed) + " of " + std::to_string(s.frames) +
                      " frames failed; their errors are in " + (o.output / "manifest.json").string());

@@ -141,6 +141,27 @@ TEST_F(ArchiveScale, IndexRowShardsJoinIntoTheIndexOneSearchMakes) {
   EXPECT_TRUE(bytes_of(lib / "index.json") == searched);
 }
 
+TEST_F(ArchiveScale, AShardRecordsAFrameItCannotReadGoesOnAndTheMergeReportsIt) {
+  const fs::path dir = test::scratch_dir("unreadable"), in = dir / "in", out = dir / "lib";
+  fs::create_directories(in);
+  for (const char* n : {"0000", "0001", "0002"})
+    fs::copy(fs::path(frames()) / ("frame_" + std::string(n) + ".jpg"), in);
+  std::ofstream(in / "frame_0003.jpg") << "not a jpeg";
+  const std::string build = "library build --model " + model().string() + " -o " + out.string() + " " + in.string();
+  const auto good = test::run_celkit(build + " --shard 0/2");
+  ASSERT_EQ(good.exit_code, 0) << good.output;
+  const auto bad = test::run_celkit(build + " --shard 1/2");
+  EXPECT_EQ(bad.exit_code, 0) << bad.output;  // recorded, and the shard goes on and ends well
+  EXPECT_NE(bad.output.find("2 frames: 2 built, 0 already done, 1 failed"), std::string::npos) << bad.output;
+  const auto merged = test::run_celkit("library merge " + out.string());
+  EXPECT_EQ(merged.exit_code, 2) << merged.output;
+  EXPECT_NE(merged.output.find("1 of 4 frames failed; their errors are in"), std::string::npos) << merged.output;
+  const nlohmann::json manifest = nlohmann::json::parse(bytes_of(out / "manifest.json"));
+  ASSERT_EQ(manifest.at("frames").size(), 4u);
+  EXPECT_EQ(manifest.at("frames").at(3).at("flags"), nlohmann::json::array({"failed"}));
+  EXPECT_TRUE(fs::exists(out / "masks" / "frame_0002.png"));
+}
+
 TEST_F(ArchiveScale, BadShardsMergesAndSubmitsAreOneLineErrorsWritingNothing) {
   const fs::path out = test::scratch_dir("bad") / "lib";
   test::expect_input_errors({{build(out) + " --shard 3/3", "--shard 3/3: the shard index must be below the number of shards"},

@@ -3,6 +3,8 @@
 #include <celkit/core/json_io.h>
 #include <celkit/pipeline/build_library.h>
 #include <celkit/pipeline/library_manifest.h>
+#include <celkit/segment/features.h>
+#include <celkit/segment/segmenter.h>
 #include <celkit/segment/train_model.h>
 
 #include <fstream>
@@ -115,6 +117,31 @@ TEST_F(LibraryBuildTest, BadFramesAreFlaggedAndTheRestIsBuilt) {
   EXPECT_TRUE(has(flags_of("frame_0005"), kFlagAreaJump));
   EXPECT_TRUE(has(flags_of("frame_0006"), kFlagSizeDiffers));
   EXPECT_TRUE(flags_of("frame_0001").empty());
+}
+
+// Flow models see each frame's neighbours: the build decodes every frame once and hands it on
+// as a neighbour, and its masks are those of segmenting each frame with the flow from the frames
+// before and after it (none before the first, none after the last).
+TEST_F(LibraryBuildTest, FlowModelsGetEachFramesTrueNeighbours) {
+  const auto kid = test::data_dir() / "kid" / "scanned";
+  segment::TrainOptions train;
+  train.features = segment::FeatureSet::RgbFlow;
+  train.grid.max_samples_per_class = 100;
+  segment::save_model(dir_ / "flow.json", segment::train_model({{kid / "frames" / "frame_0001.jpg",
+                                                                  kid / "scribbles" / "frame_0000.png"}}, train));
+  use_all_inputs();
+  options_.model = dir_ / "flow.json";
+  ASSERT_EQ(build_library(options_).failed, 0u);
+  const segment::Segmenter segmenter(segment::load_model(dir_ / "flow.json"), options_.classification, options_.method);
+  std::vector<cv::Mat> frames;
+  for (const fs::path& f : options_.frames) frames.push_back(read_image(f));
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    const cv::Mat flow = segment::flow_magnitude(i > 0 ? &frames[i - 1] : nullptr, frames[i],
+                                                 i + 1 < frames.size() ? &frames[i + 1] : nullptr);
+    const cv::Mat expected = segmenter.segment(frames[i], flow, options_.morphology);
+    const cv::Mat built = read_image(options_.output / "masks" / (options_.frames[i].stem().string() + ".png"));
+    EXPECT_EQ(cv::norm(built, expected, cv::NORM_INF), 0.0) << options_.frames[i];
+  }
 }
 
 }  // namespace
