@@ -201,28 +201,27 @@ class LibraryBuild {
   // Decode in order, then segment and write frames in parallel, then record them: at most two
   // frames per job in flight, so memory stays bounded however long the sequence.
   void stream(const std::vector<std::size_t>& todo) {
+    using Job = std::shared_ptr<FrameJob>;
     FrameReader reader(o_.frames, segmenter_.needs_flow());
     std::size_t next = 0;
+    const auto decode = [&](tbb::flow_control& fc) -> Job {
+      if (next == todo.size() || o_.progress.stop_requested()) {
+        fc.stop();
+        return nullptr;
+      }
+      return std::make_shared<FrameJob>(reader.read(todo[next++]));
+    };
+    const auto segment_and_write = [&](Job job) {
+      build_frame(*job);
+      return job;
+    };
+    const auto keep_record = [&](Job job) { record(*job); };
     tbb::task_arena arena(o_.jobs > 0 ? o_.jobs : tbb::task_arena::automatic);
     arena.execute([&] {
-      tbb::parallel_pipeline(
-          2 * static_cast<std::size_t>(arena.max_concurrency()),
-          tbb::make_filter<void, std::shared_ptr<FrameJob>>(tbb::filter_mode::serial_in_order,
-                                                            [&](tbb::flow_control& fc) -> std::shared_ptr<FrameJob> {
-                                                              if (next == todo.size() || o_.progress.stop_requested()) {
-                                                                fc.stop();
-                                                                return nullptr;
-                                                              }
-                                                              return std::make_shared<FrameJob>(reader.read(todo[next++]));
-                                                            }) &
-              tbb::make_filter<std::shared_ptr<FrameJob>, std::shared_ptr<FrameJob>>(
-                  tbb::filter_mode::parallel,
-                  [&](std::shared_ptr<FrameJob> job) {
-                    build_frame(*job);
-                    return job;
-                  }) &
-              tbb::make_filter<std::shared_ptr<FrameJob>, void>(tbb::filter_mode::serial_out_of_order,
-                                                                [&](std::shared_ptr<FrameJob> job) { record(*job); }));
+      tbb::parallel_pipeline(2 * static_cast<std::size_t>(arena.max_concurrency()),
+                             tbb::make_filter<void, Job>(tbb::filter_mode::serial_in_order, decode) &
+                                 tbb::make_filter<Job, Job>(tbb::filter_mode::parallel, segment_and_write) &
+                                 tbb::make_filter<Job, void>(tbb::filter_mode::serial_out_of_order, keep_record));
     });
   }
 

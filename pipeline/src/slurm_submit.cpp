@@ -175,7 +175,12 @@ SlurmSubmission submit_library_build(const SlurmSubmitOptions& o) {
     if (!s.jobs.empty()) sbatch.push_back("--dependency=afterok:" + s.jobs.back());
     sbatch.insert(sbatch.end(), o.sbatch_options.begin(), o.sbatch_options.end());
     sbatch.push_back((slurm / (stage.name + ".sbatch")).string());
-    s.jobs.push_back(submit(sbatch));
+    try {
+      s.jobs.push_back(submit(sbatch));
+    } catch (const Error&) {
+      for (const std::string& job : s.jobs) run_program({"scancel", job});  // no chain left half-submitted
+      throw;
+    }
     submitted.push_back({{"stage", stage.name}, {"job", s.jobs.back()}, {"sbatch", sbatch}});
   }
   write_json(slurm / "jobs.json", {{"tasks", s.tasks}, {"frames", o.frames.size()}, {"jobs", submitted}});
