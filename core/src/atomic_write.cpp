@@ -58,6 +58,25 @@ void write_text_atomically(const fs::path& path, std::string_view text) {
   });
 }
 
+OutputBatch::~OutputBatch() {
+  std::error_code ec;
+  for (const auto& [staging, final_path] : staged_) fs::remove(staging, ec);
+}
+
+fs::path OutputBatch::stage(const fs::path& path) {
+  staged_.emplace_back(temporary_name(path), path);
+  return staged_.back().first;
+}
+
+void OutputBatch::commit() {
+  std::error_code ec;
+  for (const auto& [staging, final_path] : staged_) {
+    fs::rename(staging, final_path, ec);
+    if (ec) throw InputError(final_path.string() + ": cannot write: " + ec.message());
+  }
+  staged_.clear();
+}
+
 int remove_stale_temporaries(const fs::path& dir) {
   std::error_code ec;
   int removed = 0;

@@ -232,23 +232,18 @@ class LibraryBuild {
     const InputStamp stamp = stamp_of(input);
     r.input_bytes = stamp.bytes;
     r.input_mtime = stamp.mtime;
+    cv::Mat frame, mask;
+    segment::SegmentReport report;
     try {
       if (!job.frame) throw InputError(job.error);
-      const cv::Mat frame = *job.frame;  // shares the pixels
+      frame = *job.frame;  // shares the pixels
       cv::Mat flow;
       if (segmenter_.needs_flow()) {
         if (!job.previous && !job.next) throw InputError("rgb+flow needs an adjacent frame of the same size");
         flow = segment::flow_magnitude(job.previous.get(), frame, job.next.get());
       }
       job.previous.reset(), job.next.reset();
-      segment::SegmentReport report;
-      const cv::Mat mask = segmenter_.segment(frame, flow, o_.morphology, &report);
-      const std::string stem = input.stem().string();
-      r.mask = "masks/" + stem + ".png";
-      r.cutout = "cutouts/" + stem + (frame.depth() == CV_32F ? ".exr" : ".png");
-      write_image(o_.output / r.mask, mask);
-      write_image(o_.output / r.cutout, cutout_of(frame, mask));
-      describe(r, frame, mask, report);
+      mask = segmenter_.segment(frame, flow, o_.morphology, &report);
     } catch (const Error& e) {
       FrameRecord failed;
       failed.input = r.input, failed.input_bytes = r.input_bytes, failed.input_mtime = r.input_mtime;
@@ -256,7 +251,17 @@ class LibraryBuild {
       r.error = e.what();
       if (!r.error.starts_with(r.input)) r.error = r.input + ": " + r.error;
       r.flags = {kFlagFailed};
+      return;
     }
+    // A fault in writing is the output folder's (a full disk, a read-only folder), not the
+    // frame's: it stops the build. The larger cutout goes first, so a full disk stops it
+    // before a mask without its cutout is written.
+    const std::string stem = input.stem().string();
+    r.mask = "masks/" + stem + ".png";
+    r.cutout = "cutouts/" + stem + (frame.depth() == CV_32F ? ".exr" : ".png");
+    write_image(o_.output / r.cutout, cutout_of(frame, mask));
+    write_image(o_.output / r.mask, mask);
+    describe(r, frame, mask, report);
   }
 
   void record(FrameJob& job) {

@@ -101,12 +101,12 @@ cv::Mat overlay_sheet(const cv::Mat& key_a, const cv::Mat& key_b, const std::vec
 }
 
 // Per t the label image, the contours as JSON and as SVG; returns the outputs' records.
-nlohmann::json write_frames(const fs::path& output, const std::vector<contour::CharacterFrame>& frames,
+nlohmann::json write_frames(OutputBatch& batch, const fs::path& output, const std::vector<contour::CharacterFrame>& frames,
                             const std::vector<contour::LayerInfo>& infos) {
   nlohmann::json outputs = nlohmann::json::array();
   for (std::size_t i = 0; i < frames.size(); ++i) {
     const auto& frame = frames[i];
-    write_image(output / numbered("labels", i, "png"), frame.labels);
+    write_image(batch.stage(output / numbered("labels", i, "png")), frame.labels);
     nlohmann::json layers = nlohmann::json::array();
     for (std::size_t k = 0; k < frame.layers.size(); ++k) {
       const auto& [id, slice] = frame.layers[k];
@@ -116,10 +116,11 @@ nlohmann::json write_frames(const fs::path& output, const std::vector<contour::C
                         {"area", cv::countNonZero(slice.mask)},
                         {"polygons", polygons_json(slice.polygons)}});
     }
-    write_json(output / numbered("contours", i, "json"),
+    write_json(batch.stage(output / numbered("contours", i, "json")),
                {{"format", "celkit-contours"}, {"t", frame.t}, {"width", frame.labels.cols},
                 {"height", frame.labels.rows}, {"layers", layers}});
-    write_text_atomically(output / numbered("contours", i, "svg"), frame_svg(frame, infos, frame.labels.size()));
+    write_text_atomically(batch.stage(output / numbered("contours", i, "svg")),
+                          frame_svg(frame, infos, frame.labels.size()));
     outputs.push_back({{"path", numbered("labels", i, "png")}, {"kind", "labels"}, {"t", frame.t}});
     outputs.push_back({{"path", numbered("contours", i, "json")}, {"kind", "contours"}, {"t", frame.t}});
     outputs.push_back({{"path", numbered("contours", i, "svg")}, {"kind", "contours svg"}, {"t", frame.t}});
@@ -163,16 +164,18 @@ ContourJobSummary run_contour_job(const ContourJobOptions& o) {
   summary.slice_seconds = seconds_since(slice_start);
 
   const OutputLock lock(o.output);
-  nlohmann::json outputs = write_frames(o.output, frames, character.layers());
+  OutputBatch batch;  // a run that fails part-way leaves the earlier run's files as they were
+  nlohmann::json outputs = write_frames(batch, o.output, frames, character.layers());
   summary.overlay = o.output / "overlay.png";
-  write_image(summary.overlay, overlay_sheet(keys.key_a, keys.key_b, frames, character));
+  write_image(batch.stage(summary.overlay), overlay_sheet(keys.key_a, keys.key_b, frames, character));
   outputs.push_back({{"path", "overlay.png"}, {"kind", "preview"}});
 
   nlohmann::json manifest = layer_job_record(o, summary.ts);
   manifest.update({{"format", "celkit-contour-run"},
                    {"fit_seconds", summary.fit_seconds}, {"slice_seconds", summary.slice_seconds},
                    {"layers", fit_records(character)}, {"outputs", outputs}});
-  write_json(o.output / "manifest.json", manifest);
+  write_json(batch.stage(o.output / "manifest.json"), manifest);
+  batch.commit();
   return summary;
 }
 

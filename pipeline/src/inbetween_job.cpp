@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <celkit/core/atomic_write.h>
 #include <celkit/core/image_io.h>
 #include <celkit/core/json_io.h>
 #include <celkit/core/output_lock.h>
@@ -121,14 +122,15 @@ InbetweenJobSummary run_inbetween_job(const InbetweenJobOptions& o) {
   summary.render_seconds = seconds_since(render_start);
 
   const OutputLock lock(o.output);
+  OutputBatch batch;  // a run that fails part-way leaves the earlier run's files as they were
   const std::string ext = key_a.depth() == CV_32F ? "exr" : "png";
   nlohmann::json outputs = nlohmann::json::array();
   for (std::size_t i = 0; i < frames.size(); ++i) {
-    write_image(o.output / numbered("inbetween", i, ext), frames[i].rgba);
+    write_image(batch.stage(o.output / numbered("inbetween", i, ext)), frames[i].rgba);
     outputs.push_back({{"path", numbered("inbetween", i, ext)}, {"kind", "inbetween"}, {"t", frames[i].t}});
   }
   summary.preview = o.output / "preview.png";
-  write_image(summary.preview, preview_sheet(key_a, key_b, frames));
+  write_image(batch.stage(summary.preview), preview_sheet(key_a, key_b, frames));
   outputs.push_back({{"path", "preview.png"}, {"kind", "preview"}});
 
   const auto& e = o.inbetween.elastic;
@@ -139,7 +141,8 @@ InbetweenJobSummary run_inbetween_job(const InbetweenJobOptions& o) {
                    {"fit_seconds", summary.fit_seconds}, {"render_seconds", summary.render_seconds},
                    {"registrations", registration_records(inbetween.registrations())},
                    {"frames", texture_records(frames)}, {"outputs", outputs}});
-  write_json(o.output / "manifest.json", manifest);
+  write_json(batch.stage(o.output / "manifest.json"), manifest);
+  batch.commit();
   return summary;
 }
 

@@ -1,14 +1,21 @@
-// Writing into a full filesystem or a read-only one: one line naming the file and the fault, exit
-// 2, no partial file, and the earlier outputs as they were. Each test mounts its own small tmpfs
-// and removes it, which needs root (the README's test command runs as root); without it the test
-// fails saying so.
+// Every folder-writing job under faults. Writing into a full filesystem or a read-only one: one
+// line naming the file and the fault, exit 2, no partial file, and the earlier outputs as they
+// were. Each of those tests mounts its own small tmpfs and removes it, which needs root (the
+// README's test command runs as root); without it the test fails saying so. And a second run into
+// a folder that a run holds: refused at once, naming the holder, writing nothing; once the holder
+// is killed, the next run writes.
 #include <algorithm>
 #include <fstream>
 #include <map>
 #include <memory>
+#include <csignal>
 #include <sys/mount.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <gtest/gtest.h>
+
+#include <celkit/core/output_lock.h>
 
 #include "support/test_support.h"
 
@@ -66,7 +73,44 @@ std::string resequence_into(const fs::path& out, bool larger) {
          (larger ? "4" : "3") + " -o " + out.string();
 }
 
-const Job kJobs[] = {{"tween", 2048, tween_into}, {"calm", 8192, calm_into}, {"resequence", 8192, resequence_into}};
+std::string kid(const std::string& rest) { return (test::data_dir() / "kid" / rest).string(); }
+
+// A colour model of the kid's scans, trained once.
+const fs::path& kid_model() {
+  static const fs::path model = [] {
+    const fs::path path = test::scratch_dir("disk_model") / "model.json";
+    const auto trained = test::run_celkit("segment train --frame " + kid("scanned/frames/frame_0000.jpg") + " --labels " +
+                                          kid("scanned/scribbles/frame_0000.png") + " --max-samples 100 -o " + path.string());
+    EXPECT_EQ(trained.exit_code, 0) << trained.output;
+    return path;
+  }();
+  return model;
+}
+
+std::string library_into(const fs::path& out, bool larger) {
+  std::string frames;
+  for (const char* n : {"0000", "0001", "0002"})
+    if (larger || std::string(n) != "0002") frames += " " + kid("scanned/frames/frame_" + std::string(n) + ".jpg");
+  return "library build --model " + kid_model().string() + " -o " + out.string() + frames;
+}
+
+std::string vectorize_into(const fs::path& out, bool larger) {
+  return "vectorize " + kid("lineart/frame_0000.png") + " " + kid("lineart/frame_0030.png") +
+         (larger ? " " + kid("lineart/frame_0060.png") : "") + " -o " + out.string();
+}
+
+std::string layers(const std::string& job, const fs::path& out, bool larger) {
+  return job + " " + kid("rgba/frame_0000.png") + " " + kid("rgba/frame_0060.png") + " --layers-a " +
+         kid("layers/frame_0000.png") + " --layers-b " + kid("layers/frame_0060.png") + " --layer-names " +
+         kid("layers/layers.json") + " --timing " + (larger ? "0.25,0.5" : "0.5") + " -o " + out.string();
+}
+std::string contour_into(const fs::path& out, bool larger) { return layers("contour", out, larger); }
+std::string inbetween_into(const fs::path& out, bool larger) { return layers("inbetween", out, larger); }
+
+const Job kJobs[] = {{"tween", 2048, tween_into},         {"calm", 8192, calm_into},
+                     {"resequence", 8192, resequence_into}, {"library", 4096, library_into},
+                     {"vectorize", 2048, vectorize_into},   {"contour", 4096, contour_into},
+                     {"inbetween", 8192, inbetween_into}};
 
 // Every file under `dir` with its bytes, but the run lock (which holds the last run's pid).
 std::map<fs::path, std::string> contents(const fs::path& dir) {
@@ -84,6 +128,16 @@ std::map<fs::path, std::string> earlier_outputs(const Tmpfs& disk, const Job& jo
   EXPECT_TRUE(disk.mounted()) << "cannot mount a tmpfs at " << disk.dir() << ": the test needs root";
   EXPECT_EQ(test::run_celkit(job.into(out, false)).exit_code, 0) << job.name;
   return fs::exists(out) ? contents(out) : std::map<fs::path, std::string>{};
+}
+
+// The files of `after` that are not as in `before`, named (a byte diff of images helps no one).
+void expect_same_files(const std::map<fs::path, std::string>& before, const std::map<fs::path, std::string>& after) {
+  for (const auto& [path, bytes] : before) {
+    const auto it = after.find(path);
+    EXPECT_TRUE(it != after.end()) << path << " is gone";
+    if (it != after.end()) EXPECT_TRUE(it->second == bytes) << path << " changed";
+  }
+  for (const auto& [path, bytes] : after) EXPECT_TRUE(before.count(path)) << path << " is new";
 }
 
 void expect_one_line_error(const test::CommandResult& r, const std::string& fault) {
@@ -120,13 +174,13 @@ TEST_P(DiskFaults, AFullDiskFailsInOneLineAndKeepsTheEarlierOutputs) {
   }
   fs::resize_file(disk_->dir() / "filler", fs::file_size(disk_->dir() / "filler") - 8192);
   expect_one_line_error(test::run_celkit(GetParam().into(out_, true)), out_.string());
-  EXPECT_EQ(contents(out_), before_);  // no partial file, no temporary, the earlier run's files intact
+  expect_same_files(before_, contents(out_));  // no partial file, no temporary, the earlier run's files intact
 }
 
 TEST_P(DiskFaults, AReadOnlyFolderFailsInOneLineAndKeepsTheEarlierOutputs) {
   ASSERT_TRUE(disk_->read_only());
   expect_one_line_error(test::run_celkit(GetParam().into(out_, false)), "Read-only file system");
-  EXPECT_EQ(contents(out_), before_);
+  expect_same_files(before_, contents(out_));
   // A new folder on it cannot even be made.
   const fs::path fresh = disk_->dir() / "fresh";
   expect_one_line_error(test::run_celkit(GetParam().into(fresh, false)), fresh.string());
@@ -134,6 +188,38 @@ TEST_P(DiskFaults, AReadOnlyFolderFailsInOneLineAndKeepsTheEarlierOutputs) {
 }
 
 INSTANTIATE_TEST_SUITE_P(FolderJobs, DiskFaults, ::testing::ValuesIn(kJobs),
+                         [](const ::testing::TestParamInfo<Job>& info) { return info.param.name; });
+
+class TwoRuns : public ::testing::TestWithParam<Job> {};
+
+TEST_P(TwoRuns, ASecondRunIntoAHeldFolderIsRefusedAndAKilledHolderLeavesNoStaleLock) {
+  const fs::path out = test::scratch_dir("held_" + GetParam().name) / "out";
+  // A child takes the folder's lock as a run does, says so through a pipe, and waits to be killed.
+  int ready[2];
+  ASSERT_EQ(::pipe(ready), 0);
+  const pid_t holder = ::fork();
+  ASSERT_GE(holder, 0);
+  if (holder == 0) {
+    const OutputLock lock(out);
+    const char ok = 1;
+    if (::write(ready[1], &ok, 1) != 1) ::_exit(1);
+    ::pause();
+    ::_exit(0);
+  }
+  char ok = 0;
+  ASSERT_EQ(::read(ready[0], &ok, 1), 1);
+  expect_one_line_error(test::run_celkit(GetParam().into(out, false)),
+                        "another celkit run (process " + std::to_string(holder) + ") is writing here");
+  EXPECT_TRUE(contents(out).empty()) << GetParam().name << " wrote beside the holder";
+  ::kill(holder, SIGKILL);
+  int status = 0;
+  ASSERT_EQ(::waitpid(holder, &status, 0), holder);
+  const auto after = test::run_celkit(GetParam().into(out, false));
+  EXPECT_EQ(after.exit_code, 0) << after.output;
+  EXPECT_FALSE(contents(out).empty());
+}
+
+INSTANTIATE_TEST_SUITE_P(FolderJobs, TwoRuns, ::testing::ValuesIn(kJobs),
                          [](const ::testing::TestParamInfo<Job>& info) { return info.param.name; });
 
 }  // namespace

@@ -89,13 +89,14 @@ void expect_no_temporaries(const fs::path& out) {
     EXPECT_EQ(e.path().filename().string().find(".celkit-tmp-"), std::string::npos) << e.path();
 }
 
-void kill_at_several_points(const std::string& name, const std::string& arguments_without_output) {
-  const fs::path out = test::scratch_dir("kill_" + name) / "out";
-  const std::string arguments = arguments_without_output + " -o " + out.string();
+// Runs `arguments` to the end once to time it, then kills it at shares of that time, checking the
+// files of `out` after each kill, and last reruns it to the end. With `fresh`, the folder is
+// removed after the timed run, so the first kill meets an empty one.
+void kill_at_several_points(const std::string& name, const std::string& arguments, const fs::path& out, bool fresh) {
   const auto start = std::chrono::steady_clock::now();
   ASSERT_EQ(run_and_kill(arguments, std::chrono::minutes(5)), 0) << name;
   const auto took = std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::steady_clock::now() - start);
-  fs::remove_all(out);
+  if (fresh) fs::remove_all(out);
   int killed = 0;
   for (double share : {0.1, 0.3, 0.5, 0.7, 0.85, 0.95}) {
     const auto after = std::chrono::milliseconds(static_cast<long>(share * took.count()));
@@ -107,6 +108,12 @@ void kill_at_several_points(const std::string& name, const std::string& argument
   ASSERT_EQ(run_and_kill(arguments, std::chrono::minutes(5)), 0) << name << ": the rerun failed";
   EXPECT_GT(expect_complete_files(out), 0);
   expect_no_temporaries(out);
+}
+
+// A job that writes the folder given by -o, killed from an empty folder.
+void kill_at_several_points(const std::string& name, const std::string& arguments_without_output) {
+  const fs::path out = test::scratch_dir("kill_" + name) / "out";
+  kill_at_several_points(name, arguments_without_output + " -o " + out.string(), out, true);
 }
 
 TEST(KilledJobs, VectorizeLeavesCompleteFilesAndRerunsCleanly) {
@@ -137,6 +144,26 @@ TEST(KilledJobs, CalmLeavesCompleteFilesAndRerunsCleanly) {
   std::string frames;
   for (int i = 0; i < 8; ++i) frames += " " + kid("sketchy/frames/frame_000" + std::to_string(i) + ".png");
   kill_at_several_points("calm", "calm" + frames + " --window 4 --reductions 0.5,1");
+}
+
+TEST(KilledJobs, ResequenceLeavesCompleteFilesAndRerunsCleanly) {
+  const fs::path library = test::kid_truth_library(test::scratch_dir("kill_library"), 10);
+  kill_at_several_points("resequence", "resequence " + library.string() +
+                                           " --from frame_0000 --to frame_0060 --frames 8 --max-jump 3");
+}
+
+TEST(KilledJobs, LibraryMergeLeavesCompleteFilesAndRerunsCleanly) {
+  const fs::path dir = test::scratch_dir("kill_merge"), model = dir / "model.json", lib = dir / "lib";
+  ASSERT_EQ(test::run_celkit("segment train --frame " + kid("scanned/frames/frame_0000.jpg") + " --labels " +
+                             kid("scanned/scribbles/frame_0000.png") + " --max-samples 100 -o " + model.string())
+                .exit_code,
+            0);
+  for (const char* shard : {"0/2", "1/2"})
+    ASSERT_EQ(test::run_celkit("library build --model " + model.string() + " -o " + lib.string() + " --shard " + shard +
+                               " " + kid("scanned/frames"))
+                  .exit_code,
+              0);
+  kill_at_several_points("library merge", "library merge " + lib.string(), lib, false);
 }
 
 }  // namespace

@@ -15,7 +15,6 @@
 #include <celkit/core/frame_sequence.h>
 #include <celkit/core/image_io.h>
 #include <celkit/core/json_io.h>
-#include <celkit/core/output_lock.h>
 #include <celkit/pipeline/build_library.h>
 
 #include "support/test_support.h"
@@ -94,40 +93,6 @@ TEST(LibraryResume, KilledAndResumedBuildEqualsACleanBuild) {
   }
   for (const auto& entry : fs::recursive_directory_iterator(killed))
     EXPECT_EQ(entry.path().filename().string().find(".celkit-tmp-"), std::string::npos) << entry.path();
-}
-
-TEST(OutputLock, ASecondRunIntoAHeldFolderIsRefusedAndAKilledHolderLeavesNoStaleLock) {
-  const auto dir = test::scratch_dir("lock");
-  const fs::path out = dir / "out";
-  // A child takes the folder's lock as a run does, says so through a pipe, and waits to be killed.
-  int ready[2];
-  ASSERT_EQ(::pipe(ready), 0);
-  const pid_t holder = ::fork();
-  ASSERT_GE(holder, 0);
-  if (holder == 0) {
-    const OutputLock lock(out);
-    const char ok = 1;
-    if (::write(ready[1], &ok, 1) != 1) ::_exit(1);
-    ::pause();
-    ::_exit(0);
-  }
-  char ok = 0;
-  ASSERT_EQ(::read(ready[0], &ok, 1), 1);
-  const std::string kid = (test::data_dir() / "kid/lineart").string();
-  const std::string tween = "tween " + kid + "/frame_0000.png " + kid + "/frame_0060.png --timing 0.5 -o " + out.string();
-  const auto refused = test::run_celkit(tween);
-  EXPECT_EQ(refused.exit_code, 2) << refused.output;
-  EXPECT_NE(refused.output.find("another celkit run (process " + std::to_string(holder) + ") is writing here"),
-            std::string::npos)
-      << refused.output;
-  EXPECT_FALSE(fs::exists(out / "manifest.json"));
-  // Killed with SIGKILL, the holder leaves its lock file but not its lock: the next run writes.
-  ::kill(holder, SIGKILL);
-  int status = 0;
-  ASSERT_EQ(::waitpid(holder, &status, 0), holder);
-  const auto after = test::run_celkit(tween);
-  EXPECT_EQ(after.exit_code, 0) << after.output;
-  EXPECT_TRUE(fs::exists(out / "manifest.json"));
 }
 
 }  // namespace

@@ -53,7 +53,9 @@ struct LibraryBuildSummary {
 
 // Throws InputError for a missing model, an empty frame list, two frames with one file stem, or
 // an OUTDIR built with other settings (unless force). A frame that cannot be read is recorded
-// as failed in the manifest and the others go on; summary.failed counts them.
+// as failed in the manifest and the others go on; summary.failed counts them. A file that
+// cannot be written (a full disk, a read-only folder) stops the build with InputError naming it,
+// the manifest as last saved.
 LibraryBuildSummary build_library(const LibraryBuildOptions& options);
 
 }  // namespace celkit::pipeline
