@@ -12,6 +12,7 @@ celkit_module(NAME pipeline
     src/evaluate_segmentation.cpp
     src/evaluate_tween.cpp
     src/evaluate_vectorization.cpp
+    src/frame_reader.cpp
     src/inbetween_baselines.cpp
     src/inbetween_job.cpp
     src/layer_keys.cpp

@@ -20,6 +20,7 @@
 #include <celkit/core/image_io.h>
 #include <celkit/core/output_lock.h>
 #include <celkit/core/stopwatch.h>
+#include <celkit/pipeline/frame_reader.h>
 #include <celkit/pipeline/library_manifest.h>
 #include <celkit/pipeline/library_sequence.h>
 #include <celkit/pipeline/library_shards.h>
@@ -85,63 +86,8 @@ cv::Mat cutout_of(const cv::Mat& frame, const cv::Mat& mask) {
 // flow), then segmented and written, then recorded.
 struct FrameJob {
   std::size_t index = 0;
-  std::shared_ptr<const cv::Mat> frame, previous, next;
-  std::string error;  // the frame could not be read
+  DecodedFrame decoded;
   FrameRecord record;
-};
-
-// Decodes the frames in sequence order, each once: a frame decoded as a neighbour is kept for
-// its own turn and for its successor's.
-class FrameReader {
- public:
-  FrameReader(const std::vector<fs::path>& frames, bool neighbours) : frames_(frames), neighbours_(neighbours) {}
-
-  FrameJob read(std::size_t i) {
-    FrameJob job;
-    job.index = i;
-    try {
-      job.frame = decoded(i);
-    } catch (const Error& e) {
-      job.error = e.what();
-      return job;
-    }
-    if (neighbours_) {
-      if (i > 0) job.previous = neighbour(i - 1, job.frame->size());
-      if (i + 1 < frames_.size()) job.next = neighbour(i + 1, job.frame->size());
-    }
-    std::erase_if(cache_, [&](const auto& entry) { return entry.first + 1 < i; });
-    return job;
-  }
-
- private:
-  std::shared_ptr<const cv::Mat> decoded(std::size_t i) {
-    if (const auto it = cache_.find(i); it != cache_.end()) {
-      if (!it->second) throw InputError(frames_[i].string() + ": cannot be read");
-      return it->second;
-    }
-    std::shared_ptr<const cv::Mat> m;
-    try {
-      m = std::make_shared<const cv::Mat>(read_image(frames_[i]));
-    } catch (const InputError&) {
-      if (neighbours_) cache_[i] = nullptr;
-      throw;
-    }
-    if (neighbours_) cache_[i] = m;
-    return m;
-  }
-
-  std::shared_ptr<const cv::Mat> neighbour(std::size_t i, cv::Size size) {
-    try {
-      std::shared_ptr<const cv::Mat> m = decoded(i);
-      if (m->size() == size) return m;
-    } catch (const InputError&) {
-    }
-    return nullptr;
-  }
-
-  const std::vector<fs::path>& frames_;
-  const bool neighbours_;
-  std::map<std::size_t, std::shared_ptr<const cv::Mat>> cache_;  // null: unreadable
 };
 
 class LibraryBuild {
@@ -209,7 +155,8 @@ class LibraryBuild {
         fc.stop();
         return nullptr;
       }
-      return std::make_shared<FrameJob>(reader.read(todo[next++]));
+      const std::size_t i = todo[next++];
+      return std::make_shared<FrameJob>(FrameJob{i, reader.read(i), {}});
     };
     const auto segment_and_write = [&](Job job) {
       build_frame(*job);
@@ -235,14 +182,15 @@ class LibraryBuild {
     cv::Mat frame, mask;
     segment::SegmentReport report;
     try {
-      if (!job.frame) throw InputError(job.error);
-      frame = *job.frame;  // shares the pixels
+      DecodedFrame& d = job.decoded;
+      if (!d.frame) throw InputError(d.error);
+      frame = *d.frame;  // shares the pixels
       cv::Mat flow;
       if (segmenter_.needs_flow()) {
-        if (!job.previous && !job.next) throw InputError("rgb+flow needs an adjacent frame of the same size");
-        flow = segment::flow_magnitude(job.previous.get(), frame, job.next.get());
+        if (!d.previous && !d.next) throw InputError("rgb+flow needs an adjacent frame of the same size");
+        flow = segment::flow_magnitude(d.previous.get(), frame, d.next.get());
       }
-      job.previous.reset(), job.next.reset();
+      d = {};  // the neighbours go as soon as the flow is made
       mask = segmenter_.segment(frame, flow, o_.morphology, &report);
     } catch (const Error& e) {
       FrameRecord failed;
