@@ -85,7 +85,7 @@ void add_library_scale(CLI::App& library) {
   submit->add_option("--array-size", a->tasks, "Array tasks, one shard each (default: one per 500 frames)")
       ->check(CLI::Range(1, 100000));
   submit->add_option("--sbatch", a->sbatch_options,
-                     "An option for both sbatch calls, as sbatch takes it (repeatable), e.g. --sbatch=--partition=big")
+                     "An option for every sbatch call, as sbatch takes it (repeatable), e.g. --sbatch=--partition=big")
       ->allow_extra_args(false);  // one value each time, so frames after it stay frames
   submit->add_flag("--wait", a->wait, "Follow the jobs until the merge ends, with progress; fail if a task fails");
   submit->add_flag("--index", a->index,

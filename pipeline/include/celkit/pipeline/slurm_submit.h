@@ -34,7 +34,7 @@ struct SlurmSubmitOptions {
   std::vector<std::string> index_command;       // the index's, without --shard; empty: no index
   std::size_t tasks = 0;                        // array tasks (shards); 0 = one per 500 frames, 1 to 1000
   int cpus_per_task = 1;                        // --cpus-per-task of each task
-  std::vector<std::string> sbatch_options;      // passed to both sbatch calls as given
+  std::vector<std::string> sbatch_options;      // passed to every sbatch call as given
   bool wait = false;                            // follow the jobs until the merge ends
   Progress progress;                            // with wait: frames built, over all tasks
   std::chrono::milliseconds poll_interval{1000};
