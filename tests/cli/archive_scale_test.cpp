@@ -204,7 +204,7 @@ class SlurmCluster : public ArchiveScale {
     ArchiveScale::TearDownTestSuite();
   }
   void SetUp() override {
-    if (!started_) GTEST_SKIP() << "the Slurm daemons could not start here; see " << *cluster_ << "/log";
+    ASSERT_TRUE(started_) << "the Slurm daemons could not start (the test needs root and the slurm-wlm and munge packages); see " << *cluster_ << "/log";
   }
 
   static fs::path* cluster_;
