@@ -12,16 +12,8 @@ packages=(
   clang libclang-rt-14-dev
   slurm-wlm munge
 )
-missing=()
-for p in "${packages[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")
-done
-if [ ${#missing[@]} -gt 0 ]; then
-  echo "setup: installing ${missing[*]}"
-  export DEBIAN_FRONTEND=noninteractive
-  apt-get update -qq
-  apt-get install -y --no-install-recommends "${missing[@]}"
-fi
+. scripts/install-missing.sh
+install_missing setup "${packages[@]}"
 
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DCELKIT_BUILD_TESTS=ON -DCELKIT_BUILD_BENCH=ON
 cmake --build build -j"$(nproc)"

@@ -22,16 +22,8 @@ exports() {
 }
 
 install_packages() {
-  local missing=()
-  for p in slurm-wlm munge; do
-    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")
-  done
-  if [ ${#missing[@]} -gt 0 ]; then
-    echo "slurm-cluster: installing ${missing[*]}"
-    export DEBIAN_FRONTEND=noninteractive
-    apt-get update -qq
-    apt-get install -y --no-install-recommends "${missing[@]}" >/dev/null
-  fi
+  . "$(dirname "$0")/install-missing.sh"
+  install_missing slurm-cluster slurm-wlm munge
 }
 
 write_config() {
