@@ -1,12 +1,15 @@
 // celkit eval segment --masks DIR --truth DIR [--threshold X] [--json]
 // celkit eval vectorize --scan S --truth T.svg [--graph G.json] [--visible-only] [--json]
 // celkit eval inbetween KEY_A KEY_B --layers-a LA --layers-b LB --truth T [--t 0.5] [--json]
-// celkit eval tween KEY_A KEY_B --truth T [--t 0.5] [--edits E] [--skeleton-a SA [--skeleton-b SB]] [--json]
+// celkit eval tween KEY_A KEY_B --truth T [--t 0.5] [--edits E] [--skeleton-a SA [--skeleton-b SB]]
+//                  [--matcher all|betweenit|kort] [--paths all|spiral|coons] [--seed N] [--json]
+// celkit eval match KEY_A KEY_B --labels-a LA --labels-b LB [--seed N] [--json]
 // Each evaluation runs in pipeline/; this file parses its options and prints its result.
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
 #include <celkit/pipeline/evaluate_inbetween.h>
+#include <celkit/pipeline/evaluate_match.h>
 #include <celkit/pipeline/evaluate_segmentation.h>
 #include <celkit/pipeline/evaluate_tween.h>
 #include <celkit/pipeline/evaluate_vectorization.h>
@@ -31,9 +34,14 @@ constexpr const char* kAboutInbetween =
     "inside the union of the silhouettes, Chamfer distance of the edges";
 
 constexpr const char* kAboutTween =
-    "A vector inbetween against the line art held out between the keys, with the baselines in the same run (linear "
-    "trajectories on the same correspondence, cross-dissolve of the key rasters, nearest key): AnimeInbet's "
-    "Chamfer distance x 1e5";
+    "A vector inbetween against the line art held out between the keys, every matcher and path model in one run "
+    "(BetweenIT's spirals, Kort's Coons patches, linear paths on each one's correspondence) with the baselines "
+    "(cross-dissolve of the key rasters, nearest key): AnimeInbet's Chamfer distance x 1e5";
+
+constexpr const char* kAboutMatch =
+    "Stroke correspondence against true stroke labels (label images whose value per line pixel is the stroke's id): "
+    "precision and recall of the matches of Kort's chain matcher and of correspondence tracing (with the proximity "
+    "term, and the paper's E alone), in one run; and Kort's Metropolis assignment against the Hungarian algorithm";
 
 void print_json(const nlohmann::json& doc) { std::printf("%s\n", doc.dump().c_str()); }
 
@@ -116,17 +124,53 @@ void run_inbetween_eval(const InbetweenEvalArguments& a) {
 
 struct TweenEvalArguments {
   std::filesystem::path key_a, key_b, edits, truth, skeleton_a, skeleton_b;
+  std::string matcher = "all", paths = "all";
+  std::uint64_t seed = 1;
   double t = 0.5;
   bool json = false;
 };
 
 void run_tween_eval(const TweenEvalArguments& a) {
-  const pipeline::TweenComparison c = pipeline::compare_tween(a.key_a, a.key_b, a.truth, a.t, a.edits, a.skeleton_a, a.skeleton_b);
+  pipeline::TweenMethods methods;
+  methods.betweenit = a.matcher != "kort" && a.paths != "coons";
+  methods.kort = a.matcher != "betweenit" && a.paths != "spiral";
+  methods.seed = a.seed;
+  pipeline::TweenComparison c = pipeline::compare_tween(a.key_a, a.key_b, a.truth, a.t, a.edits, a.skeleton_a, a.skeleton_b, methods);
   if (a.json) return print_json(pipeline::to_json(c));
-  std::printf("%s at t = %.3g between %s (%zu strokes) and %s (%zu); %zu matched\n", a.truth.c_str(), a.t,
-              a.key_a.c_str(), c.strokes_a, a.key_b.c_str(), c.strokes_b, c.matched);
+  std::printf("%s at t = %.3g between %s (%zu strokes) and %s (%zu)", a.truth.c_str(), a.t, a.key_a.c_str(), c.strokes_a,
+              a.key_b.c_str(), c.strokes_b);
+  if (c.betweenit) std::printf("; betweenit matched %zu", c.matched);
+  if (c.kort_coons) std::printf("; kort matched %zu (by chains)", c.kort_matched);
+  std::printf("\n");
   std::printf("%-22s %14s\n", "method", "CD (x1e5)");
   for (const auto& [method, cd] : c.methods()) std::printf("%-22s %14.2f\n", method.c_str(), cd);
+}
+
+struct MatchEvalArguments {
+  std::filesystem::path key_a, key_b, labels_a, labels_b;
+  std::uint64_t seed = 1;
+  bool json = false;
+};
+
+void run_match_eval(const MatchEvalArguments& a) {
+  kort::KortOptions kort;
+  kort.seed = a.seed;
+  const pipeline::MatchComparison c = pipeline::compare_matchers(a.key_a, a.key_b, a.labels_a, a.labels_b, kort);
+  if (a.json) return print_json(pipeline::to_json(c));
+  std::printf("%s (%zu strokes, %zu chains) against %s (%zu, %zu), true ids from %s and %s\n", a.key_a.c_str(), c.strokes_a,
+              c.chains_a, a.key_b.c_str(), c.strokes_b, c.chains_b, a.labels_a.c_str(), a.labels_b.c_str());
+  std::printf("%-16s %9s %9s %8s %7s %10s %8s %9s\n", "matcher", "labelled", "possible", "matched", "right", "precision",
+              "recall", "seconds");
+  for (const pipeline::MatcherScore& s : c.matchers) {
+    std::printf("%-16s %9zu %9zu %8zu %7zu %10.3f %8.3f %9.3f\n", s.matcher.c_str(), s.labelled, s.possible, s.matched,
+                s.right, s.precision, s.recall, s.seconds);
+  }
+  const auto& k = c.kort;
+  std::printf("kort assignment: %zu chain pairs allowed, %zu forbidden by the rules, %zu optimised\n", k.allowed, k.forbidden, k.optimised);
+  std::printf("  metropolis (seed %llu): cost %.4f, %zu matched\n", static_cast<unsigned long long>(a.seed), k.metropolis_cost,
+              k.metropolis_matched);
+  std::printf("  hungarian (one-assignment rules only): cost %.4f, %zu matched, %d pairs break a two-assignment rule; "
+              "%zu assignments agree\n", k.hungarian_cost, k.hungarian_matched, k.hungarian_incompatible, k.agreeing);
 }
 
 // --truth (an existing file), --t in [0, 1] and --json, which every held-out-frame evaluation takes.
@@ -171,6 +215,25 @@ void add_tween_eval(CLI::App* eval) {
   add_truth_at_t(cmd, a->truth, "The true line art at t", a->t, a->json);
   cmd->add_option("--edits", a->edits, "Edits JSON, as for celkit tween")->check(CLI::ExistingFile);
   add_skeleton_options(cmd, a->skeleton_a, a->skeleton_b);
+  cmd->add_option("--matcher", a->matcher, "The matchers to compare: all, betweenit or kort")
+      ->check(CLI::IsMember({"all", "betweenit", "kort"}))
+      ->capture_default_str();
+  cmd->add_option("--paths", a->paths, "Keep only the matchers with these paths: all, spiral (betweenit), coons (kort); "
+                                       "linear trajectories run beside either")
+      ->check(CLI::IsMember({"all", "spiral", "coons"}))
+      ->capture_default_str();
+  cmd->add_option("--seed", a->seed, "Seed of Kort's Metropolis optimisation")->capture_default_str();
+}
+
+void add_match_eval(CLI::App* eval) {
+  const auto [cmd, a] = add_command<MatchEvalArguments>(*eval, "match", kAboutMatch, run_match_eval);
+  add_keys(cmd, a->key_a, a->key_b, ".json stroke graph, .svg centrelines, or a scan");
+  cmd->add_option("--labels-a", a->labels_a, "Key A's stroke labels (grey: the stroke id; colour: one per stroke)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--labels-b", a->labels_b, "Key B's stroke labels")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--seed", a->seed, "Seed of Kort's Metropolis optimisation")->capture_default_str();
+  add_json_flag(cmd, a->json);
 }
 
 }  // namespace
@@ -182,6 +245,7 @@ void add_eval_command(CLI::App& app) {
   add_vectorize_eval(eval);
   add_inbetween_eval(eval);
   add_tween_eval(eval);
+  add_match_eval(eval);
   add_calm_eval(*eval);
   add_repair_eval(*eval);
 }

@@ -95,4 +95,33 @@ void add_library_index_options(CLI::App* command, pipeline::LibraryIndexOptions&
   command->add_flag("--reindex", o.force, "Rebuild the index even if LIB/index.json is current");
 }
 
+void MatcherChoices::apply(pipeline::TweenJobOptions& job) const {
+  job.matcher = matcher == "kort" ? pipeline::Matcher::kort : pipeline::Matcher::betweenit;
+  if (paths == "coons") job.paths = pipeline::PathModel::coons;
+  else if (paths == "spiral") job.paths = pipeline::PathModel::spiral;
+  else if (paths == "linear" || job.tween.linear) job.paths = pipeline::PathModel::linear;
+  pipeline::check_matcher_paths(job.matcher, job.paths.value_or(pipeline::default_paths(job.matcher)));
+  job.kort.unassigned = unassigned == "fade" ? kort::Unassigned::fade : kort::Unassigned::hold;
+  job.kort.matching.seed = seed;
+}
+
+void add_matcher_options(CLI::App* command, MatcherChoices& c) {
+  command->add_option("--matcher", c.matcher,
+                      "betweenit: correspondence tracing of strokes (BetweenIT); kort: Kort's chain matcher with "
+                      "relation rules and a lowest-cost assignment")
+      ->check(CLI::IsMember({"betweenit", "kort"}))
+      ->capture_default_str();
+  command->add_option("--paths", c.paths,
+                      "Vertex paths: spiral (BetweenIT's logarithmic spirals; the default with betweenit), coons "
+                      "(Coons patches between Kort's animation paths; the default with kort), linear (straight, "
+                      "the baseline, with either)")
+      ->check(CLI::IsMember({"spiral", "coons", "linear"}));
+  command->add_option("--unassigned", c.unassigned,
+                      "Kort: chains without a partner hold (key A's, then key B's from t = 1/2) or fade (thin out "
+                      "and in)")
+      ->check(CLI::IsMember({"hold", "fade"}))
+      ->capture_default_str();
+  command->add_option("--seed", c.seed, "Kort: the seed of its Metropolis optimisation")->capture_default_str();
+}
+
 }  // namespace celkit::cli

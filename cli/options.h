@@ -8,6 +8,7 @@
 #include <celkit/pipeline/contour_job.h>
 #include <celkit/pipeline/layer_keys.h>
 #include <celkit/pipeline/library_index.h>
+#include <celkit/pipeline/tween_job.h>
 #include <celkit/vectorize/consolidation.h>
 
 namespace CLI {
@@ -39,6 +40,16 @@ void add_json_flag(CLI::App* command, bool& json);
 
 // --skeleton-a and --skeleton-b: skeletal interpolation (tween/skeleton.h).
 void add_skeleton_options(CLI::App* command, std::filesystem::path& skeleton_a, std::filesystem::path& skeleton_b);
+
+// --matcher, --paths, --unassigned and --seed as typed (`tween`).
+struct MatcherChoices {
+  std::string matcher = "betweenit", paths, unassigned = "hold";
+  std::uint64_t seed = 1;
+
+  // Into the job's options; throws InputError for a matcher and paths that do not go together.
+  void apply(pipeline::TweenJobOptions& job) const;
+};
+void add_matcher_options(CLI::App* command, MatcherChoices& choices);
 
 // --neighbours and --reindex: the frame index (library_index.h).
 void add_library_index_options(CLI::App* command, pipeline::LibraryIndexOptions& options);

@@ -8,6 +8,7 @@ celkit_module(NAME pipeline
     src/demo_job.cpp
     src/evaluate_calm.cpp
     src/evaluate_inbetween.cpp
+    src/evaluate_match.cpp
     src/evaluate_repair.cpp
     src/evaluate_segmentation.cpp
     src/evaluate_tween.cpp
@@ -32,5 +33,5 @@ celkit_module(NAME pipeline
     src/tween_job.cpp
     src/tween_keys.cpp
     src/vectorize_job.cpp
-  PUBLIC_DEPS celkit::core celkit::segment celkit::contour celkit::register celkit::tween celkit::vectorize celkit::calm celkit::resequence
+  PUBLIC_DEPS celkit::core celkit::segment celkit::contour celkit::register celkit::tween celkit::vectorize celkit::kort celkit::calm celkit::resequence
   PRIVATE_DEPS opencv_imgproc opencv_video opencv_ximgproc nlohmann_json::nlohmann_json TBB::tbb)

@@ -4,7 +4,7 @@ include(GoogleTest)
 # One test executable per module; tests read data/ and, for CLI tests, run the celkit binary.
 function(celkit_test NAME)
   add_executable(${NAME} ${ARGN} support/test_support.cpp)
-  target_link_libraries(${NAME} PRIVATE celkit::pipeline celkit::resequence celkit::calm celkit::contour celkit::register celkit::tween celkit::vectorize celkit::segment celkit::core GTest::gtest_main
+  target_link_libraries(${NAME} PRIVATE celkit::pipeline celkit::resequence celkit::calm celkit::contour celkit::register celkit::tween celkit::kort celkit::vectorize celkit::segment celkit::core GTest::gtest_main
                         opencv_imgproc nlohmann_json::nlohmann_json Threads::Threads)
   target_include_directories(${NAME} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
   target_compile_definitions(${NAME} PRIVATE CELKIT_TEST_DATA_DIR="${CELKIT_DATA_DIR}"

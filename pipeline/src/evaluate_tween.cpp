@@ -10,6 +10,7 @@
 #include <celkit/core/image_io.h>
 #include <celkit/core/stroke_raster.h>
 #include <celkit/pipeline/tween_keys.h>
+#include <celkit/pipeline/tween_job.h>
 #include <celkit/tween/segmented_tween.h>
 
 namespace celkit::pipeline {
@@ -44,7 +45,8 @@ double animeinbet_chamfer(const cv::Mat& predicted, const cv::Mat& truth) {
 
 TweenComparison compare_tween(const std::filesystem::path& key_a, const std::filesystem::path& key_b,
                               const std::filesystem::path& truth_path, double t, const std::filesystem::path& edits_path,
-                              const std::filesystem::path& skeleton_a, const std::filesystem::path& skeleton_b) {
+                              const std::filesystem::path& skeleton_a, const std::filesystem::path& skeleton_b,
+                              const TweenMethods& methods) {
   const StrokeGraph ka = read_tween_key(key_a), kb = read_tween_key(key_b);
   const cv::Mat truth = read_image(truth_path);
   if (truth.cols != ka.width || truth.rows != ka.height || kb.width != ka.width || kb.height != ka.height) {
@@ -55,37 +57,50 @@ TweenComparison compare_tween(const std::filesystem::path& key_a, const std::fil
   const tween::TweenEdits edits = edits_path.empty() ? tween::TweenEdits{} : tween::read_tween_edits(edits_path);
   const std::optional<StrokeGraph> breakdown = read_breakdown_key(edits, ka);
   const StrokeGraph* bd = breakdown ? &*breakdown : nullptr;
-  tween::TweenOptions skeletal;
-  skeletal.skeletal = read_skeletons(skeleton_a, skeleton_b, ka, edits, edits_path);
-  tween::TweenOptions linear;
-  linear.linear = true;
-  const tween::SegmentedTween ours(ka, kb, {}, edits, bd), straight(ka, kb, linear, edits, bd);
   const cv::Mat ra = key_raster(key_a, ka), rb = key_raster(key_b, kb);
   cv::Mat dissolve;
   cv::addWeighted(ra, 1 - t, rb, t, 0, dissolve);
   TweenComparison c;
   c.key_a = key_a, c.key_b = key_b, c.truth = truth_path, c.t = t;
   c.strokes_a = ka.strokes.size(), c.strokes_b = kb.strokes.size();
-  c.matched = ours.direct().matching().matches().size();
-  c.celkit = animeinbet_chamfer(render_line_art(ours.at(t)), truth);
-  c.linear = animeinbet_chamfer(render_line_art(straight.at(t)), truth);
   c.dissolve = animeinbet_chamfer(dissolve, truth);
   c.nearest = animeinbet_chamfer(t < 0.5 ? ra : rb, truth);
-  if (skeletal.skeletal) c.skeletal = animeinbet_chamfer(render_line_art(tween::SegmentedTween(ka, kb, skeletal, edits, bd).at(t)), truth);
+  if (methods.betweenit) {
+    tween::TweenOptions skeletal, linear;
+    skeletal.skeletal = read_skeletons(skeleton_a, skeleton_b, ka, edits, edits_path);
+    linear.linear = true;
+    const tween::SegmentedTween ours(ka, kb, {}, edits, bd), straight(ka, kb, linear, edits, bd);
+    c.betweenit = true, c.matched = ours.direct().matching().matches().size();
+    c.celkit = animeinbet_chamfer(render_line_art(ours.at(t)), truth);
+    c.linear = animeinbet_chamfer(render_line_art(straight.at(t)), truth);
+    if (skeletal.skeletal) c.skeletal = animeinbet_chamfer(render_line_art(tween::SegmentedTween(ka, kb, skeletal, edits, bd).at(t)), truth);
+  }
+  if (methods.kort) {
+    kort::KortTweenOptions o;
+    o.matching.seed = methods.seed;
+    o = kort_options(o, edits, edits_path);
+    const kort::KortTween coons(ka, kb, o);
+    for (const Stroke& s : ka.strokes) c.kort_matched += coons.matching().partner_of_stroke(s.id).has_value();
+    o.linear = true;
+    c.kort_coons = animeinbet_chamfer(render_line_art(coons.at(t)), truth);
+    c.kort_linear = animeinbet_chamfer(render_line_art(kort::KortTween(ka, kb, o).at(t)), truth);
+  }
   return c;
 }
 
 std::vector<std::pair<std::string, double>> TweenComparison::methods() const {
   std::vector<std::pair<std::string, double>> rows;
   if (skeletal) rows.emplace_back("celkit (skeletal)", *skeletal);
-  rows.insert(rows.end(), {{"celkit (spirals)", celkit}, {"linear trajectories", linear}, {"cross-dissolve", dissolve},
-                           {"nearest key", nearest}});
+  if (betweenit) rows.insert(rows.end(), {{"betweenit + spiral", celkit}, {"betweenit + linear", linear}});
+  if (kort_coons) rows.insert(rows.end(), {{"kort + coons", *kort_coons}, {"kort + linear", *kort_linear}});
+  rows.insert(rows.end(), {{"cross-dissolve", dissolve}, {"nearest key", nearest}});
   return rows;
 }
 
 nlohmann::json to_json(const TweenComparison& c) {
   nlohmann::json doc = {{"key_a", c.key_a.string()}, {"key_b", c.key_b.string()}, {"truth", c.truth.string()}, {"t", c.t},
                         {"strokes_a", c.strokes_a}, {"strokes_b", c.strokes_b}, {"matched", c.matched}};
+  if (c.kort_coons) doc["kort_matched"] = c.kort_matched;
   for (const auto& [method, cd] : c.methods()) doc["methods"].push_back({{"method", method}, {"chamfer_x1e5", cd}});
   return doc;
 }

@@ -1,5 +1,6 @@
 #include <celkit/pipeline/tween_job.h>
 
+#include <algorithm>
 
 #include <nlohmann/json.hpp>
 #include <opencv2/imgproc.hpp>
@@ -16,6 +17,7 @@
 #include <celkit/pipeline/tween_keys.h>
 #include <celkit/tween/segmented_tween.h>
 #include <celkit/tween/tween_edits.h>
+#include <celkit/kort/rules.h>
 
 namespace celkit::pipeline {
 namespace fs = std::filesystem;
@@ -72,28 +74,36 @@ nlohmann::json skeletal_json(const tween::StrokeTween& direct) {
           {"b_fitted", sk.fitted_b()}, {"attachment", runs}, {"joint_paths", paths}};
 }
 
+// What the outputs need from either matcher: the keys as matched, every path to draw, and with
+// a skeleton BetweenIT's tween that carries it.
+struct TweenRun {
+  const StrokeGraph& a;
+  const StrokeGraph& b;
+  std::vector<Polyline> trajectories;
+  const tween::StrokeTween* skeletal = nullptr;
+};
+
 // Keys and inbetweens drawn over one another on white, then every trajectory on top.
-cv::Mat onion_sheet(const tween::SegmentedTween& tween, const std::vector<StrokeGraph>& frames, const std::vector<double>& ts) {
-  const StrokeGraph& a = tween.key_a();
-  cv::Mat sheet(a.height, a.width, CV_8UC3, cv::Scalar(255, 255, 255));
+cv::Mat onion_sheet(const TweenRun& run, const std::vector<StrokeGraph>& frames, const std::vector<double>& ts) {
+  cv::Mat sheet(run.a.height, run.a.width, CV_8UC3, cv::Scalar(255, 255, 255));
   const auto paint = [&](const StrokeGraph& g, cv::Scalar colour) {
     sheet.setTo(colour, render_strokes(g, sheet.size()));
   };
-  paint(tween.key_a(), {120, 160, 235});
-  paint(tween.key_b(), {235, 130, 120});
+  paint(run.a, {120, 160, 235});
+  paint(run.b, {235, 130, 120});
   for (const auto& frame : frames) paint(frame, {90, 90, 90});
-  for (const auto& path : tween.trajectories()) {
+  for (const auto& path : run.trajectories) {
     std::vector<cv::Point> points;
     for (const auto& p : path) points.emplace_back(cvRound(p.x * 16), cvRound(p.y * 16));
     cv::polylines(sheet, points, false, cv::Scalar(30, 170, 60), 1, cv::LINE_AA, 4);
   }
-  if (tween.direct().skeletal()) draw_skeletal(sheet, tween.direct(), ts);
+  if (run.skeletal) draw_skeletal(sheet, *run.skeletal, ts);
   return sheet;
 }
 
 // Every output but the manifest, each atomically: the inbetweens, the keys as edited, the onion
 // sheet and, with a skeleton, key B's. Returns their records for the manifest.
-nlohmann::json write_tween_outputs(const fs::path& out, const tween::SegmentedTween& tween, const std::vector<StrokeGraph>& frames,
+nlohmann::json write_tween_outputs(const fs::path& out, const TweenRun& run, const std::vector<StrokeGraph>& frames,
                                    const std::vector<double>& ts) {
   nlohmann::json outputs = nlohmann::json::array();
   for (std::size_t i = 0; i < frames.size(); ++i) {
@@ -103,22 +113,116 @@ nlohmann::json write_tween_outputs(const fs::path& out, const tween::SegmentedTw
     for (const char* ext : {"json", "svg", "png"})
       outputs.push_back({{"path", numbered("tween", i, ext)}, {"kind", std::string("inbetween ") + ext}, {"t", ts[i]}});
   }
-  write_stroke_graph(out / "key_a.json", tween.key_a());
-  write_stroke_graph(out / "key_b.json", tween.key_b());
+  write_stroke_graph(out / "key_a.json", run.a);
+  write_stroke_graph(out / "key_b.json", run.b);
   outputs.push_back({{"path", "key_a.json"}, {"kind", "key"}});
   outputs.push_back({{"path", "key_b.json"}, {"kind", "key"}});
-  write_image(out / "onion.png", onion_sheet(tween, frames, ts));
+  write_image(out / "onion.png", onion_sheet(run, frames, ts));
   outputs.push_back({{"path", "onion.png"}, {"kind", "preview"}});
-  if (const auto* sk = tween.direct().skeletal()) {
+  if (const auto* sk = run.skeletal ? run.skeletal->skeletal() : nullptr) {
     write_json(out / "skeleton_b.json", tween::skeleton_json(sk->skeleton_b()));
     outputs.push_back({{"path", "skeleton_b.json"}, {"kind", sk->fitted_b() ? "skeleton (fitted)" : "skeleton"}});
   }
   return outputs;
 }
 
+nlohmann::json chains_json(const kort::ChainGraph& g) {
+  nlohmann::json out = nlohmann::json::array();
+  for (std::size_t c = 0; c < g.size(); ++c) {
+    out.push_back({{"id", c}, {"strokes", g.chains()[c].strokes}, {"closed", g.closed(c)}, {"contour", g.contour(c)},
+                   {"length_px", g.chains()[c].length()}});
+  }
+  return out;
+}
+
+// Kort's part of the manifest: both keys' chains, the matches with their animation paths, and
+// the Metropolis assignment against the Hungarian algorithm's.
+nlohmann::json kort_json(const kort::KortTween& tween, const kort::KortTweenOptions& o) {
+  const kort::KortMatching& k = tween.matching();
+  nlohmann::json matches = nlohmann::json::array();
+  for (const kort::ChainMatch& m : k.matches()) {
+    const kort::ChainPair p = k.pair(m);
+    nlohmann::json paths = nlohmann::json::array();
+    for (const auto& path : m.configuration.paths) {
+      paths.push_back({{"alpha", path.alpha}, {"beta", path.beta}, {"control", {path.control.x, path.control.y}}, {"user", path.fixed}});
+    }
+    matches.push_back({{"a", m.a}, {"b", m.b}, {"cost", m.cost}, {"reversed", m.configuration.reversed},
+                       {"uncovered", p.uncovered(m.configuration)}, {"user", m.user}, {"paths", paths}});
+  }
+  const auto& r = k.report();
+  nlohmann::json rules = nlohmann::json::array();
+  for (const auto& rule : kort::kort_rules())
+    if (std::find(o.matching.rules_off.begin(), o.matching.rules_off.end(), rule.name) == o.matching.rules_off.end()) rules.push_back(std::string(rule.name));
+  return {{"chains_a", chains_json(k.graph_a())}, {"chains_b", chains_json(k.graph_b())}, {"chain_matches", matches},
+          {"rules", rules}, {"seed", o.matching.seed},
+          {"unassigned", o.unassigned == kort::Unassigned::fade ? "fade" : "hold"},
+          {"assignment", {{"allowed_pairs", r.allowed}, {"forbidden_pairs", r.forbidden}, {"optimised_pairs", r.optimised},
+                          {"metropolis_cost", r.metropolis_cost}, {"metropolis_matched", r.metropolis_matched},
+                          {"hungarian_cost", r.hungarian_cost}, {"hungarian_matched", r.hungarian_matched},
+                          {"hungarian_incompatible_pairs", r.hungarian_incompatible}, {"agreeing", r.agreeing}}}};
+}
+
+// The manifest's fields that both matchers write.
+nlohmann::json manifest_base(const TweenJobOptions& o, const std::string& timing, const TweenJobSummary& s,
+                             const nlohmann::json& outputs) {
+  return {{"format", "celkit-tween-run"},
+          {"key_a", o.key_a.string()}, {"key_b", o.key_b.string()}, {"edits", o.edits.string()},
+          {"timing", timing}, {"t", s.ts},
+          {"matcher", o.matcher == Matcher::kort ? "kort" : "betweenit"},
+          {"strokes_a", s.strokes_a}, {"strokes_b", s.strokes_b}, {"matched", s.matched},
+          {"match_seconds", s.match_seconds}, {"tween_seconds", s.tween_seconds},
+          {"outputs", outputs}};
+}
+
+TweenJobSummary run_kort_job(const TweenJobOptions& o, PathModel paths, const tween::TweenEdits& edits, const std::string& timing,
+                             const StrokeGraph& a, const StrokeGraph& b, TweenJobSummary summary) {
+  if (!o.skeleton_a.empty()) throw InputError(o.skeleton_a.string() + ": skeletal interpolation runs on BetweenIT's matcher (--matcher betweenit)");
+  if (!edits.breakdown_key.empty()) throw InputError(o.edits.string() + ": breakdown: a breakdown key needs --matcher betweenit");
+  kort::KortTweenOptions options = kort_options(o.kort, edits, o.edits);
+  options.linear = paths == PathModel::linear;
+  auto start = SteadyClock::now();
+  const kort::KortTween tween(a, b, options);
+  summary.match_seconds = seconds_since(start);
+  summary.strokes_a = a.strokes.size(), summary.strokes_b = b.strokes.size();
+  for (const Stroke& s : a.strokes) summary.matched += tween.matching().partner_of_stroke(s.id).has_value();
+  summary.traversals = 0;
+  start = SteadyClock::now();
+  std::vector<StrokeGraph> frames;
+  for (double t : summary.ts) frames.push_back(tween.at(t));
+  summary.tween_seconds = seconds_since(start);
+
+  const OutputLock lock(o.output);
+  summary.sheet = o.output / "onion.png";
+  const nlohmann::json outputs = write_tween_outputs(o.output, {a, b, tween.trajectories()}, frames, summary.ts);
+  nlohmann::json manifest = manifest_base(o, timing, summary, outputs);
+  manifest["path_model"] = options.linear ? "linear" : "coons";
+  manifest["kort"] = kort_json(tween, options);
+  write_json(o.output / "manifest.json", manifest);
+  return summary;
+}
+
 }  // namespace
 
+void check_matcher_paths(Matcher matcher, PathModel paths) {
+  if (matcher == Matcher::betweenit && paths == PathModel::coons)
+    throw InputError("--paths coons needs --matcher kort: Coons patches run between Kort's animation paths");
+  if (matcher == Matcher::kort && paths == PathModel::spiral)
+    throw InputError("--paths spiral needs --matcher betweenit: the spirals move BetweenIT's graph nodes (Kort's paths: coons or linear)");
+}
+
+kort::KortTweenOptions kort_options(kort::KortTweenOptions base, const tween::TweenEdits& edits, const fs::path& edits_path) {
+  kort::KortOptions& m = base.matching;
+  m.groups_a = edits.groups_a, m.groups_b = edits.groups_b, m.rules_off = edits.rules_off;
+  m.paths = edits.paths, m.remove_paths = edits.remove_paths;
+  if (!edits_path.empty()) m.source = edits_path.string();
+  return base;
+}
+
+PathModel default_paths(Matcher matcher) { return matcher == Matcher::kort ? PathModel::coons : PathModel::spiral; }
+
 TweenJobSummary run_tween_job(const TweenJobOptions& o) {
+  const PathModel paths = o.paths.value_or(default_paths(o.matcher));
+  check_matcher_paths(o.matcher, paths);
   TweenJobSummary summary;
   const tween::TweenEdits edits = o.edits.empty() ? tween::TweenEdits{} : tween::read_tween_edits(o.edits);
   const std::string timing = !o.timing.empty() ? o.timing : !edits.timing.empty() ? edits.timing : "even:3";
@@ -129,8 +233,10 @@ TweenJobSummary run_tween_job(const TweenJobOptions& o) {
                      o.key_a.string() + " is " + std::to_string(a.width) + "x" + std::to_string(a.height) +
                      " (the keys must have one size)");
   }
+  if (o.matcher == Matcher::kort) return run_kort_job(o, paths, edits, timing, a, b, std::move(summary));
   const std::optional<StrokeGraph> breakdown = read_breakdown_key(edits, a);
   tween::TweenOptions options = o.tween;
+  options.linear = options.linear || paths == PathModel::linear;
   options.skeletal = read_skeletons(o.skeleton_a, o.skeleton_b, a, edits, o.edits);
   auto start = SteadyClock::now();
   const tween::SegmentedTween tween(a, b, options, edits, breakdown ? &*breakdown : nullptr);
@@ -146,26 +252,20 @@ TweenJobSummary run_tween_job(const TweenJobOptions& o) {
 
   const OutputLock lock(o.output);
   summary.sheet = o.output / "onion.png";
-  const nlohmann::json outputs = write_tween_outputs(o.output, tween, frames, summary.ts);
   const auto* sk = tween.direct().skeletal();
+  const nlohmann::json outputs =
+      write_tween_outputs(o.output, {tween.key_a(), tween.key_b(), tween.trajectories(), sk ? &tween.direct() : nullptr}, frames, summary.ts);
   double error = 0;
   for (const auto& m : tween.direct().matching().matches()) error += m.error;
-  write_json(o.output / "manifest.json",
-             {{"format", "celkit-tween-run"},
-              {"key_a", o.key_a.string()}, {"key_b", o.key_b.string()}, {"edits", o.edits.string()},
-              {"timing", timing}, {"t", summary.ts},
-              {"strokes_a", summary.strokes_a}, {"strokes_b", summary.strokes_b}, {"matched", summary.matched},
-              {"traversals", summary.traversals},
-              {"global_motion", [&] {
-                 const cv::Matx23d& g = tween.direct().matching().global_motion();
-                 return nlohmann::json{{g(0, 0), g(0, 1), g(0, 2)}, {g(1, 0), g(1, 1), g(1, 2)}};
-               }()},
-              {"mean_similarity_error", summary.matched ? error / summary.matched : 0.0},
-              {"unmatched", "held from the nearer key (key A's before t = 1/2, key B's from t = 1/2)"},
-              {"path_model", options.skeletal ? "skeletal" : options.linear ? "linear" : "spirals"},
-              {"skeletal", sk ? skeletal_json(tween.direct()) : nlohmann::json(nullptr)},
-              {"match_seconds", summary.match_seconds}, {"tween_seconds", summary.tween_seconds},
-              {"outputs", outputs}});
+  nlohmann::json manifest = manifest_base(o, timing, summary, outputs);
+  const cv::Matx23d& g = tween.direct().matching().global_motion();
+  manifest["traversals"] = summary.traversals;
+  manifest["global_motion"] = {{g(0, 0), g(0, 1), g(0, 2)}, {g(1, 0), g(1, 1), g(1, 2)}};
+  manifest["mean_similarity_error"] = summary.matched ? error / summary.matched : 0.0;
+  manifest["unmatched"] = "held from the nearer key (key A's before t = 1/2, key B's from t = 1/2)";
+  manifest["path_model"] = options.skeletal ? "skeletal" : options.linear ? "linear" : "spirals";
+  manifest["skeletal"] = sk ? skeletal_json(tween.direct()) : nlohmann::json(nullptr);
+  write_json(o.output / "manifest.json", manifest);
   return summary;
 }
 

@@ -57,27 +57,35 @@ TEST(EvalCli, InbetweenRefusesATruthOfAnotherSize) {
   test::expect_input_error(r, "small.png", dir / "nothing-written");
 }
 
-TEST(EvalCli, TweenScoresCelkitAndTheThreeBaselinesInOneRun) {
+TEST(EvalCli, TweenScoresBothMatchersAndTheBaselinesInOneRun) {
   const auto r = run_celkit(eval_tween_args(kid("lineart/frame_0030.png")) + " --json");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto doc = nlohmann::json::parse(r.output);
-  ASSERT_EQ(doc["methods"].size(), 4u);
-  EXPECT_EQ(doc["methods"][0]["method"], "celkit (spirals)");
-  EXPECT_EQ(doc["methods"][1]["method"], "linear trajectories");
-  EXPECT_EQ(doc["methods"][2]["method"], "cross-dissolve");
-  EXPECT_EQ(doc["methods"][3]["method"], "nearest key");
+  ASSERT_EQ(doc["methods"].size(), 6u);
+  EXPECT_EQ(doc["methods"][0]["method"], "betweenit + spiral");
+  EXPECT_EQ(doc["methods"][1]["method"], "betweenit + linear");
+  EXPECT_EQ(doc["methods"][2]["method"], "kort + coons");
+  EXPECT_EQ(doc["methods"][3]["method"], "kort + linear");
+  EXPECT_EQ(doc["methods"][4]["method"], "cross-dissolve");
+  EXPECT_EQ(doc["methods"][5]["method"], "nearest key");
   // The figures of tests/pipeline/tween_quality_test.cpp: measured 1.192, cross-dissolve 2.96,
   // the nearest key 1.789.
   const double celkit = doc["methods"][0]["chamfer_x1e5"].get<double>();
   EXPECT_LT(celkit, 1.22);
-  EXPECT_LT(celkit, doc["methods"][2]["chamfer_x1e5"].get<double>());
-  EXPECT_LT(celkit, doc["methods"][3]["chamfer_x1e5"].get<double>());
+  EXPECT_LT(celkit, doc["methods"][4]["chamfer_x1e5"].get<double>());
+  EXPECT_LT(celkit, doc["methods"][5]["chamfer_x1e5"].get<double>());
   EXPECT_GT(doc["matched"].get<int>(), 300);  // measured 308 of 357
   EXPECT_EQ(doc["strokes_a"].get<int>(), 357);
 
   const auto text = run_celkit(eval_tween_args(kid("lineart/frame_0030.png")));
   ASSERT_EQ(text.exit_code, 0) << text.output;
-  EXPECT_NE(text.output.find("celkit (spirals)"), std::string::npos) << text.output;
+  EXPECT_NE(text.output.find("betweenit + spiral"), std::string::npos) << text.output;
+
+  const auto only_kort = run_celkit(eval_tween_args(kid("lineart/frame_0030.png")) + " --matcher kort --json");
+  ASSERT_EQ(only_kort.exit_code, 0) << only_kort.output;
+  const auto k = nlohmann::json::parse(only_kort.output);
+  ASSERT_EQ(k["methods"].size(), 4u);
+  EXPECT_EQ(k["methods"][0]["method"], "kort + coons");
 }
 
 TEST(EvalCli, TweenRefusesATruthOfAnotherSizeAndAMissingFile) {

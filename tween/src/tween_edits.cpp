@@ -80,6 +80,20 @@ TweenEdits read_tween_edits(const std::filesystem::path& path) {
       e.breakdown_key = path.parent_path() / j->at("key").get<std::string>();
     }
     if (const auto* j = field("attach")) at = "attach", e.attach = attachments(*j, path);
+    if (const auto* j = field("groups")) {
+      at = "groups";
+      if (j->is_array()) e.groups_a = j->get<std::vector<std::vector<int>>>();
+      else {
+        if (j->contains("a")) e.groups_a = j->at("a").get<std::vector<std::vector<int>>>();
+        if (j->contains("b")) e.groups_b = j->at("b").get<std::vector<std::vector<int>>>();
+      }
+    }
+    if (const auto* j = field("rules_off")) at = "rules_off", e.rules_off = j->get<std::vector<std::string>>();
+    if (const auto* j = field("paths")) {
+      at = "paths";
+      for (const auto& p : *j) e.paths.push_back(points_of(p));
+    }
+    if (const auto* j = field("remove_paths")) at = "remove_paths", e.remove_paths = points_of(*j);
   } catch (const std::invalid_argument&) {
     throw InputError(path.string() + ": attach: a key that is not a stroke id");
   } catch (const std::out_of_range&) {

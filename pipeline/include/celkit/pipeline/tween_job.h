@@ -2,12 +2,26 @@
 // `celkit tween`: two vector keys (stroke-graph JSON, SVG centrelines or raster scans) to vector
 // inbetweens along natural arcs (BetweenIT Sec. 3-4).
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include <celkit/kort/kort_tween.h>
 #include <celkit/tween/stroke_tween.h>
+#include <celkit/tween/tween_edits.h>
 
 namespace celkit::pipeline {
+
+// The matcher and the path model, picked per shot: BetweenIT's correspondence tracing with its
+// spirals (the default), or Kort's chain matcher with Coons patches between its animation
+// paths; linear trajectories on either's correspondence are the baseline.
+enum class Matcher { betweenit, kort };
+enum class PathModel { spiral, coons, linear };
+
+// Throws InputError for a pair that does not go together (spirals need BetweenIT's node graph,
+// Coons patches Kort's animation paths).
+void check_matcher_paths(Matcher matcher, PathModel paths);
+PathModel default_paths(Matcher matcher);
 
 struct TweenJobOptions {
   std::filesystem::path key_a, key_b;
@@ -16,8 +30,16 @@ struct TweenJobOptions {
   std::filesystem::path skeleton_a, skeleton_b;
   std::string timing;            // empty: the edits' timing, else even:3
   std::filesystem::path output;
-  tween::TweenOptions tween;
+  tween::TweenOptions tween;     // BetweenIT's (tween.linear is --paths linear)
+  Matcher matcher = Matcher::betweenit;
+  std::optional<PathModel> paths;  // unset: the matcher's own (spiral for BetweenIT, coons for Kort)
+  kort::KortTweenOptions kort;   // Kort's (kort.linear is --paths linear); the edits' groups,
+                                 // rules_off, paths and remove_paths are added to it
 };
+
+// Kort's options with the edits' guidance in them (named after `edits_path` in errors).
+kort::KortTweenOptions kort_options(kort::KortTweenOptions base, const tween::TweenEdits& edits,
+                                    const std::filesystem::path& edits_path);
 
 struct TweenJobSummary {
   std::vector<double> ts;
@@ -39,7 +61,10 @@ struct TweenJobSummary {
 //   manifest.json                 inputs, timing, matching figures (with the keys' global motion,
 //                                 A -> B as a 2x3 matrix), outputs (path, kind, t); with a
 //                                 skeleton its two keys' skeletons, whether B's was fitted, and
-//                                 per matched stroke of A its vertices' bones (runs of vertices)
+//                                 per matched stroke of A its vertices' bones (runs of vertices);
+//                                 with Kort's matcher its chains (strokes, closed, contour), the
+//                                 chain matches with their animation paths and costs, and the
+//                                 Metropolis assignment against the Hungarian algorithm
 // Throws InputError for bad input (naming the file).
 TweenJobSummary run_tween_job(const TweenJobOptions& options);
 

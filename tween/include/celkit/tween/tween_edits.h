@@ -9,8 +9,16 @@
 //    "occlusions": [{"key": "a", "points": [[x, y], ...],   a stroke drawn through an occlusion,
 //                    "visible": [false, true, ...]}],       split where it crosses the drawing
 //    "breakdown": {"t": 0.5, "key": "file"},               a breakdown key (path relative to this file)
-//    "attach": {"12": "forearm", "13": ["arm", "hand"]}}   skeletal: the bones a stroke of A attaches to
-// Every field is optional. Stroke ids are the keys' own (before any split).
+//    "attach": {"12": "forearm", "13": ["arm", "hand"]},   skeletal: the bones a stroke of A attaches to
+//    "groups": {"a": [[ids]], "b": [[ids]]},               Kort: user groups of chain ids per key
+//                                                           (a plain list: key A's)
+//    "rules_off": ["layering", ...],                        Kort: rules switched off by name
+//    "paths": [[[x, y], ...], ...],                         Kort: a drawn animation path, from key A's
+//                                                           chain nearest its first point to key
+//                                                           B's nearest its last
+//    "remove_paths": [[x, y], ...]}                         Kort: remove the path nearest each point
+// Every field is optional. Stroke ids are the keys' own (before any split); chain ids are the
+// ones `celkit tween --matcher kort` writes in its manifest.
 #include <filesystem>
 #include <map>
 #include <string>
@@ -42,6 +50,11 @@ struct TweenEdits {
   double breakdown_t = 0;
   std::filesystem::path breakdown_key;  // empty: none
   std::map<int, std::vector<std::string>> attach;  // key A stroke id -> bone ids (skeletal interpolation)
+  // Kort's matcher (kort/): groups of chain ids, rules off, drawn and removed animation paths.
+  std::vector<std::vector<int>> groups_a, groups_b;
+  std::vector<std::string> rules_off;
+  std::vector<Polyline> paths;
+  Polyline remove_paths;
 };
 
 // Throws InputError naming the file and the field at fault.

@@ -1,0 +1,12 @@
+celkit_module(NAME kort
+  SOURCES
+    src/assignment.cpp
+    src/chain_graph.cpp
+    src/configuration.cpp
+    src/configuration_search.cpp
+    src/kort_matching.cpp
+    src/kort_tween.cpp
+    src/rules.cpp
+    src/stroke_chains.cpp
+  PUBLIC_DEPS celkit::core opencv_core
+  PRIVATE_DEPS celkit::vectorize opencv_imgproc)

@@ -1,0 +1,122 @@
+#include <celkit/kort/configuration.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include <opencv2/core.hpp>
+
+namespace celkit::kort {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kSpacingFloor = 0.5;  // px added to every spacing before its logarithm
+
+double wrap(double s) { return s - std::floor(s); }
+
+double turning(cv::Point2d p, cv::Point2d q, cv::Point2d r) {
+  const cv::Point2d d1 = q - p, d2 = r - q;
+  if (d1.dot(d1) < 1e-12 || d2.dot(d2) < 1e-12) return 0;
+  return std::atan2(d1.cross(d2), d1.dot(d2));
+}
+
+// How far v lies outside the range of a and b: what a quantity that should change monotonically
+// across time is charged for going past both keys.
+double outside(double v, double a, double b) {
+  return std::max(0.0, v - std::max(a, b)) + std::max(0.0, std::min(a, b) - v);
+}
+
+}  // namespace
+
+ChainPair::ChainPair(const Chain& a, const Chain& b, cv::Point2d reference_a, cv::Point2d reference_b, double scale)
+    : a_(&a), b_(&b), reference_a_(reference_a), reference_b_(reference_b), scale_(scale) {}
+
+double ChainPair::chain_a(const Configuration& x, double alpha) const {
+  return a_->closed ? wrap(x.offset_a + alpha) : alpha;
+}
+
+double ChainPair::chain_b(const Configuration& x, double beta) const {
+  const double oriented = x.reversed ? 1 - beta : beta;
+  return b_->closed ? wrap(x.offset_b + oriented) : oriented;
+}
+
+double ChainPair::oriented_a(const Configuration& x, double s) const { return a_->closed ? wrap(s - x.offset_a) : s; }
+
+double ChainPair::oriented_b(const Configuration& x, double s) const {
+  const double o = b_->closed ? wrap(s - x.offset_b) : s;
+  return x.reversed ? 1 - o : o;
+}
+
+std::size_t ChainPair::span(const Configuration& x, double s, double* u) const {
+  const auto& p = x.paths;
+  std::size_t i = 0;
+  while (i + 2 < p.size() && s > p[i + 1].alpha) ++i;
+  const double width = p[i + 1].alpha - p[i].alpha;
+  *u = width > 0 ? std::clamp((s - p[i].alpha) / width, 0.0, 1.0) : 0.0;
+  return i;
+}
+
+double ChainPair::map(const Configuration& x, double s) const {
+  double u = 0;
+  const std::size_t i = span(x, s, &u);
+  return x.paths[i].beta + u * (x.paths[i + 1].beta - x.paths[i].beta);
+}
+
+cv::Point2d ChainPair::path(const Configuration& x, std::size_t i, double u) const {
+  const AnimationPath& p = x.paths[i];
+  return (1 - u) * (1 - u) * point_a(x, p.alpha) + 2 * (1 - u) * u * p.control + u * u * point_b(x, p.beta);
+}
+
+cv::Point2d ChainPair::inbetween(const Configuration& x, double s, double t) const {
+  double u = 0;
+  const std::size_t i = span(x, s, &u);
+  const double beta = x.paths[i].beta + u * (x.paths[i + 1].beta - x.paths[i].beta);
+  const cv::Point2d a0 = point_a(x, x.paths[i].alpha), a1 = point_b(x, x.paths[i].beta);
+  const cv::Point2d b0 = point_a(x, x.paths[i + 1].alpha), b1 = point_b(x, x.paths[i + 1].beta);
+  return (1 - t) * point_a(x, s) + t * point_b(x, beta) + (1 - u) * path(x, i, t) + u * path(x, i + 1, t) -
+         (1 - u) * ((1 - t) * a0 + t * a1) - u * ((1 - t) * b0 + t * b1);
+}
+
+double ChainPair::uncovered(const Configuration& x) const {
+  const double la = a_->length(), lb = b_->length();
+  const double a = 1 - (x.paths.back().alpha - x.paths.front().alpha), b = 1 - (x.paths.back().beta - x.paths.front().beta);
+  return la + lb > 0 ? (a * la + b * lb) / (la + lb) : 0;
+}
+
+double ChainPair::cost(const Configuration& x, const CostWeights& w) const {
+  std::array<cv::Point2d, kCostSamples> pa, pb, pt;
+  double translation = 0;
+  const double first = x.paths.front().alpha, last = x.paths.back().alpha;
+  for (int k = 0; k < kCostSamples; ++k) {
+    const double s = first + (last - first) * k / (kCostSamples - 1);
+    pa[k] = point_a(x, s), pb[k] = point_b(x, map(x, s)), pt[k] = inbetween(x, s, 0.5);
+    const cv::Point2d d = (pb[k] - reference_b_) - (pa[k] - reference_a_);
+    translation += d.dot(d);
+  }
+  translation /= kCostSamples * scale_ * scale_;
+  double curvature = 0, spacing = 0;
+  for (int k = 0; k + 1 < kCostSamples; ++k) {
+    const double da = std::log(cv::norm(pa[k + 1] - pa[k]) + kSpacingFloor);
+    const double db = std::log(cv::norm(pb[k + 1] - pb[k]) + kSpacingFloor);
+    const double dt = std::log(cv::norm(pt[k + 1] - pt[k]) + kSpacingFloor);
+    spacing += (db - da) * (db - da) + outside(dt, da, db) * outside(dt, da, db);
+    if (k == 0) continue;
+    const double ka = turning(pa[k - 1], pa[k], pa[k + 1]), kb = turning(pb[k - 1], pb[k], pb[k + 1]);
+    const double kt = turning(pt[k - 1], pt[k], pt[k + 1]);
+    curvature += (kb - ka) * (kb - ka) + outside(kt, ka, kb) * outside(kt, ka, kb);
+  }
+  curvature /= (kCostSamples - 2) * (kPi / 4) * (kPi / 4);
+  spacing /= kCostSamples - 1;
+  double bending = 0;
+  for (const AnimationPath& p : x.paths) {
+    const cv::Point2d from = point_a(x, p.alpha), to = point_b(x, p.beta), chord = to - from;
+    const cv::Point2d d = p.control - 0.5 * (from + to);
+    bending += d.dot(d) / (chord.dot(chord) + 1);
+  }
+  bending /= x.paths.size();
+  const double covered = 1 - uncovered(x);
+  return covered * (w.translation * translation + w.curvature * curvature + w.spacing * spacing + w.bending * bending) +
+         w.uncovered * uncovered(x);
+}
+
+}  // namespace celkit::kort

@@ -1,0 +1,258 @@
+#include <celkit/kort/kort_matching.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+
+#include <opencv2/core.hpp>
+
+#include <celkit/core/error.h>
+
+namespace celkit::kort {
+namespace {
+
+std::string point_text(cv::Point2d p) {
+  char text[64];
+  std::snprintf(text, sizeof text, "(%.1f, %.1f)", p.x, p.y);
+  return text;
+}
+
+ChainGraph checked_graph(const StrokeGraph& g, const std::vector<std::vector<int>>& groups, const char* key,
+                         const KortOptions& o) {
+  std::vector<Chain> chains = group_stroke_chains(g, o.grouping);
+  for (const auto& group : groups) {
+    for (int id : group) {
+      if (id < 0 || static_cast<std::size_t>(id) >= chains.size()) {
+        throw InputError(o.source + ": groups: key " + key + " has no chain " + std::to_string(id) + " (its chains are 0.." +
+                         std::to_string(static_cast<long>(chains.size()) - 1) + ")");
+      }
+    }
+  }
+  return ChainGraph(std::move(chains), cv::Size(g.width, g.height), groups, o.grouping);
+}
+
+// The quadratic Bezier's middle control point that fits the drawn path best (least squares at
+// its chord-length parameters, ends fixed); the midpoint for a path of two points.
+cv::Point2d fitted_control(const Polyline& path) {
+  const std::vector<double> arc = arc_lengths(path);
+  const cv::Point2d p = path.front(), q = path.back();
+  cv::Point2d sum(0, 0);
+  double weight = 0;
+  for (std::size_t j = 1; j + 1 < path.size(); ++j) {
+    const double u = arc[j] / arc.back(), b = 2 * (1 - u) * u;
+    sum += b * (path[j] - (1 - u) * (1 - u) * p - u * u * q), weight += b * b;
+  }
+  return weight > 1e-12 ? sum / weight : 0.5 * (p + q);
+}
+
+std::size_t nearest_chain(const ChainGraph& g, cv::Point2d p, double* s) {
+  std::size_t best = 0;
+  double best_d = std::numeric_limits<double>::infinity();
+  for (std::size_t c = 0; c < g.size(); ++c) {
+    double sc = 0;
+    const double d = distance_to_chain(g.chains()[c], p, &sc);
+    if (d < best_d) best_d = d, best = c, *s = sc;
+  }
+  return best;
+}
+
+// How far apart the boxes of a and of b are, a's carried by `shift` (0 if they overlap).
+double box_gap(const Chain& a, const Chain& b, cv::Point2d shift) {
+  const auto box = [](const Chain& c) {
+    cv::Point2d lo = c.points.front(), hi = lo;
+    for (const cv::Point2d& p : c.points) lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)}, hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
+    return std::pair{lo, hi};
+  };
+  const auto [alo, ahi] = box(a);
+  const auto [blo, bhi] = box(b);
+  const double dx = std::max({0.0, blo.x - (ahi.x + shift.x), (alo.x + shift.x) - bhi.x});
+  const double dy = std::max({0.0, blo.y - (ahi.y + shift.y), (alo.y + shift.y) - bhi.y});
+  return std::hypot(dx, dy);
+}
+
+std::uint64_t pair_seed(std::uint64_t seed, std::size_t a, std::size_t x) {
+  return seed * 0x9E3779B97F4A7C15ull ^ (static_cast<std::uint64_t>(a) << 32 | static_cast<std::uint64_t>(x));
+}
+
+}  // namespace
+
+KortMatching::KortMatching(const StrokeGraph& a, const StrokeGraph& b, const KortOptions& o)
+    : graph_a_(checked_graph(a, o.groups_a, "A", o)), graph_b_(checked_graph(b, o.groups_b, "B", o)) {
+  const RuleSet rules = [&] {
+    try {
+      return RuleSet(graph_a_, graph_b_, o.rules_off);
+    } catch (const InputError& e) {
+      throw InputError(o.source + ": " + e.what());
+    }
+  }();
+  scale_ = o.translation_scale * std::hypot(a.width, a.height), min_scale_ = o.min_translation_scale_px;
+  add_user_paths(o);
+  SearchOptions search = o.search;
+  search.weights.uncovered = 2 * o.unassigned_cost;
+  const std::size_t m = graph_a_.size(), n = graph_b_.size();
+  AssignmentProblem problem;
+  problem.m = m, problem.n = n, problem.unassigned = o.unassigned_cost;
+  problem.cost.assign(m * n, kForbidden);
+  std::map<std::pair<std::size_t, std::size_t>, std::vector<UserPath>> user;
+  for (const auto& [chains, path] : user_paths_) user[chains].push_back(path);
+  for (const auto& [chains, paths] : user) problem.fixed.push_back(chains);
+
+  // Sec. 5.4 on the pairs worth it: a gap between the chains' boxes or a ratio of lengths that
+  // alone costs more than leaving both chains out rules a pair out; of the rest each chain's
+  // `candidates` lowest initial costs are optimised.
+  std::vector<double> initial(m * n, kForbidden);
+  const double limit = 2 * o.unassigned_cost;
+  for (std::size_t i = 0; i < m; ++i) {
+    for (std::size_t x = 0; x < n; ++x) {
+      const bool by_user = user.count({i, x}) > 0;
+      if (!rules.allowed(i, x) && !by_user) {
+        ++report_.forbidden;
+        continue;
+      }
+      ++report_.allowed;
+      const double gap = box_gap(graph_a_.chains()[i], graph_b_.chains()[x], graph_b_.reference(x) - graph_a_.reference(i));
+      const double ratio = std::log((graph_b_.chains()[x].length() + 1) / (graph_a_.chains()[i].length() + 1));
+      const ChainPair p = chain_pair(i, x);
+      if (!by_user && (o.search.weights.translation * gap * gap / (p.scale() * p.scale()) > limit || ratio * ratio > limit)) continue;
+      initial[i * n + x] = by_user ? -1.0 : best_initial(p, search).cost;
+    }
+  }
+  std::vector<char> optimise(m * n, 0);
+  const auto keep_best = [&](std::size_t count, std::size_t stride_outer, std::size_t stride_inner, std::size_t inner) {
+    for (std::size_t k = 0; k < count; ++k) {
+      std::vector<std::pair<double, std::size_t>> row;
+      for (std::size_t j = 0; j < inner; ++j) {
+        const std::size_t cell = k * stride_outer + j * stride_inner;
+        if (initial[cell] < limit) row.push_back({initial[cell], cell});
+      }
+      std::sort(row.begin(), row.end());
+      for (std::size_t r = 0; r < row.size() && static_cast<int>(r) < o.candidates; ++r) optimise[row[r].second] = 1;
+    }
+  };
+  keep_best(m, n, 1, n);
+  keep_best(n, 1, n, m);
+  std::map<std::size_t, Configuration> configuration;
+  for (std::size_t cell = 0; cell < m * n; ++cell) {
+    if (!optimise[cell]) continue;
+    const std::size_t i = cell / n, x = cell % n;
+    const ChainPair p = chain_pair(i, x);
+    std::mt19937_64 random(pair_seed(o.seed, i, x));
+    const auto u = user.find({i, x});
+    Fit f = best_configuration(p, search, random, u == user.end() ? std::vector<UserPath>{} : u->second);
+    ++report_.optimised;
+    if (!std::isfinite(f.cost)) continue;
+    problem.cost[cell] = f.cost;
+    configuration[cell] = std::move(f.configuration);
+  }
+
+  // Sec. 5.5.
+  problem.compatible = [&rules](std::size_t i, std::size_t x, std::size_t j, std::size_t y) { return rules.compatible(i, x, j, y); };
+  problem.related.resize(m);
+  for (std::size_t i = 0; i < m; ++i)
+    for (std::size_t j = 0; j < m; ++j)
+      if (i != j && (graph_a_.above(i, j) || graph_a_.above(j, i) || graph_a_.included(i, j) || graph_a_.included(j, i) ||
+                     graph_a_.share_group(i, j)))
+        problem.related[i].push_back(j);
+  const Assignment chosen = metropolis_assignment(problem, {o.seed, o.sweeps, 3});
+  const Assignment exact = hungarian_assignment(problem);
+  report_.metropolis_cost = assignment_cost(problem, chosen), report_.hungarian_cost = assignment_cost(problem, exact);
+  report_.hungarian_incompatible = incompatible_pairs(problem, exact);
+  for (std::size_t i = 0; i < m; ++i) {
+    report_.metropolis_matched += chosen[i] >= 0, report_.hungarian_matched += exact[i] >= 0;
+    report_.agreeing += chosen[i] >= 0 && chosen[i] == exact[i];
+    if (chosen[i] < 0) continue;
+    const std::size_t x = static_cast<std::size_t>(chosen[i]);
+    matches_.push_back({i, x, configuration.at(i * n + x), problem.at(i, x), user.count({i, x}) > 0});
+  }
+  remove_paths(o);
+}
+
+// Sec. 4: each drawn path joins the chains nearest its ends; a later path that names either
+// chain with another partner replaces the earlier ones.
+void KortMatching::add_user_paths(const KortOptions& o) {
+  for (std::size_t k = 0; k < o.paths.size(); ++k) {
+    const Polyline& path = o.paths[k];
+    if (path.size() < 2) {
+      throw InputError(o.source + ": paths[" + std::to_string(k) + "]: a path needs at least 2 points, it has " +
+                       std::to_string(path.size()));
+    }
+    if (graph_a_.size() == 0 || graph_b_.size() == 0) throw InputError(o.source + ": paths: a key has no chains to join");
+    UserPath u;
+    const std::size_t i = nearest_chain(graph_a_, path.front(), &u.s_a), x = nearest_chain(graph_b_, path.back(), &u.s_b);
+    u.control = fitted_control(path);
+    std::erase_if(user_paths_, [&](const auto& e) { return (e.first.first == i) != (e.first.second == x); });
+    user_paths_.push_back({{i, x}, u});
+  }
+}
+
+void KortMatching::remove_paths(const KortOptions& o) {
+  for (std::size_t k = 0; k < o.remove_paths.size(); ++k) {
+    const cv::Point2d q = o.remove_paths[k];
+    double best = std::numeric_limits<double>::infinity();
+    std::size_t best_match = 0, best_path = 0;
+    for (std::size_t mi = 0; mi < matches_.size(); ++mi) {
+      const ChainPair p = pair(matches_[mi]);
+      for (std::size_t i = 0; i < matches_[mi].configuration.paths.size(); ++i) {
+        for (int j = 0; j <= 16; ++j) {
+          const double d = cv::norm(p.path(matches_[mi].configuration, i, j / 16.0) - q);
+          if (d < best) best = d, best_match = mi, best_path = i;
+        }
+      }
+    }
+    if (best > o.remove_reach_px) {
+      throw InputError(o.source + ": remove_paths[" + std::to_string(k) + "]: no animation path passes within " +
+                       std::to_string(static_cast<int>(o.remove_reach_px)) + " px of " + point_text(q));
+    }
+    auto& paths = matches_[best_match].configuration.paths;
+    // A chain's ends always carry a path: removing one of them removes the match.
+    if (best_path == 0 || best_path + 1 == paths.size()) matches_.erase(matches_.begin() + static_cast<long>(best_match));
+    else paths.erase(paths.begin() + static_cast<long>(best_path));
+  }
+}
+
+ChainPair KortMatching::pair(const ChainMatch& m) const {
+  return chain_pair(m.a, m.b);
+}
+
+// Translation is measured in the drawing's scale, or for chains shorter than that in their own
+// length (at least min_translation_scale_px): a small mark that moves further than its own size
+// is another mark.
+ChainPair KortMatching::chain_pair(std::size_t a, std::size_t b) const {
+  const Chain &ca = graph_a_.chains()[a], &cb = graph_b_.chains()[b];
+  const double scale = std::min(scale_, std::max(min_scale_, 0.5 * (ca.length() + cb.length())));
+  return ChainPair(ca, cb, graph_a_.reference(a), graph_b_.reference(b), scale);
+}
+
+std::optional<std::size_t> KortMatching::match_of_a(std::size_t chain) const {
+  for (std::size_t k = 0; k < matches_.size(); ++k)
+    if (matches_[k].a == chain) return k;
+  return std::nullopt;
+}
+
+std::optional<std::size_t> KortMatching::match_of_b(std::size_t chain) const {
+  for (std::size_t k = 0; k < matches_.size(); ++k)
+    if (matches_[k].b == chain) return k;
+  return std::nullopt;
+}
+
+std::optional<int> KortMatching::partner_of_stroke(int stroke_a) const {
+  for (const ChainMatch& m : matches_) {
+    const Chain& c = graph_a_.chains()[m.a];
+    if (std::find(c.strokes.begin(), c.strokes.end(), stroke_a) == c.strokes.end()) continue;
+    const ChainPair p = pair(m);
+    std::map<int, double> votes;
+    for (std::size_t j = 0; j + 1 < c.points.size(); ++j) {
+      if (c.segment_stroke[j] != stroke_a || c.length() <= 0) continue;
+      const double s = 0.5 * (c.arc[j] + c.arc[j + 1]) / c.length(), alpha = p.oriented_a(m.configuration, s);
+      if (alpha < m.configuration.paths.front().alpha || alpha > m.configuration.paths.back().alpha) continue;  // uncovered
+      const int partner = p.b().stroke_at(p.chain_b(m.configuration, p.map(m.configuration, alpha)));
+      if (partner >= 0) votes[partner] += c.arc[j + 1] - c.arc[j];
+    }
+    if (votes.empty()) return std::nullopt;
+    return std::max_element(votes.begin(), votes.end(), [](const auto& l, const auto& r) { return l.second < r.second; })->first;
+  }
+  return std::nullopt;
+}
+
+}  // namespace celkit::kort

@@ -1,0 +1,159 @@
+#include <celkit/kort/kort_tween.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include <opencv2/core.hpp>
+
+#include <celkit/core/error.h>
+
+namespace celkit::kort {
+namespace {
+
+constexpr double kMinFade = 0.05;  // a fading chain drawn at less than this of its width is not drawn
+
+const StrokeGraph& same_size(const StrokeGraph& a, const StrokeGraph& b) {
+  a.validate(), b.validate();
+  if (a.width != b.width || a.height != b.height) {
+    throw InputError("tween: the keys differ in size (" + std::to_string(a.width) + "x" + std::to_string(a.height) +
+                     " and " + std::to_string(b.width) + "x" + std::to_string(b.height) + ")");
+  }
+  return a;
+}
+
+// Collects strokes into a graph, one node per distinct end point.
+class GraphBuilder {
+ public:
+  explicit GraphBuilder(StrokeGraph& g) : g_(g) {}
+
+  // Points with widths and, per segment, whether it is drawn: each drawn run becomes a stroke.
+  void add_runs(const Polyline& p, const std::vector<double>& w, const std::vector<bool>& drawn, bool closed) {
+    const bool all = std::all_of(drawn.begin(), drawn.end(), [](bool d) { return d; });
+    std::size_t j = 0;
+    while (j < drawn.size()) {
+      if (!drawn[j]) {
+        ++j;
+        continue;
+      }
+      std::size_t k = j;
+      while (k < drawn.size() && drawn[k]) ++k;
+      Stroke s;
+      s.id = static_cast<int>(g_.strokes.size());
+      for (std::size_t v = j; v <= k; ++v) s.points.push_back({p[v], w[v]});
+      s.from = node(p[j]);
+      s.to = closed && all ? s.from : node(p[k]);
+      if (closed && all) s.points.back().position = s.points.front().position;
+      g_.strokes.push_back(std::move(s));
+      j = k;
+    }
+  }
+
+  void finish() {
+    g_.order_strokes_ccw();
+  }
+
+ private:
+  int node(cv::Point2d p) {
+    const auto key = std::pair{std::llround(p.x * 1e6), std::llround(p.y * 1e6)};
+    const auto it = nodes_.find(key);
+    if (it != nodes_.end()) return it->second;
+    const int id = static_cast<int>(g_.nodes.size());
+    g_.nodes.push_back({id, p, {}});
+    nodes_[key] = id;
+    return id;
+  }
+
+  StrokeGraph& g_;
+  std::map<std::pair<long long, long long>, int> nodes_;
+};
+
+void add_chain(GraphBuilder& builder, const Chain& c, double width_scale) {
+  std::vector<double> w = c.width;
+  for (double& v : w) v *= width_scale;
+  std::vector<bool> drawn(c.segment_stroke.size());
+  for (std::size_t j = 0; j < drawn.size(); ++j) drawn[j] = c.segment_stroke[j] >= 0;
+  builder.add_runs(c.points, w, drawn, c.closed);
+}
+
+// The stretches of a chain beyond [from, to] (chain parameters), as chains of their own.
+void add_uncovered(std::vector<Chain>& out, const Chain& c, double from, double to) {
+  constexpr double kMinPiece = 1e-3;
+  if (from > kMinPiece) out.push_back(chain_piece(c, 0, from));
+  if (to < 1 - kMinPiece) out.push_back(chain_piece(c, to, 1));
+}
+
+}  // namespace
+
+KortTween::KortTween(const StrokeGraph& a, const StrokeGraph& b, const KortTweenOptions& options)
+    : a_(same_size(a, b)), b_(b), options_(options), matching_(a_, b_, options.matching) {
+  const auto& ga = matching_.graph_a();
+  const auto& gb = matching_.graph_b();
+  for (std::size_t c = 0; c < ga.size(); ++c)
+    if (!matching_.match_of_a(c)) unpartnered_a_.push_back(ga.chains()[c]);
+  for (std::size_t c = 0; c < gb.size(); ++c)
+    if (!matching_.match_of_b(c)) unpartnered_b_.push_back(gb.chains()[c]);
+  for (const ChainMatch& m : matching_.matches()) {
+    const ChainPair p = matching_.pair(m);
+    const auto& x = m.configuration;
+    if (p.a().closed || p.b().closed) continue;
+    add_uncovered(unpartnered_a_, p.a(), x.paths.front().alpha, x.paths.back().alpha);
+    const double b0 = p.chain_b(x, x.paths.front().beta), b1 = p.chain_b(x, x.paths.back().beta);
+    add_uncovered(unpartnered_b_, p.b(), std::min(b0, b1), std::max(b0, b1));
+  }
+}
+
+StrokeGraph KortTween::at(double t) const {
+  if (!(t >= 0 && t <= 1)) throw InputError("tween: time " + std::to_string(t) + " is outside [0, 1]");
+  StrokeGraph out;
+  out.width = a_.width, out.height = a_.height;
+  out.appearance = {(1 - t) * a_.appearance.darkness + t * b_.appearance.darkness,
+                    (1 - t) * a_.appearance.edge_blur_px + t * b_.appearance.edge_blur_px};
+  GraphBuilder builder(out);
+  for (const ChainMatch& m : matching_.matches()) {
+    const ChainPair pair = matching_.pair(m);
+    Configuration x = m.configuration;
+    if (options_.linear)
+      for (AnimationPath& p : x.paths) p.control = 0.5 * (pair.point_a(x, p.alpha) + pair.point_b(x, p.beta));
+    const double first = x.paths.front().alpha, last = x.paths.back().alpha;
+    const double longest = std::max(pair.a().length() * (last - first), pair.b().length() * (x.paths.back().beta - x.paths.front().beta));
+    const int count = std::max(3, static_cast<int>(std::ceil(longest / options_.vertex_spacing)) + 1);
+    Polyline points(count);
+    std::vector<double> width(count);
+    std::vector<bool> drawn(count - 1);
+    for (int j = 0; j < count; ++j) {
+      const double s = first + (last - first) * j / (count - 1), beta = pair.map(x, s);
+      points[j] = pair.inbetween(x, s, t);
+      width[j] = (1 - t) * pair.a().width_at(pair.chain_a(x, s)) + t * pair.b().width_at(pair.chain_b(x, beta));
+      if (j + 1 == count) break;
+      const double mid = first + (last - first) * (j + 0.5) / (count - 1);
+      drawn[j] = t < 0.5 ? pair.a().stroke_at(pair.chain_a(x, mid)) >= 0 : pair.b().stroke_at(pair.chain_b(x, pair.map(x, mid))) >= 0;
+    }
+    builder.add_runs(points, width, drawn, pair.a().closed && pair.b().closed);
+  }
+  // What has no partner: whole unassigned chains, and the uncovered ends of matched ones.
+  const bool fade = options_.unassigned == Unassigned::fade;
+  const bool draw_a = fade ? 1 - t >= kMinFade : t < 0.5, draw_b = fade ? t >= kMinFade : t >= 0.5;
+  const double scale_a = fade ? 1 - t : 1.0, scale_b = fade ? t : 1.0;
+  for (const Chain& c : unpartnered_a_)
+    if (draw_a) add_chain(builder, c, scale_a);
+  for (const Chain& c : unpartnered_b_)
+    if (draw_b) add_chain(builder, c, scale_b);
+  builder.finish();
+  return out;
+}
+
+std::vector<Polyline> KortTween::trajectories(int samples) const {
+  std::vector<Polyline> out;
+  for (const ChainMatch& m : matching_.matches()) {
+    const ChainPair pair = matching_.pair(m);
+    for (std::size_t i = 0; i < m.configuration.paths.size(); ++i) {
+      Polyline path;
+      for (int k = 0; k < samples; ++k) path.push_back(pair.path(m.configuration, i, static_cast<double>(k) / (samples - 1)));
+      if (cv::norm(path.back() - path.front()) >= 0.5) out.push_back(std::move(path));
+    }
+  }
+  return out;
+}
+
+}  // namespace celkit::kort
