@@ -47,6 +47,8 @@ celkit_test(resequence_tests
 celkit_test(register_tests
   register/elastic_registration_test.cpp
   register/navier_lame_solver_test.cpp)
+celkit_test(kort_tests
+  kort/kort_test.cpp)
 celkit_test(tween_tests
   tween/correspondence_tracing_test.cpp
   tween/skeletal_interpolation_test.cpp
@@ -65,6 +67,7 @@ celkit_test(pipeline_tests
   pipeline/build_library_test.cpp
   pipeline/kid_inbetween_test.cpp
   pipeline/library_shards_test.cpp
+  pipeline/kort_quality_test.cpp
   pipeline/skeletal_tween_test.cpp
   pipeline/tween_quality_test.cpp
   pipeline/vectorize_quality_test.cpp)
@@ -81,5 +84,6 @@ celkit_test(cli_tests
   cli/resume_test.cpp
   cli/calm_cli_test.cpp
   cli/tween_cli_test.cpp
+  cli/kort_cli_test.cpp
   cli/vectorize_cli_test.cpp)
 add_dependencies(cli_tests celkit)

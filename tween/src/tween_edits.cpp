@@ -83,6 +83,7 @@ TweenEdits read_tween_edits(const std::filesystem::path& path) {
     if (const auto* j = field("groups")) {
       at = "groups";
       if (j->is_array()) e.groups_a = j->get<std::vector<std::vector<int>>>();
+      else if (!j->is_object()) throw InputError(path.string() + ": groups: lists of chain ids, or {\"a\": [...], \"b\": [...]}");
       else {
         if (j->contains("a")) e.groups_a = j->at("a").get<std::vector<std::vector<int>>>();
         if (j->contains("b")) e.groups_b = j->at("b").get<std::vector<std::vector<int>>>();

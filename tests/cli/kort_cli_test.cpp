@@ -1,0 +1,102 @@
+// `celkit tween --matcher kort` and `celkit eval match` end to end, and their answers to bad input.
+#include <fstream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <celkit/core/image_io.h>
+#include <celkit/core/json_io.h>
+#include <celkit/core/stroke_graph.h>
+#include <celkit/pipeline/evaluate_tween.h>
+
+#include "support/test_support.h"
+
+namespace celkit {
+namespace fs = std::filesystem;
+namespace {
+
+using test::run_celkit;
+
+std::string kid(const std::string& rest) { return (test::data_dir() / "kid" / rest).string(); }
+std::string keys() { return kid("lineart/frame_0000.png") + " " + kid("lineart/frame_0060.png"); }
+
+TEST(KortCli, TweenWritesCoonsInbetweensAndTheChainMatches) {
+  const auto dir = test::scratch_dir("kort_tween");
+  const auto r = run_celkit("tween " + keys() + " --matcher kort --timing 0.5 -o " + (dir / "out").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("by their chains"), std::string::npos) << r.output;
+  read_stroke_graph(dir / "out" / "tween_01.json");  // validates
+  const cv::Mat png = read_image(dir / "out" / "tween_01.png");
+  // Measured 1.69 (BetweenIT's spirals 1.19, the nearest key 1.79).
+  EXPECT_LT(pipeline::animeinbet_chamfer(png, read_image(kid("lineart/frame_0030.png"))), 1.75);
+  const auto manifest = read_json(dir / "out" / "manifest.json");
+  EXPECT_EQ(manifest["matcher"], "kort");
+  EXPECT_EQ(manifest["path_model"], "coons");
+  const auto& k = manifest["kort"];
+  EXPECT_GT(k["chain_matches"].size(), 150u);  // measured 176 of 199 chains
+  EXPECT_EQ(k["chains_a"].size(), 199u);
+  EXPECT_EQ(k["unassigned"], "hold");
+  EXPECT_EQ(k["rules"].size(), 8u);
+  for (const auto& m : k["chain_matches"]) ASSERT_GE(m["paths"].size(), 2u);
+  EXPECT_LE(k["assignment"]["hungarian_cost"].get<double>(), k["assignment"]["metropolis_cost"].get<double>() + 1e-9);
+  EXPECT_TRUE(fs::exists(dir / "out" / "onion.png"));
+
+  // The same seed, the same inbetween; fade draws the unassigned chains thinner at t = 1/2.
+  const auto again = run_celkit("tween " + keys() + " --matcher kort --timing 0.5 -o " + (dir / "again").string());
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_EQ(read_json(dir / "again" / "tween_01.json"), read_json(dir / "out" / "tween_01.json"));
+  const auto fade = run_celkit("tween " + keys() + " --matcher kort --unassigned fade --paths linear --timing 0.5 -o " +
+                               (dir / "fade").string());
+  ASSERT_EQ(fade.exit_code, 0) << fade.output;
+  const auto fm = read_json(dir / "fade" / "manifest.json");
+  EXPECT_EQ(fm["path_model"], "linear");
+  EXPECT_EQ(fm["kort"]["unassigned"], "fade");
+}
+
+TEST(KortCli, BadMatcherOptionsAndEditsAreOneLine) {
+  const auto dir = test::scratch_dir("kort_errors");
+  std::ofstream(dir / "rule.json") << R"({"rules_off": ["gravity"]})";
+  std::ofstream(dir / "group.json") << R"({"groups": {"a": [[0, 999]]}})";
+  std::ofstream(dir / "path.json") << R"({"paths": [[[10, 10]]]})";
+  std::ofstream(dir / "remove.json") << R"({"remove_paths": [[5000, 5000]]})";
+  std::ofstream(dir / "kind.json") << R"({"groups": "all"})";
+  std::ofstream(dir / "skeleton.json") << R"({"joints": [], "bones": []})";
+  const fs::path out = dir / "out";
+  const auto tween = [&](const std::string& extra) { return "tween " + keys() + " --matcher kort " + extra + " -o " + out.string(); };
+  const auto edits = [&](const char* name) { return tween("--edits " + (dir / name).string()); };
+  test::expect_input_errors({{tween("--paths spiral"), "--paths spiral"},
+                             {"tween " + keys() + " --paths coons -o " + out.string(), "--paths coons"},
+                             {edits("rule.json"), "gravity"},
+                             {edits("group.json"), "no chain 999"},
+                             {edits("path.json"), "at least 2 points"},
+                             {edits("remove.json"), "no animation path"},
+                             {edits("kind.json"), "kind.json"},
+                             {tween("--skeleton-a " + (dir / "skeleton.json").string()), "skeleton.json"}},
+                            out);
+}
+
+TEST(KortCli, EvalMatchScoresBothMatchersAgainstTheStrokeLabels) {
+  const auto r = run_celkit("eval match " + keys() + " --labels-a " + kid("stroke_labels/frame_0000.png") + " --labels-b " +
+                            kid("stroke_labels/frame_0060.png") + " --json");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto doc = nlohmann::json::parse(r.output);
+  ASSERT_EQ(doc["matchers"].size(), 3u);
+  EXPECT_EQ(doc["matchers"][0]["matcher"], "kort");
+  EXPECT_EQ(doc["matchers"][1]["matcher"], "cta (proximity)");
+  EXPECT_EQ(doc["strokes_a"].get<int>(), 357);
+  for (const auto& m : doc["matchers"]) {
+    EXPECT_EQ(m["labelled"].get<int>(), 357);
+    EXPECT_LE(m["right"].get<int>(), m["matched"].get<int>());
+  }
+  EXPECT_TRUE(doc["kort_assignment"].contains("hungarian_cost"));
+
+  const auto dir = test::scratch_dir("eval_match_errors");
+  write_image(dir / "small.png", cv::Mat(10, 10, CV_8U, cv::Scalar(0)));
+  test::expect_input_errors({{"eval match " + keys() + " --labels-a " + (dir / "small.png").string() + " --labels-b " +
+                                  kid("stroke_labels/frame_0060.png"),
+                              "small.png"}},
+                            dir / "out");
+}
+
+}  // namespace
+}  // namespace celkit

@@ -1,0 +1,51 @@
+// Kort's matcher on real keys: its correspondence against the kid's true stroke labels, beside
+// correspondence tracing in the same run, and its Coons inbetweens against held-out drawings.
+// Figures in the comments were measured; the bounds leave a small tolerance.
+#include <gtest/gtest.h>
+
+#include <celkit/pipeline/evaluate_match.h>
+#include <celkit/pipeline/evaluate_tween.h>
+
+#include "support/test_support.h"
+
+namespace celkit::pipeline {
+namespace {
+
+std::filesystem::path data(const std::string& rest) { return test::data_dir() / rest; }
+
+MatchComparison kid_match(const std::string& a, const std::string& b) {
+  return compare_matchers(data("kid/lineart/frame_" + a + ".png"), data("kid/lineart/frame_" + b + ".png"),
+                          data("kid/stroke_labels/frame_" + a + ".png"), data("kid/stroke_labels/frame_" + b + ".png"));
+}
+
+TEST(KortQuality, KidKeysMatchAgainstTheTrueStrokeLabels) {
+  const MatchComparison c = kid_match("0000", "0060");
+  ASSERT_EQ(c.matchers.size(), 3u);
+  const MatcherScore &kort = c.matchers[0], &cta = c.matchers[1];
+  EXPECT_GT(kort.precision, 0.89);  // measured 0.911 (298 of 327 matched strokes right)
+  EXPECT_GT(kort.recall, 0.81);     // 0.835; correspondence tracing with proximity: 0.843
+  EXPECT_GT(cta.precision, 0.96);   // 0.977
+  // The Metropolis assignment keeps every rule; the Hungarian algorithm, exact on the rules of
+  // one assignment, is its lower bound, and they come within 1 %.
+  EXPECT_LE(c.kort.hungarian_cost, c.kort.metropolis_cost + 1e-9);
+  EXPECT_LT(c.kort.metropolis_cost, 1.01 * c.kort.hungarian_cost);
+}
+
+TEST(KortQuality, KidMiddleKeyToTheLast) {
+  const MatchComparison c = kid_match("0030", "0060");
+  EXPECT_GT(c.matchers[0].precision, 0.89);  // measured 0.913
+  EXPECT_GT(c.matchers[0].recall, 0.87);     // 0.890 (correspondence tracing: 0.941)
+}
+
+TEST(KortQuality, JostcHandThatTurnsBeatsLinearAndTheNearestKey) {
+  // The pair of large motion where holding a key beats BetweenIT's every trajectory.
+  const TweenComparison c = compare_tween(data("jostc/clean/raster/2-0.png"), data("jostc/clean/raster/2-2.png"),
+                                          data("jostc/clean/raster/2-1.png"), 0.5);
+  ASSERT_TRUE(c.kort_coons.has_value());
+  EXPECT_LT(*c.kort_coons, 43.5);      // measured 42.07
+  EXPECT_LT(*c.kort_coons, c.nearest);  // 49.30
+  EXPECT_LT(*c.kort_coons, c.linear);   // BetweenIT's correspondence on straight lines: 55.71
+}
+
+}  // namespace
+}  // namespace celkit::pipeline
