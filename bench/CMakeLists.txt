@@ -19,7 +19,7 @@ target_link_libraries(bench_register PRIVATE celkit::pipeline celkit::register c
 target_compile_definitions(bench_register PRIVATE CELKIT_DATA_DIR="${CELKIT_DATA_DIR}")
 
 add_executable(bench_tween bench_tween.cpp)
-target_link_libraries(bench_tween PRIVATE celkit::pipeline celkit::tween celkit::core benchmark::benchmark)
+target_link_libraries(bench_tween PRIVATE celkit::pipeline celkit::kort celkit::tween celkit::core benchmark::benchmark)
 target_compile_definitions(bench_tween PRIVATE CELKIT_DATA_DIR="${CELKIT_DATA_DIR}")
 
 add_executable(bench_calm bench_calm.cpp)

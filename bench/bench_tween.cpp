@@ -6,6 +6,11 @@
 // run"): the kid's scans at frames 0 and 60 vectorized (about 330 strokes), with the skeleton of
 // data/kid/skeletons (arm, body, head; key B's fitted), against spirals and linear trajectories
 // on the same keys.
+// Kort's matcher (issue 15: "a pair of keys of ~100 strokes each: matching <= 200 ms, Coons
+// inbetween <= 5 ms per frame, against CTA in the same run"): the kid's true centrelines again,
+// Kort's whole matching (chains, graph, rules, configurations, both assignments) against CTA's,
+// and one Coons inbetween against one along spirals.
+#include <celkit/kort/kort_tween.h>
 #include <celkit/pipeline/tween_keys.h>
 #include <celkit/tween/skeleton.h>
 #include <celkit/tween/stroke_tween.h>
@@ -67,6 +72,21 @@ void BM_Inbetween(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(tween.at(0.5).strokes.data());
 }
 
+void BM_KortMatching(benchmark::State& state) {
+  std::size_t matched = 0;
+  for (auto _ : state) matched = kort::KortMatching(key(0), key(60)).matches().size();
+  state.counters["chains matched"] = static_cast<double>(matched);
+}
+
+void BM_KortInbetween(benchmark::State& state) {
+  kort::KortTweenOptions o;
+  o.linear = state.range(0) == 0;
+  const kort::KortTween tween(key(0), key(60), o);
+  for (auto _ : state) benchmark::DoNotOptimize(tween.at(0.5).strokes.data());
+}
+
+BENCHMARK(BM_KortMatching)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_KortInbetween)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_Matching)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_Inbetween)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_ScanInbetween)->Arg(2)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
@@ -79,6 +99,14 @@ int main(int argc, char** argv) {
   if (m.count("BM_Matching/1") && m.count("BM_Matching/0")) {
     std::printf("matching, kid 123 strokes: %.2f ms with the proximity term, %.2f ms with the paper's E alone: %.2fx "
                 "(target <= 50 ms)\n", m["BM_Matching/1"], m["BM_Matching/0"], m["BM_Matching/1"] / m["BM_Matching/0"]);
+  }
+  if (m.count("BM_KortMatching") && m.count("BM_Matching/1")) {
+    std::printf("kort matching, kid %zu strokes: %.2f ms, CTA %.2f ms: %.2fx (target <= 200 ms)\n", key(0).strokes.size(),
+                m["BM_KortMatching"], m["BM_Matching/1"], m["BM_KortMatching"] / m["BM_Matching/1"]);
+  }
+  if (m.count("BM_KortInbetween/1") && m.count("BM_Inbetween/1")) {
+    std::printf("one inbetween: %.3f ms by Coons patches (%.3f ms linear), %.3f ms along spirals: %.2fx (target <= 5 ms)\n",
+                m["BM_KortInbetween/1"], m["BM_KortInbetween/0"], m["BM_Inbetween/1"], m["BM_KortInbetween/1"] / m["BM_Inbetween/1"]);
   }
   if (m.count("BM_Inbetween/1") && m.count("BM_Inbetween/0")) {
     std::printf("one inbetween: %.3f ms along spirals, %.3f ms linear: %.2fx (target <= 5 ms)\n", m["BM_Inbetween/1"],

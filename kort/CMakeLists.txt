@@ -9,4 +9,4 @@ celkit_module(NAME kort
     src/rules.cpp
     src/stroke_chains.cpp
   PUBLIC_DEPS celkit::core opencv_core
-  PRIVATE_DEPS celkit::vectorize opencv_imgproc)
+  PRIVATE_DEPS celkit::vectorize opencv_imgproc TBB::tbb)

@@ -1,6 +1,7 @@
 #include <celkit/kort/chain_graph.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include <opencv2/imgproc.hpp>
@@ -85,11 +86,14 @@ ChainGraph::ChainGraph(std::vector<Chain> chains, cv::Size canvas, const std::ve
       }
       if (!chains_[b].closed || (ca.closed && area[a] >= area[b])) continue;
       if ((box[a] & near_b).area() <= 0) continue;
+      // Only points within b's box can be inside b: most pairs are settled by the boxes alone.
+      std::array<cv::Point2d, kInclusionSamples> samples;
+      int in_box = 0;
+      for (int k = 0; k < kInclusionSamples; ++k) samples[k] = ca.at((k + 0.5) / kInclusionSamples), in_box += near_b.contains(samples[k]);
       int inside = 0;
       double depth = 0;
-      for (int k = 0; k < kInclusionSamples; ++k) {
-        const cv::Point2d p = ca.at((k + 0.5) / kInclusionSamples);
-        const double d = cv::pointPolygonTest(polygon[b], cv::Point2f(p), true);
+      for (int k = 0; in_box >= kInsideFraction * kInclusionSamples && k < kInclusionSamples; ++k) {
+        const double d = cv::pointPolygonTest(polygon[b], cv::Point2f(samples[k]), true);
         inside += d >= -tol[b], depth += d;
       }
       if (inside >= kInsideFraction * kInclusionSamples && depth > 0) {
@@ -97,7 +101,7 @@ ChainGraph::ChainGraph(std::vector<Chain> chains, cv::Size canvas, const std::ve
         if (container_[a] < 0 || area[b] < area[container_[a]]) container_[a] = static_cast<int>(b);
       } else if (!ca.closed) {
         for (const cv::Point2d p : {ca.start(), ca.end()})
-          if (cv::pointPolygonTest(polygon[b], cv::Point2f(p), true) > tol[b]) start_end_inside_[a * n + b] = 1;
+          if (near_b.contains(p) && cv::pointPolygonTest(polygon[b], cv::Point2f(p), true) > tol[b]) start_end_inside_[a * n + b] = 1;
       }
     }
   }

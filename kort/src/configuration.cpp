@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <vector>
 
 #include <opencv2/core.hpp>
 
@@ -77,6 +78,24 @@ cv::Point2d ChainPair::inbetween(const Configuration& x, double s, double t) con
          (1 - u) * ((1 - t) * a0 + t * a1) - u * ((1 - t) * b0 + t * b1);
 }
 
+void ChainPair::inbetweens(const Configuration& x, const std::vector<double>& samples, double t, Polyline& out) const {
+  const std::size_t n = x.paths.size();
+  thread_local std::vector<cv::Point2d> from, to, along;
+  from.resize(n), to.resize(n), along.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    from[i] = point_a(x, x.paths[i].alpha), to[i] = point_b(x, x.paths[i].beta);
+    along[i] = (1 - t) * (1 - t) * from[i] + 2 * (1 - t) * t * x.paths[i].control + t * t * to[i];  // A_i(t)
+  }
+  out.resize(samples.size());
+  for (std::size_t k = 0; k < samples.size(); ++k) {
+    double u = 0;
+    const std::size_t i = span(x, samples[k], &u);
+    const double beta = x.paths[i].beta + u * (x.paths[i + 1].beta - x.paths[i].beta);
+    out[k] = (1 - t) * point_a(x, samples[k]) + t * point_b(x, beta) + (1 - u) * along[i] + u * along[i + 1] -
+             (1 - u) * ((1 - t) * from[i] + t * to[i]) - u * ((1 - t) * from[i + 1] + t * to[i + 1]);
+  }
+}
+
 double ChainPair::uncovered(const Configuration& x) const {
   const double la = a_->length(), lb = b_->length();
   const double a = 1 - (x.paths.back().alpha - x.paths.front().alpha), b = 1 - (x.paths.back().beta - x.paths.front().beta);
@@ -85,11 +104,24 @@ double ChainPair::uncovered(const Configuration& x) const {
 
 double ChainPair::cost(const Configuration& x, const CostWeights& w) const {
   std::array<cv::Point2d, kCostSamples> pa, pb, pt;
+  // Each path's ends and its point at t = 1/2, once: the samples' inbetweens are made of them.
+  const std::size_t n = x.paths.size();
+  thread_local std::vector<cv::Point2d> from, to, middle;  // reused: the cost runs millions of times
+  from.resize(n), to.resize(n), middle.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    from[i] = point_a(x, x.paths[i].alpha), to[i] = point_b(x, x.paths[i].beta);
+    middle[i] = 0.25 * from[i] + 0.5 * x.paths[i].control + 0.25 * to[i];
+  }
   double translation = 0;
   const double first = x.paths.front().alpha, last = x.paths.back().alpha;
   for (int k = 0; k < kCostSamples; ++k) {
     const double s = first + (last - first) * k / (kCostSamples - 1);
-    pa[k] = point_a(x, s), pb[k] = point_b(x, map(x, s)), pt[k] = inbetween(x, s, 0.5);
+    double u = 0;
+    const std::size_t i = span(x, s, &u);
+    pa[k] = point_a(x, s), pb[k] = point_b(x, x.paths[i].beta + u * (x.paths[i + 1].beta - x.paths[i].beta));
+    // I(s, 1/2) of the header, from the precomputed path points.
+    pt[k] = 0.5 * (pa[k] + pb[k]) + (1 - u) * middle[i] + u * middle[i + 1] - (1 - u) * 0.5 * (from[i] + to[i]) -
+            u * 0.5 * (from[i + 1] + to[i + 1]);
     const cv::Point2d d = (pb[k] - reference_b_) - (pa[k] - reference_a_);
     translation += d.dot(d);
   }
@@ -108,9 +140,8 @@ double ChainPair::cost(const Configuration& x, const CostWeights& w) const {
   curvature /= (kCostSamples - 2) * (kPi / 4) * (kPi / 4);
   spacing /= kCostSamples - 1;
   double bending = 0;
-  for (const AnimationPath& p : x.paths) {
-    const cv::Point2d from = point_a(x, p.alpha), to = point_b(x, p.beta), chord = to - from;
-    const cv::Point2d d = p.control - 0.5 * (from + to);
+  for (std::size_t i = 0; i < n; ++i) {
+    const cv::Point2d chord = to[i] - from[i], d = x.paths[i].control - 0.5 * (from[i] + to[i]);
     bending += d.dot(d) / (chord.dot(chord) + 1);
   }
   bending /= x.paths.size();

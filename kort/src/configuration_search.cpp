@@ -91,7 +91,7 @@ void snap_ends(const ChainPair& pair, Configuration& x) {
 }
 
 Configuration start_configuration(const ChainPair& pair, bool reversed, double offset_a, double offset_b, bool snapped,
-                                  const SearchOptions& o) {
+                                  const std::vector<double>& extrema_a, const std::vector<double>& extrema_b) {
   Configuration x;
   x.reversed = reversed, x.offset_a = offset_a, x.offset_b = offset_b;
   x.paths = {{0, 0, {}, false}, {1, 1, {}, false}};
@@ -99,12 +99,12 @@ Configuration start_configuration(const ChainPair& pair, bool reversed, double o
   for (AnimationPath& p : x.paths) p.control = 0.5 * (pair.point_a(x, p.alpha) + pair.point_b(x, p.beta));
   // Each extremum's partner on the other chain: the same parameter, or (snapped) the nearest
   // point once the chains' references are brought together.
-  for (double s : curvature_extrema(pair.a(), o.max_extrema)) {
+  for (double s : extrema_a) {
     const double alpha = pair.oriented_a(x, s);
     const double beta = snapped ? pair.oriented_b(x, nearest_parameter(pair.b(), pair.a().at(s) + pair.shift())) : alpha;
     insert_path(pair, x, {alpha, beta, {}, false});
   }
-  for (double s : curvature_extrema(pair.b(), o.max_extrema)) {
+  for (double s : extrema_b) {
     const double beta = pair.oriented_b(x, s);
     const double alpha = snapped ? pair.oriented_a(x, nearest_parameter(pair.a(), pair.b().at(s) - pair.shift())) : beta;
     insert_path(pair, x, {alpha, beta, {}, false});
@@ -142,13 +142,15 @@ std::vector<Configuration> initial_configurations(const ChainPair& pair, const S
     offsets_b.push_back(nearest_parameter(b, a.at(0)));
     for (const UserPath& u : user) offsets_b.push_back(u.s_b);
   }
+  const std::vector<double> extrema_a = o.max_extrema > 0 ? curvature_extrema(a, o.max_extrema) : std::vector<double>{};
+  const std::vector<double> extrema_b = o.max_extrema > 0 ? curvature_extrema(b, o.max_extrema) : std::vector<double>{};
   std::vector<Configuration> out;
   for (bool reversed : {false, true}) {
     for (double oa : offsets_a) {
       for (double ob : offsets_b) {
         for (bool snapped : {false, true}) {
           if (snapped && (a.closed || b.closed)) continue;
-          Configuration x = start_configuration(pair, reversed, oa, ob, snapped, o);
+          Configuration x = start_configuration(pair, reversed, oa, ob, snapped, extrema_a, extrema_b);
           if (a.closed && b.closed && !user.empty()) x.offset_b = user.front().s_b;
           bool fits = true;
           for (const UserPath& u : user)
@@ -161,9 +163,11 @@ std::vector<Configuration> initial_configurations(const ChainPair& pair, const S
   return out;
 }
 
-Fit best_initial(const ChainPair& pair, const SearchOptions& o, const std::vector<UserPath>& user) {
+Fit best_initial(const ChainPair& pair, const SearchOptions& o) {
+  SearchOptions ends_only = o;
+  ends_only.max_extrema = 0;
   Fit best{{}, std::numeric_limits<double>::infinity()};
-  for (Configuration& x : initial_configurations(pair, o, user)) {
+  for (Configuration& x : initial_configurations(pair, ends_only)) {
     const double c = pair.cost(x, o.weights);
     if (c < best.cost) best = {std::move(x), c};
   }

@@ -6,6 +6,7 @@
 #include <map>
 
 #include <opencv2/core.hpp>
+#include <tbb/parallel_for.h>
 
 #include <celkit/core/error.h>
 
@@ -90,35 +91,66 @@ KortMatching::KortMatching(const StrokeGraph& a, const StrokeGraph& b, const Kor
   add_user_paths(o);
   SearchOptions search = o.search;
   search.weights.uncovered = 2 * o.unassigned_cost;
-  const std::size_t m = graph_a_.size(), n = graph_b_.size();
-  AssignmentProblem problem;
-  problem.m = m, problem.n = n, problem.unassigned = o.unassigned_cost;
-  problem.cost.assign(m * n, kForbidden);
-  std::map<std::pair<std::size_t, std::size_t>, std::vector<UserPath>> user;
+  UserPaths user;
   for (const auto& [chains, path] : user_paths_) user[chains].push_back(path);
-  for (const auto& [chains, paths] : user) problem.fixed.push_back(chains);
 
-  // Sec. 5.4 on the pairs worth it: a gap between the chains' boxes or a ratio of lengths that
-  // alone costs more than leaving both chains out rules a pair out; of the rest each chain's
-  // `candidates` lowest initial costs are optimised.
+  AssignmentProblem problem;
+  problem.m = graph_a_.size(), problem.n = graph_b_.size(), problem.unassigned = o.unassigned_cost;
+  for (const auto& [chains, paths] : user) problem.fixed.push_back(chains);
+  const std::vector<char> worth = worth_optimising(initial_costs(rules, search, user, o), o);
+  std::map<std::size_t, Configuration> configuration = optimise(worth, search, user, o, problem.cost);
+
+  // Sec. 5.5.
+  problem.compatible = [&rules](std::size_t i, std::size_t x, std::size_t j, std::size_t y) { return rules.compatible(i, x, j, y); };
+  problem.related.resize(problem.m);
+  for (std::size_t i = 0; i < problem.m; ++i)
+    for (std::size_t j = 0; j < problem.m; ++j)
+      if (i != j && (graph_a_.above(i, j) || graph_a_.above(j, i) || graph_a_.included(i, j) || graph_a_.included(j, i) ||
+                     graph_a_.share_group(i, j)))
+        problem.related[i].push_back(j);
+  const Assignment chosen = metropolis_assignment(problem, {o.seed, o.sweeps, 3});
+  const Assignment exact = hungarian_assignment(problem);
+  report_.metropolis_cost = assignment_cost(problem, chosen), report_.hungarian_cost = assignment_cost(problem, exact);
+  report_.hungarian_incompatible = incompatible_pairs(problem, exact);
+  for (std::size_t i = 0; i < problem.m; ++i) {
+    report_.metropolis_matched += chosen[i] >= 0, report_.hungarian_matched += exact[i] >= 0;
+    report_.agreeing += chosen[i] >= 0 && chosen[i] == exact[i];
+    if (chosen[i] < 0) continue;
+    const std::size_t x = static_cast<std::size_t>(chosen[i]);
+    matches_.push_back({i, x, configuration.at(i * problem.n + x), problem.at(i, x), user.count({i, x}) > 0});
+  }
+  remove_paths(o);
+}
+
+// Sec. 5.4's initial configurations on the pairs worth it (row-major, kForbidden for the rest; a
+// user's pair -1): a gap between the chains' boxes or a ratio of lengths that alone costs more
+// than leaving both chains out rules a pair out.
+std::vector<double> KortMatching::initial_costs(const RuleSet& rules, const SearchOptions& search, const UserPaths& user,
+                                                const KortOptions& o) {
+  const std::size_t m = graph_a_.size(), n = graph_b_.size();
   std::vector<double> initial(m * n, kForbidden);
   const double limit = 2 * o.unassigned_cost;
-  for (std::size_t i = 0; i < m; ++i) {
+  for (std::size_t i = 0; i < m; ++i)
+    for (std::size_t x = 0; x < n; ++x) (rules.allowed(i, x) || user.count({i, x}) ? report_.allowed : report_.forbidden)++;
+  tbb::parallel_for(std::size_t{0}, m, [&](std::size_t i) {
     for (std::size_t x = 0; x < n; ++x) {
       const bool by_user = user.count({i, x}) > 0;
-      if (!rules.allowed(i, x) && !by_user) {
-        ++report_.forbidden;
-        continue;
-      }
-      ++report_.allowed;
+      if (!rules.allowed(i, x) && !by_user) continue;
       const double gap = box_gap(graph_a_.chains()[i], graph_b_.chains()[x], graph_b_.reference(x) - graph_a_.reference(i));
       const double ratio = std::log((graph_b_.chains()[x].length() + 1) / (graph_a_.chains()[i].length() + 1));
       const ChainPair p = chain_pair(i, x);
-      if (!by_user && (o.search.weights.translation * gap * gap / (p.scale() * p.scale()) > limit || ratio * ratio > limit)) continue;
+      if (!by_user && (search.weights.translation * gap * gap / (p.scale() * p.scale()) > limit || ratio * ratio > limit)) continue;
       initial[i * n + x] = by_user ? -1.0 : best_initial(p, search).cost;
     }
-  }
-  std::vector<char> optimise(m * n, 0);
+  });
+  return initial;
+}
+
+// Each chain's `candidates` lowest initial costs, of either key.
+std::vector<char> KortMatching::worth_optimising(const std::vector<double>& initial, const KortOptions& o) const {
+  const std::size_t m = graph_a_.size(), n = graph_b_.size();
+  const double limit = 2 * o.unassigned_cost;
+  std::vector<char> worth(m * n, 0);
   const auto keep_best = [&](std::size_t count, std::size_t stride_outer, std::size_t stride_inner, std::size_t inner) {
     for (std::size_t k = 0; k < count; ++k) {
       std::vector<std::pair<double, std::size_t>> row;
@@ -127,45 +159,39 @@ KortMatching::KortMatching(const StrokeGraph& a, const StrokeGraph& b, const Kor
         if (initial[cell] < limit) row.push_back({initial[cell], cell});
       }
       std::sort(row.begin(), row.end());
-      for (std::size_t r = 0; r < row.size() && static_cast<int>(r) < o.candidates; ++r) optimise[row[r].second] = 1;
+      for (std::size_t r = 0; r < row.size() && static_cast<int>(r) < o.candidates; ++r) worth[row[r].second] = 1;
     }
   };
   keep_best(m, n, 1, n);
   keep_best(n, 1, n, m);
-  std::map<std::size_t, Configuration> configuration;
-  for (std::size_t cell = 0; cell < m * n; ++cell) {
-    if (!optimise[cell]) continue;
-    const std::size_t i = cell / n, x = cell % n;
-    const ChainPair p = chain_pair(i, x);
+  return worth;
+}
+
+// Sec. 5.4.4 on every pair worth it, each seeded by the pair itself (so the order they run in,
+// in parallel, does not matter). Fills `cost` (row-major) and returns the configurations.
+std::map<std::size_t, Configuration> KortMatching::optimise(const std::vector<char>& worth, const SearchOptions& search,
+                                                            const UserPaths& user, const KortOptions& o,
+                                                            std::vector<double>& cost) {
+  const std::size_t n = graph_b_.size();
+  std::vector<std::size_t> cells;
+  for (std::size_t cell = 0; cell < worth.size(); ++cell)
+    if (worth[cell]) cells.push_back(cell);
+  std::vector<Fit> fits(cells.size());
+  tbb::parallel_for(std::size_t{0}, cells.size(), [&](std::size_t k) {
+    const std::size_t i = cells[k] / n, x = cells[k] % n;
     std::mt19937_64 random(pair_seed(o.seed, i, x));
     const auto u = user.find({i, x});
-    Fit f = best_configuration(p, search, random, u == user.end() ? std::vector<UserPath>{} : u->second);
-    ++report_.optimised;
-    if (!std::isfinite(f.cost)) continue;
-    problem.cost[cell] = f.cost;
-    configuration[cell] = std::move(f.configuration);
+    fits[k] = best_configuration(chain_pair(i, x), search, random, u == user.end() ? std::vector<UserPath>{} : u->second);
+  });
+  report_.optimised = cells.size();
+  cost.assign(worth.size(), kForbidden);
+  std::map<std::size_t, Configuration> configuration;
+  for (std::size_t k = 0; k < cells.size(); ++k) {
+    if (!std::isfinite(fits[k].cost)) continue;
+    cost[cells[k]] = fits[k].cost;
+    configuration[cells[k]] = std::move(fits[k].configuration);
   }
-
-  // Sec. 5.5.
-  problem.compatible = [&rules](std::size_t i, std::size_t x, std::size_t j, std::size_t y) { return rules.compatible(i, x, j, y); };
-  problem.related.resize(m);
-  for (std::size_t i = 0; i < m; ++i)
-    for (std::size_t j = 0; j < m; ++j)
-      if (i != j && (graph_a_.above(i, j) || graph_a_.above(j, i) || graph_a_.included(i, j) || graph_a_.included(j, i) ||
-                     graph_a_.share_group(i, j)))
-        problem.related[i].push_back(j);
-  const Assignment chosen = metropolis_assignment(problem, {o.seed, o.sweeps, 3});
-  const Assignment exact = hungarian_assignment(problem);
-  report_.metropolis_cost = assignment_cost(problem, chosen), report_.hungarian_cost = assignment_cost(problem, exact);
-  report_.hungarian_incompatible = incompatible_pairs(problem, exact);
-  for (std::size_t i = 0; i < m; ++i) {
-    report_.metropolis_matched += chosen[i] >= 0, report_.hungarian_matched += exact[i] >= 0;
-    report_.agreeing += chosen[i] >= 0 && chosen[i] == exact[i];
-    if (chosen[i] < 0) continue;
-    const std::size_t x = static_cast<std::size_t>(chosen[i]);
-    matches_.push_back({i, x, configuration.at(i * n + x), problem.at(i, x), user.count({i, x}) > 0});
-  }
-  remove_paths(o);
+  return configuration;
 }
 
 // Sec. 4: each drawn path joins the chains nearest its ends; a later path that names either

@@ -118,12 +118,13 @@ StrokeGraph KortTween::at(double t) const {
     const double first = x.paths.front().alpha, last = x.paths.back().alpha;
     const double longest = std::max(pair.a().length() * (last - first), pair.b().length() * (x.paths.back().beta - x.paths.front().beta));
     const int count = std::max(3, static_cast<int>(std::ceil(longest / options_.vertex_spacing)) + 1);
-    Polyline points(count);
-    std::vector<double> width(count);
+    Polyline points;
+    std::vector<double> width(count), samples(count);
     std::vector<bool> drawn(count - 1);
+    for (int j = 0; j < count; ++j) samples[j] = first + (last - first) * j / (count - 1);
+    pair.inbetweens(x, samples, t, points);
     for (int j = 0; j < count; ++j) {
-      const double s = first + (last - first) * j / (count - 1), beta = pair.map(x, s);
-      points[j] = pair.inbetween(x, s, t);
+      const double s = samples[j], beta = pair.map(x, s);
       width[j] = (1 - t) * pair.a().width_at(pair.chain_a(x, s)) + t * pair.b().width_at(pair.chain_b(x, beta));
       if (j + 1 == count) break;
       const double mid = first + (last - first) * (j + 0.5) / (count - 1);

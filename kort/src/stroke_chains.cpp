@@ -8,6 +8,7 @@
 #include <optional>
 
 #include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include <celkit/vectorize/continuation.h>
 
@@ -89,6 +90,8 @@ struct TJunction {
 };
 
 std::vector<TJunction> t_junctions(const std::vector<Chain>& chains, const GroupingOptions& o) {
+  std::vector<cv::Rect2d> box;
+  for (const Chain& c : chains) box.push_back(cv::boundingRect(std::vector<cv::Point2f>(c.points.begin(), c.points.end())));
   std::vector<TJunction> found;
   for (std::size_t c = 0; c < chains.size(); ++c) {
     if (chains[c].closed) continue;
@@ -98,7 +101,8 @@ std::vector<TJunction> t_junctions(const std::vector<Chain>& chains, const Group
       std::optional<std::size_t> best;
       double best_d = tol;
       for (std::size_t x = 0; x < chains.size(); ++x) {
-        if (x == c) continue;
+        const cv::Rect2d near(box[x].x - tol, box[x].y - tol, box[x].width + 2 * tol, box[x].height + 2 * tol);
+        if (x == c || !near.contains(p)) continue;
         double s = 0;
         const double d = distance_to_chain(chains[x], p, &s);
         const double margin = tol + 1;

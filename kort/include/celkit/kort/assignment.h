@@ -39,7 +39,7 @@ int incompatible_pairs(const AssignmentProblem& p, const Assignment& match);
 
 struct MetropolisOptions {
   std::uint64_t seed = 1;
-  int sweeps = 1000;  // steps per chain of A
+  int sweeps = 500;   // steps per chain of A
   int restarts = 3;   // independent runs (seeds derived from `seed`), the lowest total kept
 };
 

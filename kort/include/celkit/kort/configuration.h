@@ -68,6 +68,8 @@ class ChainPair {
   double map(const Configuration& x, double s) const;                          // m(s)
   cv::Point2d path(const Configuration& x, std::size_t i, double u) const;     // A_i(u)
   cv::Point2d inbetween(const Configuration& x, double s, double t) const;     // I(s, t)
+  // I(s, t) at many s (increasing) at once, each path's ends looked up once.
+  void inbetweens(const Configuration& x, const std::vector<double>& s, double t, Polyline& out) const;
   // The share of the two chains' length that the configuration leaves uncovered.
   double uncovered(const Configuration& x) const;
   // Sec. 5.4.2, sampled at kCostSamples points on the keys and on the inbetween at t = 1/2:

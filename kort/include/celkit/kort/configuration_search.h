@@ -12,9 +12,9 @@
 namespace celkit::kort {
 
 struct SearchOptions {
-  int offsets = 8;         // start offsets tried for a closed chain (plus the nearest-point one)
-  int refined = 2;         // the lowest-cost initial configurations optimised
-  int iterations = 150;    // Metropolis steps per optimised configuration
+  int offsets = 4;         // start offsets tried for a closed chain (plus the nearest-point one)
+  int refined = 1;         // the lowest-cost initial configurations optimised
+  int iterations = 100;    // Metropolis steps per optimised configuration
   int max_extrema = 4;     // curvature extrema per chain that become paths
   CostWeights weights;
 };
@@ -36,8 +36,9 @@ struct Fit {
 std::vector<Configuration> initial_configurations(const ChainPair& pair, const SearchOptions& options,
                                                   const std::vector<UserPath>& user = {});
 
-// The lowest initial cost, for choosing which pairs are worth optimising.
-Fit best_initial(const ChainPair& pair, const SearchOptions& options, const std::vector<UserPath>& user = {});
+// The lowest cost of the initial configurations with paths at the ends only (no extrema), a
+// quick screen of which pairs are worth optimising.
+Fit best_initial(const ChainPair& pair, const SearchOptions& options);
 
 // Sec. 5.4.4: the Metropolis algorithm from `start` (seeded by `random`), the best state kept.
 Fit optimise_configuration(const ChainPair& pair, const Configuration& start, const SearchOptions& options,

@@ -5,6 +5,7 @@
 // without a partner stay unassigned. The user's paths (Sec. 4) force their assignment and stay
 // in its configuration; removed paths are taken out afterwards.
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -28,12 +29,12 @@ struct KortOptions {
   std::vector<Polyline> paths;         // drawn paths: from a point of key A to a point of key B
   std::vector<cv::Point2d> remove_paths;  // the animation path nearest each point is removed
   double remove_reach_px = 25;         // ... if it passes this near
-  int candidates = 6;                  // partners per chain whose configuration is optimised
+  int candidates = 4;                  // partners per chain whose configuration is optimised
   double unassigned_cost = 1.0;        // per chain left without a partner
   double translation_scale = 0.05;     // the length translation is measured in, of the canvas diagonal,
   double min_translation_scale_px = 8; // ... or a pair's mean chain length, if shorter, but not below this
   std::uint64_t seed = 1;              // the Metropolis runs
-  int sweeps = 1000;                   // assignment steps per chain of A, per restart
+  int sweeps = 500;                    // assignment steps per chain of A, per restart
   std::string source = "edits";        // what the user's groups, rules and paths came from, for errors
 };
 
@@ -69,8 +70,14 @@ class KortMatching {
   const Report& report() const { return report_; }
 
  private:
+  using UserPaths = std::map<std::pair<std::size_t, std::size_t>, std::vector<UserPath>>;
   ChainPair chain_pair(std::size_t a, std::size_t b) const;
   void add_user_paths(const KortOptions& o);
+  std::vector<double> initial_costs(const RuleSet& rules, const SearchOptions& search, const UserPaths& user,
+                                    const KortOptions& o);
+  std::vector<char> worth_optimising(const std::vector<double>& initial, const KortOptions& o) const;
+  std::map<std::size_t, Configuration> optimise(const std::vector<char>& worth, const SearchOptions& search,
+                                                const UserPaths& user, const KortOptions& o, std::vector<double>& cost);
   void remove_paths(const KortOptions& o);
 
   ChainGraph graph_a_, graph_b_;
