@@ -12,16 +12,6 @@ namespace {
 constexpr int kInclusionSamples = 16;       // points of a tested against b
 constexpr double kInsideFraction = 0.9;     // this many of them inside b (or on it) for included(a, b)
 
-cv::Point2d chain_centroid(const Chain& c) {
-  cv::Point2d sum(0, 0);
-  double total = 0;
-  for (std::size_t i = 0; i + 1 < c.points.size(); ++i) {
-    const double l = c.arc[i + 1] - c.arc[i];
-    sum += 0.5 * l * (c.points[i] + c.points[i + 1]), total += l;
-  }
-  return total > 0 ? sum / total : c.points.front();
-}
-
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kMinTeeDegrees = 45;  // a stem meets the bar it ends at at least this steeply
 constexpr double kTangentReach = 4;    // px along a chain over which its direction is taken
@@ -36,6 +26,38 @@ bool clear_tee(const Chain& a, int side, const Chain& bar, double s) {
   const double lo = bar.closed ? s - d : std::max(0.0, s - d), hi = bar.closed ? s + d : std::min(1.0, s + d);
   const double angle = angle_between(stem, bar.at(hi) - bar.at(lo));
   return std::min(angle, kPi - angle) >= kMinTeeDegrees * kPi / 180;
+}
+
+constexpr double kMinSpread = 1.0;  // px: a frame thinner than this has no stretch to measure
+constexpr double kMaxStretch = 2.0;
+
+// The frame of a set of chains: their length-weighted centroid and spread.
+Frame frame_of(const std::vector<const Chain*>& chains) {
+  cv::Point2d sum(0, 0);
+  double total = 0;
+  for (const Chain* c : chains)
+    for (std::size_t i = 0; i + 1 < c->points.size(); ++i) {
+      const double l = c->arc[i + 1] - c->arc[i];
+      sum += 0.5 * l * (c->points[i] + c->points[i + 1]), total += l;
+    }
+  Frame f;
+  if (total <= 0) {
+    if (!chains.empty()) f.centre = chains.front()->points.front();
+    return f;
+  }
+  f.centre = sum / total;
+  cv::Matx22d cov = cv::Matx22d::zeros();
+  for (const Chain* c : chains)
+    for (std::size_t i = 0; i + 1 < c->points.size(); ++i) {
+      const cv::Point2d d = 0.5 * (c->points[i] + c->points[i + 1]) - f.centre;
+      cov += (c->arc[i + 1] - c->arc[i]) / total * cv::Matx22d(d.x * d.x, d.x * d.y, d.x * d.y, d.y * d.y);
+    }
+  cv::Matx21d values;
+  cv::Matx22d vectors;
+  cv::eigen(cov, values, vectors);  // rows of `vectors` are the eigenvectors
+  if (values(1) < kMinSpread * kMinSpread) return f;
+  f.spread = vectors.t() * cv::Matx22d(std::sqrt(values(0)), 0, 0, std::sqrt(values(1))) * vectors;
+  return f;
 }
 
 double tolerance(const Chain& c, const GroupingOptions& o) {
@@ -55,19 +77,19 @@ ChainGraph::ChainGraph(std::vector<Chain> chains, cv::Size canvas, const std::ve
   std::vector<cv::Rect2d> box(n);
   std::vector<std::vector<cv::Point2f>> polygon(n);
   std::vector<double> area(n, 0), tol(n);
-  cv::Point2d sum(0, 0);
-  double total = 0;
   for (std::size_t a = 0; a < n; ++a) {
     const Chain& c = chains_[a];
-    centroids_.push_back(chain_centroid(c));
-    sum += c.length() * centroids_.back(), total += c.length();
     std::vector<cv::Point2f> pts(c.points.begin(), c.points.end());
     box[a] = cv::boundingRect(pts);
     tol[a] = tolerance(c, o);
     if (c.closed) polygon[a] = pts, area[a] = std::abs(cv::contourArea(pts));
     if (c.closed) isolated_start_[a] = isolated_end_[a] = 0;
   }
-  centroid_ = total > 0 ? sum / total : cv::Point2d(canvas.width / 2.0, canvas.height / 2.0);
+  std::vector<const Chain*> all;
+  for (const Chain& c : chains_) all.push_back(&c), frames_.push_back(frame_of({&c}));
+  for (const Frame& f : frames_) centroids_.push_back(f.centre);
+  drawing_ = frame_of(all);
+  if (all.empty()) drawing_.centre = cv::Point2d(canvas.width / 2.0, canvas.height / 2.0);
   for (std::size_t a = 0; a < n; ++a) {
     const Chain& ca = chains_[a];
     for (std::size_t b = 0; b < n; ++b) {
@@ -110,6 +132,15 @@ ChainGraph::ChainGraph(std::vector<Chain> chains, cv::Size canvas, const std::ve
     for (int a : group)
       for (int b : group)
         if (a != b) share_group_[static_cast<std::size_t>(a) * n + static_cast<std::size_t>(b)] = 1;
+}
+
+cv::Matx22d frame_motion(const Frame& a, const Frame& b) {
+  if (cv::determinant(a.spread) < kMinSpread * kMinSpread || cv::determinant(b.spread) < kMinSpread * kMinSpread) return cv::Matx22d::eye();
+  const cv::Matx22d m = b.spread * a.spread.inv();
+  cv::Mat w, u, vt;
+  cv::SVD::compute(cv::Mat(m), w, u, vt);
+  for (int k = 0; k < 2; ++k) w.at<double>(k) = std::clamp(w.at<double>(k), 1 / kMaxStretch, kMaxStretch);
+  return cv::Matx22d(cv::Mat(u * cv::Mat::diag(w) * vt));
 }
 
 }  // namespace celkit::kort

@@ -29,8 +29,19 @@ double outside(double v, double a, double b) {
 
 }  // namespace
 
-ChainPair::ChainPair(const Chain& a, const Chain& b, cv::Point2d reference_a, cv::Point2d reference_b, double scale)
-    : a_(&a), b_(&b), reference_a_(reference_a), reference_b_(reference_b), scale_(scale) {}
+ChainPair::ChainPair(const Chain& a, const Chain& b, const Frame& frame_a, const Frame& frame_b, double scale)
+    : a_(&a), b_(&b), frame_a_(frame_a), frame_b_(frame_b), motion_(frame_motion(frame_a, frame_b)),
+      inverse_(motion_.inv()), scale_(scale) {}
+
+cv::Point2d ChainPair::carry(cv::Point2d p) const {
+  const cv::Vec2d d = motion_ * cv::Vec2d(p.x - frame_a_.centre.x, p.y - frame_a_.centre.y);
+  return frame_b_.centre + cv::Point2d(d[0], d[1]);
+}
+
+cv::Point2d ChainPair::carry_back(cv::Point2d q) const {
+  const cv::Vec2d d = inverse_ * cv::Vec2d(q.x - frame_b_.centre.x, q.y - frame_b_.centre.y);
+  return frame_a_.centre + cv::Point2d(d[0], d[1]);
+}
 
 double ChainPair::chain_a(const Configuration& x, double alpha) const {
   return a_->closed ? wrap(x.offset_a + alpha) : alpha;
@@ -122,7 +133,7 @@ double ChainPair::cost(const Configuration& x, const CostWeights& w) const {
     // I(s, 1/2) of the header, from the precomputed path points.
     pt[k] = 0.5 * (pa[k] + pb[k]) + (1 - u) * middle[i] + u * middle[i + 1] - (1 - u) * 0.5 * (from[i] + to[i]) -
             u * 0.5 * (from[i + 1] + to[i + 1]);
-    const cv::Point2d d = (pb[k] - reference_b_) - (pa[k] - reference_a_);
+    const cv::Point2d d = pb[k] - carry(pa[k]);
     translation += d.dot(d);
   }
   translation /= kCostSamples * scale_ * scale_;

@@ -81,8 +81,8 @@ void snap_ends(const ChainPair& pair, Configuration& x) {
   for (int side : {0, 1}) {
     AnimationPath& end = side ? x.paths.back() : x.paths.front();
     double da = 0, db = 0;
-    const double on_b = pair.oriented_b(x, nearest_parameter(pair.b(), pair.point_a(x, side) + pair.shift(), &da));
-    const double on_a = pair.oriented_a(x, nearest_parameter(pair.a(), pair.point_b(x, side) - pair.shift(), &db));
+    const double on_b = pair.oriented_b(x, nearest_parameter(pair.b(), pair.carry(pair.point_a(x, side)), &da));
+    const double on_a = pair.oriented_a(x, nearest_parameter(pair.a(), pair.carry_back(pair.point_b(x, side)), &db));
     if (da <= db) end.alpha = side, end.beta = on_b;
     else end.alpha = on_a, end.beta = side;
   }
@@ -101,12 +101,12 @@ Configuration start_configuration(const ChainPair& pair, bool reversed, double o
   // point once the chains' references are brought together.
   for (double s : extrema_a) {
     const double alpha = pair.oriented_a(x, s);
-    const double beta = snapped ? pair.oriented_b(x, nearest_parameter(pair.b(), pair.a().at(s) + pair.shift())) : alpha;
+    const double beta = snapped ? pair.oriented_b(x, nearest_parameter(pair.b(), pair.carry(pair.a().at(s)))) : alpha;
     insert_path(pair, x, {alpha, beta, {}, false});
   }
   for (double s : extrema_b) {
     const double beta = pair.oriented_b(x, s);
-    const double alpha = snapped ? pair.oriented_a(x, nearest_parameter(pair.a(), pair.b().at(s) - pair.shift())) : beta;
+    const double alpha = snapped ? pair.oriented_a(x, nearest_parameter(pair.a(), pair.carry_back(pair.b().at(s)))) : beta;
     insert_path(pair, x, {alpha, beta, {}, false});
   }
   return x;

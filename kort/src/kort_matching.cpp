@@ -58,17 +58,17 @@ std::size_t nearest_chain(const ChainGraph& g, cv::Point2d p, double* s) {
   return best;
 }
 
-// How far apart the boxes of a and of b are, a's carried by `shift` (0 if they overlap).
-double box_gap(const Chain& a, const Chain& b, cv::Point2d shift) {
-  const auto box = [](const Chain& c) {
-    cv::Point2d lo = c.points.front(), hi = lo;
-    for (const cv::Point2d& p : c.points) lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)}, hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
+// How far apart the boxes of the pair's chains are, a's carried into key B (0 if they overlap).
+double box_gap(const ChainPair& p) {
+  const auto box = [](const Polyline& points) {
+    cv::Point2d lo = points.front(), hi = lo;
+    for (const cv::Point2d& q : points) lo = {std::min(lo.x, q.x), std::min(lo.y, q.y)}, hi = {std::max(hi.x, q.x), std::max(hi.y, q.y)};
     return std::pair{lo, hi};
   };
-  const auto [alo, ahi] = box(a);
-  const auto [blo, bhi] = box(b);
-  const double dx = std::max({0.0, blo.x - (ahi.x + shift.x), (alo.x + shift.x) - bhi.x});
-  const double dy = std::max({0.0, blo.y - (ahi.y + shift.y), (alo.y + shift.y) - bhi.y});
+  const auto [alo, ahi] = box(p.a().points);
+  const auto [lo, hi] = box({p.carry(alo), p.carry(ahi), p.carry({alo.x, ahi.y}), p.carry({ahi.x, alo.y})});
+  const auto [blo, bhi] = box(p.b().points);
+  const double dx = std::max({0.0, blo.x - hi.x, lo.x - bhi.x}), dy = std::max({0.0, blo.y - hi.y, lo.y - bhi.y});
   return std::hypot(dx, dy);
 }
 
@@ -136,9 +136,9 @@ std::vector<double> KortMatching::initial_costs(const RuleSet& rules, const Sear
     for (std::size_t x = 0; x < n; ++x) {
       const bool by_user = user.count({i, x}) > 0;
       if (!rules.allowed(i, x) && !by_user) continue;
-      const double gap = box_gap(graph_a_.chains()[i], graph_b_.chains()[x], graph_b_.reference(x) - graph_a_.reference(i));
-      const double ratio = std::log((graph_b_.chains()[x].length() + 1) / (graph_a_.chains()[i].length() + 1));
       const ChainPair p = chain_pair(i, x);
+      const double gap = box_gap(p);
+      const double ratio = std::log((graph_b_.chains()[x].length() + 1) / (graph_a_.chains()[i].length() + 1));
       if (!by_user && (search.weights.translation * gap * gap / (p.scale() * p.scale()) > limit || ratio * ratio > limit)) continue;
       initial[i * n + x] = by_user ? -1.0 : best_initial(p, search).cost;
     }
@@ -247,7 +247,7 @@ ChainPair KortMatching::pair(const ChainMatch& m) const {
 ChainPair KortMatching::chain_pair(std::size_t a, std::size_t b) const {
   const Chain &ca = graph_a_.chains()[a], &cb = graph_b_.chains()[b];
   const double scale = std::min(scale_, std::max(min_scale_, 0.5 * (ca.length() + cb.length())));
-  return ChainPair(ca, cb, graph_a_.reference(a), graph_b_.reference(b), scale);
+  return ChainPair(ca, cb, graph_a_.frame(a), graph_b_.frame(b), scale);
 }
 
 std::optional<std::size_t> KortMatching::match_of_a(std::size_t chain) const {

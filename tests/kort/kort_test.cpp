@@ -272,7 +272,7 @@ TEST(KortMatching, ADrawnPathForcesItsAssignment) {
 
 TEST(Coons, StraightPathsGiveTheLinearInterpolationAndBentOnesPassThroughTheirPaths) {
   const Chain a = make_chain(0, arc({100, 100}, 60, 0, 2)), b = make_chain(1, line({200, 80}, {300, 190}));
-  const ChainPair pair(a, b, {0, 0}, {0, 0}, 50);
+  const ChainPair pair(a, b, Frame{}, Frame{}, 50);
   Configuration x;
   x.paths = {{0, 0, {}, false}, {0.4, 0.3, {}, false}, {1, 1, {}, false}};
   for (auto& p : x.paths) p.control = 0.5 * (pair.point_a(x, p.alpha) + pair.point_b(x, p.beta));

@@ -23,6 +23,16 @@
 
 namespace celkit::kort {
 
+// Where a chain's translation is measured from (Sec. 5.4.2: "relative to the enclosing stroke
+// chain's or canvas' centroid"): the centroid of its container, or of the whole drawing, and
+// the spread of that shape (the symmetric square root of its points' covariance, px). Two
+// frames give the motion that a chain at rest in its container makes: the container's
+// translation and its squash and stretch (frame_motion).
+struct Frame {
+  cv::Point2d centre;
+  cv::Matx22d spread = cv::Matx22d::eye();
+};
+
 class ChainGraph {
  public:
   // `groups` are lists of chain ids (checked by the caller).
@@ -49,10 +59,10 @@ class ChainGraph {
 
   // The smallest closed chain that includes a, or -1 (a contour).
   int container(std::size_t a) const { return container_[a]; }
-  // What a chain's translation is measured against (Sec. 5.4.2): its container's centroid, or
-  // for a contour the centroid of the whole drawing (the canvas' own centre would charge a
-  // drawing that moves as a whole for every chain).
-  cv::Point2d reference(std::size_t a) const { return container_[a] < 0 ? centroid_ : centroids_[container_[a]]; }
+  // What a chain's translation is measured against (Sec. 5.4.2): its container's frame, or for
+  // a contour the whole drawing's (the canvas' own centre would charge a drawing that moves as
+  // a whole for every chain).
+  const Frame& frame(std::size_t a) const { return container_[a] < 0 ? drawing_ : frames_[static_cast<std::size_t>(container_[a])]; }
   cv::Point2d centroid(std::size_t a) const { return centroids_[a]; }
   cv::Size canvas() const { return canvas_; }
 
@@ -66,8 +76,13 @@ class ChainGraph {
   std::vector<char> ends_at_, included_, start_end_inside_, share_group_;  // n x n, row a
   std::vector<int> container_;
   std::vector<cv::Point2d> centroids_;
-  cv::Point2d centroid_;
+  std::vector<Frame> frames_;  // of each chain as a container
+  Frame drawing_;
   bool has_groups_ = false;
 };
+
+// The linear part of the motion from frame a to frame b: b's spread times the inverse of a's,
+// its stretches kept within [1/2, 2]; the identity where a frame is degenerate.
+cv::Matx22d frame_motion(const Frame& a, const Frame& b);
 
 }  // namespace celkit::kort

@@ -15,6 +15,7 @@
 
 #include <opencv2/core/types.hpp>
 
+#include <celkit/kort/chain_graph.h>
 #include <celkit/kort/stroke_chains.h>
 
 namespace celkit::kort {
@@ -46,16 +47,19 @@ struct CostWeights {
   double uncovered = 2;   // per unit share of the pair's length left uncovered (two unassigned chains)
 };
 
-// Two chains with what the cost measures against: the reference points translation is taken
-// relative to (ChainGraph::reference) and the length `scale` a translation is measured in.
+// Two chains with what the cost measures against: the frames translation is taken relative to
+// (ChainGraph::frame; a point of A at rest in its frame is carried to B by the frames' motion)
+// and the length `scale` a translation is measured in.
 class ChainPair {
  public:
-  ChainPair(const Chain& a, const Chain& b, cv::Point2d reference_a, cv::Point2d reference_b, double scale);
+  ChainPair(const Chain& a, const Chain& b, const Frame& frame_a, const Frame& frame_b, double scale);
 
   const Chain& a() const { return *a_; }
   const Chain& b() const { return *b_; }
   double scale() const { return scale_; }
-  cv::Point2d shift() const { return reference_b_ - reference_a_; }  // A's frame to B's
+  // A point of key A carried to key B by the frames' motion, and back.
+  cv::Point2d carry(cv::Point2d p) const;
+  cv::Point2d carry_back(cv::Point2d q) const;
   // Oriented parameters to the chains' own.
   double chain_a(const Configuration& x, double alpha) const;
   double chain_b(const Configuration& x, double beta) const;
@@ -84,7 +88,8 @@ class ChainPair {
 
   const Chain* a_;
   const Chain* b_;
-  cv::Point2d reference_a_, reference_b_;
+  Frame frame_a_, frame_b_;
+  cv::Matx22d motion_, inverse_;  // frame_motion(frame_a, frame_b) and its inverse
   double scale_;
 };
 
