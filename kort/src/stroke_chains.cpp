@@ -183,22 +183,24 @@ Chain make_chain(int id, const Polyline& points, double width, int stroke) {
   return c;
 }
 
-std::vector<Chain> group_stroke_chains(const StrokeGraph& graph, const GroupingOptions& o) {
-  const std::vector<StrokeChain> lines = graph.chains.empty() ? vectorize::chain_strokes(graph) : graph.chains;
-  std::vector<Chain> chains;
-  for (const StrokeChain& line : lines) chains.push_back(chain_of_strokes(graph, line));
+namespace {
 
-  // Sec. 5.1's joins through occlusions, as links between chain ends.
-  std::vector<std::array<std::optional<End>, 2>> link(chains.size());
+using Links = std::vector<std::array<std::optional<End>, 2>>;
+
+// Sec. 5.1's joins through occlusions, as links between chain ends: a chain with both ends on
+// one chain is linked to itself (closed); two chains that each end once on one chain, facing each
+// other across it, are linked there.
+Links occlusion_links(const std::vector<Chain>& chains, const GroupingOptions& o) {
+  Links link(chains.size());
   std::map<std::size_t, std::vector<End>> ends_on;  // chain -> the ends on it at T-junctions
   for (const TJunction& t : t_junctions(chains, o)) ends_on[t.on].push_back(t.end);
   for (const auto& [x, ends] : ends_on) {
-    if (ends.size() == 2 && ends[0].chain == ends[1].chain) {  // both ends of one chain: close it
-      link[ends[0].chain][0] = End{ends[0].chain, 1}, link[ends[0].chain][1] = End{ends[0].chain, 0};
+    if (ends.size() != 2) continue;  // none to join, or ambiguous: left apart
+    const auto [e1, e2] = std::pair{ends[0], ends[1]};
+    if (e1.chain == e2.chain) {
+      link[e1.chain][0] = End{e1.chain, 1}, link[e1.chain][1] = End{e1.chain, 0};
       continue;
     }
-    if (ends.size() != 2) continue;  // ambiguous: left apart
-    const auto [e1, e2] = std::pair{ends[0], ends[1]};
     if (link[e1.chain][e1.side] || link[e2.chain][e2.side]) continue;
     const Chain &c1 = chains[e1.chain], &c2 = chains[e2.chain];
     const cv::Point2d p1 = e1.side ? c1.end() : c1.start(), p2 = e2.side ? c2.end() : c2.start();
@@ -208,42 +210,55 @@ std::vector<Chain> group_stroke_chains(const StrokeGraph& graph, const GroupingO
         angle_between(onward(c2, e2.side, reach2), p1 - p2) > limit) continue;
     link[e1.chain][e1.side] = e2, link[e2.chain][e2.side] = e1;
   }
+  return link;
+}
 
-  // Walk the links: each run of linked chains becomes one, from a free end (or round a cycle).
+// The run of linked chains through c0, from a free end (or round a cycle), as one chain.
+Chain walk_links(const std::vector<Chain>& chains, const Links& link, std::size_t c0, std::vector<bool>& used) {
+  End entry{c0, 0};  // entering chain c0 at its start; go back to a free end first
+  for (std::size_t steps = 0; link[entry.chain][entry.side] && steps < chains.size(); ++steps) {
+    const End prev = *link[entry.chain][entry.side];
+    if (prev.chain == c0 && steps > 0) break;
+    entry = {prev.chain, 1 - prev.side};
+    if (entry.chain == c0) break;
+  }
+  Chain joined;
+  bool cycle = false;
+  for (End at = entry;;) {
+    used[at.chain] = true;
+    const Chain piece = at.side == 0 ? chains[at.chain] : reversed(chains[at.chain]);
+    append(joined, piece.points, piece.width, piece.segment_stroke, -1);
+    joined.strokes.insert(joined.strokes.end(), piece.strokes.begin(), piece.strokes.end());
+    const auto next = link[at.chain][1 - at.side];
+    if (!next) break;
+    if (used[next->chain]) {
+      cycle = next->chain == entry.chain && next->side == entry.side;
+      break;
+    }
+    at = *next;
+  }
+  joined.closed = cycle || (chains[entry.chain].closed && joined.strokes.size() == chains[entry.chain].strokes.size());
+  if (cycle && cv::norm(joined.points.back() - joined.points.front()) > 1e-9) {
+    append(joined, {joined.points.front()}, {joined.width.front()}, {}, -1);
+  }
+  if (joined.closed) joined.points.back() = joined.points.front();
+  finish(joined);
+  return joined;
+}
+
+}  // namespace
+
+std::vector<Chain> group_stroke_chains(const StrokeGraph& graph, const GroupingOptions& o) {
+  const std::vector<StrokeChain> lines = graph.chains.empty() ? vectorize::chain_strokes(graph) : graph.chains;
+  std::vector<Chain> chains;
+  for (const StrokeChain& line : lines) chains.push_back(chain_of_strokes(graph, line));
+  const Links link = occlusion_links(chains, o);
   std::vector<Chain> out;
   std::vector<bool> used(chains.size(), false);
   for (std::size_t c0 = 0; c0 < chains.size(); ++c0) {
     if (used[c0]) continue;
-    End entry{c0, 0};  // entering chain c0 at its start; go back to a free end first
-    for (std::size_t steps = 0; link[entry.chain][entry.side] && steps < chains.size(); ++steps) {
-      const End prev = *link[entry.chain][entry.side];
-      if (prev.chain == c0 && steps > 0) break;
-      entry = {prev.chain, 1 - prev.side};
-      if (entry.chain == c0) break;
-    }
-    Chain joined;
-    bool cycle = false;
-    for (End at = entry;;) {
-      used[at.chain] = true;
-      const Chain piece = at.side == 0 ? chains[at.chain] : reversed(chains[at.chain]);
-      append(joined, piece.points, piece.width, piece.segment_stroke, -1);
-      joined.strokes.insert(joined.strokes.end(), piece.strokes.begin(), piece.strokes.end());
-      const auto next = link[at.chain][1 - at.side];
-      if (!next) break;
-      if (used[next->chain]) {
-        cycle = next->chain == entry.chain && next->side == entry.side;
-        break;
-      }
-      at = *next;
-    }
-    joined.closed = cycle || (chains[entry.chain].closed && joined.strokes.size() == chains[entry.chain].strokes.size());
-    if (cycle && cv::norm(joined.points.back() - joined.points.front()) > 1e-9) {
-      append(joined, {joined.points.front()}, {joined.width.front()}, {}, -1);
-    }
-    if (joined.closed) joined.points.back() = joined.points.front();
-    joined.id = static_cast<int>(out.size());
-    finish(joined);
-    out.push_back(std::move(joined));
+    out.push_back(walk_links(chains, link, c0, used));
+    out.back().id = static_cast<int>(out.size()) - 1;
   }
   return out;
 }

@@ -31,6 +31,27 @@ std::map<int, std::vector<std::string>> attachments(const nlohmann::json& j, con
   return out;
 }
 
+// Kort's fields: groups (a list is key A's, or {"a", "b"}), rules_off, paths, remove_paths.
+// `at` names the field being read, for errors.
+void read_kort_fields(const nlohmann::json& doc, const std::filesystem::path& path, TweenEdits& e, std::string& at) {
+  if (doc.contains("groups")) {
+    const nlohmann::json& j = doc.at("groups");
+    at = "groups";
+    if (j.is_array()) e.groups_a = j.get<std::vector<std::vector<int>>>();
+    else if (!j.is_object()) throw InputError(path.string() + ": groups: lists of chain ids, or {\"a\": [...], \"b\": [...]}");
+    else {
+      if (j.contains("a")) e.groups_a = j.at("a").get<std::vector<std::vector<int>>>();
+      if (j.contains("b")) e.groups_b = j.at("b").get<std::vector<std::vector<int>>>();
+    }
+  }
+  if (doc.contains("rules_off")) at = "rules_off", e.rules_off = doc.at("rules_off").get<std::vector<std::string>>();
+  if (doc.contains("paths")) {
+    at = "paths";
+    for (const auto& p : doc.at("paths")) e.paths.push_back(points_of(p));
+  }
+  if (doc.contains("remove_paths")) at = "remove_paths", e.remove_paths = points_of(doc.at("remove_paths"));
+}
+
 }  // namespace
 
 TweenEdits read_tween_edits(const std::filesystem::path& path) {
@@ -80,21 +101,7 @@ TweenEdits read_tween_edits(const std::filesystem::path& path) {
       e.breakdown_key = path.parent_path() / j->at("key").get<std::string>();
     }
     if (const auto* j = field("attach")) at = "attach", e.attach = attachments(*j, path);
-    if (const auto* j = field("groups")) {
-      at = "groups";
-      if (j->is_array()) e.groups_a = j->get<std::vector<std::vector<int>>>();
-      else if (!j->is_object()) throw InputError(path.string() + ": groups: lists of chain ids, or {\"a\": [...], \"b\": [...]}");
-      else {
-        if (j->contains("a")) e.groups_a = j->at("a").get<std::vector<std::vector<int>>>();
-        if (j->contains("b")) e.groups_b = j->at("b").get<std::vector<std::vector<int>>>();
-      }
-    }
-    if (const auto* j = field("rules_off")) at = "rules_off", e.rules_off = j->get<std::vector<std::string>>();
-    if (const auto* j = field("paths")) {
-      at = "paths";
-      for (const auto& p : *j) e.paths.push_back(points_of(p));
-    }
-    if (const auto* j = field("remove_paths")) at = "remove_paths", e.remove_paths = points_of(*j);
+    read_kort_fields(doc, path, e, at);
   } catch (const std::invalid_argument&) {
     throw InputError(path.string() + ": attach: a key that is not a stroke id");
   } catch (const std::out_of_range&) {
