@@ -166,7 +166,8 @@ void run_match_eval(const MatchEvalArguments& a) {
                 s.right, s.precision, s.recall, s.seconds);
   }
   const auto& k = c.kort;
-  std::printf("kort assignment: %zu chain pairs allowed, %zu forbidden by the rules, %zu optimised\n", k.allowed, k.forbidden, k.optimised);
+  std::printf("kort assignment, %zu round(s) (%zu matches after the first): %zu chain pairs allowed, %zu forbidden by the "
+              "rules, %zu optimised\n", k.rounds, k.later_rounds_matched, k.allowed, k.forbidden, k.optimised);
   std::printf("  metropolis (seed %llu): cost %.4f, %zu matched\n", static_cast<unsigned long long>(a.seed), k.metropolis_cost,
               k.metropolis_matched);
   std::printf("  hungarian (one-assignment rules only): cost %.4f, %zu matched, %d pairs break a two-assignment rule; "

@@ -113,12 +113,9 @@ ChainGraph::ChainGraph(std::vector<Chain> chains, cv::Size canvas, const std::ve
       int in_box = 0;
       for (int k = 0; k < kInclusionSamples; ++k) samples[k] = ca.at((k + 0.5) / kInclusionSamples), in_box += near_b.contains(samples[k]);
       int inside = 0;
-      double depth = 0;
-      for (int k = 0; in_box >= kInsideFraction * kInclusionSamples && k < kInclusionSamples; ++k) {
-        const double d = cv::pointPolygonTest(polygon[b], cv::Point2f(samples[k]), true);
-        inside += d >= -tol[b], depth += d;
-      }
-      if (inside >= kInsideFraction * kInclusionSamples && depth > 0) {
+      for (int k = 0; in_box >= kInsideFraction * kInclusionSamples && k < kInclusionSamples; ++k)
+        inside += cv::pointPolygonTest(polygon[b], cv::Point2f(samples[k]), false) >= 0;
+      if (inside >= kInsideFraction * kInclusionSamples) {
         included_[a * n + b] = 1;
         if (container_[a] < 0 || area[b] < area[container_[a]]) container_[a] = static_cast<int>(b);
       } else if (!ca.closed) {

@@ -30,8 +30,11 @@ double outside(double v, double a, double b) {
 }  // namespace
 
 ChainPair::ChainPair(const Chain& a, const Chain& b, const Frame& frame_a, const Frame& frame_b, double scale)
-    : a_(&a), b_(&b), frame_a_(frame_a), frame_b_(frame_b), motion_(frame_motion(frame_a, frame_b)),
-      inverse_(motion_.inv()), scale_(scale) {}
+    : ChainPair(a, b, frame_a, frame_b, frame_motion(frame_a, frame_b), scale) {}
+
+ChainPair::ChainPair(const Chain& a, const Chain& b, const Frame& frame_a, const Frame& frame_b, const cv::Matx22d& motion,
+                     double scale)
+    : a_(&a), b_(&b), frame_a_(frame_a), frame_b_(frame_b), motion_(motion), inverse_(motion.inv()), scale_(scale) {}
 
 cv::Point2d ChainPair::carry(cv::Point2d p) const {
   const cv::Vec2d d = motion_ * cv::Vec2d(p.x - frame_a_.centre.x, p.y - frame_a_.centre.y);

@@ -76,32 +76,10 @@ void add_chain(GraphBuilder& builder, const Chain& c, double width_scale) {
   builder.add_runs(c.points, w, drawn, c.closed);
 }
 
-// The stretches of a chain beyond [from, to] (chain parameters), as chains of their own.
-void add_uncovered(std::vector<Chain>& out, const Chain& c, double from, double to) {
-  constexpr double kMinPiece = 1e-3;
-  if (from > kMinPiece) out.push_back(chain_piece(c, 0, from));
-  if (to < 1 - kMinPiece) out.push_back(chain_piece(c, to, 1));
-}
-
 }  // namespace
 
 KortTween::KortTween(const StrokeGraph& a, const StrokeGraph& b, const KortTweenOptions& options)
-    : a_(same_size(a, b)), b_(b), options_(options), matching_(a_, b_, options.matching) {
-  const auto& ga = matching_.graph_a();
-  const auto& gb = matching_.graph_b();
-  for (std::size_t c = 0; c < ga.size(); ++c)
-    if (!matching_.match_of_a(c)) unpartnered_a_.push_back(ga.chains()[c]);
-  for (std::size_t c = 0; c < gb.size(); ++c)
-    if (!matching_.match_of_b(c)) unpartnered_b_.push_back(gb.chains()[c]);
-  for (const ChainMatch& m : matching_.matches()) {
-    const ChainPair p = matching_.pair(m);
-    const auto& x = m.configuration;
-    if (p.a().closed || p.b().closed) continue;
-    add_uncovered(unpartnered_a_, p.a(), x.paths.front().alpha, x.paths.back().alpha);
-    const double b0 = p.chain_b(x, x.paths.front().beta), b1 = p.chain_b(x, x.paths.back().beta);
-    add_uncovered(unpartnered_b_, p.b(), std::min(b0, b1), std::max(b0, b1));
-  }
-}
+    : a_(same_size(a, b)), b_(b), options_(options), matching_(a_, b_, options.matching) {}
 
 StrokeGraph KortTween::at(double t) const {
   if (!(t >= 0 && t <= 1)) throw InputError("tween: time " + std::to_string(t) + " is outside [0, 1]");
@@ -136,9 +114,9 @@ StrokeGraph KortTween::at(double t) const {
   const bool fade = options_.unassigned == Unassigned::fade;
   const bool draw_a = fade ? 1 - t >= kMinFade : t < 0.5, draw_b = fade ? t >= kMinFade : t >= 0.5;
   const double scale_a = fade ? 1 - t : 1.0, scale_b = fade ? t : 1.0;
-  for (const Chain& c : unpartnered_a_)
+  for (const Chain& c : matching_.unpartnered_a())
     if (draw_a) add_chain(builder, c, scale_a);
-  for (const Chain& c : unpartnered_b_)
+  for (const Chain& c : matching_.unpartnered_b())
     if (draw_b) add_chain(builder, c, scale_b);
   builder.finish();
   return out;

@@ -23,8 +23,17 @@ struct End {
   int side = 0;
 };
 
+// The arc lengths, and per bin of arc length the segment it starts in (segment_at's index).
 void finish(Chain& c) {
   c.arc = arc_lengths(c.points);
+  const std::size_t bins = c.points.size();
+  c.bins.assign(bins, 0);
+  std::size_t i = 0;
+  for (std::size_t k = 0; k < bins; ++k) {
+    const double target = c.length() * static_cast<double>(k) / static_cast<double>(bins);
+    while (i + 2 < c.points.size() && c.arc[i + 1] <= target) ++i;
+    c.bins[k] = static_cast<std::uint32_t>(i);
+  }
 }
 
 // Appends a piece (points with widths) to c, joined to its last point by a segment of
@@ -120,8 +129,10 @@ std::vector<TJunction> t_junctions(const std::vector<Chain>& chains, const Group
 std::size_t Chain::segment_at(double s, double* fraction) const {
   if (closed) s -= std::floor(s);
   const double target = std::clamp(s, 0.0, 1.0) * length();
-  std::size_t i = static_cast<std::size_t>(std::upper_bound(arc.begin(), arc.end(), target) - arc.begin());
-  i = std::clamp<std::size_t>(i, 1, points.size() - 1) - 1;
+  // The last segment that starts at or before target: from its bin, a few steps at most.
+  const std::size_t bin = std::min(bins.size() - 1, static_cast<std::size_t>(std::clamp(s, 0.0, 1.0) * static_cast<double>(bins.size())));
+  std::size_t i = bins[bin];
+  while (i + 2 < points.size() && arc[i + 1] <= target) ++i;
   const double span = arc[i + 1] - arc[i];
   *fraction = span > 0 ? std::clamp((target - arc[i]) / span, 0.0, 1.0) : 0.0;
   return i;

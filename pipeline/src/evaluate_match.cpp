@@ -135,7 +135,8 @@ nlohmann::json to_json(const MatchComparison& c) {
           {"kort_assignment", {{"allowed_pairs", k.allowed}, {"forbidden_pairs", k.forbidden}, {"optimised_pairs", k.optimised},
                                {"metropolis_cost", k.metropolis_cost}, {"metropolis_matched", k.metropolis_matched},
                                {"hungarian_cost", k.hungarian_cost}, {"hungarian_matched", k.hungarian_matched},
-                               {"hungarian_incompatible_pairs", k.hungarian_incompatible}, {"agreeing", k.agreeing}}}};
+                               {"hungarian_incompatible_pairs", k.hungarian_incompatible}, {"agreeing", k.agreeing},
+                               {"rounds", k.rounds}, {"later_rounds_matched", k.later_rounds_matched}}}};
 }
 
 }  // namespace celkit::pipeline

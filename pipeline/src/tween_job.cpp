@@ -126,6 +126,14 @@ nlohmann::json write_tween_outputs(const fs::path& out, const TweenRun& run, con
   return outputs;
 }
 
+// The strokes a chain (or a stretch of one) draws, in order.
+std::vector<int> drawn_strokes(const kort::Chain& c) {
+  std::vector<int> out;
+  for (int s : c.segment_stroke)
+    if (s >= 0 && (out.empty() || out.back() != s)) out.push_back(s);
+  return out;
+}
+
 nlohmann::json chains_json(const kort::ChainGraph& g) {
   nlohmann::json out = nlohmann::json::array();
   for (std::size_t c = 0; c < g.size(); ++c) {
@@ -146,7 +154,8 @@ nlohmann::json kort_json(const kort::KortTween& tween, const kort::KortTweenOpti
     for (const auto& path : m.configuration.paths) {
       paths.push_back({{"alpha", path.alpha}, {"beta", path.beta}, {"control", {path.control.x, path.control.y}}, {"user", path.fixed}});
     }
-    matches.push_back({{"a", m.a}, {"b", m.b}, {"cost", m.cost}, {"reversed", m.configuration.reversed},
+    matches.push_back({{"round", m.round}, {"a", m.a}, {"b", m.b}, {"strokes_a", drawn_strokes(p.a())},
+                       {"strokes_b", drawn_strokes(p.b())}, {"cost", m.cost}, {"reversed", m.configuration.reversed},
                        {"uncovered", p.uncovered(m.configuration)}, {"user", m.user}, {"paths", paths}});
   }
   const auto& r = k.report();
@@ -159,7 +168,8 @@ nlohmann::json kort_json(const kort::KortTween& tween, const kort::KortTweenOpti
           {"assignment", {{"allowed_pairs", r.allowed}, {"forbidden_pairs", r.forbidden}, {"optimised_pairs", r.optimised},
                           {"metropolis_cost", r.metropolis_cost}, {"metropolis_matched", r.metropolis_matched},
                           {"hungarian_cost", r.hungarian_cost}, {"hungarian_matched", r.hungarian_matched},
-                          {"hungarian_incompatible_pairs", r.hungarian_incompatible}, {"agreeing", r.agreeing}}}};
+                          {"hungarian_incompatible_pairs", r.hungarian_incompatible}, {"agreeing", r.agreeing},
+                          {"rounds", r.rounds}, {"later_rounds_matched", r.later_rounds_matched}}}};
 }
 
 // The manifest's fields that both matchers write.

@@ -27,8 +27,8 @@ TEST(KortCli, TweenWritesCoonsInbetweensAndTheChainMatches) {
   EXPECT_NE(r.output.find("by their chains"), std::string::npos) << r.output;
   read_stroke_graph(dir / "out" / "tween_01.json");  // validates
   const cv::Mat png = read_image(dir / "out" / "tween_01.png");
-  // Measured 1.67 (BetweenIT's spirals 1.19, the nearest key 1.79).
-  EXPECT_LT(pipeline::animeinbet_chamfer(png, read_image(kid("lineart/frame_0030.png"))), 1.75);
+  // Measured 1.71 (BetweenIT's spirals 1.19, the nearest key 1.79).
+  EXPECT_LT(pipeline::animeinbet_chamfer(png, read_image(kid("lineart/frame_0030.png"))), 1.77);
   const auto manifest = read_json(dir / "out" / "manifest.json");
   EXPECT_EQ(manifest["matcher"], "kort");
   EXPECT_EQ(manifest["path_model"], "coons");

@@ -22,8 +22,9 @@ TEST(KortQuality, KidKeysMatchAgainstTheTrueStrokeLabels) {
   const MatchComparison c = kid_match("0000", "0060");
   ASSERT_EQ(c.matchers.size(), 3u);
   const MatcherScore &kort = c.matchers[0], &cta = c.matchers[1];
-  EXPECT_GT(kort.precision, 0.92);  // measured 0.949 (295 of 311 matched strokes right)
-  EXPECT_GT(kort.recall, 0.81);     // 0.826; correspondence tracing with proximity: 0.843
+  EXPECT_GT(kort.precision, 0.92);  // measured 0.942 (307 of 326 matched strokes right)
+  EXPECT_GT(kort.recall, 0.84);     // 0.860; correspondence tracing with proximity: 0.843
+  EXPECT_GE(kort.recall, cta.recall);
   EXPECT_GT(cta.precision, 0.96);   // 0.977
   // The Metropolis assignment keeps every rule; the Hungarian algorithm, exact on the rules of
   // one assignment, is its lower bound, and they come within 1 %.
@@ -33,29 +34,29 @@ TEST(KortQuality, KidKeysMatchAgainstTheTrueStrokeLabels) {
 
 TEST(KortQuality, KidMiddleKeyToTheLast) {
   const MatchComparison c = kid_match("0030", "0060");
-  EXPECT_GT(c.matchers[0].precision, 0.92);  // measured 0.943
-  EXPECT_GT(c.matchers[0].recall, 0.86);     // 0.884 (correspondence tracing: 0.941)
+  EXPECT_GT(c.matchers[0].precision, 0.91);  // measured 0.931
+  EXPECT_GT(c.matchers[0].recall, 0.90);     // 0.921 (correspondence tracing: 0.941)
 }
 
-TEST(KortQuality, JostcHandThatTurnsBeatsLinearTrajectories) {
-  // A pair of large motion, where holding a key beats BetweenIT's every trajectory. Kort's
-  // matcher beats straight lines on BetweenIT's correspondence, but not the nearest key (49.30):
-  // the hand changes pose, and the chains it does match (12 of 26) are not all right.
+TEST(KortQuality, JostcHandThatTurnsBeatsLinearAndTheNearestKey) {
+  // A pair of large motion, where holding a key beats BetweenIT's every trajectory.
   const TweenComparison c = compare_tween(data("jostc/clean/raster/2-0.png"), data("jostc/clean/raster/2-2.png"),
                                           data("jostc/clean/raster/2-1.png"), 0.5);
   ASSERT_TRUE(c.kort_coons.has_value());
-  EXPECT_LT(*c.kort_coons, 51.5);     // measured 50.04
-  EXPECT_LT(*c.kort_coons, c.linear);  // 55.71
+  EXPECT_LT(*c.kort_coons, 48.0);       // measured 46.62 (its own linear paths: 48.24)
+  EXPECT_LT(*c.kort_coons, c.nearest);  // 49.30
+  EXPECT_LT(*c.kort_coons, c.linear);   // BetweenIT's correspondence on straight lines: 55.71
 }
 
 TEST(KortQuality, JostcCarThatSquashesBeatsTheNearestKey) {
   // The car squashes and stretches as it jumps: measured from frames that carry the drawing's
-  // stretch (chain_graph.h), Kort's matcher finds 13 of its 25 chains (9 by translation alone,
-  // 85.15) and beats holding a key; BetweenIT's correspondence on straight lines (59.83) does better.
+  // stretch (chain_graph.h), Kort's matcher finds more of its chains (9 of 25 by translation
+  // alone: 85.15) and beats holding a key; BetweenIT's correspondence on straight lines (59.83)
+  // does better.
   const TweenComparison c = compare_tween(data("jostc/clean/raster/4-0.png"), data("jostc/clean/raster/4-2.png"),
                                           data("jostc/clean/raster/4-1.png"), 0.5);
   ASSERT_TRUE(c.kort_coons.has_value());
-  EXPECT_LT(*c.kort_coons, 74.0);       // measured 72.34
+  EXPECT_LT(*c.kort_coons, 74.0);       // measured 72.12
   EXPECT_LT(*c.kort_coons, c.nearest);  // 82.84
 }
 

@@ -40,7 +40,7 @@ int incompatible_pairs(const AssignmentProblem& p, const Assignment& match);
 struct MetropolisOptions {
   std::uint64_t seed = 1;
   int sweeps = 500;   // steps per chain of A
-  int restarts = 3;   // independent runs (seeds derived from `seed`), the lowest total kept
+  int restarts = 2;   // independent runs (seeds derived from `seed`), the lowest total kept
 };
 
 // Simulated annealing over assignments from none: a step assigns a chain of A to another of its

@@ -7,7 +7,8 @@
 //                        that meet end to end make the chains adjacent, not one above the
 //                        other, and a line that ends nearly along another leaves which is
 //                        above to chance)
-//   included(a, b)       a lies inside the closed chain b (crossing tests, cv::pointPolygonTest)
+//   included(a, b)       a lies inside the closed chain b: 90 % of 16 points along it (crossing
+//                        tests, cv::pointPolygonTest)
 //   startEndInside(a, b) an end of a lies inside the closed chain b, which does not include a
 // from the user: shareGroup(a, b) (the edits' groups), and derived as the paper defines them:
 //   contour(a) = no b includes a;  isolated(a) = isolatedStart and isolatedEnd;
@@ -63,6 +64,9 @@ class ChainGraph {
   // a contour the whole drawing's (the canvas' own centre would charge a drawing that moves as
   // a whole for every chain).
   const Frame& frame(std::size_t a) const { return container_[a] < 0 ? drawing_ : frames_[static_cast<std::size_t>(container_[a])]; }
+  // Which frame that is: the container's index, or -1 for the drawing's.
+  int frame_index(std::size_t a) const { return container_[a]; }
+  const Frame& frame_at(int index) const { return index < 0 ? drawing_ : frames_[static_cast<std::size_t>(index)]; }
   cv::Point2d centroid(std::size_t a) const { return centroids_[a]; }
   cv::Size canvas() const { return canvas_; }
 

@@ -53,6 +53,9 @@ struct CostWeights {
 class ChainPair {
  public:
   ChainPair(const Chain& a, const Chain& b, const Frame& frame_a, const Frame& frame_b, double scale);
+  // With the frames' motion known (frame_motion(frame_a, frame_b)).
+  ChainPair(const Chain& a, const Chain& b, const Frame& frame_a, const Frame& frame_b, const cv::Matx22d& motion,
+            double scale);
 
   const Chain& a() const { return *a_; }
   const Chain& b() const { return *b_; }

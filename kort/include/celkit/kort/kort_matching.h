@@ -3,8 +3,11 @@
 // the assignments the rules forbid found (Sec. 5.3), the best animation paths of every pair
 // worth trying (Sec. 5.4), and the lowest-cost allowed set of assignments (Sec. 5.5). Chains
 // without a partner stay unassigned. The user's paths (Sec. 4) force their assignment and stay
-// in its configuration; removed paths are taken out afterwards.
+// in its configuration; removed paths are taken out afterwards. Then the matching runs again on
+// what is left (Sec. 4's restart "on the strokes still unassigned"): the unassigned chains and
+// the uncovered stretches of matched ones, as chains of their own; up to `rounds` rounds.
 #include <cstdint>
+#include <deque>
 #include <map>
 #include <optional>
 #include <string>
@@ -34,15 +37,17 @@ struct KortOptions {
   double translation_scale = 0.05;     // the length translation is measured in, of the canvas diagonal,
   double min_translation_scale_px = 8; // ... or a pair's mean chain length, if shorter, but not below this
   std::uint64_t seed = 1;              // the Metropolis runs
+  int rounds = 3;                      // matching rounds, each on what the one before left
   int sweeps = 500;                    // assignment steps per chain of A, per restart
   std::string source = "edits";        // what the user's groups, rules and paths came from, for errors
 };
 
 struct ChainMatch {
-  std::size_t a = 0, b = 0;  // chain indices (= ids)
+  std::size_t a = 0, b = 0;  // chain indices (= ids) in the round's graphs
   Configuration configuration;
   double cost = 0;
   bool user = false;         // a user's path made it
+  std::size_t round = 0;     // 0: the keys' chains; k: what round k - 1 left (leftover chains)
 };
 
 class KortMatching {
@@ -51,27 +56,41 @@ class KortMatching {
   // rule, a path with fewer than 2 points, or a removed path that is not there.
   KortMatching(const StrokeGraph& a, const StrokeGraph& b, const KortOptions& options = {});
 
-  const ChainGraph& graph_a() const { return graph_a_; }
-  const ChainGraph& graph_b() const { return graph_b_; }
+  // The keys' own chain graphs (the first round's; chain ids as the edits name them).
+  const ChainGraph& graph_a() const { return graphs_a_.front(); }
+  const ChainGraph& graph_b() const { return graphs_b_.front(); }
+  const ChainGraph& round_graph_a(std::size_t round) const { return graphs_a_[round]; }
+  const ChainGraph& round_graph_b(std::size_t round) const { return graphs_b_[round]; }
   const std::vector<ChainMatch>& matches() const { return matches_; }
   ChainPair pair(const ChainMatch& m) const;
+  // The first round's match of a chain of graph_a() (graph_b()), if any.
   std::optional<std::size_t> match_of_a(std::size_t chain) const;
   std::optional<std::size_t> match_of_b(std::size_t chain) const;
+  // What has no partner after every round: unassigned chains and uncovered stretches.
+  const std::vector<Chain>& unpartnered_a() const { return unpartnered_a_; }
+  const std::vector<Chain>& unpartnered_b() const { return unpartnered_b_; }
 
   // Key B's stroke that most of stroke_a's length maps onto, if its chain is matched.
   std::optional<int> partner_of_stroke(int stroke_a) const;
 
   struct Report {
-    std::size_t allowed = 0, forbidden = 0, optimised = 0;  // pairs of chains
-    double metropolis_cost = 0, hungarian_cost = 0;          // totals (assignment_cost)
+    std::size_t allowed = 0, forbidden = 0, optimised = 0;  // pairs of chains, over every round
+    // The first round's assignment (the keys' own chains), both ways: totals (assignment_cost),
+    // chains matched, and how many assignments the two agree on.
+    double metropolis_cost = 0, hungarian_cost = 0;
     std::size_t metropolis_matched = 0, hungarian_matched = 0, agreeing = 0;
     int hungarian_incompatible = 0;  // pairs of its assignments that a two-assignment rule forbids
+    std::size_t rounds = 1, later_rounds_matched = 0;  // matches found after the first round
   };
   const Report& report() const { return report_; }
 
  private:
   using UserPaths = std::map<std::pair<std::size_t, std::size_t>, std::vector<UserPath>>;
-  ChainPair chain_pair(std::size_t a, std::size_t b) const;
+  const ChainGraph& ga() const { return graphs_a_[round_]; }  // the current round's
+  const ChainGraph& gb() const { return graphs_b_[round_]; }
+  ChainPair chain_pair(std::size_t a, std::size_t b, std::size_t round) const;
+  void match_round(const KortOptions& o);
+  std::vector<Chain> leftovers(bool key_a) const;
   void add_user_paths(const KortOptions& o);
   std::vector<double> initial_costs(const RuleSet& rules, const SearchOptions& search, const UserPaths& user,
                                     const KortOptions& o);
@@ -80,7 +99,10 @@ class KortMatching {
                                                 const UserPaths& user, const KortOptions& o, std::vector<double>& cost);
   void remove_paths(const KortOptions& o);
 
-  ChainGraph graph_a_, graph_b_;
+  std::deque<ChainGraph> graphs_a_, graphs_b_;  // per round (a deque: references stay valid)
+  std::size_t round_ = 0;
+  std::vector<std::vector<cv::Matx22d>> motions_;  // per round: frame_motion by (frame of A + 1, frame of B + 1)
+  std::vector<Chain> unpartnered_a_, unpartnered_b_;
   double scale_ = 1, min_scale_ = 1;
   std::vector<ChainMatch> matches_;
   std::vector<std::pair<std::pair<std::size_t, std::size_t>, UserPath>> user_paths_;

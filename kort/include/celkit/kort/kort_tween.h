@@ -42,7 +42,6 @@ class KortTween {
   StrokeGraph a_, b_;
   KortTweenOptions options_;
   KortMatching matching_;
-  std::vector<Chain> unpartnered_a_, unpartnered_b_;  // unassigned chains and uncovered stretches
 };
 
 }  // namespace celkit::kort

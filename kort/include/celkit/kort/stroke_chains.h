@@ -10,6 +10,7 @@
 //     segment (a shape drawn against another, as an ear against a head).
 // A chain is closed when it ends where it starts. Each chain is parametrised by arc length,
 // s in [0, 1].
+#include <cstdint>
 #include <vector>
 
 #include <opencv2/core/types.hpp>
@@ -26,6 +27,7 @@ struct Chain {
   std::vector<double> width;       // per vertex
   std::vector<int> segment_stroke; // per segment (points[i] to points[i + 1]): stroke id, -1 invisible
   std::vector<double> arc;         // cumulative arc length per vertex
+  std::vector<std::uint32_t> bins; // per bin of arc length (as many as vertices), its first segment
   bool closed = false;
 
   double length() const { return arc.empty() ? 0 : arc.back(); }
