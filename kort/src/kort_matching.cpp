@@ -23,6 +23,10 @@ std::string point_text(cv::Point2d p) {
 ChainGraph checked_graph(const StrokeGraph& g, const std::vector<std::vector<int>>& groups, const char* key,
                          const KortOptions& o) {
   std::vector<Chain> chains = group_stroke_chains(g, o.grouping);
+  if (chains.size() > kMaxKortChains) {
+    throw InputError((*key == 'A' ? o.key_a : o.key_b) + ": " + std::to_string(chains.size()) + " stroke chains, more than the " +
+                     std::to_string(kMaxKortChains) + " Kort's matcher takes");
+  }
   for (const auto& group : groups) {
     for (int id : group) {
       if (id < 0 || static_cast<std::size_t>(id) >= chains.size()) {

@@ -105,7 +105,9 @@ MatchComparison compare_matchers(const std::filesystem::path& key_a, const std::
   MatchComparison c;
   c.key_a = key_a, c.key_b = key_b, c.strokes_a = a.strokes.size(), c.strokes_b = b.strokes.size();
   auto start = SteadyClock::now();
-  const kort::KortMatching kort(a, b, kort_options);
+  kort::KortOptions named = kort_options;
+  named.key_a = key_a.string(), named.key_b = key_b.string();
+  const kort::KortMatching kort(a, b, named);
   const double kort_seconds = seconds_since(start);
   c.chains_a = kort.graph_a().size(), c.chains_b = kort.graph_b().size(), c.kort = kort.report();
   c.matchers.push_back(score("kort", a, truth_a, label_of_b, labels_in_b, [&](int s) { return kort.partner_of_stroke(s); }, kort_seconds));

@@ -79,6 +79,7 @@ TweenComparison compare_tween(const std::filesystem::path& key_a, const std::fil
     kort::KortTweenOptions o;
     o.matching.seed = methods.seed;
     o = kort_options(o, edits, edits_path);
+    o.matching.key_a = key_a.string(), o.matching.key_b = key_b.string();
     const kort::KortTween coons(ka, kb, o);
     for (const Stroke& s : ka.strokes) c.kort_matched += coons.matching().partner_of_stroke(s.id).has_value();
     o.linear = true;

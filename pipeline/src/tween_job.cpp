@@ -190,6 +190,7 @@ TweenJobSummary run_kort_job(const TweenJobOptions& o, PathModel paths, const tw
   if (!edits.breakdown_key.empty()) throw InputError(o.edits.string() + ": breakdown: a breakdown key needs --matcher betweenit");
   kort::KortTweenOptions options = kort_options(o.kort, edits, o.edits);
   options.linear = paths == PathModel::linear;
+  options.matching.key_a = o.key_a.string(), options.matching.key_b = o.key_b.string();
   auto start = SteadyClock::now();
   const kort::KortTween tween(a, b, options);
   summary.match_seconds = seconds_since(start);

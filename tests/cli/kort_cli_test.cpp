@@ -61,6 +61,13 @@ TEST(KortCli, BadMatcherOptionsAndEditsAreOneLine) {
   std::ofstream(dir / "remove.json") << R"({"remove_paths": [[5000, 5000]]})";
   std::ofstream(dir / "kind.json") << R"({"groups": "all"})";
   std::ofstream(dir / "skeleton.json") << R"({"joints": [], "bones": []})";
+  {
+    std::ofstream many(dir / "many.svg");  // 2,000 separate marks: beyond kMaxKortChains
+    many << R"(<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 500 500">)";
+    for (int i = 0; i < 2000; ++i)
+      many << "<path d=\"M" << (i % 50) * 10 + 1 << " " << (i / 50) * 10 + 1 << " l4 4\"/>";
+    many << "</svg>";
+  }
   const fs::path out = dir / "out";
   const auto tween = [&](const std::string& extra) { return "tween " + keys() + " --matcher kort " + extra + " -o " + out.string(); };
   const auto edits = [&](const char* name) { return tween("--edits " + (dir / name).string()); };
@@ -71,7 +78,10 @@ TEST(KortCli, BadMatcherOptionsAndEditsAreOneLine) {
                              {edits("path.json"), "at least 2 points"},
                              {edits("remove.json"), "no animation path"},
                              {edits("kind.json"), "kind.json"},
-                             {tween("--skeleton-a " + (dir / "skeleton.json").string()), "skeleton.json"}},
+                             {tween("--skeleton-a " + (dir / "skeleton.json").string()), "skeleton.json"},
+                             {"tween " + (dir / "many.svg").string() + " " + (dir / "many.svg").string() + " --matcher kort -o " +
+                                  out.string(),
+                              "many.svg"}},
                             out);
 }
 

@@ -24,6 +24,10 @@
 
 namespace celkit::kort {
 
+// A key of more chains than this is refused: the matcher's tables grow as the product of the
+// keys' chain counts and the exact assignment as the cube of their sum; a drawn key has hundreds.
+inline constexpr std::size_t kMaxKortChains = 1500;
+
 struct KortOptions {
   GroupingOptions grouping;
   SearchOptions search;
@@ -40,6 +44,7 @@ struct KortOptions {
   int rounds = 3;                      // matching rounds, each on what the one before left
   int sweeps = 500;                    // assignment steps per chain of A, per restart
   std::string source = "edits";        // what the user's groups, rules and paths came from, for errors
+  std::string key_a = "key A", key_b = "key B";  // the keys' files, for errors
 };
 
 struct ChainMatch {
@@ -53,7 +58,8 @@ struct ChainMatch {
 class KortMatching {
  public:
   // Throws InputError naming options.source for a group naming an unknown chain, an unknown
-  // rule, a path with fewer than 2 points, or a removed path that is not there.
+  // rule, a path with fewer than 2 points, or a removed path that is not there; and for a key
+  // of more than kMaxKortChains chains.
   KortMatching(const StrokeGraph& a, const StrokeGraph& b, const KortOptions& options = {});
 
   // The keys' own chain graphs (the first round's; chain ids as the edits name them).
