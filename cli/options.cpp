@@ -103,6 +103,7 @@ void MatcherChoices::apply(pipeline::TweenJobOptions& job) const {
   pipeline::check_matcher_paths(job.matcher, job.paths.value_or(pipeline::default_paths(job.matcher)));
   job.kort.unassigned = unassigned == "fade" ? kort::Unassigned::fade : kort::Unassigned::hold;
   job.kort.matching.seed = seed;
+  job.kort.matching.translation_scale = translation_unit;
 }
 
 void add_matcher_options(CLI::App* command, MatcherChoices& c) {
@@ -122,6 +123,11 @@ void add_matcher_options(CLI::App* command, MatcherChoices& c) {
       ->check(CLI::IsMember({"hold", "fade"}))
       ->capture_default_str();
   command->add_option("--seed", c.seed, "Kort: the seed of its Metropolis optimisation")->capture_default_str();
+  command->add_option("--translation-unit", c.translation_unit,
+                      "Kort: the length a chain's translation is measured in, as a fraction of the canvas diagonal; "
+                      "raise it for shots of large motion, where chains move further than that")
+      ->check(CLI::Range(0.005, 1.0))
+      ->capture_default_str();
 }
 
 }  // namespace celkit::cli

@@ -41,10 +41,11 @@ void add_json_flag(CLI::App* command, bool& json);
 // --skeleton-a and --skeleton-b: skeletal interpolation (tween/skeleton.h).
 void add_skeleton_options(CLI::App* command, std::filesystem::path& skeleton_a, std::filesystem::path& skeleton_b);
 
-// --matcher, --paths, --unassigned and --seed as typed (`tween`).
+// --matcher, --paths, --unassigned, --seed and --translation-unit as typed (`tween`).
 struct MatcherChoices {
   std::string matcher = "betweenit", paths, unassigned = "hold";
   std::uint64_t seed = 1;
+  double translation_unit = kort::KortOptions{}.translation_scale;
 
   // Into the job's options; throws InputError for a matcher and paths that do not go together.
   void apply(pipeline::TweenJobOptions& job) const;

@@ -163,7 +163,7 @@ nlohmann::json kort_json(const kort::KortTween& tween, const kort::KortTweenOpti
   for (const auto& rule : kort::kort_rules())
     if (std::find(o.matching.rules_off.begin(), o.matching.rules_off.end(), rule.name) == o.matching.rules_off.end()) rules.push_back(std::string(rule.name));
   return {{"chains_a", chains_json(k.graph_a())}, {"chains_b", chains_json(k.graph_b())}, {"chain_matches", matches},
-          {"rules", rules}, {"seed", o.matching.seed},
+          {"rules", rules}, {"seed", o.matching.seed}, {"translation_unit", o.matching.translation_scale},
           {"unassigned", o.unassigned == kort::Unassigned::fade ? "fade" : "hold"},
           {"assignment", {{"allowed_pairs", r.allowed}, {"forbidden_pairs", r.forbidden}, {"optimised_pairs", r.optimised},
                           {"metropolis_cost", r.metropolis_cost}, {"metropolis_matched", r.metropolis_matched},

@@ -53,6 +53,25 @@ TEST(KortCli, TweenWritesCoonsInbetweensAndTheChainMatches) {
   EXPECT_EQ(fm["kort"]["unassigned"], "fade");
 }
 
+TEST(KortCli, ALargerTranslationUnitMatchesMoreOfACarThatJumps) {
+  // The jostc car squashes and jumps by about 100 px, further than 5 % of the diagonal: with the
+  // unit raised to 8 % more of its chains find partners (measured 22 against 14 of 25) and the
+  // inbetween nears the held-out key (49.98 against 72.12; BetweenIT + linear 59.83).
+  const auto dir = test::scratch_dir("kort_unit");
+  const std::string keys = (test::data_dir() / "jostc/clean/raster/4-0.png").string() + " " +
+                           (test::data_dir() / "jostc/clean/raster/4-2.png").string();
+  const auto base = run_celkit("tween " + keys + " --matcher kort --timing 0.5 -o " + (dir / "base").string());
+  const auto wide = run_celkit("tween " + keys + " --matcher kort --translation-unit 0.08 --timing 0.5 -o " + (dir / "wide").string());
+  ASSERT_EQ(base.exit_code, 0) << base.output;
+  ASSERT_EQ(wide.exit_code, 0) << wide.output;
+  const auto b = read_json(dir / "base" / "manifest.json"), w = read_json(dir / "wide" / "manifest.json");
+  EXPECT_DOUBLE_EQ(w["kort"]["translation_unit"].get<double>(), 0.08);
+  EXPECT_GT(w["kort"]["chain_matches"].size(), b["kort"]["chain_matches"].size() + 4);
+  const cv::Mat truth = read_image(test::data_dir() / "jostc/clean/raster/4-1.png");
+  EXPECT_LT(pipeline::animeinbet_chamfer(read_image(dir / "wide" / "tween_01.png"), truth),
+            pipeline::animeinbet_chamfer(read_image(dir / "base" / "tween_01.png"), truth));
+}
+
 TEST(KortCli, BadMatcherOptionsAndEditsAreOneLine) {
   const auto dir = test::scratch_dir("kort_errors");
   std::ofstream(dir / "rule.json") << R"({"rules_off": ["gravity"]})";
@@ -72,6 +91,7 @@ TEST(KortCli, BadMatcherOptionsAndEditsAreOneLine) {
   const auto tween = [&](const std::string& extra) { return "tween " + keys() + " --matcher kort " + extra + " -o " + out.string(); };
   const auto edits = [&](const char* name) { return tween("--edits " + (dir / name).string()); };
   test::expect_input_errors({{tween("--paths spiral"), "--paths spiral"},
+                             {tween("--translation-unit 5"), "--translation-unit"},
                              {"tween " + keys() + " --paths coons -o " + out.string(), "--paths coons"},
                              {edits("rule.json"), "gravity"},
                              {edits("group.json"), "no chain 999"},
