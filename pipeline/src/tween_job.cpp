@@ -172,6 +172,16 @@ nlohmann::json kort_json(const kort::KortTween& tween, const kort::KortTweenOpti
                           {"rounds", r.rounds}, {"later_rounds_matched", r.later_rounds_matched}}}};
 }
 
+// Every inbetween of the timing chart (summary.ts), timed into summary.tween_seconds.
+template <class Tween>
+std::vector<StrokeGraph> inbetweens_at(const Tween& tween, TweenJobSummary& summary) {
+  const auto start = SteadyClock::now();
+  std::vector<StrokeGraph> frames;
+  for (double t : summary.ts) frames.push_back(tween.at(t));
+  summary.tween_seconds = seconds_since(start);
+  return frames;
+}
+
 // The manifest's fields that both matchers write.
 nlohmann::json manifest_base(const TweenJobOptions& o, const std::string& timing, const TweenJobSummary& s,
                              const nlohmann::json& outputs) {
@@ -191,16 +201,13 @@ TweenJobSummary run_kort_job(const TweenJobOptions& o, PathModel paths, const tw
   kort::KortTweenOptions options = kort_options(o.kort, edits, o.edits);
   options.linear = paths == PathModel::linear;
   options.matching.key_a = o.key_a.string(), options.matching.key_b = o.key_b.string();
-  auto start = SteadyClock::now();
+  const auto start = SteadyClock::now();
   const kort::KortTween tween(a, b, options);
   summary.match_seconds = seconds_since(start);
   summary.strokes_a = a.strokes.size(), summary.strokes_b = b.strokes.size();
   for (const Stroke& s : a.strokes) summary.matched += tween.matching().partner_of_stroke(s.id).has_value();
   summary.traversals = 0;
-  start = SteadyClock::now();
-  std::vector<StrokeGraph> frames;
-  for (double t : summary.ts) frames.push_back(tween.at(t));
-  summary.tween_seconds = seconds_since(start);
+  const std::vector<StrokeGraph> frames = inbetweens_at(tween, summary);
 
   const OutputLock lock(o.output);
   summary.sheet = o.output / "onion.png";
@@ -249,17 +256,14 @@ TweenJobSummary run_tween_job(const TweenJobOptions& o) {
   tween::TweenOptions options = o.tween;
   options.linear = options.linear || paths == PathModel::linear;
   options.skeletal = read_skeletons(o.skeleton_a, o.skeleton_b, a, edits, o.edits);
-  auto start = SteadyClock::now();
+  const auto start = SteadyClock::now();
   const tween::SegmentedTween tween(a, b, options, edits, breakdown ? &*breakdown : nullptr);
   summary.match_seconds = seconds_since(start);
   summary.strokes_a = a.strokes.size(), summary.strokes_b = b.strokes.size();
   summary.matched = tween.direct().matching().matches().size();
   summary.traversals = tween.direct().matching().traversals();
 
-  start = SteadyClock::now();
-  std::vector<StrokeGraph> frames;
-  for (double t : summary.ts) frames.push_back(tween.at(t));
-  summary.tween_seconds = seconds_since(start);
+  const std::vector<StrokeGraph> frames = inbetweens_at(tween, summary);
 
   const OutputLock lock(o.output);
   summary.sheet = o.output / "onion.png";
