@@ -2,8 +2,8 @@
 // celkit eval vectorize --scan S --truth T.svg [--graph G.json] [--visible-only] [--json]
 // celkit eval inbetween KEY_A KEY_B --layers-a LA --layers-b LB --truth T [--t 0.5] [--json]
 // celkit eval tween KEY_A KEY_B --truth T [--t 0.5] [--edits E] [--skeleton-a SA [--skeleton-b SB]]
-//                  [--matcher all|betweenit|kort] [--paths all|spiral|coons] [--seed N] [--json]
-// celkit eval match KEY_A KEY_B --labels-a LA --labels-b LB [--seed N] [--json]
+//                  [--matcher all|betweenit|kort] [--paths all|spiral|coons] [--seed N] [--translation-unit F] [--json]
+// celkit eval match KEY_A KEY_B --labels-a LA --labels-b LB [--seed N] [--translation-unit F] [--json]
 // Each evaluation runs in pipeline/; this file parses its options and prints its result.
 #include <cstdio>
 #include <nlohmann/json.hpp>
@@ -127,6 +127,7 @@ struct TweenEvalArguments {
   std::string matcher = "all", paths = "all";
   std::uint64_t seed = 1;
   double t = 0.5;
+  std::optional<double> translation_unit;
   bool json = false;
 };
 
@@ -134,7 +135,7 @@ void run_tween_eval(const TweenEvalArguments& a) {
   pipeline::TweenMethods methods;
   methods.betweenit = a.matcher != "kort" && a.paths != "coons";
   methods.kort = a.matcher != "betweenit" && a.paths != "spiral";
-  methods.seed = a.seed;
+  methods.seed = a.seed, methods.translation_unit = a.translation_unit;
   pipeline::TweenComparison c = pipeline::compare_tween(a.key_a, a.key_b, a.truth, a.t, a.edits, a.skeleton_a, a.skeleton_b, methods);
   if (a.json) return print_json(pipeline::to_json(c));
   std::printf("%s at t = %.3g between %s (%zu strokes) and %s (%zu)", a.truth.c_str(), a.t, a.key_a.c_str(), c.strokes_a,
@@ -149,12 +150,13 @@ void run_tween_eval(const TweenEvalArguments& a) {
 struct MatchEvalArguments {
   std::filesystem::path key_a, key_b, labels_a, labels_b;
   std::uint64_t seed = 1;
+  std::optional<double> translation_unit;
   bool json = false;
 };
 
 void run_match_eval(const MatchEvalArguments& a) {
   kort::KortOptions kort;
-  kort.seed = a.seed;
+  kort.seed = a.seed, kort.translation_scale = a.translation_unit;
   const pipeline::MatchComparison c = pipeline::compare_matchers(a.key_a, a.key_b, a.labels_a, a.labels_b, kort);
   if (a.json) return print_json(pipeline::to_json(c));
   std::printf("%s (%zu strokes, %zu chains) against %s (%zu, %zu), true ids from %s and %s\n", a.key_a.c_str(), c.strokes_a,
@@ -168,6 +170,7 @@ void run_match_eval(const MatchEvalArguments& a) {
   const auto& k = c.kort;
   std::printf("kort assignment, %zu round(s) (%zu matches after the first): %zu chain pairs allowed, %zu forbidden by the "
               "rules, %zu optimised\n", k.rounds, k.later_rounds_matched, k.allowed, k.forbidden, k.optimised);
+  std::printf("  translation unit %.4f of the diagonal (residual motion %.1f px)\n", k.translation_unit, k.residual_motion_px);
   std::printf("  metropolis (seed %llu): cost %.4f, %zu matched\n", static_cast<unsigned long long>(a.seed), k.metropolis_cost,
               k.metropolis_matched);
   std::printf("  hungarian (one-assignment rules only): cost %.4f, %zu matched, %d pairs break a two-assignment rule; "
@@ -224,6 +227,7 @@ void add_tween_eval(CLI::App* eval) {
       ->check(CLI::IsMember({"all", "spiral", "coons"}))
       ->capture_default_str();
   cmd->add_option("--seed", a->seed, "Seed of Kort's Metropolis optimisation")->capture_default_str();
+  add_translation_unit(cmd, a->translation_unit);
 }
 
 void add_match_eval(CLI::App* eval) {
@@ -234,6 +238,7 @@ void add_match_eval(CLI::App* eval) {
       ->check(CLI::ExistingFile);
   cmd->add_option("--labels-b", a->labels_b, "Key B's stroke labels")->required()->check(CLI::ExistingFile);
   cmd->add_option("--seed", a->seed, "Seed of Kort's Metropolis optimisation")->capture_default_str();
+  add_translation_unit(cmd, a->translation_unit);
   add_json_flag(cmd, a->json);
 }
 

@@ -123,11 +123,18 @@ void add_matcher_options(CLI::App* command, MatcherChoices& c) {
       ->check(CLI::IsMember({"hold", "fade"}))
       ->capture_default_str();
   command->add_option("--seed", c.seed, "Kort: the seed of its Metropolis optimisation")->capture_default_str();
-  command->add_option("--translation-unit", c.translation_unit,
-                      "Kort: the length a chain's translation is measured in, as a fraction of the canvas diagonal; "
-                      "raise it for shots of large motion, where chains move further than that")
-      ->check(CLI::Range(0.005, 1.0))
-      ->capture_default_str();
+  add_translation_unit(command, c.translation_unit);
+}
+
+void add_translation_unit(CLI::App* command, std::optional<double>& unit) {
+  command
+      ->add_option_function<std::string>(
+          "--translation-unit", [&unit](const std::string& v) { unit = v == "auto" ? std::nullopt : std::optional(std::stod(v)); },
+          "Kort: the length a chain's translation is measured in, as a fraction of the canvas diagonal, or auto: "
+          "1.5 times the distance that 95 % of the keys' lines move by, beyond the drawing's own shift and stretch "
+          "(within 0.01-0.15); the manifest records the value used")
+      ->check(CLI::IsMember({"auto"}) | CLI::Range(0.005, 1.0))
+      ->default_str("auto");
 }
 
 }  // namespace celkit::cli

@@ -3,6 +3,7 @@
 // `inbetween`, `eval inbetween`), a pair of keys, a timing chart, an output folder, --json, and
 // the vectorizer's consolidation of rough keys (`vectorize`, `eval vectorize`).
 #include <filesystem>
+#include <optional>
 #include <string>
 
 #include <celkit/pipeline/contour_job.h>
@@ -45,12 +46,14 @@ void add_skeleton_options(CLI::App* command, std::filesystem::path& skeleton_a, 
 struct MatcherChoices {
   std::string matcher = "betweenit", paths, unassigned = "hold";
   std::uint64_t seed = 1;
-  double translation_unit = kort::KortOptions{}.translation_scale;
+  std::optional<double> translation_unit;  // auto
 
   // Into the job's options; throws InputError for a matcher and paths that do not go together.
   void apply(pipeline::TweenJobOptions& job) const;
 };
 void add_matcher_options(CLI::App* command, MatcherChoices& choices);
+// --translation-unit auto|F (kort_matching.h's translation_scale; nullopt for auto).
+void add_translation_unit(CLI::App* command, std::optional<double>& unit);
 
 // --neighbours and --reindex: the frame index (library_index.h).
 void add_library_index_options(CLI::App* command, pipeline::LibraryIndexOptions& options);

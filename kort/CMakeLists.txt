@@ -7,6 +7,7 @@ celkit_module(NAME kort
     src/kort_matching.cpp
     src/kort_tween.cpp
     src/rules.cpp
+    src/shot_motion.cpp
     src/stroke_chains.cpp
   PUBLIC_DEPS celkit::core opencv_core
   PRIVATE_DEPS celkit::vectorize opencv_imgproc TBB::tbb)

@@ -48,7 +48,8 @@ celkit_test(register_tests
   register/elastic_registration_test.cpp
   register/navier_lame_solver_test.cpp)
 celkit_test(kort_tests
-  kort/kort_test.cpp)
+  kort/kort_test.cpp
+  kort/shot_motion_test.cpp)
 celkit_test(tween_tests
   tween/correspondence_tracing_test.cpp
   tween/skeletal_interpolation_test.cpp

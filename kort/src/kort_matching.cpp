@@ -10,6 +10,7 @@
 #include <tbb/parallel_for.h>
 
 #include <celkit/core/error.h>
+#include <celkit/kort/shot_motion.h>
 
 namespace celkit::kort {
 namespace {
@@ -86,7 +87,11 @@ std::uint64_t pair_seed(std::uint64_t seed, std::size_t a, std::size_t x) {
 KortMatching::KortMatching(const StrokeGraph& a, const StrokeGraph& b, const KortOptions& o) {
   graphs_a_.push_back(checked_graph(a, o.groups_a, "A", o));
   graphs_b_.push_back(checked_graph(b, o.groups_b, "B", o));
-  scale_ = o.translation_scale * std::hypot(a.width, a.height), min_scale_ = o.min_translation_scale_px;
+  const double diagonal = std::hypot(a.width, a.height);
+  report_.residual_motion_px = residual_motion(ga(), gb(), o.motion_quantile);
+  report_.translation_unit = o.translation_scale.value_or(std::clamp(o.motion_factor * report_.residual_motion_px / diagonal,
+                                                                     o.min_translation_scale, o.max_translation_scale));
+  scale_ = report_.translation_unit * diagonal, min_scale_ = o.min_translation_scale_px;
   add_user_paths(o);
   match_round(o);
   remove_paths(o);

@@ -125,20 +125,23 @@ MatchComparison compare_matchers(const std::filesystem::path& key_a, const std::
   return c;
 }
 
+nlohmann::json to_json(const kort::KortMatching::Report& r) {
+  return {{"allowed_pairs", r.allowed}, {"forbidden_pairs", r.forbidden}, {"optimised_pairs", r.optimised},
+          {"metropolis_cost", r.metropolis_cost}, {"metropolis_matched", r.metropolis_matched},
+          {"hungarian_cost", r.hungarian_cost}, {"hungarian_matched", r.hungarian_matched},
+          {"hungarian_incompatible_pairs", r.hungarian_incompatible}, {"agreeing", r.agreeing}, {"rounds", r.rounds},
+          {"later_rounds_matched", r.later_rounds_matched}, {"residual_motion_px", r.residual_motion_px},
+          {"translation_unit", r.translation_unit}};
+}
+
 nlohmann::json to_json(const MatchComparison& c) {
   nlohmann::json rows = nlohmann::json::array();
   for (const MatcherScore& s : c.matchers) {
     rows.push_back({{"matcher", s.matcher}, {"labelled", s.labelled}, {"possible", s.possible}, {"matched", s.matched},
                     {"right", s.right}, {"precision", s.precision}, {"recall", s.recall}, {"seconds", s.seconds}});
   }
-  const auto& k = c.kort;
   return {{"key_a", c.key_a.string()}, {"key_b", c.key_b.string()}, {"strokes_a", c.strokes_a}, {"strokes_b", c.strokes_b},
-          {"chains_a", c.chains_a}, {"chains_b", c.chains_b}, {"matchers", rows},
-          {"kort_assignment", {{"allowed_pairs", k.allowed}, {"forbidden_pairs", k.forbidden}, {"optimised_pairs", k.optimised},
-                               {"metropolis_cost", k.metropolis_cost}, {"metropolis_matched", k.metropolis_matched},
-                               {"hungarian_cost", k.hungarian_cost}, {"hungarian_matched", k.hungarian_matched},
-                               {"hungarian_incompatible_pairs", k.hungarian_incompatible}, {"agreeing", k.agreeing},
-                               {"rounds", k.rounds}, {"later_rounds_matched", k.later_rounds_matched}}}};
+          {"chains_a", c.chains_a}, {"chains_b", c.chains_b}, {"matchers", rows}, {"kort_assignment", to_json(c.kort)}};
 }
 
 }  // namespace celkit::pipeline

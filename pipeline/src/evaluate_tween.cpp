@@ -78,6 +78,7 @@ TweenComparison compare_tween(const std::filesystem::path& key_a, const std::fil
   if (methods.kort) {
     kort::KortTweenOptions o;
     o.matching.seed = methods.seed;
+    o.matching.translation_scale = methods.translation_unit;
     o = kort_options(o, edits, edits_path);
     o.matching.key_a = key_a.string(), o.matching.key_b = key_b.string();
     const kort::KortTween coons(ka, kb, o);

@@ -13,6 +13,7 @@
 #include <celkit/core/stopwatch.h>
 #include <celkit/core/stroke_raster.h>
 #include <celkit/core/timing.h>
+#include <celkit/pipeline/evaluate_match.h>
 #include <celkit/pipeline/output_names.h>
 #include <celkit/pipeline/tween_keys.h>
 #include <celkit/tween/segmented_tween.h>
@@ -163,13 +164,9 @@ nlohmann::json kort_json(const kort::KortTween& tween, const kort::KortTweenOpti
   for (const auto& rule : kort::kort_rules())
     if (std::find(o.matching.rules_off.begin(), o.matching.rules_off.end(), rule.name) == o.matching.rules_off.end()) rules.push_back(std::string(rule.name));
   return {{"chains_a", chains_json(k.graph_a())}, {"chains_b", chains_json(k.graph_b())}, {"chain_matches", matches},
-          {"rules", rules}, {"seed", o.matching.seed}, {"translation_unit", o.matching.translation_scale},
-          {"unassigned", o.unassigned == kort::Unassigned::fade ? "fade" : "hold"},
-          {"assignment", {{"allowed_pairs", r.allowed}, {"forbidden_pairs", r.forbidden}, {"optimised_pairs", r.optimised},
-                          {"metropolis_cost", r.metropolis_cost}, {"metropolis_matched", r.metropolis_matched},
-                          {"hungarian_cost", r.hungarian_cost}, {"hungarian_matched", r.hungarian_matched},
-                          {"hungarian_incompatible_pairs", r.hungarian_incompatible}, {"agreeing", r.agreeing},
-                          {"rounds", r.rounds}, {"later_rounds_matched", r.later_rounds_matched}}}};
+          {"rules", rules}, {"seed", o.matching.seed}, {"translation_unit", r.translation_unit},
+          {"translation_unit_from", o.matching.translation_scale ? "user" : "shot"},
+          {"unassigned", o.unassigned == kort::Unassigned::fade ? "fade" : "hold"}, {"assignment", to_json(r)}};
 }
 
 // Every inbetween of the timing chart (summary.ts), timed into summary.tween_seconds.

@@ -27,13 +27,17 @@ TEST(KortCli, TweenWritesCoonsInbetweensAndTheChainMatches) {
   EXPECT_NE(r.output.find("by their chains"), std::string::npos) << r.output;
   read_stroke_graph(dir / "out" / "tween_01.json");  // validates
   const cv::Mat png = read_image(dir / "out" / "tween_01.png");
-  // Measured 1.71 (BetweenIT's spirals 1.19, the nearest key 1.79).
-  EXPECT_LT(pipeline::animeinbet_chamfer(png, read_image(kid("lineart/frame_0030.png"))), 1.77);
+  // Measured 1.43 (BetweenIT's spirals 1.19, the nearest key 1.79).
+  EXPECT_LT(pipeline::animeinbet_chamfer(png, read_image(kid("lineart/frame_0030.png"))), 1.55);
   const auto manifest = read_json(dir / "out" / "manifest.json");
   EXPECT_EQ(manifest["matcher"], "kort");
   EXPECT_EQ(manifest["path_model"], "coons");
   const auto& k = manifest["kort"];
-  EXPECT_GT(k["chain_matches"].size(), 150u);  // measured 176 of 199 chains
+  EXPECT_GT(k["chain_matches"].size(), 170u);  // measured 199, over all rounds, of 199 chains
+  // The kid is redrawn in place: its lines move less than the 1 % floor of the unit.
+  EXPECT_EQ(k["translation_unit_from"], "shot");
+  EXPECT_DOUBLE_EQ(k["translation_unit"].get<double>(), 0.01);
+  EXPECT_LT(k["assignment"]["residual_motion_px"].get<double>(), 6.0);  // measured 4.0
   EXPECT_EQ(k["chains_a"].size(), 199u);
   EXPECT_EQ(k["unassigned"], "hold");
   EXPECT_EQ(k["rules"].size(), 8u);
@@ -53,23 +57,28 @@ TEST(KortCli, TweenWritesCoonsInbetweensAndTheChainMatches) {
   EXPECT_EQ(fm["kort"]["unassigned"], "fade");
 }
 
-TEST(KortCli, ALargerTranslationUnitMatchesMoreOfACarThatJumps) {
-  // The jostc car squashes and jumps by about 100 px, further than 5 % of the diagonal: with the
-  // unit raised to 8 % more of its chains find partners (measured 22 against 14 of 25) and the
-  // inbetween nears the held-out key (49.98 against 72.12; BetweenIT + linear 59.83).
+TEST(KortCli, TheTranslationUnitFollowsTheShotsMotion) {
+  // The jostc car squashes and jumps about 100 px: 95 % of its ink lies within 47 px of the
+  // other key's after the drawings' frames, so the unit is 1.5 times that, 7.9 % of the
+  // diagonal (measured). At the old fixed 5 %, 14 of its 25 chains found partners and the
+  // inbetween measured 72.12; at the shot's own, 22 and 51.57 (BetweenIT + linear: 59.83).
   const auto dir = test::scratch_dir("kort_unit");
   const std::string keys = (test::data_dir() / "jostc/clean/raster/4-0.png").string() + " " +
                            (test::data_dir() / "jostc/clean/raster/4-2.png").string();
-  const auto base = run_celkit("tween " + keys + " --matcher kort --timing 0.5 -o " + (dir / "base").string());
-  const auto wide = run_celkit("tween " + keys + " --matcher kort --translation-unit 0.08 --timing 0.5 -o " + (dir / "wide").string());
-  ASSERT_EQ(base.exit_code, 0) << base.output;
-  ASSERT_EQ(wide.exit_code, 0) << wide.output;
-  const auto b = read_json(dir / "base" / "manifest.json"), w = read_json(dir / "wide" / "manifest.json");
-  EXPECT_DOUBLE_EQ(w["kort"]["translation_unit"].get<double>(), 0.08);
-  EXPECT_GT(w["kort"]["chain_matches"].size(), b["kort"]["chain_matches"].size() + 4);
+  const auto shot = run_celkit("tween " + keys + " --matcher kort --timing 0.5 -o " + (dir / "shot").string());
+  const auto fixed = run_celkit("tween " + keys + " --matcher kort --translation-unit 0.05 --timing 0.5 -o " + (dir / "fixed").string());
+  ASSERT_EQ(shot.exit_code, 0) << shot.output;
+  ASSERT_EQ(fixed.exit_code, 0) << fixed.output;
+  const auto s = read_json(dir / "shot" / "manifest.json"), f = read_json(dir / "fixed" / "manifest.json");
+  EXPECT_EQ(f["kort"]["translation_unit_from"], "user");
+  EXPECT_DOUBLE_EQ(f["kort"]["translation_unit"].get<double>(), 0.05);
+  EXPECT_EQ(s["kort"]["translation_unit_from"], "shot");
+  EXPECT_NEAR(s["kort"]["translation_unit"].get<double>(), 0.0785, 0.01);
+  EXPECT_NEAR(s["kort"]["assignment"]["residual_motion_px"].get<double>(), 47.4, 5);
+  EXPECT_GT(s["kort"]["chain_matches"].size(), f["kort"]["chain_matches"].size() + 4);
   const cv::Mat truth = read_image(test::data_dir() / "jostc/clean/raster/4-1.png");
-  EXPECT_LT(pipeline::animeinbet_chamfer(read_image(dir / "wide" / "tween_01.png"), truth),
-            pipeline::animeinbet_chamfer(read_image(dir / "base" / "tween_01.png"), truth));
+  EXPECT_LT(pipeline::animeinbet_chamfer(read_image(dir / "shot" / "tween_01.png"), truth),
+            pipeline::animeinbet_chamfer(read_image(dir / "fixed" / "tween_01.png"), truth));
 }
 
 TEST(KortCli, BadMatcherOptionsAndEditsAreOneLine) {

@@ -22,8 +22,8 @@ TEST(KortQuality, KidKeysMatchAgainstTheTrueStrokeLabels) {
   const MatchComparison c = kid_match("0000", "0060");
   ASSERT_EQ(c.matchers.size(), 3u);
   const MatcherScore &kort = c.matchers[0], &cta = c.matchers[1];
-  EXPECT_GT(kort.precision, 0.92);  // measured 0.942 (307 of 326 matched strokes right)
-  EXPECT_GT(kort.recall, 0.84);     // 0.860; correspondence tracing with proximity: 0.843
+  EXPECT_GT(kort.precision, 0.92);  // measured 0.938 (304 of 324 matched strokes right)
+  EXPECT_GT(kort.recall, 0.84);     // 0.852; correspondence tracing with proximity: 0.843
   EXPECT_GE(kort.recall, cta.recall);
   EXPECT_GT(cta.precision, 0.96);   // 0.977
   // The Metropolis assignment keeps every rule; the Hungarian algorithm, exact on the rules of
@@ -34,8 +34,17 @@ TEST(KortQuality, KidKeysMatchAgainstTheTrueStrokeLabels) {
 
 TEST(KortQuality, KidMiddleKeyToTheLast) {
   const MatchComparison c = kid_match("0030", "0060");
-  EXPECT_GT(c.matchers[0].precision, 0.91);  // measured 0.931
-  EXPECT_GT(c.matchers[0].recall, 0.90);     // 0.921 (correspondence tracing: 0.941)
+  EXPECT_GT(c.matchers[0].precision, 0.95);  // measured 0.974
+  EXPECT_GT(c.matchers[0].recall, 0.94);     // 0.963
+  EXPECT_GE(c.matchers[0].recall, c.matchers[1].recall);  // correspondence tracing: 0.941
+}
+
+TEST(KortQuality, KidFirstKeyToTheMiddle) {
+  // Where Kort's recall stays below correspondence tracing's (0.901): the head turns further
+  // than the kid's 1 % unit of translation lets a chain move.
+  const MatchComparison c = kid_match("0000", "0030");
+  EXPECT_GT(c.matchers[0].precision, 0.94);  // measured 0.964
+  EXPECT_GT(c.matchers[0].recall, 0.81);     // 0.834
 }
 
 TEST(KortQuality, JostcHandThatTurnsBeatsLinearAndTheNearestKey) {
@@ -43,21 +52,21 @@ TEST(KortQuality, JostcHandThatTurnsBeatsLinearAndTheNearestKey) {
   const TweenComparison c = compare_tween(data("jostc/clean/raster/2-0.png"), data("jostc/clean/raster/2-2.png"),
                                           data("jostc/clean/raster/2-1.png"), 0.5);
   ASSERT_TRUE(c.kort_coons.has_value());
-  EXPECT_LT(*c.kort_coons, 48.0);       // measured 46.62 (its own linear paths: 48.24)
+  EXPECT_LT(*c.kort_coons, 44.5);       // measured 41.83 (its own linear paths: 44.94)
   EXPECT_LT(*c.kort_coons, c.nearest);  // 49.30
   EXPECT_LT(*c.kort_coons, c.linear);   // BetweenIT's correspondence on straight lines: 55.71
 }
 
-TEST(KortQuality, JostcCarThatSquashesBeatsTheNearestKey) {
-  // The car squashes and stretches as it jumps: measured from frames that carry the drawing's
-  // stretch (chain_graph.h), Kort's matcher finds more of its chains (9 of 25 by translation
-  // alone: 85.15) and beats holding a key; BetweenIT's correspondence on straight lines (59.83)
-  // does better.
+TEST(KortQuality, JostcCarThatSquashesBeatsLinearAndTheNearestKey) {
+  // The car squashes and stretches as it jumps. Frames that carry the drawing's stretch
+  // (chain_graph.h) and a translation unit of the shot's own motion (shot_motion.h, 7.9 % of
+  // the diagonal here) let 22 of its 25 chains find partners.
   const TweenComparison c = compare_tween(data("jostc/clean/raster/4-0.png"), data("jostc/clean/raster/4-2.png"),
                                           data("jostc/clean/raster/4-1.png"), 0.5);
   ASSERT_TRUE(c.kort_coons.has_value());
-  EXPECT_LT(*c.kort_coons, 74.0);       // measured 72.12
+  EXPECT_LT(*c.kort_coons, 55.0);       // measured 51.57
   EXPECT_LT(*c.kort_coons, c.nearest);  // 82.84
+  EXPECT_LT(*c.kort_coons, c.linear);   // BetweenIT's correspondence on straight lines: 59.83
 }
 
 }  // namespace

@@ -38,8 +38,14 @@ struct KortOptions {
   double remove_reach_px = 25;         // ... if it passes this near
   int candidates = 4;                  // partners per chain whose configuration is optimised
   double unassigned_cost = 1.0;        // per chain left without a partner
-  double translation_scale = 0.05;     // the length translation is measured in, of the canvas diagonal,
-  double min_translation_scale_px = 8; // ... or a pair's mean chain length, if shorter, but not below this
+  // The length translation is measured in (a match of two chains costs less than leaving both
+  // unassigned while they move less than about this), of the canvas diagonal. By default the
+  // shot's own: motion_factor times the motion_quantile of residual_motion (shot_motion.h),
+  // within [min_translation_scale, max_translation_scale]; a drawing held still is 1 %.
+  std::optional<double> translation_scale;
+  double motion_quantile = 0.95, motion_factor = 1.5;
+  double min_translation_scale = 0.01, max_translation_scale = 0.15;
+  double min_translation_scale_px = 8; // a pair's mean chain length, if shorter, but not below this
   std::uint64_t seed = 1;              // the Metropolis runs
   int rounds = 3;                      // matching rounds, each on what the one before left
   int sweeps = 500;                    // assignment steps per chain of A, per restart
@@ -87,6 +93,8 @@ class KortMatching {
     std::size_t metropolis_matched = 0, hungarian_matched = 0, agreeing = 0;
     int hungarian_incompatible = 0;  // pairs of its assignments that a two-assignment rule forbids
     std::size_t rounds = 1, later_rounds_matched = 0;  // matches found after the first round
+    double residual_motion_px = 0;   // residual_motion at motion_quantile
+    double translation_unit = 0;     // the translation scale used, of the canvas diagonal
   };
   const Report& report() const { return report_; }
 

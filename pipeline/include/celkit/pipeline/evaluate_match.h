@@ -47,5 +47,8 @@ MatchComparison compare_matchers(const std::filesystem::path& key_a, const std::
                                  const kort::KortOptions& kort = {});
 
 nlohmann::json to_json(const MatchComparison& comparison);
+// Kort's assignment report, as eval match and the tween manifest write it: {"allowed_pairs", ...,
+// "residual_motion_px", "translation_unit"}.
+nlohmann::json to_json(const kort::KortMatching::Report& report);
 
 }  // namespace celkit::pipeline

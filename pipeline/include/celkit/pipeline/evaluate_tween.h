@@ -45,7 +45,8 @@ struct TweenComparison {
 // Which matchers run: BetweenIT's (spirals, linear), Kort's (coons, linear), or both.
 struct TweenMethods {
   bool betweenit = true, kort = true;
-  std::uint64_t seed = 1;  // Kort's Metropolis runs
+  std::uint64_t seed = 1;                   // Kort's Metropolis runs
+  std::optional<double> translation_unit;   // Kort's, of the canvas diagonal (default: the shot's)
 };
 TweenComparison compare_tween(const std::filesystem::path& key_a, const std::filesystem::path& key_b,
                               const std::filesystem::path& truth, double t, const std::filesystem::path& edits = {},
