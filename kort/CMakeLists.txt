@@ -9,5 +9,5 @@ celkit_module(NAME kort
     src/rules.cpp
     src/shot_motion.cpp
     src/stroke_chains.cpp
-  PUBLIC_DEPS celkit::core opencv_core
+  PUBLIC_DEPS celkit::core celkit::tween opencv_core
   PRIVATE_DEPS celkit::vectorize opencv_imgproc TBB::tbb)

@@ -79,7 +79,63 @@ void add_chain(GraphBuilder& builder, const Chain& c, double width_scale) {
 }  // namespace
 
 KortTween::KortTween(const StrokeGraph& a, const StrokeGraph& b, const KortTweenOptions& options)
-    : a_(same_size(a, b)), b_(b), options_(options), matching_(a_, b_, options.matching) {}
+    : a_(same_size(a, b)), b_(b), options_(options), matching_(a_, b_, options.matching) {
+  sample_matches();
+  if (options.skeletal) attach_skeleton(*options.skeletal);
+}
+
+// Vertices at most vertex_spacing apart along the longer of the two chains' covered stretches.
+void KortTween::sample_matches() {
+  for (const ChainMatch& m : matching_.matches()) {
+    const ChainPair pair = matching_.pair(m);
+    const Configuration& x = m.configuration;
+    const double first = x.paths.front().alpha, last = x.paths.back().alpha;
+    const double longest = std::max(pair.a().length() * (last - first), pair.b().length() * (x.paths.back().beta - x.paths.front().beta));
+    const int count = std::max(3, static_cast<int>(std::ceil(longest / options_.vertex_spacing)) + 1);
+    Samples& out = samples_.emplace_back();
+    for (int j = 0; j < count; ++j) out.s.push_back(first + (last - first) * j / (count - 1));
+  }
+}
+
+// Every match's samples and their partners become corresponding vertices, a run per key A
+// stroke (an invisible join stays with the run it continues).
+void KortTween::attach_skeleton(const tween::SkeletalOptions& options) {
+  std::vector<Polyline> along_a, along_b;
+  for (std::size_t k = 0; k < samples_.size(); ++k) {
+    const ChainMatch& m = matching_.matches()[k];
+    const ChainPair pair = matching_.pair(m);
+    const std::vector<double>& s = samples_[k].s;
+    int stroke = -1;
+    for (std::size_t j = 0; j < s.size(); ++j) {
+      const int here = j + 1 < s.size() ? pair.a().stroke_at(pair.chain_a(m.configuration, 0.5 * (s[j] + s[j + 1]))) : stroke;
+      const bool start = j == 0 || (here >= 0 && here != stroke && j + 1 < s.size());
+      if (start) {
+        if (j > 0) along_a.back().push_back(pair.point_a(m.configuration, s[j])), along_b.back().push_back(pair.point_b(m.configuration, pair.map(m.configuration, s[j])));
+        samples_[k].runs.push_back(along_a.size());
+        along_a.emplace_back(), along_b.emplace_back(), run_strokes_.push_back(here);
+        stroke = here;
+      }
+      along_a.back().push_back(pair.point_a(m.configuration, s[j]));
+      along_b.back().push_back(pair.point_b(m.configuration, pair.map(m.configuration, s[j])));
+    }
+  }
+  std::vector<tween::CorrespondingStroke> runs;
+  for (std::size_t r = 0; r < along_a.size(); ++r) runs.push_back({run_strokes_[r], &along_a[r], &along_b[r]});
+  const Frame &fa = matching_.graph_a().frame_at(-1), &fb = matching_.graph_b().frame_at(-1);
+  const cv::Matx22d motion = frame_motion(fa, fb);
+  const cv::Vec2d shift = cv::Vec2d(fb.centre.x, fb.centre.y) - motion * cv::Vec2d(fa.centre.x, fa.centre.y);
+  const cv::Matx23d global(motion(0, 0), motion(0, 1), shift[0], motion(1, 0), motion(1, 1), shift[1]);
+  skeletal_.emplace(options, runs, global);
+}
+
+Polyline KortTween::skeletal_points(const Samples& samples, double t) const {
+  Polyline out;
+  for (std::size_t r : samples.runs) {
+    const Polyline run = skeletal_->stroke_at(r, t);
+    out.insert(out.end(), run.begin() + (out.empty() ? 0 : 1), run.end());
+  }
+  return out;
+}
 
 StrokeGraph KortTween::at(double t) const {
   if (!(t >= 0 && t <= 1)) throw InputError("tween: time " + std::to_string(t) + " is outside [0, 1]");
@@ -88,24 +144,24 @@ StrokeGraph KortTween::at(double t) const {
   out.appearance = {(1 - t) * a_.appearance.darkness + t * b_.appearance.darkness,
                     (1 - t) * a_.appearance.edge_blur_px + t * b_.appearance.edge_blur_px};
   GraphBuilder builder(out);
-  for (const ChainMatch& m : matching_.matches()) {
+  for (std::size_t k = 0; k < samples_.size(); ++k) {
+    const ChainMatch& m = matching_.matches()[k];
     const ChainPair pair = matching_.pair(m);
     Configuration x = m.configuration;
     if (options_.linear)
       for (AnimationPath& p : x.paths) p.control = 0.5 * (pair.point_a(x, p.alpha) + pair.point_b(x, p.beta));
-    const double first = x.paths.front().alpha, last = x.paths.back().alpha;
-    const double longest = std::max(pair.a().length() * (last - first), pair.b().length() * (x.paths.back().beta - x.paths.front().beta));
-    const int count = std::max(3, static_cast<int>(std::ceil(longest / options_.vertex_spacing)) + 1);
+    const std::vector<double>& samples = samples_[k].s;
+    const std::size_t count = samples.size();
     Polyline points;
-    std::vector<double> width(count), samples(count);
+    if (skeletal_) points = skeletal_points(samples_[k], t);
+    else pair.inbetweens(x, samples, t, points);
+    std::vector<double> width(count);
     std::vector<bool> drawn(count - 1);
-    for (int j = 0; j < count; ++j) samples[j] = first + (last - first) * j / (count - 1);
-    pair.inbetweens(x, samples, t, points);
-    for (int j = 0; j < count; ++j) {
+    for (std::size_t j = 0; j < count; ++j) {
       const double s = samples[j], beta = pair.map(x, s);
       width[j] = (1 - t) * pair.a().width_at(pair.chain_a(x, s)) + t * pair.b().width_at(pair.chain_b(x, beta));
       if (j + 1 == count) break;
-      const double mid = first + (last - first) * (j + 0.5) / (count - 1);
+      const double mid = 0.5 * (samples[j] + samples[j + 1]);
       drawn[j] = t < 0.5 ? pair.a().stroke_at(pair.chain_a(x, mid)) >= 0 : pair.b().stroke_at(pair.chain_b(x, pair.map(x, mid))) >= 0;
     }
     builder.add_runs(points, width, drawn, pair.a().closed && pair.b().closed);

@@ -86,6 +86,8 @@ TweenComparison compare_tween(const std::filesystem::path& key_a, const std::fil
     o.linear = true;
     c.kort_coons = animeinbet_chamfer(render_line_art(coons.at(t)), truth);
     c.kort_linear = animeinbet_chamfer(render_line_art(kort::KortTween(ka, kb, o).at(t)), truth);
+    o.linear = false, o.skeletal = read_skeletons(skeleton_a, skeleton_b, ka, edits, edits_path);
+    if (o.skeletal) c.kort_skeletal = animeinbet_chamfer(render_line_art(kort::KortTween(ka, kb, o).at(t)), truth);
   }
   return c;
 }
@@ -95,6 +97,7 @@ std::vector<std::pair<std::string, double>> TweenComparison::methods() const {
   if (skeletal) rows.emplace_back("celkit (skeletal)", *skeletal);
   if (betweenit) rows.insert(rows.end(), {{"betweenit + spiral", celkit}, {"betweenit + linear", linear}});
   if (kort_coons) rows.insert(rows.end(), {{"kort + coons", *kort_coons}, {"kort + linear", *kort_linear}});
+  if (kort_skeletal) rows.emplace_back("kort + skeletal", *kort_skeletal);
   rows.insert(rows.end(), {{"cross-dissolve", dissolve}, {"nearest key", nearest}});
   return rows;
 }

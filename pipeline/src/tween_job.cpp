@@ -36,8 +36,7 @@ void draw_skeleton(cv::Mat& sheet, const tween::Skeleton& s, cv::Scalar colour, 
 
 // The skeletons of the keys (darker blue, red) and inbetweens (grey), and key A's matched
 // vertices in the colour of their bones.
-void draw_skeletal(cv::Mat& sheet, const tween::StrokeTween& direct, const std::vector<double>& ts) {
-  const tween::SkeletalInterpolation& sk = *direct.skeletal();
+void draw_skeletal(cv::Mat& sheet, const tween::SkeletalInterpolation& sk, const std::vector<double>& ts) {
   const auto attachment = sk.attachment();
   for (std::size_t c = 0; c < attachment.size(); ++c) {
     const Polyline line = sk.stroke_at(c, 0);
@@ -52,10 +51,10 @@ void draw_skeletal(cv::Mat& sheet, const tween::StrokeTween& direct, const std::
 
 // {"a", "b", "b_fitted", "attachment": [{"stroke", "bones": [{"bone", "from", "to"}]}],
 // "joint_paths": {"<joint id>": [[x, y], ...]}}: the vertex runs are of the matched stroke
-// resampled for the tween (key A's side); each joint's path sampled at 24 even times.
+// resampled for the tween (key A's side; `strokes`, per run of the interpolation, its key A
+// stroke id); each joint's path sampled at 24 even times.
 constexpr int kJointPathSamples = 24;
-nlohmann::json skeletal_json(const tween::StrokeTween& direct) {
-  const tween::SkeletalInterpolation& sk = *direct.skeletal();
+nlohmann::json skeletal_json(const tween::SkeletalInterpolation& sk, const std::vector<int>& strokes) {
   nlohmann::json runs = nlohmann::json::array();
   const auto attachment = sk.attachment();
   for (std::size_t c = 0; c < attachment.size(); ++c) {
@@ -64,7 +63,7 @@ nlohmann::json skeletal_json(const tween::StrokeTween& direct) {
       if (i == 0 || attachment[c][i] != attachment[c][i - 1]) bones.push_back({{"bone", sk.skeleton_a().bones[attachment[c][i]].id}, {"from", i}});
       bones.back()["to"] = i;
     }
-    runs.push_back({{"stroke", direct.matching().matches()[c].a}, {"bones", bones}});
+    runs.push_back({{"stroke", strokes[c]}, {"bones", bones}});
   }
   nlohmann::json paths = nlohmann::json::object();
   for (int i = 0; i < kJointPathSamples; ++i) {
@@ -76,12 +75,12 @@ nlohmann::json skeletal_json(const tween::StrokeTween& direct) {
 }
 
 // What the outputs need from either matcher: the keys as matched, every path to draw, and with
-// a skeleton BetweenIT's tween that carries it.
+// a skeleton the interpolation that carries it.
 struct TweenRun {
   const StrokeGraph& a;
   const StrokeGraph& b;
   std::vector<Polyline> trajectories;
-  const tween::StrokeTween* skeletal = nullptr;
+  const tween::SkeletalInterpolation* skeletal = nullptr;
 };
 
 // Keys and inbetweens drawn over one another on white, then every trajectory on top.
@@ -120,7 +119,7 @@ nlohmann::json write_tween_outputs(const fs::path& out, const TweenRun& run, con
   outputs.push_back({{"path", "key_b.json"}, {"kind", "key"}});
   write_image(out / "onion.png", onion_sheet(run, frames, ts));
   outputs.push_back({{"path", "onion.png"}, {"kind", "preview"}});
-  if (const auto* sk = run.skeletal ? run.skeletal->skeletal() : nullptr) {
+  if (const auto* sk = run.skeletal) {
     write_json(out / "skeleton_b.json", tween::skeleton_json(sk->skeleton_b()));
     outputs.push_back({{"path", "skeleton_b.json"}, {"kind", sk->fitted_b() ? "skeleton (fitted)" : "skeleton"}});
   }
@@ -193,10 +192,10 @@ nlohmann::json manifest_base(const TweenJobOptions& o, const std::string& timing
 
 TweenJobSummary run_kort_job(const TweenJobOptions& o, PathModel paths, const tween::TweenEdits& edits, const std::string& timing,
                              const StrokeGraph& a, const StrokeGraph& b, TweenJobSummary summary) {
-  if (!o.skeleton_a.empty()) throw InputError(o.skeleton_a.string() + ": skeletal interpolation runs on BetweenIT's matcher (--matcher betweenit)");
   if (!edits.breakdown_key.empty()) throw InputError(o.edits.string() + ": breakdown: a breakdown key needs --matcher betweenit");
   kort::KortTweenOptions options = kort_options(o.kort, edits, o.edits);
   options.linear = paths == PathModel::linear;
+  options.skeletal = read_skeletons(o.skeleton_a, o.skeleton_b, a, edits, o.edits);
   options.matching.key_a = o.key_a.string(), options.matching.key_b = o.key_b.string();
   const auto start = SteadyClock::now();
   const kort::KortTween tween(a, b, options);
@@ -208,10 +207,11 @@ TweenJobSummary run_kort_job(const TweenJobOptions& o, PathModel paths, const tw
 
   const OutputLock lock(o.output);
   summary.sheet = o.output / "onion.png";
-  const nlohmann::json outputs = write_tween_outputs(o.output, {a, b, tween.trajectories()}, frames, summary.ts);
+  const nlohmann::json outputs = write_tween_outputs(o.output, {a, b, tween.trajectories(), tween.skeletal()}, frames, summary.ts);
   nlohmann::json manifest = manifest_base(o, timing, summary, outputs);
-  manifest["path_model"] = options.linear ? "linear" : "coons";
+  manifest["path_model"] = options.skeletal ? "skeletal" : options.linear ? "linear" : "coons";
   manifest["kort"] = kort_json(tween, options);
+  manifest["skeletal"] = tween.skeletal() ? skeletal_json(*tween.skeletal(), tween.skeletal_run_strokes()) : nlohmann::json(nullptr);
   write_json(o.output / "manifest.json", manifest);
   return summary;
 }
@@ -266,7 +266,7 @@ TweenJobSummary run_tween_job(const TweenJobOptions& o) {
   summary.sheet = o.output / "onion.png";
   const auto* sk = tween.direct().skeletal();
   const nlohmann::json outputs =
-      write_tween_outputs(o.output, {tween.key_a(), tween.key_b(), tween.trajectories(), sk ? &tween.direct() : nullptr}, frames, summary.ts);
+      write_tween_outputs(o.output, {tween.key_a(), tween.key_b(), tween.trajectories(), sk}, frames, summary.ts);
   double error = 0;
   for (const auto& m : tween.direct().matching().matches()) error += m.error;
   nlohmann::json manifest = manifest_base(o, timing, summary, outputs);
@@ -276,7 +276,9 @@ TweenJobSummary run_tween_job(const TweenJobOptions& o) {
   manifest["mean_similarity_error"] = summary.matched ? error / summary.matched : 0.0;
   manifest["unmatched"] = "held from the nearer key (key A's before t = 1/2, key B's from t = 1/2)";
   manifest["path_model"] = options.skeletal ? "skeletal" : options.linear ? "linear" : "spirals";
-  manifest["skeletal"] = sk ? skeletal_json(tween.direct()) : nlohmann::json(nullptr);
+  std::vector<int> strokes;
+  for (const auto& m : tween.direct().matching().matches()) strokes.push_back(m.a);
+  manifest["skeletal"] = sk ? skeletal_json(*sk, strokes) : nlohmann::json(nullptr);
   write_json(o.output / "manifest.json", manifest);
   return summary;
 }

@@ -98,6 +98,25 @@ TEST(TweenCli, SkeletalInterpolationWritesTheFittedSkeletonAndAttachments) {
   EXPECT_NE(e.output.find("celkit (skeletal)"), std::string::npos) << e.output;
 }
 
+TEST(TweenCli, KortsMatcherMovesItsChainsByTheSkeleton) {
+  // The same arm on Kort's correspondence: key B's skeleton fitted to the chains' mapping, a run
+  // of vertices per key A stroke. Measured at t = 0.75: 14.66 (Kort's own linear paths 16.56).
+  const auto dir = test::scratch_dir("tween_kort_skeletal");
+  const auto r = run_celkit("tween " + jostc("raster/2-0.png") + " " + jostc("raster/2-2.png") + " --matcher kort --skeleton-a " +
+                            jostc("skeletons/2-0.json") + " --timing 0.75 -o " + (dir / "out").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(tween::read_skeleton(dir / "out" / "skeleton_b.json").joints.size(), 4u);
+  const auto manifest = read_json(dir / "out" / "manifest.json");
+  EXPECT_EQ(manifest["matcher"], "kort");
+  EXPECT_EQ(manifest["path_model"], "skeletal");
+  EXPECT_TRUE(manifest["skeletal"]["b_fitted"].get<bool>());
+  std::set<int> strokes;
+  for (const auto& run : manifest["skeletal"]["attachment"]) strokes.insert(run["stroke"].get<int>());
+  EXPECT_GT(strokes.size(), 15u);  // of key A's 29
+  const cv::Mat truth = read_image(jostc("raster/2-1.png"));
+  EXPECT_LT(pipeline::animeinbet_chamfer(read_image(dir / "out" / "tween_01.png"), truth), 15.5);
+}
+
 TEST(TweenCli, BadSkeletonsAreOneLineNamingTheFileAndTheId) {
   const auto dir = test::scratch_dir("tween_skeleton_errors");
   const auto write = [&](const std::string& name, const std::string& json) {

@@ -308,5 +308,39 @@ TEST(Coons, TheTransformOfIdenticalKeysIsTheKey) {
   }
 }
 
+TEST(KortTween, ASkeletonThatMovesWithTheDrawingCarriesItExactly) {
+  // The scene shifted by (14, -9), and a bone that makes the same motion: every point keeps its
+  // skeletal coordinates, so at t the drawing is key A shifted by t (14, -9). (Under a rotation
+  // the drawing's frames, which carry shift and stretch but not turn, leave Kort's mapping
+  // sliding along the chains, and the inbetween is no longer exact: see chain_graph.h.)
+  const cv::Point2d shift(14, -9);
+  const auto motion = [&](cv::Point2d p) { return p + shift; };
+  const StrokeGraph a = graph_of(scene()), b = graph_of(scene(), motion);
+  tween::Skeleton sa;
+  sa.joints = {{"pivot", {200, 200}}, {"tip", {300, 200}}}, sa.bones = {{"bone", 0, 1}};
+  tween::Skeleton sb = sa;
+  for (auto& j : sb.joints) j.position = motion(j.position);
+  KortTweenOptions o;
+  o.skeletal = tween::SkeletalOptions{sa, sb, {}};
+  const KortTween tween(a, b, o);
+  ASSERT_NE(tween.skeletal(), nullptr);
+  ASSERT_EQ(tween.matching().matches().size(), tween.matching().graph_a().size());
+  EXPECT_EQ(tween.skeletal_run_strokes().size(), a.strokes.size());  // a run per stroke of A
+  for (double t : {0.25, 0.5, 0.75}) {
+    const StrokeGraph want = graph_of(scene(), [&](cv::Point2d p) { return p + t * shift; }), at = tween.at(t);
+    for (const Stroke& s : at.strokes) {
+      for (const StrokeVertex& v : s.points) {
+        double best = 1e9;
+        for (const Stroke& k : want.strokes) {
+          double d = 0;
+          nearest_position(stroke_polyline(k), v.position, &d);
+          best = std::min(best, d);
+        }
+        EXPECT_LT(best, 1e-6) << "t " << t;
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace celkit::kort

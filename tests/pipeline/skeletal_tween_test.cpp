@@ -92,8 +92,9 @@ TEST(SkeletalTween, ATurnedArmComesBackToTheDrawing) {
     const ArmKeys k = turned_arm_keys(degrees);
     const TweenComparison c = compare_tween(k.a, k.b, truth, 0.5, k.edits, k.skeleton_a);
     ASSERT_TRUE(c.skeletal);
-    std::printf("arm turned +-%.0f: skeletal %.3f  spirals %.3f  linear %.3f  nearest %.3f\n", degrees, *c.skeletal, c.celkit,
-                c.linear, c.nearest);
+    ASSERT_TRUE(c.kort_skeletal);
+    std::printf("arm turned +-%.0f: skeletal %.3f  spirals %.3f  linear %.3f  nearest %.3f; kort: skeletal %.3f  coons %.3f  "
+                "linear %.3f\n", degrees, *c.skeletal, c.celkit, c.linear, c.nearest, *c.kort_skeletal, *c.kort_coons, *c.kort_linear);
     EXPECT_LT(*c.skeletal, 3.2) << degrees;
     EXPECT_LT(*c.skeletal, 0.5 * std::min(c.celkit, c.linear)) << degrees;
     EXPECT_LT(*c.skeletal, c.nearest) << degrees;
@@ -139,6 +140,25 @@ TEST(SkeletalTween, JostcArmBendingAtTheElbow) {
   EXPECT_LT(best_skeletal, 15.5);
   EXPECT_LT(best_skeletal, best_linear);
   EXPECT_LT(best_skeletal, best_spirals);
+}
+
+TEST(SkeletalTween, OnKortsCorrespondenceJostcsArmBeatsLinearAtHalfTime) {
+  // Kort's matcher finds more of the arm's chains than correspondence tracing (26 of 29 strokes
+  // against 22), and the skeleton then moves them on arcs. Measured at t = 1/2: 44.47, against
+  // Kort's own linear paths 44.94, BetweenIT + linear 55.71, spirals 73.01, the nearest key
+  // 49.30; at t = 0.75: 14.66 against Kort's linear 16.56 (and BetweenIT + linear 17.22).
+  const fs::path d = test::data_dir() / "jostc/clean";
+  const TweenComparison half = compare_tween(d / "raster/2-0.png", d / "raster/2-2.png", d / "raster/2-1.png", 0.5, {},
+                                             d / "skeletons/2-0.json");
+  ASSERT_TRUE(half.kort_skeletal);
+  EXPECT_LT(*half.kort_skeletal, 46.5);
+  EXPECT_LT(*half.kort_skeletal, half.linear);
+  EXPECT_LT(*half.kort_skeletal, half.celkit);
+  EXPECT_LT(*half.kort_skeletal, half.nearest);
+  const TweenComparison late = compare_tween(d / "raster/2-0.png", d / "raster/2-2.png", d / "raster/2-1.png", 0.75, {},
+                                             d / "skeletons/2-0.json");
+  EXPECT_LT(*late.kort_skeletal, 15.5);
+  EXPECT_LT(*late.kort_skeletal, *late.kort_linear);
 }
 
 TEST(SkeletonProposal, FindsTheArmOfJostc2AndTheBonesMostlyWhereAHandPutsThem) {

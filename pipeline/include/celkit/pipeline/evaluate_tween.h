@@ -36,10 +36,12 @@ struct TweenComparison {
   std::optional<double> skeletal;                           // with a skeleton
   bool betweenit = false;                                   // celkit and linear were measured
   std::optional<double> kort_coons, kort_linear;            // with Kort's matcher
+  std::optional<double> kort_skeletal;                      // ... and a skeleton
   std::size_t kort_matched = 0;                             // strokes of A whose chain is matched
 
   // The methods with their distances, celkit's first: the rows of every report ("betweenit +
-  // spiral", "betweenit + linear", "kort + coons", "kort + linear", then the baselines).
+  // spiral", "betweenit + linear", "kort + coons", "kort + linear", "kort + skeletal", then the
+  // baselines).
   std::vector<std::pair<std::string, double>> methods() const;
 };
 // Which matchers run: BetweenIT's (spirals, linear), Kort's (coons, linear), or both.
