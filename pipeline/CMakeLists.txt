@@ -22,6 +22,7 @@ celkit_module(NAME pipeline
     src/library_manifest.cpp
     src/library_sequence.cpp
     src/library_shards.cpp
+    src/earlier_outputs.cpp
     src/preview.cpp
     src/repair_job.cpp
     src/resequence_job.cpp

@@ -66,6 +66,7 @@ celkit_test(vectorize_tests
   vectorize/vectorizer_test.cpp)
 celkit_test(pipeline_tests
   pipeline/build_library_test.cpp
+  pipeline/earlier_outputs_test.cpp
   pipeline/kid_inbetween_test.cpp
   pipeline/library_shards_test.cpp
   pipeline/kort_quality_test.cpp

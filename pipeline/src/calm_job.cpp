@@ -20,6 +20,7 @@
 #include <celkit/calm/calm_edits.h>
 #include <celkit/pipeline/tween_keys.h>
 #include <celkit/vectorize/vectorizer.h>
+#include <celkit/pipeline/earlier_outputs.h>
 
 namespace celkit::pipeline {
 namespace fs = std::filesystem;
@@ -162,6 +163,7 @@ CalmJobSummary run_calm_job(const CalmJobOptions& o) {
 
   start = SteadyClock::now();
   const OutputLock lock(o.output);
+  const EarlierOutputs earlier(o.output);
   nlohmann::json outputs = nlohmann::json::array();
   std::vector<std::vector<cv::Mat>> drawn(o.reductions.size(), std::vector<cv::Mat>(frames.size()));
   for (std::size_t r = 0; r < o.reductions.size(); ++r) {
@@ -188,6 +190,7 @@ CalmJobSummary run_calm_job(const CalmJobOptions& o) {
               {"window", options.sampling.keys.empty() ? nlohmann::json(options.sampling.window) : nlohmann::json()},
               {"timing", options.timing == calm::Timing::even ? "even" : "slow-in-out"},
               {"reductions", o.reductions}, {"outputs", outputs}});
+  earlier.remove_unlisted(outputs);
   summary.write_seconds = seconds_since(start);
   return summary;
 }

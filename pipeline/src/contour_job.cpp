@@ -16,6 +16,7 @@
 #include <celkit/pipeline/layer_preview.h>
 #include <celkit/pipeline/output_names.h>
 #include <celkit/pipeline/preview.h>
+#include <celkit/pipeline/earlier_outputs.h>
 
 namespace celkit::pipeline {
 namespace fs = std::filesystem;
@@ -164,6 +165,7 @@ ContourJobSummary run_contour_job(const ContourJobOptions& o) {
   summary.slice_seconds = seconds_since(slice_start);
 
   const OutputLock lock(o.output);
+  const EarlierOutputs earlier(o.output);
   OutputBatch batch;  // a run that fails part-way leaves the earlier run's files as they were
   nlohmann::json outputs = write_frames(batch, o.output, frames, character.layers());
   summary.overlay = o.output / "overlay.png";
@@ -176,6 +178,7 @@ ContourJobSummary run_contour_job(const ContourJobOptions& o) {
                    {"layers", fit_records(character)}, {"outputs", outputs}});
   write_json(batch.stage(o.output / "manifest.json"), manifest);
   batch.commit();
+  earlier.remove_unlisted(outputs);
   return summary;
 }
 

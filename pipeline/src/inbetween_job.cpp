@@ -15,6 +15,7 @@
 #include <celkit/core/timing.h>
 #include <celkit/pipeline/output_names.h>
 #include <celkit/pipeline/preview.h>
+#include <celkit/pipeline/earlier_outputs.h>
 
 namespace celkit::pipeline {
 namespace fs = std::filesystem;
@@ -122,6 +123,7 @@ InbetweenJobSummary run_inbetween_job(const InbetweenJobOptions& o) {
   summary.render_seconds = seconds_since(render_start);
 
   const OutputLock lock(o.output);
+  const EarlierOutputs earlier(o.output);
   OutputBatch batch;  // a run that fails part-way leaves the earlier run's files as they were
   const std::string ext = key_a.depth() == CV_32F ? "exr" : "png";
   nlohmann::json outputs = nlohmann::json::array();
@@ -143,6 +145,7 @@ InbetweenJobSummary run_inbetween_job(const InbetweenJobOptions& o) {
                    {"frames", texture_records(frames)}, {"outputs", outputs}});
   write_json(batch.stage(o.output / "manifest.json"), manifest);
   batch.commit();
+  earlier.remove_unlisted(outputs);
   return summary;
 }
 

@@ -19,6 +19,7 @@
 #include <celkit/pipeline/preview.h>
 #include <celkit/pipeline/sequence_map.h>
 #include <celkit/resequence/sequence_path.h>
+#include <celkit/pipeline/earlier_outputs.h>
 
 namespace celkit::pipeline {
 namespace fs = std::filesystem;
@@ -208,6 +209,7 @@ void write_outputs(const CharacterLibrary& library, const resequence::Embedding&
                    double max_jump) {
   const cv::Mat back = backdrop(o, library.frame_size());  // read before anything is written
   const OutputLock lock(o.output);
+  const EarlierOutputs earlier(o.output);
   json outputs = json::array();
   std::vector<cv::Mat> preview(clip.size());
   tbb::parallel_for(std::size_t{0}, clip.size(), [&](std::size_t i) {
@@ -243,6 +245,7 @@ void write_outputs(const CharacterLibrary& library, const resequence::Embedding&
   write_json(o.output / "manifest.json", {{"command", "resequence"}, {"library", fs::absolute(o.library).string()},
                                           {"from", o.from}, {"to", o.to}, {"via", o.via}, {"max_jump_px", max_jump},
                                           {"frames", clip.size()}, {"outputs", outputs}});
+  earlier.remove_unlisted(outputs);
 }
 
 }  // namespace

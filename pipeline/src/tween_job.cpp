@@ -19,6 +19,7 @@
 #include <celkit/tween/segmented_tween.h>
 #include <celkit/tween/tween_edits.h>
 #include <celkit/kort/rules.h>
+#include <celkit/pipeline/earlier_outputs.h>
 
 namespace celkit::pipeline {
 namespace fs = std::filesystem;
@@ -206,6 +207,7 @@ TweenJobSummary run_kort_job(const TweenJobOptions& o, PathModel paths, const tw
   const std::vector<StrokeGraph> frames = inbetweens_at(tween, summary);
 
   const OutputLock lock(o.output);
+  const EarlierOutputs earlier(o.output);
   summary.sheet = o.output / "onion.png";
   const nlohmann::json outputs = write_tween_outputs(o.output, {a, b, tween.trajectories(), tween.skeletal()}, frames, summary.ts);
   nlohmann::json manifest = manifest_base(o, timing, summary, outputs);
@@ -213,6 +215,7 @@ TweenJobSummary run_kort_job(const TweenJobOptions& o, PathModel paths, const tw
   manifest["kort"] = kort_json(tween, options);
   manifest["skeletal"] = tween.skeletal() ? skeletal_json(*tween.skeletal(), tween.skeletal_run_strokes()) : nlohmann::json(nullptr);
   write_json(o.output / "manifest.json", manifest);
+  earlier.remove_unlisted(outputs);
   return summary;
 }
 
@@ -263,6 +266,7 @@ TweenJobSummary run_tween_job(const TweenJobOptions& o) {
   const std::vector<StrokeGraph> frames = inbetweens_at(tween, summary);
 
   const OutputLock lock(o.output);
+  const EarlierOutputs earlier(o.output);
   summary.sheet = o.output / "onion.png";
   const auto* sk = tween.direct().skeletal();
   const nlohmann::json outputs =
@@ -280,6 +284,7 @@ TweenJobSummary run_tween_job(const TweenJobOptions& o) {
   for (const auto& m : tween.direct().matching().matches()) strokes.push_back(m.a);
   manifest["skeletal"] = sk ? skeletal_json(*sk, strokes) : nlohmann::json(nullptr);
   write_json(o.output / "manifest.json", manifest);
+  earlier.remove_unlisted(outputs);
   return summary;
 }
 

@@ -13,6 +13,7 @@
 #include <celkit/core/stopwatch.h>
 #include <celkit/pipeline/layer_preview.h>
 #include <celkit/pipeline/preview.h>
+#include <celkit/pipeline/earlier_outputs.h>
 
 namespace celkit::pipeline {
 namespace fs = std::filesystem;
@@ -39,6 +40,7 @@ std::vector<VectorizedScan> run_vectorize_job(const VectorizeJobOptions& o) {
   }
   std::vector<VectorizedScan> done;
   std::optional<OutputLock> lock;  // a folder is locked from its first write (output_lock.h)
+  std::optional<EarlierOutputs> earlier;
   nlohmann::json outputs = nlohmann::json::array();
   for (std::size_t i = 0; i < o.scans.size(); ++i) {
     const fs::path& scan = o.scans[i];
@@ -60,7 +62,7 @@ std::vector<VectorizedScan> run_vectorize_job(const VectorizeJobOptions& o) {
     r.graph = single ? o.output : fs::path(base.string() + ".json");
     r.svg = base.string() + ".svg";
     r.overlay = base.string() + "_overlay.png";
-    if (!single && !lock) lock.emplace(o.output);
+    if (!single && !lock) lock.emplace(o.output), earlier.emplace(o.output);
     write_stroke_graph(r.graph, graph);
     write_text_atomically(r.svg, stroke_graph_svg(graph));
     write_image(r.overlay, stroke_overlay(image, graph));
@@ -81,6 +83,7 @@ std::vector<VectorizedScan> run_vectorize_job(const VectorizeJobOptions& o) {
     o.progress(i + 1, o.scans.size());
   }
   if (!single) write_json(o.output / "manifest.json", {{"format", "celkit-vectorize-run"}, {"outputs", outputs}});
+  if (earlier) earlier->remove_unlisted(outputs);
   return done;
 }
 

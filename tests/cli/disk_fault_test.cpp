@@ -8,13 +8,17 @@
 #include <fstream>
 #include <map>
 #include <memory>
+#include <set>
+#include <vector>
 #include <csignal>
 #include <sys/mount.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
+#include <celkit/core/json_io.h>
 #include <celkit/core/output_lock.h>
 
 #include "support/test_support.h"
@@ -218,6 +222,32 @@ TEST_P(TwoRuns, ASecondRunIntoAHeldFolderIsRefusedAndAKilledHolderLeavesNoStaleL
   EXPECT_EQ(after.exit_code, 0) << after.output;
   EXPECT_FALSE(contents(out).empty());
 }
+
+// The jobs whose manifest lists every file of the run (a library's keeps every frame it has built).
+std::vector<Job> listing_jobs() {
+  std::vector<Job> out;
+  for (const Job& j : kJobs)
+    if (j.name != "library") out.push_back(j);
+  return out;
+}
+
+class Reruns : public ::testing::TestWithParam<Job> {};
+
+TEST_P(Reruns, ARerunOfFewerOutputsLeavesOnlyWhatItsManifestLists) {
+  // A larger run, then a smaller one into the same folder: what the first wrote beyond the
+  // second's outputs is gone, so the folder is what its manifest says.
+  const fs::path out = test::scratch_dir("rerun_" + GetParam().name) / "out";
+  ASSERT_EQ(test::run_celkit(GetParam().into(out, true)).exit_code, 0);
+  const auto r = test::run_celkit(GetParam().into(out, false));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::set<fs::path> listed{out / "manifest.json"};
+  const nlohmann::json manifest = read_json(out / "manifest.json");
+  for (const auto& o : manifest["outputs"]) listed.insert(out / o["path"].get<std::string>());
+  for (const auto& [path, bytes] : contents(out)) EXPECT_TRUE(listed.count(path)) << path << " is left from the larger run";
+}
+
+INSTANTIATE_TEST_SUITE_P(FolderJobs, Reruns, ::testing::ValuesIn(listing_jobs()),
+                         [](const ::testing::TestParamInfo<Job>& info) { return info.param.name; });
 
 INSTANTIATE_TEST_SUITE_P(FolderJobs, TwoRuns, ::testing::ValuesIn(kJobs),
                          [](const ::testing::TestParamInfo<Job>& info) { return info.param.name; });
