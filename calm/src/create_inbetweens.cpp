@@ -83,11 +83,7 @@ CreateInbetweens::CreateInbetweens(const StrokeGraph& frame_1, const StrokeGraph
 }
 
 StrokeGraph CreateInbetweens::at(double t) const {
-  if (!(t >= 0 && t <= 1)) throw InputError("inbetween: time " + std::to_string(t) + " is outside [0, 1]");
-  StrokeGraph out;
-  out.width = frame_1_.width, out.height = frame_1_.height;
-  out.appearance = {(1 - t) * frame_1_.appearance.darkness + t * frame_2_.appearance.darkness,
-                    (1 - t) * frame_1_.appearance.edge_blur_px + t * frame_2_.appearance.edge_blur_px};
+  StrokeGraph out = blank_inbetween(frame_1_, frame_2_, t, "inbetween");
   for (const Pair& p : pairs_) {  // lines 7-10
     const cv::Point2d start = p.start.at(t);
     const Polyline line = p.closed ? tween::deform_closed_stroke(p.a, p.b, t, start, p.start.start, p.start.end)

@@ -54,6 +54,15 @@ cv::Point2d leaving_direction(const Stroke& stroke, bool at_start, double reach)
   return direction;
 }
 
+StrokeGraph blank_inbetween(const StrokeGraph& a, const StrokeGraph& b, double t, const std::string& what) {
+  if (!(t >= 0 && t <= 1)) throw InputError(what + ": time " + std::to_string(t) + " is outside [0, 1]");
+  StrokeGraph out;
+  out.width = a.width, out.height = a.height;
+  out.appearance = {(1 - t) * a.appearance.darkness + t * b.appearance.darkness,
+                    (1 - t) * a.appearance.edge_blur_px + t * b.appearance.edge_blur_px};
+  return out;
+}
+
 Polyline stroke_polyline(const Stroke& stroke) {
   Polyline line;
   for (const auto& v : stroke.points) line.push_back(v.position);

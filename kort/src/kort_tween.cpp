@@ -138,11 +138,7 @@ Polyline KortTween::skeletal_points(const Samples& samples, double t) const {
 }
 
 StrokeGraph KortTween::at(double t) const {
-  if (!(t >= 0 && t <= 1)) throw InputError("tween: time " + std::to_string(t) + " is outside [0, 1]");
-  StrokeGraph out;
-  out.width = a_.width, out.height = a_.height;
-  out.appearance = {(1 - t) * a_.appearance.darkness + t * b_.appearance.darkness,
-                    (1 - t) * a_.appearance.edge_blur_px + t * b_.appearance.edge_blur_px};
+  StrokeGraph out = blank_inbetween(a_, b_, t, "tween");
   GraphBuilder builder(out);
   for (std::size_t k = 0; k < samples_.size(); ++k) {
     const ChainMatch& m = matching_.matches()[k];

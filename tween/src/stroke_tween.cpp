@@ -174,12 +174,7 @@ Polyline StrokeTween::inbetween(const Pair& p, double t) const {
 }
 
 StrokeGraph StrokeTween::at(double t, bool held_strokes) const {
-  if (!(t >= 0 && t <= 1)) throw InputError("tween: time " + std::to_string(t) + " is outside [0, 1]");
-  StrokeGraph out;
-  out.width = a_.width, out.height = a_.height;
-  // Drawn as the keys are drawn, their looks blended.
-  out.appearance = {(1 - t) * a_.appearance.darkness + t * b_.appearance.darkness,
-                    (1 - t) * a_.appearance.edge_blur_px + t * b_.appearance.edge_blur_px};
+  StrokeGraph out = blank_inbetween(a_, b_, t, "tween");  // drawn as the keys are drawn, their looks blended
   // Node and stroke ids: key A's for matched and held-A strokes, key B's shifted past them.
   int shift = 0, stroke_shift = 0;
   for (const auto& n : a_.nodes) shift = std::max(shift, n.id + 1);

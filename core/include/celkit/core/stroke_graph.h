@@ -90,6 +90,10 @@ cv::Point2d leaving_direction(const Stroke& stroke, bool at_start, double reach 
 Polyline stroke_polyline(const Stroke& stroke);
 std::vector<double> stroke_thickness(const Stroke& stroke);
 
+// The empty drawing an inbetween of keys a and b at t starts from: a's size, and the two keys'
+// appearance blended. Throws InputError, its message starting with `what`, for t outside [0, 1].
+StrokeGraph blank_inbetween(const StrokeGraph& a, const StrokeGraph& b, double t, const std::string& what);
+
 // The stroke-graph JSON (README.md, "File formats"):
 //   {"width": W, "height": H, "nodes": [{"id", "x", "y", "strokes": [...]}],
 //    "strokes": [{"id", "from", "to", "points": [[x, y, thickness], ...]}],
