@@ -288,23 +288,29 @@ TEST(Coons, StraightPathsGiveTheLinearInterpolationAndBentOnesPassThroughTheirPa
   EXPECT_LT(cv::norm(pair.inbetween(x, 0.2, 1) - pair.point_b(x, pair.map(x, 0.2))), 1e-9);
 }
 
+// How far the vertex of `drawn` farthest from `expected`'s strokes lies from them, px.
+double farthest_vertex(const StrokeGraph& drawn, const StrokeGraph& expected) {
+  double worst = 0;
+  for (const Stroke& s : drawn.strokes) {
+    for (const StrokeVertex& v : s.points) {
+      double best = 1e9;
+      for (const Stroke& k : expected.strokes) {
+        double d = 0;
+        nearest_position(stroke_polyline(k), v.position, &d);
+        best = std::min(best, d);
+      }
+      worst = std::max(worst, best);
+    }
+  }
+  return worst;
+}
+
 TEST(Coons, TheTransformOfIdenticalKeysIsTheKey) {
   const StrokeGraph g = graph_of(scene());
   const KortTween tween(g, g);
   ASSERT_EQ(tween.matching().matches().size(), tween.matching().graph_a().size());
   for (double t : {0.0, 0.3, 0.5, 1.0}) {
-    const StrokeGraph at = tween.at(t);
-    for (const Stroke& s : at.strokes) {
-      for (const StrokeVertex& v : s.points) {
-        double best = 1e9;
-        for (const Stroke& k : g.strokes) {
-          double d = 0;
-          nearest_position(stroke_polyline(k), v.position, &d);
-          best = std::min(best, d);
-        }
-        EXPECT_LT(best, 1e-6) << "t " << t;
-      }
-    }
+    EXPECT_LT(farthest_vertex(tween.at(t), g), 1e-6) << "t " << t;
   }
 }
 
@@ -327,18 +333,8 @@ TEST(KortTween, ASkeletonThatMovesWithTheDrawingCarriesItExactly) {
   ASSERT_EQ(tween.matching().matches().size(), tween.matching().graph_a().size());
   EXPECT_EQ(tween.skeletal_run_strokes().size(), a.strokes.size());  // a run per stroke of A
   for (double t : {0.25, 0.5, 0.75}) {
-    const StrokeGraph want = graph_of(scene(), [&](cv::Point2d p) { return p + t * shift; }), at = tween.at(t);
-    for (const Stroke& s : at.strokes) {
-      for (const StrokeVertex& v : s.points) {
-        double best = 1e9;
-        for (const Stroke& k : want.strokes) {
-          double d = 0;
-          nearest_position(stroke_polyline(k), v.position, &d);
-          best = std::min(best, d);
-        }
-        EXPECT_LT(best, 1e-6) << "t " << t;
-      }
-    }
+    const StrokeGraph want = graph_of(scene(), [&](cv::Point2d p) { return p + t * shift; });
+    EXPECT_LT(farthest_vertex(tween.at(t), want), 1e-6) << "t " << t;
   }
 }
 
