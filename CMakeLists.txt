@@ -12,6 +12,14 @@ option(CELKIT_BUILD_TESTS "Build the GoogleTest suite (ctest)" ON)
 option(CELKIT_BUILD_BENCH "Build the Google Benchmark targets in bench/" ON)
 option(CELKIT_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(CELKIT_FUZZ "Build only the libFuzzer targets in fuzz/ and what they read with (clang)" OFF)
+# Each target's sources compile in batches of 8 (CMake's unity build): every source file pays for
+# the heavy headers (CLI11, nlohmann/json, OpenCV, CGAL, OpenVDB, GoogleTest) once per batch
+# instead of once per file, so a clean build takes about a third of the CPU time. So that any
+# batching compiles, names in anonymous namespaces are unique within a target. Pass
+# -DCMAKE_UNITY_BUILD=OFF to compile file by file.
+if(NOT DEFINED CMAKE_UNITY_BUILD)
+  set(CMAKE_UNITY_BUILD ON CACHE BOOL "Compile each target's sources in batches")
+endif()
 
 if(CELKIT_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")

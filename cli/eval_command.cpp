@@ -24,16 +24,16 @@ constexpr const char* kAboutSegment =
     "Masks against true masks: IoU per frame, mean, minimum; for a library folder, how many of its flagged frames "
     "are truly below the threshold (precision) and how many of those it flagged (recall)";
 
-constexpr const char* kAboutVectorize =
+constexpr const char* kAboutEvalVectorize =
     "A stroke graph against vector ground truth (SVG centrelines), with the plain thinning skeleton in the same "
     "run: Chamfer distance both ways (px), junction and end precision and recall, stroke count ratio";
 
-constexpr const char* kAboutInbetween =
+constexpr const char* kAboutEvalInbetween =
     "A raster inbetween against the true frame held out between the keys, with the baselines in the same run "
     "(nearest key, cross-dissolve, SDF blend + dissolve, DIS optical-flow midpoint): silhouette IoU, PSNR and SSIM "
     "inside the union of the silhouettes, Chamfer distance of the edges";
 
-constexpr const char* kAboutTween =
+constexpr const char* kAboutEvalTween =
     "A vector inbetween against the line art held out between the keys, every matcher and path model in one run "
     "(BetweenIT's spirals, Kort's Coons patches, linear paths on each one's correspondence) with the baselines "
     "(cross-dissolve of the key rasters, nearest key): AnimeInbet's Chamfer distance x 1e5";
@@ -193,7 +193,7 @@ void add_segment_eval(CLI::App* eval) {
 }
 
 void add_vectorize_eval(CLI::App* eval) {
-  const auto [cmd, a] = add_command<VectorizeEvalArguments>(*eval, "vectorize", kAboutVectorize, run_vectorize_eval);
+  const auto [cmd, a] = add_command<VectorizeEvalArguments>(*eval, "vectorize", kAboutEvalVectorize, run_vectorize_eval);
   cmd->add_option("--scan", a->scan, "The line art")->required()->check(CLI::ExistingFile);
   cmd->add_option("--truth", a->truth, "SVG of the true centrelines (its viewBox is scaled onto the scan)")
       ->required()
@@ -208,13 +208,13 @@ void add_vectorize_eval(CLI::App* eval) {
 }
 
 void add_inbetween_eval(CLI::App* eval) {
-  const auto [cmd, a] = add_command<InbetweenEvalArguments>(*eval, "inbetween", kAboutInbetween, run_inbetween_eval);
+  const auto [cmd, a] = add_command<InbetweenEvalArguments>(*eval, "inbetween", kAboutEvalInbetween, run_inbetween_eval);
   add_layer_inputs(cmd, a->keys, a->contour);
   add_truth_at_t(cmd, a->truth, "The true frame at t (a cutout)", a->t, a->json);
 }
 
 void add_tween_eval(CLI::App* eval) {
-  const auto [cmd, a] = add_command<TweenEvalArguments>(*eval, "tween", kAboutTween, run_tween_eval);
+  const auto [cmd, a] = add_command<TweenEvalArguments>(*eval, "tween", kAboutEvalTween, run_tween_eval);
   add_keys(cmd, a->key_a, a->key_b, ".json stroke graph, .svg centrelines, or a scan");
   add_truth_at_t(cmd, a->truth, "The true line art at t", a->t, a->json);
   cmd->add_option("--edits", a->edits, "Edits JSON, as for celkit tween")->check(CLI::ExistingFile);

@@ -1,14 +1,18 @@
 find_package(GTest CONFIG REQUIRED)
 include(GoogleTest)
 
+# The helpers every test executable shares, compiled once.
+add_library(celkit_test_support STATIC support/test_support.cpp)
+target_include_directories(celkit_test_support PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_compile_definitions(celkit_test_support PUBLIC CELKIT_TEST_DATA_DIR="${CELKIT_DATA_DIR}"
+                           CELKIT_BINARY="$<TARGET_FILE:celkit>")
+target_link_libraries(celkit_test_support PUBLIC celkit::pipeline celkit::core GTest::gtest opencv_imgproc)
+
 # One test executable per module; tests read data/ and, for CLI tests, run the celkit binary.
 function(celkit_test NAME)
-  add_executable(${NAME} ${ARGN} support/test_support.cpp)
-  target_link_libraries(${NAME} PRIVATE celkit::pipeline celkit::resequence celkit::calm celkit::contour celkit::register celkit::tween celkit::kort celkit::vectorize celkit::segment celkit::core GTest::gtest_main
+  add_executable(${NAME} ${ARGN})
+  target_link_libraries(${NAME} PRIVATE celkit_test_support celkit::pipeline celkit::resequence celkit::calm celkit::contour celkit::register celkit::tween celkit::kort celkit::vectorize celkit::segment celkit::core GTest::gtest_main
                         opencv_imgproc nlohmann_json::nlohmann_json Threads::Threads)
-  target_include_directories(${NAME} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
-  target_compile_definitions(${NAME} PRIVATE CELKIT_TEST_DATA_DIR="${CELKIT_DATA_DIR}"
-                             CELKIT_BINARY="$<TARGET_FILE:celkit>")
   gtest_discover_tests(${NAME} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <numbers>
 
 #include <opencv2/imgproc.hpp>
 
@@ -12,7 +13,6 @@ namespace {
 constexpr int kInclusionSamples = 16;       // points of a tested against b
 constexpr double kInsideFraction = 0.9;     // this many of them inside b (or on it) for included(a, b)
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kMinTeeDegrees = 45;  // a stem meets the bar it ends at at least this steeply
 constexpr double kTangentReach = 4;    // px along a chain over which its direction is taken
 
@@ -25,7 +25,7 @@ bool clear_tee(const Chain& a, int side, const Chain& bar, double s) {
   const double d = kTangentReach / std::max(bar.length(), 1e-9);
   const double lo = bar.closed ? s - d : std::max(0.0, s - d), hi = bar.closed ? s + d : std::min(1.0, s + d);
   const double angle = angle_between(stem, bar.at(hi) - bar.at(lo));
-  return std::min(angle, kPi - angle) >= kMinTeeDegrees * kPi / 180;
+  return std::min(angle, std::numbers::pi - angle) >= kMinTeeDegrees * std::numbers::pi / 180;
 }
 
 constexpr double kMinSpread = 1.0;  // px: a frame thinner than this has no stretch to measure

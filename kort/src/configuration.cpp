@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <numbers>
 #include <vector>
 
 #include <opencv2/core.hpp>
@@ -10,7 +11,6 @@
 namespace celkit::kort {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kSpacingFloor = 0.5;  // px added to every spacing before its logarithm
 
 double wrap(double s) { return s - std::floor(s); }
@@ -151,7 +151,7 @@ double ChainPair::cost(const Configuration& x, const CostWeights& w) const {
     const double kt = turning(pt[k - 1], pt[k], pt[k + 1]);
     curvature += (kb - ka) * (kb - ka) + outside(kt, ka, kb) * outside(kt, ka, kb);
   }
-  curvature /= (kCostSamples - 2) * (kPi / 4) * (kPi / 4);
+  curvature /= (kCostSamples - 2) * (std::numbers::pi / 4) * (std::numbers::pi / 4);
   spacing /= kCostSamples - 1;
   double bending = 0;
   for (std::size_t i = 0; i < n; ++i) {

@@ -3,13 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 #include <opencv2/core.hpp>
 
 namespace celkit::kort {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr int kExtremumSamples = 48;
 constexpr double kMinExtremumDegrees = 25;  // a turn this sharp over a few samples is an extremum
 constexpr double kMinGap = 0.03;            // paths at least this far apart in alpha and beta
@@ -32,7 +32,7 @@ std::vector<double> curvature_extrema(const Chain& c, int keep) {
   for (std::size_t k = 0; k < turns.size(); ++k) {
     const double prev = k > 0 ? turns[k - 1].first : (c.closed ? turns.back().first : 0);
     const double next = k + 1 < turns.size() ? turns[k + 1].first : (c.closed ? turns.front().first : 0);
-    if (turns[k].first > kMinExtremumDegrees * kPi / 180 && turns[k].first >= prev && turns[k].first > next) peaks.push_back(turns[k]);
+    if (turns[k].first > kMinExtremumDegrees * std::numbers::pi / 180 && turns[k].first >= prev && turns[k].first > next) peaks.push_back(turns[k]);
   }
   std::sort(peaks.rbegin(), peaks.rend());
   for (std::size_t k = 0; k < peaks.size() && static_cast<int>(k) < keep; ++k)

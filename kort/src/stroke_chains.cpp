@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <numbers>
 #include <optional>
 
 #include <opencv2/core.hpp>
@@ -15,7 +16,6 @@
 namespace celkit::kort {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 // A chain's end: 0 its start, 1 its end.
 struct End {
@@ -216,7 +216,7 @@ Links occlusion_links(const std::vector<Chain>& chains, const GroupingOptions& o
     const Chain &c1 = chains[e1.chain], &c2 = chains[e2.chain];
     const cv::Point2d p1 = e1.side ? c1.end() : c1.start(), p2 = e2.side ? c2.end() : c2.start();
     const double reach1 = std::max(4.0, 2 * c1.width_at(e1.side)), reach2 = std::max(4.0, 2 * c2.width_at(e2.side));
-    const double limit = o.max_facing_degrees * kPi / 180;
+    const double limit = o.max_facing_degrees * std::numbers::pi / 180;
     if (angle_between(onward(c1, e1.side, reach1), p2 - p1) > limit ||
         angle_between(onward(c2, e2.side, reach2), p1 - p2) > limit) continue;
     link[e1.chain][e1.side] = e2, link[e2.chain][e2.side] = e1;

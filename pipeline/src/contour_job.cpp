@@ -22,9 +22,6 @@ namespace celkit::pipeline {
 namespace fs = std::filesystem;
 namespace {
 
-constexpr int kSheetHeight = 360;
-constexpr int kSheetColumns = 6;
-
 std::string hex(cv::Scalar c) {
   char s[8];
   std::snprintf(s, sizeof s, "#%02x%02x%02x", static_cast<int>(c[0]), static_cast<int>(c[1]), static_cast<int>(c[2]));
@@ -98,7 +95,7 @@ cv::Mat overlay_sheet(const cv::Mat& key_a, const cv::Mat& key_b, const std::vec
     for (const auto& [id, slice] : frame.layers) draw_polylines(onion, slice.polygons, colour, 1);
   }
   tiles.push_back({{onion}, "onion skin"});
-  return contact_sheet(tiles, std::min<int>(kSheetColumns, static_cast<int>(tiles.size())), kSheetHeight);
+  return contact_sheet(tiles);
 }
 
 // Per t the label image, the contours as JSON and as SVG; returns the outputs' records.

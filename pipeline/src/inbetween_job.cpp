@@ -21,8 +21,6 @@ namespace celkit::pipeline {
 namespace fs = std::filesystem;
 namespace {
 
-constexpr int kSheetHeight = 360;
-constexpr int kSheetColumns = 6;
 constexpr double kOnionOpacity = 0.35;
 
 const char* direction_name(registration::TextureDirection d) {
@@ -65,7 +63,7 @@ cv::Mat preview_sheet(const cv::Mat& key_a, const cv::Mat& key_b, const std::vec
   }
   tiles.push_back({{over_checkerboard(key_b)}, "key B"});
   tiles.push_back({{onion_skin(key_a, key_b, frames)}, "onion skin"});
-  return contact_sheet(tiles, std::min<int>(kSheetColumns, static_cast<int>(tiles.size())), kSheetHeight);
+  return contact_sheet(tiles);
 }
 
 // One registration's record: its rigid motion, steps and distances.

@@ -22,9 +22,9 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 namespace {
 
-constexpr const char* kFormat = "celkit-frame-index";
+constexpr const char* kIndexFormat = "celkit-frame-index";
 constexpr const char* kRowsFormat = "celkit-frame-index-rows";
-constexpr int kVersion = 1;
+constexpr int kIndexVersion = 1;
 constexpr double kThresholdPercentile = 0.9;
 
 json index_settings(const LibraryIndexOptions& o) {
@@ -54,7 +54,7 @@ std::optional<LibraryIndex> read_cached(const fs::path& path, const json& settin
   if (!fs::is_regular_file(path)) return std::nullopt;
   try {
     const json doc = read_json(path);
-    if (doc.at("format") != kFormat || doc.at("version") != kVersion || doc.at("settings") != settings ||
+    if (doc.at("format") != kIndexFormat || doc.at("version") != kIndexVersion || doc.at("settings") != settings ||
         doc.at("frames") != stamps)
       return std::nullopt;
     LibraryIndex index;
@@ -89,7 +89,7 @@ void write_index(const fs::path& path, const LibraryIndex& index, const json& se
     neighbours.push_back(list);
   }
   for (const auto& p : index.embedding.position) embedding.push_back({p.x, p.y});
-  write_json(path, {{"format", kFormat}, {"version", kVersion}, {"settings", settings}, {"frames", stamps},
+  write_json(path, {{"format", kIndexFormat}, {"version", kIndexVersion}, {"settings", settings}, {"frames", stamps},
                     {"neighbours", neighbours}, {"embedding", embedding}, {"component", index.embedding.component},
                     {"components", index.embedding.components}, {"consecutive", index.consecutive},
                     {"default_max_jump", index.default_max_jump}, {"exact_distances", index.exact_distances},
@@ -174,7 +174,7 @@ void write_rows(const fs::path& path, const Shard& shard, const std::string& key
     for (const auto& e : rows.neighbours[i]) list.push_back({e.frame, e.distance});
     lists.push_back(list);
   }
-  write_json(path, {{"format", kRowsFormat}, {"version", kVersion}, {"shard", {{"index", shard.index}, {"count", shard.count}}},
+  write_json(path, {{"format", kRowsFormat}, {"version", kIndexVersion}, {"shard", {{"index", shard.index}, {"count", shard.count}}},
                     {"key", key}, {"rows", lists}, {"exact_distances", rows.exact_distances},
                     {"exact_frames", rows.exact_frames}});
 }
@@ -188,7 +188,7 @@ std::optional<resequence::FrameIndex> rows_from_shards(const CharacterLibrary& l
     if (!fs::is_regular_file(path)) continue;
     try {
       json doc = read_json(path);
-      if (doc.at("format") != kRowsFormat || doc.at("version") != kVersion || doc.at("key") != key) continue;
+      if (doc.at("format") != kRowsFormat || doc.at("version") != kIndexVersion || doc.at("key") != key) continue;
       const std::size_t count = doc.at("shard").at("count").get<std::size_t>();
       const std::size_t index = doc.at("shard").at("index").get<std::size_t>();
       by_count[count][index] = std::move(doc);

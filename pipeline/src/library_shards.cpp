@@ -17,8 +17,8 @@ namespace celkit::pipeline {
 namespace fs = std::filesystem;
 namespace {
 
-constexpr const char* kFormat = "celkit-library-shard";
-constexpr int kVersion = 1;
+constexpr const char* kShardFormat = "celkit-library-shard";
+constexpr int kShardVersion = 1;
 
 std::optional<std::size_t> parse_count(std::string_view text) {
   std::size_t value = 0;
@@ -112,8 +112,8 @@ std::string frame_list_fingerprint(const std::vector<fs::path>& frames) {
 void write_shard_record(const fs::path& outdir, const ShardRecord& r) {
   nlohmann::json frames = nlohmann::json::array();
   for (const FrameRecord& f : r.manifest.frames) frames.push_back(to_json(f));
-  const nlohmann::json doc = {{"format", kFormat},
-                              {"version", kVersion},
+  const nlohmann::json doc = {{"format", kShardFormat},
+                              {"version", kShardVersion},
                               {"shard",
                                {{"index", r.shard.index},
                                 {"count", r.shard.count},
@@ -131,8 +131,8 @@ std::optional<ShardRecord> read_shard_record(const fs::path& folder) {
   if (!fs::exists(path)) return std::nullopt;
   const nlohmann::json doc = read_json(path);
   try {
-    if (doc.value("format", "") != kFormat || doc.value("version", 0) != kVersion)
-      throw InputError(path.string() + ": not a celkit library shard of version " + std::to_string(kVersion));
+    if (doc.value("format", "") != kShardFormat || doc.value("version", 0) != kShardVersion)
+      throw InputError(path.string() + ": not a celkit library shard of version " + std::to_string(kShardVersion));
     ShardRecord r = shard_record_from_json(doc);
     if (r.shard.count == 0 || r.shard.index >= r.shard.count || r.total_frames < r.manifest.frames.size())
       throw InputError(path.string() + ": malformed library shard (shard " + to_string(r.shard) + ")");

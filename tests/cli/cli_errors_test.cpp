@@ -15,20 +15,20 @@ namespace {
 
 using test::run_celkit;
 
-std::string kid(const std::string& rest) { return (test::data_dir() / "kid" / "scanned" / rest).string(); }
+std::string scanned(const std::string& rest) { return test::kid("scanned/" + rest); }
 
 
 // `celkit segment train` on kid frame 0 with `scribble` saved as dir/file, the model to dir/m.json.
 test::CommandResult train_with_scribble(const fs::path& dir, const cv::Mat& scribble, const std::string& file) {
   write_image(dir / file, scribble);
-  return run_celkit("segment train --frame " + kid("frames/frame_0000.jpg") + " --labels " + (dir / file).string() +
+  return run_celkit("segment train --frame " + scanned("frames/frame_0000.jpg") + " --labels " + (dir / file).string() +
                     " -o " + (dir / "m.json").string());
 }
 
 // A model trained on one kid frame's scribbles (50 samples a class), at `model`.
 void train_model(const std::string& frame, const std::string& extra, const fs::path& model) {
-  ASSERT_EQ(run_celkit("segment train --frame " + kid("frames/" + frame + ".jpg") + " --labels " +
-                       kid("scribbles/" + frame + ".png") + " --max-samples 50 " + extra + " -o " + model.string())
+  ASSERT_EQ(run_celkit("segment train --frame " + scanned("frames/" + frame + ".jpg") + " --labels " +
+                       scanned("scribbles/" + frame + ".png") + " --max-samples 50 " + extra + " -o " + model.string())
                 .exit_code,
             0);
 }
@@ -39,7 +39,7 @@ test::CommandResult build_library(const fs::path& model, const fs::path& out, co
 
 TEST(CliErrors, MissingModelNamesTheFileAndWritesNothing) {
   const auto dir = test::scratch_dir("nomodel");
-  test::expect_input_error(build_library(dir / "absent.json", dir / "out", kid("frames/frame_0000.jpg")), "absent.json",
+  test::expect_input_error(build_library(dir / "absent.json", dir / "out", scanned("frames/frame_0000.jpg")), "absent.json",
                            dir / "out");
 }
 
@@ -64,7 +64,7 @@ TEST(CliErrors, ModelForAnotherFeatureSetIsRefused) {
   std::string text((std::istreambuf_iterator<char>(in)), {});
   text.replace(text.find("\"rgb+flow\""), 10, "\"rgb\"");
   std::ofstream(dir / "lying.json") << text;
-  test::expect_input_error(build_library(dir / "lying.json", dir / "out", kid("frames/frame_0000.jpg")), "feature set",
+  test::expect_input_error(build_library(dir / "lying.json", dir / "out", scanned("frames/frame_0000.jpg")), "feature set",
                            dir / "out");
 }
 
@@ -72,7 +72,7 @@ TEST(CliErrors, UnreadableFrameFailsTheRunButKeepsTheOthers) {
   const auto dir = test::scratch_dir("unreadable");
   train_model("frame_0000", "", dir / "m.json");
   std::ofstream(dir / "broken.png") << "garbage";
-  const auto r = build_library(dir / "m.json", dir / "out", (dir / "broken.png").string() + " " + kid("frames/frame_0001.jpg"));
+  const auto r = build_library(dir / "m.json", dir / "out", (dir / "broken.png").string() + " " + scanned("frames/frame_0001.jpg"));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("1 of 2 frames failed"), std::string::npos);
   EXPECT_TRUE(fs::exists(dir / "out" / "masks" / "frame_0001.png"));

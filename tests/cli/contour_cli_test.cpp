@@ -17,7 +17,7 @@ namespace {
 
 using test::run_celkit;
 
-std::string kid(const std::string& rest) { return (test::data_dir() / "kid" / rest).string(); }
+using test::kid;
 
 std::string contour_args(const std::string& layers_b, const std::string& timing, const fs::path& out) {
   return "contour " + kid("rgba/frame_0000.png") + " " + kid("rgba/frame_0060.png") + " --layers-a " +

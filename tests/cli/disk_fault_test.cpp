@@ -67,17 +67,17 @@ std::string calm_into(const fs::path& out, bool larger) {
 }
 
 // A library of the kid's frames 0, 30 and 60, made once (test_support.h).
-const fs::path& kid_library() {
+const fs::path& three_frame_library() {
   static const fs::path library = test::kid_truth_library(test::scratch_dir("resequence_library"), 30);
   return library;
 }
 
 std::string resequence_into(const fs::path& out, bool larger) {
-  return "resequence " + kid_library().string() + " --from frame_0000 --to frame_0060 --fill none --frames " +
+  return "resequence " + three_frame_library().string() + " --from frame_0000 --to frame_0060 --fill none --frames " +
          (larger ? "4" : "3") + " -o " + out.string();
 }
 
-std::string kid(const std::string& rest) { return (test::data_dir() / "kid" / rest).string(); }
+using test::kid;
 
 // A colour model of the kid's scans, trained once.
 const fs::path& kid_model() {

@@ -18,7 +18,7 @@ namespace {
 
 using test::run_celkit;
 
-std::string kid(const std::string& rest) { return (test::data_dir() / "kid" / rest).string(); }
+using test::kid;
 
 std::string eval_inbetween_args(const std::string& truth) {
   return "eval inbetween " + kid("rgba/frame_0000.png") + " " + kid("rgba/frame_0060.png") + " --layers-a " +

@@ -19,7 +19,7 @@ namespace {
 
 using test::run_celkit;
 
-std::string kid(const std::string& rest) { return (test::data_dir() / "kid" / rest).string(); }
+using test::kid;
 
 std::string inbetween_args(const std::string& key_b, const std::string& timing, const fs::path& out) {
   return "inbetween " + kid("rgba/frame_0000.png") + " " + key_b + " --layers-a " + kid("layers/frame_0000.png") +

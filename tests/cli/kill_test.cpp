@@ -27,7 +27,7 @@ namespace celkit {
 namespace fs = std::filesystem;
 namespace {
 
-std::string kid(const std::string& rest) { return (test::data_dir() / "kid" / rest).string(); }
+using test::kid;
 
 // Runs celkit with `arguments` (split on spaces), SIGKILLed after `after` unless it ends first.
 // Returns the exit code, or -1 if it was killed.

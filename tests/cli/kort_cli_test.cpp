@@ -17,7 +17,7 @@ namespace {
 
 using test::run_celkit;
 
-std::string kid(const std::string& rest) { return (test::data_dir() / "kid" / rest).string(); }
+using test::kid;
 std::string keys() { return kid("lineart/frame_0000.png") + " " + kid("lineart/frame_0060.png"); }
 
 TEST(KortCli, TweenWritesCoonsInbetweensAndTheChainMatches) {

@@ -6,6 +6,8 @@
 #include <vector>
 
 #include <celkit/core/stroke_graph.h>
+#include <celkit/kort/chain_graph.h>
+#include <celkit/kort/stroke_chains.h>
 
 namespace celkit::kort::drawings {
 
@@ -57,5 +59,8 @@ inline StrokeGraph graph_of(const std::vector<Polyline>& lines, const std::funct
   g.validate();
   return g;
 }
+
+// The drawing's chains (stroke_chains) as the matcher sees them.
+inline ChainGraph chain_graph(const StrokeGraph& g) { return ChainGraph(group_stroke_chains(g), {g.width, g.height}); }
 
 }  // namespace celkit::kort::drawings

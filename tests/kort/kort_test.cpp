@@ -26,8 +26,6 @@ std::size_t chain_of(const ChainGraph& g, int stroke) {
   return 0;
 }
 
-ChainGraph graph(const StrokeGraph& g) { return ChainGraph(group_stroke_chains(g), {g.width, g.height}); }
-
 // An H: two upright bars (each two strokes, split where the crossbar meets them) and the crossbar.
 std::vector<Polyline> h_shape(cv::Point2d at) {
   return {line(at, at + cv::Point2d(0, 50)), line(at + cv::Point2d(0, 50), at + cv::Point2d(0, 100)),
@@ -38,7 +36,7 @@ std::vector<Polyline> h_shape(cv::Point2d at) {
 TEST(StrokeChains, StrokesThroughAJunctionAreOneChainAndALoopIsClosed) {
   std::vector<Polyline> lines = h_shape({100, 100});
   lines.push_back(circle({300, 300}, 30));
-  const ChainGraph g = graph(graph_of(lines));
+  const ChainGraph g = chain_graph(graph_of(lines));
   ASSERT_EQ(g.size(), 4u);  // two bars, the crossbar, the circle
   EXPECT_EQ(chain_of(g, 0), chain_of(g, 1));
   EXPECT_EQ(chain_of(g, 2), chain_of(g, 3));
@@ -52,7 +50,7 @@ TEST(StrokeChains, AnOutlineInterruptedByAnotherIsJoinedBehindIt) {
   // invisible segment across the band.
   const std::vector<Polyline> lines{{{90, 150}, {110, 150}, {110, 250}, {90, 250}, {90, 150}}, line({40, 200}, {90, 200}),
                                     line({110, 200}, {160, 200})};
-  const ChainGraph g = graph(graph_of(lines));
+  const ChainGraph g = chain_graph(graph_of(lines));
   ASSERT_EQ(g.size(), 2u);
   const Chain& joined = g.chains()[chain_of(g, 1)];
   EXPECT_EQ(chain_of(g, 1), chain_of(g, 2));
@@ -65,7 +63,7 @@ TEST(ChainGraph, RelationsOfAnHInsideACircle) {
   std::vector<Polyline> lines = h_shape({160, 150});
   lines.push_back(circle({200, 200}, 120));
   lines.push_back(line({20, 380}, {120, 380}));  // a free line outside
-  const ChainGraph g = graph(graph_of(lines));
+  const ChainGraph g = chain_graph(graph_of(lines));
   const std::size_t left = chain_of(g, 0), cross = chain_of(g, 4), ring = chain_of(g, 5), free = chain_of(g, 6);
   EXPECT_TRUE(g.ends_at(cross, left));
   EXPECT_FALSE(g.ends_at(left, cross));
@@ -82,7 +80,7 @@ TEST(ChainGraph, RelationsOfAnHInsideACircle) {
 
 TEST(Rules, AnOpenChainNeverMatchesAClosedOne) {
   const StrokeGraph a = graph_of({line({50, 50}, {150, 80}), circle({300, 300}, 40)});
-  const ChainGraph ga = graph(a);
+  const ChainGraph ga = chain_graph(a);
   const RuleSet rules(ga, ga);
   const std::size_t open = chain_of(ga, 0), closed = chain_of(ga, 1);
   EXPECT_FALSE(rules.allowed(open, closed));
@@ -104,7 +102,7 @@ TEST(Rules, AnOpenChainNeverMatchesAClosedOne) {
 
 TEST(Rules, AnIncludedChainStaysInsideItsContainer) {
   const StrokeGraph g = graph_of({circle({200, 200}, 100), circle({230, 200}, 20)});
-  const ChainGraph ga = graph(g);
+  const ChainGraph ga = chain_graph(g);
   const std::size_t big = chain_of(ga, 0), small = chain_of(ga, 1);
   ASSERT_TRUE(ga.included(small, big));
   const RuleSet rules(ga, ga);
@@ -116,7 +114,7 @@ TEST(Rules, AnIncludedChainStaysInsideItsContainer) {
 }
 
 TEST(Rules, TheLayeringOrderIsNotInverted) {
-  const ChainGraph g = graph(graph_of(h_shape({100, 100})));
+  const ChainGraph g = chain_graph(graph_of(h_shape({100, 100})));
   const std::size_t left = chain_of(g, 0), cross = chain_of(g, 4);
   const RuleSet rules(g, g);
   EXPECT_EQ(rules.forbidding(left, cross, cross, left), "layering");
@@ -124,8 +122,8 @@ TEST(Rules, TheLayeringOrderIsNotInverted) {
 }
 
 TEST(Rules, AnIsolatedChainDoesNotMatchOneAdjacentAtBothEnds) {
-  const ChainGraph ga = graph(graph_of({line({50, 300}, {150, 300})}));
-  const ChainGraph gb = graph(graph_of(h_shape({100, 100})));
+  const ChainGraph ga = chain_graph(graph_of({line({50, 300}, {150, 300})}));
+  const ChainGraph gb = chain_graph(graph_of(h_shape({100, 100})));
   const RuleSet rules(ga, gb);
   EXPECT_EQ(rules.forbidding(0, chain_of(gb, 4)), "isolated-to-adjacent");
 }
@@ -140,7 +138,7 @@ TEST(Rules, UserGroupsMoveTogether) {
 }
 
 TEST(Rules, AnUnknownRuleIsNamed) {
-  const ChainGraph g = graph(graph_of({line({50, 50}, {100, 50})}));
+  const ChainGraph g = chain_graph(graph_of({line({50, 50}, {100, 50})}));
   try {
     RuleSet(g, g, {"no-such-rule"});
     FAIL() << "no error";

@@ -9,6 +9,9 @@ namespace celkit::test {
 // The repository's data/ folder.
 inline std::filesystem::path data_dir() { return CELKIT_TEST_DATA_DIR; }
 
+// A path under data/kid/, as a command-line argument.
+inline std::string kid(const std::string& rest) { return (data_dir() / "kid" / rest).string(); }
+
 // A new empty folder under the system temp folder, unique to this test and process. The folders
 // are removed at the end of a run in which every test passed.
 std::filesystem::path scratch_dir(const std::string& name);

@@ -28,7 +28,8 @@ struct SheetTile {
   bool highlight = false;
 };
 
-// Tiles in rows of `columns`, each image scaled to `image_height` pixels high.
-cv::Mat contact_sheet(const std::vector<SheetTile>& tiles, int columns, int image_height);
+// Tiles in rows of `columns` (fewer if there are fewer tiles), each image scaled to `image_height`
+// pixels high.
+cv::Mat contact_sheet(const std::vector<SheetTile>& tiles, int columns = 6, int image_height = 360);
 
 }  // namespace celkit::pipeline
