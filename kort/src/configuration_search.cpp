@@ -198,7 +198,10 @@ Fit optimise_configuration(const ChainPair& pair, const Configuration& start, co
       const int what = static_cast<int>(pick % 3);
       if (what == 2) {
         const double reach = 0.1 * cv::norm(pair.point_b(y, p.beta) - pair.point_a(y, p.alpha)) + 1.0;
-        p.control += reach * cv::Point2d(normal(random), normal(random));
+        // Two declarations, so the draws come in one order on every compiler (the order in which a
+        // call's arguments are evaluated is not specified).
+        const double dy = normal(random), dx = normal(random);
+        p.control += reach * cv::Point2d(dx, dy);
       } else if (i == 0 || i + 1 == n) {
         if (what == 1 || pair.a().closed || pair.b().closed) continue;  // closed chains are covered whole
         const bool last = i + 1 == n;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <string>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -50,22 +51,28 @@ TEST(SkeletalCoordinates, RoundTripAndMeaning) {
 TEST(BoneFit, RecoversASimilarityExactlyAndTrimsWrongPairs) {
   const cv::Point2d j0(100, 100), j1(200, 130);
   const auto motion = [](cv::Point2d p) { return 1.2 * rotate(p, {150, 150}, 35) + cv::Point2d(-20, 7); };
-  std::vector<BoneCorrespondence> points;
-  cv::RNG rng(7);
-  for (int i = 0; i < 60; ++i) {
-    const cv::Point2d p(rng.uniform(80.0, 220.0), rng.uniform(80.0, 160.0));
-    points.push_back({skeletal_coordinates(p, j0, j1), motion(p)});
+  for (int seed = 1; seed <= 20; ++seed) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    std::vector<BoneCorrespondence> points;
+    cv::RNG rng(seed);
+    for (int i = 0; i < 60; ++i) {
+      const double x = rng.uniform(80.0, 220.0), y = rng.uniform(80.0, 160.0);  // in this order on every compiler
+      points.push_back({skeletal_coordinates({x, y}, j0, j1), motion({x, y})});
+    }
+    auto ends = fit_bone(points);
+    ASSERT_TRUE(ends);
+    EXPECT_LT(cv::norm(ends->first - motion(j0)), 1e-6);
+    EXPECT_LT(cv::norm(ends->second - motion(j1)), 1e-6);
+    // A quarter of the pairs wrong by tens of pixels, all the same way: trimmed away.
+    for (int i = 0; i < 15; ++i) {
+      const double dx = rng.uniform(20.0, 60.0), dy = rng.uniform(-60.0, -20.0);
+      points[i].q += cv::Point2d(dx, dy);
+    }
+    ends = fit_bone(points);
+    ASSERT_TRUE(ends);
+    EXPECT_LT(cv::norm(ends->first - motion(j0)), 1e-6);
+    EXPECT_LT(cv::norm(ends->second - motion(j1)), 1e-6);
   }
-  auto ends = fit_bone(points);
-  ASSERT_TRUE(ends);
-  EXPECT_LT(cv::norm(ends->first - motion(j0)), 1e-6);
-  EXPECT_LT(cv::norm(ends->second - motion(j1)), 1e-6);
-  // A quarter of the pairs wrong by tens of pixels: trimmed away.
-  for (int i = 0; i < 15; ++i) points[i].q += cv::Point2d(rng.uniform(20.0, 60.0), rng.uniform(-60.0, -20.0));
-  ends = fit_bone(points);
-  ASSERT_TRUE(ends);
-  EXPECT_LT(cv::norm(ends->first - motion(j0)), 1e-6);
-  EXPECT_LT(cv::norm(ends->second - motion(j1)), 1e-6);
 }
 
 TEST(BoneFit, PointsOnOneLineFitTheSimilarityAndOnePointFitsNothing) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include <opencv2/calib3d.hpp>
 #include <opencv2/core.hpp>
 
 namespace celkit::tween {
@@ -61,6 +62,22 @@ std::optional<std::pair<cv::Point2d, cv::Point2d>> fit_affine(const std::vector<
   return std::pair{cv::Point2d(b1[0], b1[1]), cv::Point2d(b2[0], b2[1])};
 }
 
+// Where the trimming starts without a guess: the bone's similarity (skeletal coordinates to key
+// B) by least median of squares, which wrong pairs do not pull as long as fewer than half are
+// wrong. A least-squares fit to every point is the start only when that finds nothing.
+std::optional<std::pair<cv::Point2d, cv::Point2d>> robust_start(const std::vector<BoneCorrespondence>& points) {
+  if (points.size() >= 3) {
+    std::vector<cv::Point2d> s, q;
+    for (const auto& c : points) s.push_back(c.s), q.push_back(c.q);
+    const cv::Mat m = cv::estimateAffinePartial2D(s, q, cv::noArray(), cv::LMEDS);
+    if (!m.empty()) {  // q = J0 + u d + v perp(d): the matrix is [d.x -d.y J0.x; d.y d.x J0.y]
+      const cv::Point2d j0(m.at<double>(0, 2), m.at<double>(1, 2)), d(m.at<double>(0, 0), m.at<double>(1, 0));
+      if (cv::norm(d) > 0) return std::pair{j0, j0 + d};
+    }
+  }
+  return fit_affine(points);
+}
+
 }  // namespace
 
 cv::Point2d skeletal_coordinates(cv::Point2d q, cv::Point2d j0, cv::Point2d j1) {
@@ -77,7 +94,7 @@ cv::Point2d from_skeletal_coordinates(cv::Point2d s, cv::Point2d j0, cv::Point2d
 std::optional<std::pair<cv::Point2d, cv::Point2d>> fit_bone(const std::vector<BoneCorrespondence>& points,
                                                              const std::optional<std::pair<cv::Point2d, cv::Point2d>>& guess) {
   std::vector<BoneCorrespondence> kept = points;
-  auto ends = guess && points.size() >= 2 ? guess : fit_affine(kept);
+  auto ends = guess && points.size() >= 2 ? guess : robust_start(kept);
   for (int round = 0; round < kTrimRounds && ends; ++round) {
     std::vector<double> residual;
     for (const auto& c : points) residual.push_back(cv::norm(from_skeletal_coordinates(c.s, ends->first, ends->second) - c.q));

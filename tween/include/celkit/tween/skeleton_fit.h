@@ -36,8 +36,9 @@ struct BoneCorrespondence {
 // The paper's points are matched by hand; an automatic correspondence has wrong pairs, which
 // plain least squares follows, so the fit is trimmed: points that the fitted bone carries more
 // than 3 median residuals (and 2 px) away from their partners are dropped, and the bone fitted
-// again, up to 4 times. With a `guess` of the bone's ends, the first trimming is measured from it
-// rather than from a fit to every point (which fails once most pairs are wrong).
+// again, up to 4 times. The first trimming is measured from a `guess` of the bone's ends if given,
+// else from the similarity of least median of squares (which holds while fewer than half the
+// pairs are wrong; a least-squares fit to every point does not).
 std::optional<std::pair<cv::Point2d, cv::Point2d>> fit_bone(
     const std::vector<BoneCorrespondence>& points,
     const std::optional<std::pair<cv::Point2d, cv::Point2d>>& guess = std::nullopt);
