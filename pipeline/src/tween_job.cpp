@@ -241,6 +241,8 @@ PathModel default_paths(Matcher matcher) { return matcher == Matcher::kort ? Pat
 TweenJobSummary run_tween_job(const TweenJobOptions& o) {
   const PathModel paths = o.paths.value_or(default_paths(o.matcher));
   check_matcher_paths(o.matcher, paths);
+  if ((o.paths || o.tween.linear) && !o.skeleton_a.empty())
+    throw InputError("--paths or --linear, and --skeleton-a, each choose how the strokes move: give one (with a skeleton, by skeletal interpolation)");
   TweenJobSummary summary;
   const tween::TweenEdits edits = o.edits.empty() ? tween::TweenEdits{} : tween::read_tween_edits(o.edits);
   const std::string timing = !o.timing.empty() ? o.timing : !edits.timing.empty() ? edits.timing : "even:3";

@@ -21,7 +21,7 @@ namespace {
 
 using test::run_celkit;
 
-std::string kid(const std::string& rest) { return (test::data_dir() / "kid" / rest).string(); }
+using test::kid;
 
 TEST(TweenCli, WritesGraphsSvgPngOnionSheetAndManifest) {
   const auto dir = test::scratch_dir("tween");
@@ -143,7 +143,9 @@ TEST(TweenCli, BadSkeletonsAreOneLineNamingTheFileAndTheId) {
                              {tween("--skeleton-a " + path), "path.json: a path for the unknown joint \"knee\""},
                              {tween("--skeleton-a " + good + " --edits " + attach), "attach.json: attach: stroke 0 names the bone \"tail\""},
                              {tween("--skeleton-a " + good + " --edits " + no_stroke), "no_stroke.json: attach: key A has no stroke 100000"},
-                             {tween("--skeleton-b " + good), "needs key A's"}},
+                             {tween("--skeleton-b " + good), "needs key A's"},
+                             {tween("--skeleton-a " + good + " --paths linear"), "each choose how the strokes move"},
+                             {tween("--skeleton-a " + good + " --matcher kort --paths coons"), "each choose how the strokes move"}},
                             out);
 }
 
