@@ -44,8 +44,9 @@ LayerKeys read_layer_keys(const LayerKeyFiles& f) {
   check_same_size(a, f.key_a, keys.layers_a.labels, f.layers_a, "a key and its layer image must have one size");
   check_same_size(b, f.key_b, keys.layers_b.labels, f.layers_b, "a key and its layer image must have one size");
   for (const auto& [partition, file] : {std::pair{&keys.layers_a, &f.layers_a}, std::pair{&keys.layers_b, &f.layers_b}}) {
-    const bool any = std::any_of(partition->layers.begin(), partition->layers.end(), [&](const contour::LayerInfo& l) {
-      return cv::countNonZero(contour::layer_mask(*partition, l.id)) >= contour::kMinComponentArea;
+    const contour::LayerPartition& layers = *partition;  // clang 14 cannot capture a structured binding
+    const bool any = std::any_of(layers.layers.begin(), layers.layers.end(), [&](const contour::LayerInfo& l) {
+      return cv::countNonZero(contour::layer_mask(layers, l.id)) >= contour::kMinComponentArea;
     });
     if (!any) {
       throw InputError(file->string() + ": no layer covers " + std::to_string(contour::kMinComponentArea) +

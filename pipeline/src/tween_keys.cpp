@@ -72,7 +72,8 @@ std::optional<tween::SkeletalOptions> read_skeletons(const std::filesystem::path
     tween::check_same_rig(o.a, *o.b, skeleton_b);
   }
   for (const auto& [stroke, bones] : o.attach) {
-    if (!std::any_of(key_a.strokes.begin(), key_a.strokes.end(), [&](const Stroke& s) { return s.id == stroke; })) {
+    const int id = stroke;  // clang 14 cannot capture a structured binding
+    if (!std::any_of(key_a.strokes.begin(), key_a.strokes.end(), [id](const Stroke& s) { return s.id == id; })) {
       throw InputError(edits_path.string() + ": attach: key A has no stroke " + std::to_string(stroke));
     }
     for (const std::string& bone : bones) {
