@@ -1,7 +1,8 @@
 // Temporal noise control's speed (issue 17: "<= 1 s per frame and reduction at 576x1008 on 2
 // cores"): both passes on 15 of the kid's sketchy frames (the strokes vectorized beforehand), and
 // one reduction drawn, per frame; against the two baselines of `celkit eval calm` in the same
-// run: neighbourhood averaging (strokes) and the temporal median of the rasters (w = 7).
+// run: the paper's representative frames kept as drawn (no boil centring), neighbourhood
+// averaging (strokes) and the temporal median of the rasters (w = 7).
 #include <celkit/calm/noise_control.h>
 #include <celkit/core/image_io.h>
 #include <celkit/pipeline/calm_baselines.h>
@@ -38,12 +39,17 @@ const std::vector<StrokeGraph>& strokes() {
   return s;
 }
 
-void BM_Calm(benchmark::State& state) {
+void calm_frames(benchmark::State& state, int centring_radius) {
+  calm::CalmOptions options;
+  options.centring_radius = centring_radius;
   for (auto _ : state) {
-    const calm::NoiseControl control(strokes());
+    const calm::NoiseControl control(strokes(), options);
     for (int i = 0; i < kFrames; ++i) benchmark::DoNotOptimize(control.at(i, 1.0));
   }
 }
+
+void BM_Calm(benchmark::State& state) { calm_frames(state, calm::CalmOptions{}.centring_radius); }
+void BM_CalmKeysAsDrawn(benchmark::State& state) { calm_frames(state, 0); }
 
 void BM_NeighbourhoodAveraging(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(pipeline::neighbourhood_averaging(strokes()));
@@ -57,6 +63,7 @@ void BM_TemporalMedian(benchmark::State& state) {
 }
 
 BENCHMARK(BM_Calm)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_CalmKeysAsDrawn)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_NeighbourhoodAveraging)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_TemporalMedian)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 
@@ -64,10 +71,12 @@ BENCHMARK(BM_TemporalMedian)->Unit(benchmark::kMillisecond)->Repetitions(5)->Rep
 
 int main(int argc, char** argv) {
   auto m = run_benchmarks_for_medians(argc, argv);
-  if (m.count("BM_Calm") && m.count("BM_NeighbourhoodAveraging") && m.count("BM_TemporalMedian")) {
-    std::printf("per 576x1008 frame, one reduction: calm %.1f ms, neighbourhood averaging %.1f ms (calm %.1fx), "
-                "temporal median %.1f ms (calm %.1fx)\n",
-                m["BM_Calm"] / kFrames, m["BM_NeighbourhoodAveraging"] / kFrames,
+  if (m.count("BM_Calm") && m.count("BM_CalmKeysAsDrawn") && m.count("BM_NeighbourhoodAveraging") &&
+      m.count("BM_TemporalMedian")) {
+    std::printf("per 576x1008 frame, one reduction: calm %.1f ms, with the keys as drawn %.1f ms (calm %.2fx), "
+                "neighbourhood averaging %.1f ms (calm %.1fx), temporal median %.1f ms (calm %.1fx)\n",
+                m["BM_Calm"] / kFrames, m["BM_CalmKeysAsDrawn"] / kFrames, m["BM_Calm"] / m["BM_CalmKeysAsDrawn"],
+                m["BM_NeighbourhoodAveraging"] / kFrames,
                 m["BM_Calm"] / m["BM_NeighbourhoodAveraging"], m["BM_TemporalMedian"] / kFrames,
                 m["BM_Calm"] / m["BM_TemporalMedian"]);
   }

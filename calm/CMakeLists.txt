@@ -10,6 +10,7 @@ if(CELKIT_FUZZ)
 endif()
 celkit_module(NAME calm
   SOURCES
+    src/boil_centring.cpp
     src/create_inbetweens.cpp
     src/hausdorff_matching.cpp
     src/motion_extraction.cpp

@@ -66,10 +66,15 @@ void run_calm_eval(CalmEvalArguments& a) {
   }
 }
 
-// --window | --keys and --timing, which both commands take.
-void add_sampling(CLI::App* cmd, calm::SamplingOptions& sampling, std::string& timing) {
-  cmd->add_option("--window", sampling.window, "Uniform sampling: every W-th frame is representative")
+// --window, --centring and --timing, which both commands take.
+void add_sampling(CLI::App* cmd, calm::CalmOptions& calm, std::string& timing) {
+  cmd->add_option("--window", calm.sampling.window, "Uniform sampling: every W-th frame is representative")
       ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+  cmd->add_option("--centring", calm.centring_radius,
+                  "Centre each representative frame on its boil over the frames within this many of it (0: keep "
+                  "them as drawn, as the paper does)")
+      ->check(CLI::Range(0, 100000))
       ->capture_default_str();
   cmd->add_option("--timing", timing, "Time inside each interval: even (the paper's) or slow-in-out")
       ->check(CLI::IsMember({"even", "slow-in-out"}))
@@ -88,7 +93,7 @@ void add_calm_command(CLI::App& app) {
       ->check(CLI::Range(0.0, 1.0))
       ->delimiter(',')
       ->excludes(one);
-  add_sampling(cmd, a->job.calm.sampling, a->timing);
+  add_sampling(cmd, a->job.calm, a->timing);
   cmd->add_option("--keys", a->job.keys, "Representative frames by stem (comma-separated), instead of --window")
       ->delimiter(',')
       ->excludes("--window");
@@ -101,7 +106,7 @@ void add_calm_eval(CLI::App& eval) {
   const auto [cmd, a] = add_command<CalmEvalArguments>(eval, "calm", kAboutCalmEval, [](CalmEvalArguments& a) { run_calm_eval(a); });
   cmd->add_option("--frames", a->frames, "The sketchy sequence (a folder, or files in order)")->required();
   cmd->add_option("--truth", a->truth, "Folder of the clean frames, matched by file stem")->required()->check(CLI::ExistingDirectory);
-  add_sampling(cmd, a->calm.sampling, a->timing);
+  add_sampling(cmd, a->calm, a->timing);
   add_json_flag(cmd, a->json);
 }
 

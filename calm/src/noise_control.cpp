@@ -9,6 +9,7 @@
 #include <opencv2/core.hpp>
 #include <tbb/parallel_for.h>
 
+#include <celkit/calm/boil_centring.h>
 #include <celkit/core/error.h>
 
 namespace celkit::calm {
@@ -55,18 +56,27 @@ NoiseControl::NoiseControl(std::vector<StrokeGraph> frames, const CalmOptions& o
       throw InputError("calm: pins between frames " + std::to_string(frames.first) + " and " +
                        std::to_string(frames.second) + ", which are not consecutive representative frames");
   }
+  if (options.centring_radius < 0)
+    throw InputError("calm: a centring radius of " + std::to_string(options.centring_radius) + " frames");
   noise_free_ = input_;
   second_pass_.resize(input_.size());
-  const std::size_t total = input_.size() + (representatives_.size() - 1);
+  const bool centring = options.centring_radius > 0;
+  const std::size_t total = (centring ? representatives_.size() : 0) + (representatives_.size() - 1) + input_.size();
   std::atomic<std::size_t> done{0};
   const auto step = [&] { progress(++done, total); };
+  if (centring)
+    tbb::parallel_for(std::size_t{0}, representatives_.size(), [&](std::size_t k) {
+      const int r = representatives_[k];
+      noise_free_[r] = centre_on_boil(input_, r, options.centring_radius, options.inbetween.motion);
+      step();
+    });
   // Pass 1: each interval between representative frames inbetweened.
   tbb::parallel_for(std::size_t{0}, representatives_.size() - 1, [&](std::size_t k) {
     const int k0 = representatives_[k], k1 = representatives_[k + 1];
     if (k1 - k0 > 1) {
       InbetweenOptions pinned = options.inbetween;
       if (const auto it = options.pins.find({k0, k1}); it != options.pins.end()) pinned.motion.pins = it->second;
-      const CreateInbetweens interval(input_[k0], input_[k1], pinned);
+      const CreateInbetweens interval(noise_free_[k0], noise_free_[k1], pinned);
       for (int i = k0 + 1; i < k1; ++i)
         noise_free_[i] = interval.at(interval_time(static_cast<double>(i - k0) / (k1 - k0), options.timing));
     }
@@ -75,7 +85,8 @@ NoiseControl::NoiseControl(std::vector<StrokeGraph> frames, const CalmOptions& o
   // Pass 2: each frame with its noise-free counterpart.
   const std::set<int> kept(representatives_.begin(), representatives_.end());
   tbb::parallel_for(std::size_t{0}, input_.size(), [&](std::size_t i) {
-    if (!kept.count(static_cast<int>(i))) second_pass_[i].emplace(input_[i], noise_free_[i], options.inbetween);
+    if (centring || !kept.count(static_cast<int>(i)))
+      second_pass_[i].emplace(input_[i], noise_free_[i], options.inbetween);
     step();
   });
 }

@@ -188,6 +188,7 @@ CalmJobSummary run_calm_job(const CalmJobOptions& o) {
   write_json(o.output / "manifest.json",
              {{"command", "calm"}, {"frames", inputs}, {"representative_frames", summary.representatives},
               {"window", options.sampling.keys.empty() ? nlohmann::json(options.sampling.window) : nlohmann::json()},
+              {"centring_radius", options.centring_radius},
               {"timing", options.timing == calm::Timing::even ? "even" : "slow-in-out"},
               {"reductions", o.reductions}, {"outputs", outputs}});
   earlier.remove_unlisted(outputs);

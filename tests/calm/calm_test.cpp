@@ -1,4 +1,5 @@
 // Temporal noise control's parts on constructed drawings with exact or stated answers.
+#include <celkit/calm/boil_centring.h>
 #include <celkit/calm/create_inbetweens.h>
 #include <celkit/calm/hausdorff_matching.h>
 #include <celkit/calm/motion_extraction.h>
@@ -178,7 +179,8 @@ TEST(NoiseControl, ASequenceWithNoNoiseComesBackUnchangedAtEveryReduction) {
 }
 
 // A drawing moving 3 px a frame, each frame's strokes jittered by their own offset of up to
-// 1.5 px: at 100 % the inbetween frames lie on the rigid motion closer than the input does.
+// 1.5 px: at 100 % the inbetween frames lie on the rigid motion closer than the input does
+// (the representative frames 0 and 7 centred on their boil, boil_centring.h).
 TEST(NoiseControl, JitterOnARigidMotionIsReducedOntoTheMotion) {
   std::mt19937 random(7);
   std::uniform_real_distribution<double> jitter(-1.5, 1.5);
@@ -194,7 +196,40 @@ TEST(NoiseControl, JitterOnARigidMotionIsReducedOntoTheMotion) {
   double input = 0, calmed = 0;
   for (int i = 1; i < 7; ++i) input += mean_distance(frames[i], truth[i]) / 6, calmed += mean_distance(control.at(i, 1), truth[i]) / 6;
   EXPECT_GT(input, 0.5);            // measured 0.65 px
-  EXPECT_LT(calmed, 0.75 * input);  // measured 0.41 px, 0.63 of it
+  EXPECT_LT(calmed, 0.5 * input);   // measured 0.25 px, 0.39 of it (0.41 px with centring off)
+}
+
+TEST(BoilCentring, TheWeightsAreTheMeanInASymmetricWindowAndReproduceALine) {
+  for (double c : centring_weights({-2, -1, 0, 1, 2})) EXPECT_NEAR(c, 0.2, 1e-12);
+  const std::vector<double> taus{0, 1, 2, 3};
+  const std::vector<double> c = centring_weights(taus);
+  double on_line = 0;
+  for (std::size_t j = 0; j < taus.size(); ++j) on_line += c[j] * (1.5 - 0.25 * taus[j]);
+  EXPECT_NEAR(on_line, 1.5, 1e-12);  // a line's value at tau = 0, from one side
+  EXPECT_THROW(centring_weights({0, 0}), InputError);
+}
+
+// The figure moving 3 px a frame, each frame displaced as a whole by its own offset o_j. The
+// displacement from frame k to frame j is 3 (j - k) + o_j - o_k, whose line has the value
+// sum_j c_j o_j - o_k at tau = 0: frame k centred is the clean figure moved by sum_j c_j o_j.
+TEST(BoilCentring, AFrameIsCarriedOffItsOwnNoiseOntoTheFittedMotion) {
+  const std::vector<cv::Point2d> offsets{{1.5, -1.0}, {-1.2, 1.1}, {0.8, 0.9}, {-1.4, -0.6}, {0.6, -1.3},
+                                         {-0.4, 1.4}, {1.3, 0.3}, {-1.1, -0.8}, {0.2, 1.2}};
+  std::vector<StrokeGraph> frames;
+  for (std::size_t j = 0; j < offsets.size(); ++j)
+    frames.push_back(drawing(moved(figure({80.0 + 3 * j, 100}), offsets[j])));
+  for (const int k : {0, 4}) {  // one-sided and symmetric windows
+    const int first = std::max(0, k - 4), last = k + 4;
+    std::vector<double> taus;
+    for (int j = first; j <= last; ++j) taus.push_back(j - k);
+    const std::vector<double> c = centring_weights(taus);
+    cv::Point2d expected(0, 0);
+    for (int j = first; j <= last; ++j) expected += c[j - first] * offsets[j];
+    const auto clean = moved(figure({80.0 + 3 * k, 100}), expected);
+    EXPECT_GT(mean_distance(frames[k], clean), 1.0) << k;                   // measured 1.09 px
+    EXPECT_LT(mean_distance(centre_on_boil(frames, k, 4), clean), 0.25) << k;  // measured 0.03, 0.08 px
+  }
+  EXPECT_LT(mean_distance(centre_on_boil(frames, 4, 0), moved(figure({92, 100}), offsets[4])), 1e-9);  // radius 0: as drawn
 }
 
 }  // namespace

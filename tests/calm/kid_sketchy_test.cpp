@@ -9,7 +9,7 @@
 namespace celkit::pipeline {
 namespace {
 
-TEST(KidSketchy, NoiseFallsWithTheReductionAndFidelityGainsOnTheInputsRedraw) {
+TEST(KidSketchy, NoiseFallsWithTheReductionAndAt100PercentFidelityBeatsTheInputAndNeighbourhoodAveraging) {
   const auto dir = test::data_dir() / "kid" / "sketchy";
   std::vector<std::filesystem::path> frames;
   for (int i = 0; i < 15; ++i) frames.push_back(dir / "frames" / ("frame_00" + std::string(i < 10 ? "0" : "") + std::to_string(i) + ".png"));
@@ -20,11 +20,17 @@ TEST(KidSketchy, NoiseFallsWithTheReductionAndFidelityGainsOnTheInputsRedraw) {
     if (s.method == "celkit") celkit.push_back(s);
   ASSERT_EQ(celkit.size(), 5u);
   const CalmScore& input = c.scores.front();
+  const CalmScore& averaging = c.scores[c.scores.size() - 2];
+  ASSERT_EQ(averaging.method, "neighbourhood averaging");
   for (std::size_t k = 1; k < celkit.size(); ++k) EXPECT_LT(celkit[k].noise, celkit[k - 1].noise) << k;
-  // Measured: input noise 3.65; celkit 4.01 at 0 % (the input redrawn), 2.82, 1.89, 1.05, and
-  // 0.44 at 100 %; fidelity 3.27 at 0 % and 2.79 at 100 % (the input rasters: 2.53).
-  EXPECT_LT(celkit.back().noise, 0.2 * input.noise);
-  EXPECT_LT(celkit.back().fidelity, celkit.front().fidelity - 0.2);
+  // Measured: input noise 3.65, fidelity 2.53; celkit's noise 4.00 at 0 % (the input redrawn),
+  // 2.81, 1.84, 0.99 and 0.32 at 100 %, its fidelity 3.28 at 0 % and 2.18 at 100 %;
+  // neighbourhood averaging 1.68 and 2.56. The representative frames centred on their boil
+  // gave most of the fidelity: without it, 100 % was 0.44 and 2.79.
+  EXPECT_LT(celkit.back().noise, 0.12 * input.noise);
+  EXPECT_LT(celkit.back().fidelity, input.fidelity - 0.2);
+  EXPECT_LT(celkit.back().noise, 0.5 * averaging.noise);
+  EXPECT_LT(celkit.back().fidelity, averaging.fidelity - 0.2);
   EXPECT_LT(c.truth_noise, 0.1);
 }
 

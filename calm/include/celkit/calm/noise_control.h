@@ -6,7 +6,8 @@
 //     evenly divided times (or eased, the timing control of Sec. 3.2);
 //  2. each input frame interpolated with its noise-free counterpart by the same algorithm, at
 //     the reduction asked for: 0 is the input, 1 the noise-free frame.
-// The representative frames are their own noise-free counterparts, kept as drawn at every
+// The representative frames' noise-free counterparts are the frames centred on their boil
+// (boil_centring.h), or, with centring off, the frames themselves, kept as drawn at every
 // reduction.
 #include <cstddef>
 #include <map>
@@ -40,6 +41,10 @@ struct CalmOptions {
   // User pins for the motion between two consecutive representative frames (by index, in
   // order), where the registration went astray (Sec. 3.3.1).
   std::map<std::pair<int, int>, std::vector<MotionPin>> pins;
+  // celkit's addition to Sec. 3.2 (boil_centring.h): each representative frame is first centred
+  // on its boil over the frames within this many of it. 0 keeps them as drawn, as the paper
+  // does. The default reaches the neighbouring representative frames of the paper's window.
+  int centring_radius = 7;
 };
 
 class NoiseControl {
@@ -60,7 +65,7 @@ class NoiseControl {
  private:
   std::vector<StrokeGraph> input_, noise_free_;
   std::vector<int> representatives_;
-  std::vector<std::optional<CreateInbetweens>> second_pass_;  // empty for representative frames
+  std::vector<std::optional<CreateInbetweens>> second_pass_;  // empty for kept representative frames
 };
 
 }  // namespace celkit::calm
