@@ -232,5 +232,34 @@ TEST(BoilCentring, AFrameIsCarriedOffItsOwnNoiseOntoTheFittedMotion) {
   EXPECT_LT(mean_distance(centre_on_boil(frames, 4, 0), moved(figure({92, 100}), offsets[4])), 1e-9);  // radius 0: as drawn
 }
 
+// A still figure whose every stroke has its own offset in every frame, 1.2 px in a direction
+// that turns with the stroke and the frame: the smooth motion field cannot follow each stroke,
+// the snap onto frame j's strokes does. Frame 4 centred over all 9 frames has each stroke at its
+// clean place moved by the mean of its offsets.
+TEST(BoilCentring, EachStrokesOwnOffsetIsFollowedBySnappingOntoTheOtherFramesStrokes) {
+  const auto clean = figure({120, 100});
+  const auto offset = [](std::size_t stroke, int frame) {
+    const double angle = 2.1 * static_cast<double>(stroke) + 1.7 * frame;
+    return 1.2 * cv::Point2d(std::cos(angle), std::sin(angle));
+  };
+  std::vector<StrokeGraph> frames;
+  for (int j = 0; j < 9; ++j) {
+    std::vector<Polyline> lines;
+    for (std::size_t s = 0; s < clean.size(); ++s) lines.push_back(moved({clean[s]}, offset(s, j))[0]);
+    frames.push_back(drawing(lines));
+  }
+  std::vector<Polyline> expected;
+  for (std::size_t s = 0; s < clean.size(); ++s) {
+    cv::Point2d mean(0, 0);
+    for (int j = 0; j < 9; ++j) mean += offset(s, j) / 9.0;
+    expected.push_back(moved({clean[s]}, mean)[0]);
+  }
+  const double input = mean_distance(frames[4], expected), field = mean_distance(centre_on_boil(frames, 4, 4, {}, 0), expected),
+               snapped = mean_distance(centre_on_boil(frames, 4, 4), expected);
+  EXPECT_GT(input, 0.5);             // measured 0.63 px
+  EXPECT_LT(snapped, 0.5 * field);   // measured 0.019 px against the field's 0.142
+  EXPECT_LT(snapped, 0.05);
+}
+
 }  // namespace
 }  // namespace celkit::calm

@@ -11,6 +11,12 @@
 // the fit's value at tau = 0, a, is the point's noise-free place. In a window symmetric about k
 // the fit is the mean displacement; at the sequence's ends, where the window is one-sided, the
 // slope takes up the motion.
+//
+// The motion field is smooth, but a sketch's strokes are each drawn a little apart: the field
+// carries a vertex to about where its line is in frame j, off by that stroke's own offset. So a
+// stroke's interior vertex is displaced onto the nearest point of frame j's strokes, where one
+// lies within `snap_px` of where the field carries it (the strokes' ends, and the nodes, go by
+// the field, so that strokes meeting at a node stay met).
 #include <vector>
 
 #include <celkit/calm/motion_extraction.h>
@@ -25,7 +31,9 @@ std::vector<double> centring_weights(const std::vector<double>& taus);
 
 // Frame k of `frames` carried by the fitted displacement at tau = 0, over the frames within
 // `radius` of it. Returned as it is when fewer than three frames are in reach (radius 0: the
-// paper's choice).
-StrokeGraph centre_on_boil(const std::vector<StrokeGraph>& frames, int k, int radius, const MotionOptions& motion = {});
+// paper's choice). The snap reaches past a boil's per-stroke offsets (1-2 px) but stays under
+// the spacing of neighbouring lines; 0 moves every vertex by the field alone.
+StrokeGraph centre_on_boil(const std::vector<StrokeGraph>& frames, int k, int radius, const MotionOptions& motion = {},
+                           double snap_px = 3.0);
 
 }  // namespace celkit::calm
