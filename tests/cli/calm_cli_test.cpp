@@ -46,6 +46,7 @@ TEST(CalmCli, WritesEveryFrameAtEveryReductionWithOnionSheetPreviewAndManifest) 
   EXPECT_EQ(read_image(dir / "out/onion.png").size(), cv::Size(3 * 576, 1008));  // input, 0 %, 100 %
   const auto manifest = read_json(dir / "out/manifest.json");
   EXPECT_EQ(manifest["representative_frames"], (std::vector<int>{0, 4, 7}));
+  EXPECT_EQ(manifest["centring_radius"], 7);
   EXPECT_EQ(manifest["outputs"].size(), 2u * 8u * 3u + 2u);
 }
 
@@ -86,6 +87,7 @@ TEST(CalmCli, BadInputIsOneLineAndWritesNothing) {
                              {"calm" + frames + " --window 6" + o, "window"},
                              {"calm" + frames + " --keys frame_0009" + o, "frame_0009"},
                              {"calm" + frames + " --reduction 1.5" + o, "--reduction"},
+                             {"calm" + frames + " --centring -1" + o, "--centring"},
                              {"calm " + (dir / "missing.png").string() + frames + o, "missing.png"}},
                             out);
 }
