@@ -26,6 +26,14 @@ double half_ssd_after(const cv::Mat& source, const cv::Mat& destination, const c
   return 0.5 * d.dot(d);
 }
 
+// A motion found on images pyrDown'ed by `scale` (their pixel centres) at full resolution.
+cv::Matx23d at_full_scale(const cv::Matx23d& p, double scale) {
+  const double e = (scale - 1) / 2;
+  const double tx = scale * p(0, 2) + e - (p(0, 0) + p(0, 1)) * e;
+  const double ty = scale * p(1, 2) + e - (p(1, 0) + p(1, 1)) * e;
+  return {p(0, 0), p(0, 1), tx, p(1, 0), p(1, 1), ty};
+}
+
 }  // namespace
 
 RigidAlignment rigid_prealignment(const cv::Mat& source, const cv::Mat& destination) {
@@ -51,14 +59,15 @@ RigidAlignment rigid_prealignment(const cv::Mat& source, const cv::Mat& destinat
       // ECC did not converge from this start (a flat image, or too far apart): not a candidate.
     }
   }
+  // Judged at full resolution: at the working scale thin lines blur into their fills, and a
+  // motion that matches the blur can mismatch the lines themselves.
+  std::vector<cv::Matx23d> full;
   std::vector<double> costs;
-  for (const auto& p : candidates) costs.push_back(half_ssd_after(s, d, p));
-  const cv::Matx23d best = candidates[std::min_element(costs.begin(), costs.end()) - costs.begin()];
-  // From the working scale (pyrDown's pixel centres) back to full resolution.
-  const double e = (scale - 1) / 2;
-  const double tx = scale * best(0, 2) + e - (best(0, 0) + best(0, 1)) * e;
-  const double ty = scale * best(1, 2) + e - (best(1, 0) + best(1, 1)) * e;
-  out.destination_to_source = {best(0, 0), best(0, 1), tx, best(1, 0), best(1, 1), ty};
+  for (const auto& p : candidates) {
+    full.push_back(at_full_scale(p, scale));
+    costs.push_back(half_ssd_after(source, destination, full.back()));
+  }
+  out.destination_to_source = full[std::min_element(costs.begin(), costs.end()) - costs.begin()];
   return out;
 }
 

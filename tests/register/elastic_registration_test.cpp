@@ -111,5 +111,17 @@ TEST(ElasticRegistration, PreAlignmentFindsARigidMotion) {
   EXPECT_LT(mean, 0.45);       // measured 0.393 px: the field adds a little to the rigid part's error
 }
 
+// The kid's keys 0 and 60 (an arm and the head turn, the body barely moves). ECC runs on images
+// shrunk to 256 px, where thin lines blur into their fills; a motion judged there made the pair
+// worse at full size (half SSD 3110 -> 3164 for 0 -> 60). Judged at full size, the
+// pre-alignment never makes a pair worse than no motion.
+TEST(ElasticRegistration, PreAlignmentNeverMakesARealPairWorseAtFullSize) {
+  for (const auto& [a, b] : {std::pair{0, 60}, std::pair{60, 0}, std::pair{0, 30}}) {
+    const Registration r = register_elastic(kid_luminance(a), kid_luminance(b));
+    EXPECT_LE(r.distance_rigid, r.distance_before) << a << " -> " << b;
+    EXPECT_LT(r.distance_after, 0.5 * r.distance_before) << a << " -> " << b;
+  }
+}
+
 }  // namespace
 }  // namespace celkit::registration

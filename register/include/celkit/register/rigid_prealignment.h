@@ -3,8 +3,9 @@
 // "compensates for any artifacts due to rotation or translation"): a rotation and translation
 // that maximise the enhanced correlation coefficient of the two luminances (Evangelidis &
 // Psarakis 2008, OpenCV's findTransformECC), started from no motion and from the translation
-// between the images' ink centroids; the candidate with the smallest squared difference wins
-// (no motion included, so the pre-alignment never makes a pair worse).
+// between the images' ink centroids. ECC runs on images shrunk to 256 px; the candidate with the
+// smallest squared difference at full resolution wins (no motion included, so the pre-alignment
+// never makes a pair worse).
 #include <opencv2/core/mat.hpp>
 #include <opencv2/core/types.hpp>
 
