@@ -1,7 +1,7 @@
 #include <celkit/calm/create_inbetweens.h>
 
 #include <algorithm>
-#include <set>
+#include <map>
 
 #include <celkit/core/error.h>
 #include <celkit/tween/stroke_deformation.h>
@@ -12,6 +12,8 @@ namespace {
 
 // px: a shrinking or growing stroke shorter than this is not drawn.
 constexpr double kShortestGrowingStroke = 0.5;
+// px: a stretch of a stroke left over by its pairs and shorter than this is not drawn apart.
+constexpr double kShortestRemainder = 2.0;
 
 StrokeGraph validated(const StrokeGraph& g) {
   g.validate();
@@ -45,6 +47,38 @@ bool whole(const Stroke& s, double from, double to) {
   return std::min(from, to) == 0 && std::max(from, to) == last;
 }
 
+// The stretches of each stroke of `frame` that no pair covers (positions along the stroke, as
+// in StrokeCorrespondence), as strokes of their own: a stroke with no partner whole, one matched
+// only in part its remainders. Remainders shorter than kShortestRemainder are covered enough.
+std::vector<Stroke> uncovered_pieces(const StrokeGraph& frame, const std::map<int, std::vector<std::pair<double, double>>>& covered) {
+  std::vector<Stroke> out;
+  for (const Stroke& s : frame.strokes) {
+    const auto it = covered.find(s.id);
+    if (it == covered.end()) {
+      out.push_back(s);
+      continue;
+    }
+    std::vector<std::pair<double, double>> spans = it->second;
+    std::sort(spans.begin(), spans.end());
+    const double last = static_cast<double>(s.points.size() - 1);
+    const std::vector<double> along = arc_lengths(stroke_polyline(s));
+    const auto length_at = [&](double u) {
+      const std::size_t i = std::min(static_cast<std::size_t>(u), s.points.size() - 2);
+      return along[i] + (u - static_cast<double>(i)) * (along[i + 1] - along[i]);
+    };
+    double reached = 0;
+    const auto gap_to = [&](double u) {
+      if (u > reached && length_at(u) - length_at(reached) >= kShortestRemainder) out.push_back(stroke_piece(s, reached, u));
+    };
+    for (const auto& [from, to] : spans) {
+      gap_to(from);
+      reached = std::max(reached, to);
+    }
+    gap_to(last);
+  }
+  return out;
+}
+
 }  // namespace
 
 CreateInbetweens::CreateInbetweens(const StrokeGraph& frame_1, const StrokeGraph& frame_2,
@@ -52,13 +86,11 @@ CreateInbetweens::CreateInbetweens(const StrokeGraph& frame_1, const StrokeGraph
     : frame_1_(validated(frame_1)), frame_2_(validated(frame_2)) {
   motion_ = extract_motion(frame_1_, frame_2_, options.motion);  // line 4: F^1 = D(M, F1)
   correspondences_ = match_strokes(motion_.deform(frame_1_), frame_2_, options.matching);  // line 5
-  std::set<int> matched_1, matched_2;
+  std::map<int, std::vector<std::pair<double, double>>> covered_1, covered_2;  // by stroke id
   for (const StrokeCorrespondence& c : correspondences_) {
     const Stroke &sa = frame_1_.stroke(c.a), &sb = frame_2_.stroke(c.b);
-    // A stroke counts as matched only where it is interpolated whole; one matched only in part
-    // (a stretch of it against a shorter stroke) is held too, so none of it goes missing.
-    if (whole(sa, c.a_from, c.a_to)) matched_1.insert(c.a);
-    if (whole(sb, c.b_from, c.b_to)) matched_2.insert(c.b);
+    covered_1[c.a].emplace_back(c.a_from, c.a_to);
+    covered_2[c.b].emplace_back(std::min(c.b_from, c.b_to), std::max(c.b_from, c.b_to));
     tween::CorrespondingPair resampled =
         tween::corresponding_pair(stroke_piece(sa, c.a_from, c.a_to), stroke_piece(sb, c.b_from, c.b_to), false,
                                   options.vertex_spacing, options.subdivision);
@@ -76,10 +108,10 @@ CreateInbetweens::CreateInbetweens(const StrokeGraph& frame_1, const StrokeGraph
     }
     pairs_.push_back(std::move(p));
   }
-  for (std::size_t i = 0; i < frame_1_.strokes.size(); ++i)
-    if (!matched_1.count(frame_1_.strokes[i].id)) unmatched_1_.push_back(static_cast<int>(i));
-  for (std::size_t j = 0; j < frame_2_.strokes.size(); ++j)
-    if (!matched_2.count(frame_2_.strokes[j].id)) unmatched_2_.push_back(static_cast<int>(j));
+  // What no pair covers appears or disappears: a stroke matched only in part (a stretch of it
+  // against a shorter stroke) keeps its remainders, so none of it goes missing at t = 0 or 1.
+  unmatched_1_ = uncovered_pieces(frame_1_, covered_1);
+  unmatched_2_ = uncovered_pieces(frame_2_, covered_2);
 }
 
 StrokeGraph CreateInbetweens::at(double t) const {
@@ -98,9 +130,7 @@ StrokeGraph CreateInbetweens::at(double t) const {
   // inverse).
   for (const bool first : {true, false}) {
     const double share = first ? 1 - t : t;  // of the stroke's length drawn
-    const StrokeGraph& frame = first ? frame_1_ : frame_2_;
-    for (int i : first ? unmatched_1_ : unmatched_2_) {
-      const Stroke& s = frame.strokes[i];
+    for (const Stroke& s : first ? unmatched_1_ : unmatched_2_) {
       const double middle = 0.5 * static_cast<double>(s.points.size() - 1);
       const double half = share * middle;
       if (share <= 0 || (share < 1 && arc_length(stroke_polyline(s)) * share < kShortestGrowingStroke)) continue;

@@ -163,6 +163,25 @@ TEST(CreateInbetweens, AStrokeWithoutACounterpartShrinksAwayInsteadOfPopping) {
   EXPECT_NEAR(longest_near(growing.at(1)), 30, 1e-9);
 }
 
+// Frame 1 draws the first half of a line that frame 2 draws whole: the half is paired with the
+// stretch of frame 2's line beside it, and only the rest of that line grows. So at t = 1 the line
+// is drawn once, 100 px of ink, not the whole line again over the paired half.
+double drawn_length(const StrokeGraph& g) {
+  double length = 0;
+  for (const Stroke& s : g.strokes) length += arc_length(stroke_polyline(s));
+  return length;
+}
+
+TEST(CreateInbetweens, AStrokeMatchedInPartGrowsOnlyItsRemainder) {
+  const StrokeGraph half = drawing({segment({60, 100}, {110, 100}, 26)});
+  const StrokeGraph whole = drawing({segment({60, 100}, {160, 100}, 51)});
+  const CreateInbetweens tween(half, whole);
+  ASSERT_EQ(tween.correspondences().size(), 1u);
+  EXPECT_NEAR(drawn_length(tween.at(0)), 50, 0.5);
+  EXPECT_NEAR(drawn_length(tween.at(0.5)), 75, 2.0);  // 50 paired, half of the 50 px remainder
+  EXPECT_NEAR(drawn_length(tween.at(1)), 100, 0.5);
+}
+
 TEST(NoiseControl, RepresentativeFramesByWindowOrKeys) {
   EXPECT_EQ(representative_frames(8, {3, {}}), (std::vector<int>{0, 3, 6, 7}));
   EXPECT_EQ(representative_frames(8, {7, {5, 2}}), (std::vector<int>{0, 2, 5, 7}));

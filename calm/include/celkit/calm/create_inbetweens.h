@@ -7,9 +7,10 @@
 //
 // The strokes of a sketch are not connected, so each pair moves on its own: the spiral of each
 // end is the one its own stroke's turn and scale give (BetweenIT eq. 1 with one incident
-// stroke). A stroke without a counterpart (it appears or disappears) shrinks away to its middle,
-// or grows from it, carried by the motion field: no stroke pops in or out, which in a sequence
-// of inbetweens would be a jump at t = 1/2.
+// stroke). A stroke without a counterpart (it appears or disappears), and the part of a stroke
+// that no pair covers (one matched only in part), shrinks away to its middle, or grows from it,
+// carried by the motion field: no stroke pops in or out, which in a sequence of inbetweens would
+// be a jump at t = 1/2. No ink is drawn twice at t = 0 or t = 1 for want of a partner.
 #include <vector>
 
 #include <celkit/calm/hausdorff_matching.h>
@@ -52,7 +53,7 @@ class CreateInbetweens {
   MotionField motion_;
   std::vector<StrokeCorrespondence> correspondences_;
   std::vector<Pair> pairs_;
-  std::vector<int> unmatched_1_, unmatched_2_;  // stroke indices
+  std::vector<Stroke> unmatched_1_, unmatched_2_;  // what no pair covers, of each frame
 };
 
 }  // namespace celkit::calm
