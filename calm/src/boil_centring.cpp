@@ -14,12 +14,14 @@ namespace celkit::calm {
 namespace {
 
 constexpr double kSampleSpacing = 0.5;  // px between the points a frame's strokes are snapped onto
+constexpr int kMostSamples = 1 << 16;   // per stroke: a stroke far longer than any frame is sampled coarser
 
 std::vector<cv::Point2d> stroke_samples(const StrokeGraph& g) {
   std::vector<cv::Point2d> out;
   for (const Stroke& s : g.strokes) {
     const Polyline line = stroke_polyline(s);
-    const int n = std::max(2, static_cast<int>(std::ceil(arc_length(line) / kSampleSpacing)) + 1);
+    const double wanted = std::ceil(arc_length(line) / kSampleSpacing) + 1;
+    const int n = static_cast<int>(std::clamp(wanted, 2.0, double{kMostSamples}));
     const Polyline even = resample(line, n);
     out.insert(out.end(), even.begin(), even.end());
   }
@@ -70,7 +72,10 @@ StrokeGraph centre_on_boil(const std::vector<StrokeGraph>& frames, int k, int ra
     if (j == k) continue;
     const double w = weights[j - first];
     const MotionField field = extract_motion(frame, frames[j], motion);
-    for (std::size_t n = 0; n < frame.nodes.size(); ++n) node_move[n] += w * (field(frame.nodes[n].position) - frame.nodes[n].position);
+    for (std::size_t n = 0; n < frame.nodes.size(); ++n) {
+      const cv::Point2d at = frame.nodes[n].position;
+      node_move[n] += w * (field(at) - at);
+    }
     const std::vector<cv::Point2d> carried = carried_onto(interior, field, frames[j], snap_px);
     std::size_t q = 0;
     for (std::size_t si = 0; si < frame.strokes.size(); ++si) {
@@ -84,7 +89,8 @@ StrokeGraph centre_on_boil(const std::vector<StrokeGraph>& frames, int k, int ra
   StrokeGraph out = frame;
   for (std::size_t n = 0; n < out.nodes.size(); ++n) out.nodes[n].position += node_move[n];
   for (std::size_t si = 0; si < out.strokes.size(); ++si)
-    for (std::size_t i = 0; i < out.strokes[si].points.size(); ++i) out.strokes[si].points[i].position += vertex_move[si][i];
+    for (std::size_t i = 0; i < out.strokes[si].points.size(); ++i)
+      out.strokes[si].points[i].position += vertex_move[si][i];
   return out;
 }
 

@@ -47,10 +47,12 @@ bool whole(const Stroke& s, double from, double to) {
   return std::min(from, to) == 0 && std::max(from, to) == last;
 }
 
+using Spans = std::map<int, std::vector<std::pair<double, double>>>;  // stretches, by stroke id
+
 // The stretches of each stroke of `frame` that no pair covers (positions along the stroke, as
 // in StrokeCorrespondence), as strokes of their own: a stroke with no partner whole, one matched
 // only in part its remainders. Remainders shorter than kShortestRemainder are covered enough.
-std::vector<Stroke> uncovered_pieces(const StrokeGraph& frame, const std::map<int, std::vector<std::pair<double, double>>>& covered) {
+std::vector<Stroke> uncovered_pieces(const StrokeGraph& frame, const Spans& covered) {
   std::vector<Stroke> out;
   for (const Stroke& s : frame.strokes) {
     const auto it = covered.find(s.id);
@@ -86,7 +88,7 @@ CreateInbetweens::CreateInbetweens(const StrokeGraph& frame_1, const StrokeGraph
     : frame_1_(validated(frame_1)), frame_2_(validated(frame_2)) {
   motion_ = extract_motion(frame_1_, frame_2_, options.motion);  // line 4: F^1 = D(M, F1)
   correspondences_ = match_strokes(motion_.deform(frame_1_), frame_2_, options.matching);  // line 5
-  std::map<int, std::vector<std::pair<double, double>>> covered_1, covered_2;  // by stroke id
+  Spans covered_1, covered_2;
   for (const StrokeCorrespondence& c : correspondences_) {
     const Stroke &sa = frame_1_.stroke(c.a), &sb = frame_2_.stroke(c.b);
     covered_1[c.a].emplace_back(c.a_from, c.a_to);
