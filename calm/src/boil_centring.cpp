@@ -44,6 +44,11 @@ std::vector<cv::Point2d> carried_onto(const std::vector<cv::Point2d>& points, co
 
 }  // namespace
 
+std::pair<int, int> centring_window(int frame_count, int k, int radius) {
+  const int first = std::max(0, std::min(k - radius, frame_count - 1 - 2 * radius));
+  return {first, std::min(frame_count - 1, first + 2 * radius)};
+}
+
 std::vector<double> centring_weights(const std::vector<double>& taus) {
   if (std::set<double>(taus.begin(), taus.end()).size() < 2) throw InputError("boil centring: fewer than two frames");
   cv::Mat basis(static_cast<int>(taus.size()), 2, CV_64F);
@@ -54,7 +59,7 @@ std::vector<double> centring_weights(const std::vector<double>& taus) {
 
 StrokeGraph centre_on_boil(const std::vector<StrokeGraph>& frames, int k, int radius, const MotionOptions& motion,
                            double snap_px) {
-  const int first = std::max(0, k - radius), last = std::min(static_cast<int>(frames.size()) - 1, k + radius);
+  const auto [first, last] = centring_window(static_cast<int>(frames.size()), k, radius);
   if (last - first < 2) return frames[k];
   std::vector<double> taus;
   for (int j = first; j <= last; ++j) taus.push_back(j - k);

@@ -218,6 +218,14 @@ TEST(NoiseControl, JitterOnARigidMotionIsReducedOntoTheMotion) {
   EXPECT_LT(calmed, 0.5 * input);   // measured 0.25 px, 0.39 of it (0.41 px with centring off)
 }
 
+TEST(BoilCentring, TheWindowSlidesInsideTheSequence) {
+  EXPECT_EQ(centring_window(61, 30, 7), (std::pair{23, 37}));
+  EXPECT_EQ(centring_window(61, 0, 7), (std::pair{0, 14}));
+  EXPECT_EQ(centring_window(61, 60, 7), (std::pair{46, 60}));
+  EXPECT_EQ(centring_window(61, 56, 7), (std::pair{46, 60}));
+  EXPECT_EQ(centring_window(8, 3, 7), (std::pair{0, 7}));  // shorter than the window: all of it
+}
+
 TEST(BoilCentring, TheWeightsAreTheMeanInASymmetricWindowAndReproduceALine) {
   for (double c : centring_weights({-2, -1, 0, 1, 2})) EXPECT_NEAR(c, 0.2, 1e-12);
   const std::vector<double> taus{0, 1, 2, 3};
@@ -238,15 +246,15 @@ TEST(BoilCentring, AFrameIsCarriedOffItsOwnNoiseOntoTheFittedMotion) {
   for (std::size_t j = 0; j < offsets.size(); ++j)
     frames.push_back(drawing(moved(figure({80.0 + 3 * j, 100}), offsets[j])));
   for (const int k : {0, 4}) {  // one-sided and symmetric windows
-    const int first = std::max(0, k - 4), last = k + 4;
+    const auto [first, last] = centring_window(static_cast<int>(frames.size()), k, 4);
     std::vector<double> taus;
     for (int j = first; j <= last; ++j) taus.push_back(j - k);
     const std::vector<double> c = centring_weights(taus);
     cv::Point2d expected(0, 0);
     for (int j = first; j <= last; ++j) expected += c[j - first] * offsets[j];
     const auto clean = moved(figure({80.0 + 3 * k, 100}), expected);
-    EXPECT_GT(mean_distance(frames[k], clean), 1.0) << k;                   // measured 1.09 px
-    EXPECT_LT(mean_distance(centre_on_boil(frames, k, 4), clean), 0.25) << k;  // measured 0.03, 0.08 px
+    EXPECT_GT(mean_distance(frames[k], clean), 0.8) << k;                   // measured 0.95, 1.09 px
+    EXPECT_LT(mean_distance(centre_on_boil(frames, k, 4), clean), 0.1) << k;  // measured 0.006 px
   }
   EXPECT_LT(mean_distance(centre_on_boil(frames, 4, 0), moved(figure({92, 100}), offsets[4])), 1e-9);  // radius 0: as drawn
 }

@@ -9,20 +9,27 @@
 // (motion_extraction.h), and each point's displacement d(tau) is fitted by a line a + b tau,
 // d(0) = 0 included: over a few frames the motion is about uniform and the boil zero-mean, so
 // the fit's value at tau = 0, a, is the point's noise-free place. In a window symmetric about k
-// the fit is the mean displacement; at the sequence's ends, where the window is one-sided, the
-// slope takes up the motion.
+// the fit is the mean displacement. Near the sequence's ends the window slides to stay 2 radius
+// + 1 frames long, one-sided at the ends themselves, and the slope takes up the motion (a fit to
+// only the frames within the radius measured worse there: 0.329 / 2.217 against 0.322 / 2.202
+// noise / fidelity at 100 % on kid sketchy).
 //
 // The motion field is smooth, but a sketch's strokes are each drawn a little apart: the field
 // carries a vertex to about where its line is in frame j, off by that stroke's own offset. So a
 // stroke's interior vertex is displaced onto the nearest point of frame j's strokes, where one
 // lies within `snap_px` of where the field carries it (the strokes' ends, and the nodes, go by
 // the field, so that strokes meeting at a node stay met).
+#include <utility>
 #include <vector>
 
 #include <celkit/calm/motion_extraction.h>
 #include <celkit/core/stroke_graph.h>
 
 namespace celkit::calm {
+
+// The frames the fit of frame k takes, first and last: the 2 radius + 1 frames about k, slid
+// inside the sequence, or the whole sequence if it is shorter.
+std::pair<int, int> centring_window(int frame_count, int k, int radius);
 
 // The weights c_j with a = sum_j c_j d(tau_j) for the least-squares line through the
 // displacements at `taus` (the first row of its solution operator). Throws InputError for fewer
