@@ -1,29 +1,24 @@
 #include <celkit/calm/boil_centring.h>
 
 #include <algorithm>
-#include <cmath>
 #include <set>
 
 #include <opencv2/core.hpp>
 
+#include <celkit/core/chamfer.h>
 #include <celkit/core/error.h>
 #include <celkit/core/nearest_points.h>
-#include <celkit/core/polyline.h>
 
 namespace celkit::calm {
 namespace {
 
 constexpr double kSampleSpacing = 0.5;  // px between the points a frame's strokes are snapped onto
-constexpr int kMostSamples = 1 << 16;   // per stroke: a stroke far longer than any frame is sampled coarser
 
 std::vector<cv::Point2d> stroke_samples(const StrokeGraph& g) {
   std::vector<cv::Point2d> out;
   for (const Stroke& s : g.strokes) {
-    const Polyline line = stroke_polyline(s);
-    const double wanted = std::ceil(arc_length(line) / kSampleSpacing) + 1;
-    const int n = static_cast<int>(std::clamp(wanted, 2.0, double{kMostSamples}));
-    const Polyline even = resample(line, n);
-    out.insert(out.end(), even.begin(), even.end());
+    const std::vector<cv::Point2d> points = sample_polyline(stroke_polyline(s), kSampleSpacing);
+    out.insert(out.end(), points.begin(), points.end());
   }
   return out;
 }

@@ -62,21 +62,17 @@ std::vector<Stroke> uncovered_pieces(const StrokeGraph& frame, const Spans& cove
     }
     std::vector<std::pair<double, double>> spans = it->second;
     std::sort(spans.begin(), spans.end());
-    const double last = static_cast<double>(s.points.size() - 1);
-    const std::vector<double> along = arc_lengths(stroke_polyline(s));
-    const auto length_at = [&](double u) {
-      const std::size_t i = std::min(static_cast<std::size_t>(u), s.points.size() - 2);
-      return along[i] + (u - static_cast<double>(i)) * (along[i + 1] - along[i]);
-    };
     double reached = 0;
     const auto gap_to = [&](double u) {
-      if (u > reached && length_at(u) - length_at(reached) >= kShortestRemainder) out.push_back(stroke_piece(s, reached, u));
+      if (u <= reached) return;
+      Stroke piece = stroke_piece(s, reached, u);
+      if (arc_length(stroke_polyline(piece)) >= kShortestRemainder) out.push_back(std::move(piece));
     };
     for (const auto& [from, to] : spans) {
       gap_to(from);
       reached = std::max(reached, to);
     }
-    gap_to(last);
+    gap_to(static_cast<double>(s.points.size() - 1));
   }
   return out;
 }
