@@ -215,7 +215,7 @@ TEST(NoiseControl, JitterOnARigidMotionIsReducedOntoTheMotion) {
   double input = 0, calmed = 0;
   for (int i = 1; i < 7; ++i) input += mean_distance(frames[i], truth[i]) / 6, calmed += mean_distance(control.at(i, 1), truth[i]) / 6;
   EXPECT_GT(input, 0.5);            // measured 0.65 px
-  EXPECT_LT(calmed, 0.5 * input);   // measured 0.25 px, 0.39 of it (0.41 px with centring off)
+  EXPECT_LT(calmed, 0.5 * input);   // measured 0.21 px, 0.32 of it (0.41 px with centring off)
 }
 
 TEST(BoilCentring, TheWindowSlidesInsideTheSequence) {
@@ -254,7 +254,7 @@ TEST(BoilCentring, AFrameIsCarriedOffItsOwnNoiseOntoTheFittedMotion) {
     for (int j = first; j <= last; ++j) expected += c[j - first] * offsets[j];
     const auto clean = moved(figure({80.0 + 3 * k, 100}), expected);
     EXPECT_GT(mean_distance(frames[k], clean), 0.8) << k;                   // measured 0.95, 1.09 px
-    EXPECT_LT(mean_distance(centre_on_boil(frames, k, 4), clean), 0.1) << k;  // measured 0.006 px
+    EXPECT_LT(mean_distance(centre_on_boil(frames, k, 4), clean), 0.1) << k;  // measured 0.004-0.005 px
   }
   EXPECT_LT(mean_distance(centre_on_boil(frames, 4, 0), moved(figure({92, 100}), offsets[4])), 1e-9);  // radius 0: as drawn
 }
@@ -284,7 +284,7 @@ TEST(BoilCentring, EachStrokesOwnOffsetIsFollowedBySnappingOntoTheOtherFramesStr
   const double input = mean_distance(frames[4], expected), field = mean_distance(centre_on_boil(frames, 4, 4, {}, 0), expected),
                snapped = mean_distance(centre_on_boil(frames, 4, 4), expected);
   EXPECT_GT(input, 0.5);             // measured 0.63 px
-  EXPECT_LT(snapped, 0.5 * field);   // measured 0.019 px against the field's 0.142
+  EXPECT_LT(snapped, 0.5 * field);   // measured 0.017 px against the field's 0.142
   EXPECT_LT(snapped, 0.05);
 }
 
