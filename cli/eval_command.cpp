@@ -84,11 +84,11 @@ void run_vectorize_eval(const VectorizeEvalArguments& a) {
   if (a.json) return print_json(pipeline::to_json(c));
   std::printf("%s against %s: %zu true strokes, %zu junctions, %zu ends; matches within %.1f px\n", a.scan.c_str(),
               a.truth.c_str(), c.truth_strokes, c.truth_junctions, c.truth_ends, a.options.radius);
-  std::printf("%-15s %9s %9s %7s %7s %7s %7s %8s %6s %6s %6s %7s\n", "method", "CD->true", "CD<-true", "junc P",
-              "junc R", "end P", "end R", "strokes", "ratio", "lines", "ratio", "purity");
+  std::printf("%-15s %9s %9s %7s %7s %7s %7s %7s %8s %6s %6s %6s %7s\n", "method", "CD->true", "CD<-true", "junc P",
+              "junc R", "junc F1", "end P", "end R", "strokes", "ratio", "lines", "ratio", "purity");
   for (const auto& [method, s] : c.methods) {
-    std::printf("%-15s %9.3f %9.3f %7.3f %7.3f %7.3f %7.3f %8zu %6.2f %6zu %6.2f %7.3f\n", method.c_str(),
-                s.chamfer_to_truth, s.chamfer_from_truth, s.junction_precision, s.junction_recall, s.end_precision,
+    std::printf("%-15s %9.3f %9.3f %7.3f %7.3f %7.3f %7.3f %7.3f %8zu %6.2f %6zu %6.2f %7.3f\n", method.c_str(),
+                s.chamfer_to_truth, s.chamfer_from_truth, s.junction_precision, s.junction_recall, s.junction_f1(), s.end_precision,
                 s.end_recall, s.strokes, s.stroke_ratio(), s.lines, s.line_ratio(), s.line_purity);
   }
   std::printf("drawn again against the scan (strokes antialiased at their widths; potrace's outlines filled):\n");

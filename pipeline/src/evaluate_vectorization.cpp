@@ -28,6 +28,10 @@ namespace {
 
 constexpr double kVisibleReach = 2.0;  // px from ink that counts as visible
 constexpr double kTouch = 2.0;         // px: an end this close to another line makes a T
+constexpr double kBranchReach = 6.0;   // px from a junction at which a branch's direction is read
+// Branches less than this angle apart are one: at kBranchReach they are under 3 px apart, inside
+// one line's width of ink, so no drawing shows them as two.
+const double kSameBranch = std::cos(0.5);
 constexpr double kSample = 0.5;        // px between curve samples
 constexpr double kNearTruth = 4.0;     // px: line purity counts the samples this near the truth
 
@@ -142,6 +146,36 @@ void add_crossings(const std::vector<std::vector<cv::Point2d>>& lines, std::vect
   }
 }
 
+// The directions in which lines leave `p`: each line passing within kTouch of it, followed both ways
+// from its nearest sample to kBranchReach px away. Directions within kSameBranch are one branch. A
+// junction has three branches or more: a line drawn twice over itself, or two lines joined end to
+// end (two branches), is none, though the SVG's ends touch there.
+int branch_count(cv::Point2d p, const std::vector<std::vector<cv::Point2d>>& lines, const std::vector<bool>& closed) {
+  std::vector<cv::Point2d> directions;
+  for (std::size_t k = 0; k < lines.size(); ++k) {
+    const auto& line = lines[k];
+    const auto n = static_cast<long>(line.size());
+    if (n < 2) continue;
+    long nearest = 0;
+    for (long i = 1; i < n; ++i)
+      if (cv::norm(line[i] - p) < cv::norm(line[nearest] - p)) nearest = i;
+    if (cv::norm(line[nearest] - p) > kTouch) continue;
+    for (const long step : {-1L, 1L}) {
+      for (long i = nearest + step, walked = 0; walked < n; i += step, ++walked) {
+        if (closed[k]) i = (i + n) % n;
+        if (i < 0 || i >= n) break;
+        if (const cv::Point2d d = line[i] - p; cv::norm(d) >= kBranchReach) {
+          const cv::Point2d u = d * (1.0 / cv::norm(d));
+          if (std::none_of(directions.begin(), directions.end(), [&](cv::Point2d v) { return u.dot(v) > kSameBranch; }))
+            directions.push_back(u);
+          break;
+        }
+      }
+    }
+  }
+  return static_cast<int>(directions.size());
+}
+
 // VectorScores::line_purity: the lines as chains of strokes, or each stroke a line of its own.
 double line_purity(const StrokeGraph& graph, const VectorTruth& truth) {
   std::vector<cv::Point2d> expected;
@@ -189,7 +223,9 @@ VectorTruth read_vector_truth(const std::filesystem::path& svg, cv::Size size, c
   std::vector<cv::Point2d> junctions;
   add_ends(closed, truth, junctions);
   add_crossings(truth.polylines, junctions);
-  truth.junctions = merge_close(junctions, kTouch);
+  truth.junctions.clear();
+  for (const auto& j : merge_close(junctions, kTouch))
+    if (branch_count(j, truth.polylines, closed) >= 3) truth.junctions.push_back(j);
   truth.ends = merge_close(truth.ends, kTouch);
   return truth;
 }
@@ -272,6 +308,7 @@ VectorizationComparison compare_vectorization(const std::filesystem::path& scan,
 nlohmann::json to_json(const VectorScores& s) {
   return {{"chamfer_to_truth_px", s.chamfer_to_truth}, {"chamfer_from_truth_px", s.chamfer_from_truth},
           {"junction_precision", s.junction_precision}, {"junction_recall", s.junction_recall},
+          {"junction_f1", s.junction_f1()},
           {"end_precision", s.end_precision}, {"end_recall", s.end_recall},
           {"strokes", s.strokes}, {"truth_strokes", s.truth_strokes}, {"stroke_ratio", s.stroke_ratio()},
           {"lines", s.lines}, {"line_ratio", s.line_ratio()}, {"line_purity", s.line_purity}};

@@ -2,7 +2,9 @@
 // skeleton in the same run: kid frame 0 (visible strokes of kid/vector_gt against kid/lineart),
 // jostc clean keys 2-0 and 4-0 (SVG centrelines, viewBox 675 onto the raster); jostc rough keys
 // 20-0, 24-0 and 30-0 consolidated (their truth: the clean lines the sketch was meant to be).
+#include <algorithm>
 #include <cstdio>
+#include <fstream>
 
 #include <gtest/gtest.h>
 
@@ -23,27 +25,28 @@ struct Case {
   double chamfer_to, chamfer_from;  // celkit's measured figures (px), which must hold within 0.02
   double ink_iou;                   // celkit's redraw against the scan's ink, within 0.01
   double line_ratio;                // celkit's chains (drawn lines) per true stroke, within 0.05
+  double junction_f1;               // celkit's junction F1 at 3 px, within 0.03
 };
 
 TEST(VectorizeQuality, RealLineArtAgainstGroundTruth) {
   // Measured (celkit / plain skeleton):
-  //   kid       Chamfer 0.227 / 0.356 to truth, 0.497 / 0.533 from it; junction P 0.753 / 0.714,
-  //             R 0.256 / 0.315; end P 0.448 / 0.357, R 0.259 / 0.303; strokes 357 / 426 for 123
-  //             (35 of them dots, both trace them: the blush's hatching breaks into specks of
-  //             ink); ink IoU 0.835 / 0.668; 201 lines (chains through junctions), 1.63 per true
-  //             stroke.
-  //   jostc 2-0 Chamfer 0.996 / 1.047 and 0.549 / 0.606; junction P 0.692 / 0.643; end P 0.562 / 0.438;
-  //             ink IoU 0.905 / 0.803; 19 lines for 12 (1.58).
-  //   jostc 4-0 Chamfer 0.461 / 0.477 and 0.447 / 0.465; junction P 0.643 / 0.474; end P 0.750 / 0.706;
-  //             ink IoU 0.935 / 0.854; 25 lines for 24 (1.04).
+  //   kid       Chamfer 0.226 / 0.356 to truth, 0.500 / 0.533 from it; junction P 0.720 / 0.688,
+  //             R 0.592 / 0.736 (F1 0.650 / 0.711); end P 0.446 / 0.358, R 0.259 / 0.303; strokes
+  //             352 / 419 for 123 (35 of them dots, both trace them: the blush's hatching breaks
+  //             into specks of ink); ink IoU 0.836 / 0.669; 198 lines (chains through
+  //             junctions), 1.61 per true stroke.
+  //   jostc 2-0 Chamfer 0.996 / 1.048 and 0.548 / 0.607; junction P 0.692 / 0.643, R 0.818 / 0.818
+  //             (F1 0.750); end P 0.562 / 0.438; ink IoU 0.905 / 0.803; 19 lines for 12 (1.58).
+  //   jostc 4-0 Chamfer 0.460 / 0.476 and 0.447 / 0.465; junction P 0.643 / 0.474, R 0.900 / 0.900
+  //             (F1 0.750); end P 0.750 / 0.706; ink IoU 0.935 / 0.854; 25 lines for 24 (1.04).
   // celkit's strokes lie on the middle of their ink (cross_section.h), the skeleton's half a pixel
   // off on lines of even width. Its cleanup buys end (and on jostc junction) precision; it loses
   // part of the kid's hatch marks (short 1 px strokes in small grids, collapsed by junction
   // merging); its dots (a lone skeleton pixel each) keep the specks.
   for (const Case& c :
-       {Case{"kid/lineart/frame_0000.png", "kid/vector_gt/frame_0000_centerlines.svg", true, 0.227, 0.497, 0.835, 1.63},
-        Case{"jostc/clean/raster/2-0.png", "jostc/clean/svg/2-0.svg", false, 0.996, 0.548, 0.905, 1.58},
-        Case{"jostc/clean/raster/4-0.png", "jostc/clean/svg/4-0.svg", false, 0.460, 0.449, 0.935, 1.04}}) {
+       {Case{"kid/lineart/frame_0000.png", "kid/vector_gt/frame_0000_centerlines.svg", true, 0.226, 0.500, 0.836, 1.61, 0.650},
+        Case{"jostc/clean/raster/2-0.png", "jostc/clean/svg/2-0.svg", false, 0.996, 0.548, 0.905, 1.58, 0.750},
+        Case{"jostc/clean/raster/4-0.png", "jostc/clean/svg/4-0.svg", false, 0.460, 0.447, 0.935, 1.04, 0.750}}) {
     const cv::Mat image = read_image(test::data_dir() / c.scan);
     const cv::Mat ink = vectorize::ink_mask(image);
     const VectorTruth truth = read_vector_truth(test::data_dir() / c.truth, image.size(), c.visible_only ? ink : cv::Mat());
@@ -69,6 +72,7 @@ TEST(VectorizeQuality, RealLineArtAgainstGroundTruth) {
     if (!c.visible_only) EXPECT_GT(ours.junction_precision, plain.junction_precision) << c.scan;
     EXPECT_GT(ours.strokes, ours.truth_strokes) << c.scan;  // both over-segment against the truth
     EXPECT_LE(ours.line_ratio(), c.line_ratio + 0.05) << c.scan;
+    EXPECT_GE(ours.junction_f1(), c.junction_f1 - 0.03) << c.scan;
     EXPECT_LT(ours.lines, ours.strokes) << c.scan;
     // Chaining through junctions costs a little purity, never most of it (measured: kid 0.846,
     // 2-0 0.850, 4-0 0.862; the plain skeleton's single strokes 0.937, 0.984, 0.946).
@@ -100,6 +104,27 @@ TEST(VectorizeQuality, LinePurityIsTheShareOfEachLineOnItsOwnTrueStroke) {
   EXPECT_NEAR(score_vectorization(g, truth).line_purity, 1.0, 0.02);
   g.chains = {{0, {0, 1}}, {1, {2, 3}}};
   EXPECT_NEAR(score_vectorization(g, truth).line_purity, 0.5, 0.03);
+}
+
+TEST(VectorizeQuality, TrueJunctionsAreWhereThreeBranchesMeetNotWhereTheSvgsPathsTouch) {
+  // An SVG's paths touch where the artist lifted the pen: a line drawn in two pieces end to end,
+  // a short stroke drawn over a longer one. Neither is a junction (two branches). A T (three)
+  // and an X (four) are. viewBox 100 onto 100 x 100 px: the SVG's (50, 50) is the pixel centre
+  // (49.5, 49.5).
+  const auto dir = test::scratch_dir("true_junctions");
+  std::ofstream(dir / "truth.svg") << R"(<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 100 100">)"
+                                   << R"(<path d="M10 10 L40 10"/><path d="M40 10 L70 12"/>)"      // joined end to end
+                                   << R"(<path d="M10 30 L90 30"/><path d="M30 30 L45 30"/>)"      // drawn over itself
+                                   << R"(<path d="M10 50 L90 50"/><path d="M50 50 L50 70"/>)"      // a T at (50, 50)
+                                   << R"(<path d="M10 80 L40 95"/><path d="M10 95 L40 80"/></svg>)";  // an X at (25, 87.5)
+  const VectorTruth truth = read_vector_truth(dir / "truth.svg", {100, 100});
+  ASSERT_EQ(truth.junctions.size(), 2u);
+  std::vector<cv::Point2d> found = truth.junctions;
+  std::sort(found.begin(), found.end(), [](cv::Point2d a, cv::Point2d b) { return a.y < b.y; });
+  EXPECT_LT(cv::norm(found[0] - cv::Point2d(49.5, 49.5)), 0.1);
+  EXPECT_LT(cv::norm(found[1] - cv::Point2d(24.5, 87)), 0.1);
+  // The join and the overdraw leave no free end either: the free ends are the lines' own.
+  EXPECT_EQ(truth.ends.size(), 2u + 2u + 3u + 4u);
 }
 
 TEST(VectorizeQuality, RoughKeysConsolidateIntoTheLinesTheyMean) {

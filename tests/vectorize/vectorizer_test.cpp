@@ -1,5 +1,6 @@
 #include <celkit/vectorize/vectorizer.h>
 
+#include <algorithm>
 #include <cmath>
 #include <tuple>
 
@@ -32,6 +33,23 @@ std::vector<const StrokeNode*> junctions(const StrokeGraph& g) {
   for (const auto& n : g.nodes)
     if (n.is_junction()) j.push_back(&n);
   return j;
+}
+
+TEST(Vectorize, APinholeInALineIsInkNotALoopWithTwoJunctions) {
+  // A line 7 px wide with specks of paper in it (2 and 4 px: where two lines run together, or
+  // the ink is uneven) stays one stroke. The paper inside a drawn ring, radius 8 and 3 px wide
+  // (about 50 px of paper against that line's half width squared, 4.5), stays: a closed stroke.
+  cv::Mat ink(60, 200, CV_8U, cv::Scalar(0));
+  cv::line(ink, {20, 30}, {120, 30}, 255, 7, cv::LINE_8);
+  ink(cv::Rect(50, 30, 2, 1)) = 0;
+  ink(cv::Rect(90, 29, 2, 2)) = 0;
+  StrokeGraph g = vectorize_ink(ink);
+  EXPECT_EQ(g.strokes.size(), 1u);
+  EXPECT_TRUE(junctions(g).empty());
+  cv::circle(ink, {160, 30}, 8, 255, 3, cv::LINE_8);
+  g = vectorize_ink(ink);
+  ASSERT_EQ(g.strokes.size(), 2u);
+  EXPECT_TRUE(std::any_of(g.strokes.begin(), g.strokes.end(), [](const Stroke& s) { return s.from == s.to; }));
 }
 
 TEST(Vectorize, StraightStrokeGivesItsCentrelineAndWidth) {

@@ -5,14 +5,13 @@
 #include <vector>
 
 #include <opencv2/imgproc.hpp>
-#include <opencv2/ximgproc.hpp>
+
+#include <celkit/vectorize/pixel_graph.h>
 
 namespace celkit::vectorize {
 
 double typical_line_width(const cv::Mat& ink) {
-  cv::Mat skeleton;
-  cv::ximgproc::thinning(ink != 0, skeleton, cv::ximgproc::THINNING_GUOHALL);
-  return typical_line_width(ink, skeleton);
+  return typical_line_width(ink, thin_ink(ink));
 }
 
 double typical_line_width(const cv::Mat& ink, const cv::Mat& skeleton) {

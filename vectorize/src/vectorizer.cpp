@@ -4,7 +4,6 @@
 #include <cmath>
 
 #include <opencv2/imgproc.hpp>
-#include <opencv2/ximgproc.hpp>
 
 #include <celkit/core/polyline.h>
 #include <celkit/vectorize/consolidation.h>
@@ -27,12 +26,37 @@ struct Traced {
   double line_width = 1;  // typical_line_width()
 };
 
-Traced trace(const cv::Mat& ink) {
-  Traced t{{}, LineWidth(ink), ink != 0};
-  cv::Mat skeleton;
-  cv::ximgproc::thinning(t.ink, skeleton, cv::ximgproc::THINNING_GUOHALL);
+// Pinholes: specks of paper enclosed by ink, where two lines run together (at the fork of a sharp
+// V, along lines that touch) or the ink is uneven. Thinned, each becomes a loop of skeleton and
+// two junctions. A hole under half a line width squared is too small to be a drawn enclosure: it
+// becomes ink. Returns whether any did.
+bool fill_pinholes(cv::Mat& ink, double line_width) {
+  cv::Mat labels, stats, centroids;
+  const int n = cv::connectedComponentsWithStats(ink == 0, labels, stats, centroids, 4, CV_32S);
+  const double largest = 0.5 * line_width * line_width;
+  std::vector<bool> pinhole(static_cast<std::size_t>(n), false);
+  bool any = false;
+  for (int k = 1; k < n; ++k) {
+    const int x = stats.at<int>(k, cv::CC_STAT_LEFT), y = stats.at<int>(k, cv::CC_STAT_TOP);
+    const bool enclosed = x > 0 && y > 0 && x + stats.at<int>(k, cv::CC_STAT_WIDTH) < ink.cols &&
+                          y + stats.at<int>(k, cv::CC_STAT_HEIGHT) < ink.rows;
+    pinhole[static_cast<std::size_t>(k)] = enclosed && stats.at<int>(k, cv::CC_STAT_AREA) <= largest;
+    any = any || pinhole[static_cast<std::size_t>(k)];
+  }
+  if (!any) return false;
+  for (int y = 0; y < ink.rows; ++y)
+    for (int x = 0; x < ink.cols; ++x)
+      if (pinhole[static_cast<std::size_t>(labels.at<int>(y, x))]) ink.at<uchar>(y, x) = 255;
+  return true;
+}
+
+Traced trace(const cv::Mat& scan_ink) {
+  cv::Mat ink = scan_ink != 0, skeleton = thin_ink(ink);
+  const double line_width = typical_line_width(ink, skeleton);
+  if (fill_pinholes(ink, line_width)) skeleton = thin_ink(ink);
+  Traced t{{}, LineWidth(ink), ink};
   t.graph = trace_skeleton(skeleton);
-  t.line_width = typical_line_width(t.ink, skeleton);
+  t.line_width = line_width;
   return t;
 }
 

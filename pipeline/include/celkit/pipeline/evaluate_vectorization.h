@@ -42,6 +42,10 @@ struct VectorScores {
   double line_purity = 0;
   double stroke_ratio() const { return truth_strokes ? static_cast<double>(strokes) / truth_strokes : 0; }
   double line_ratio() const { return truth_strokes ? static_cast<double>(lines) / truth_strokes : 0; }
+  double junction_f1() const {
+    const double sum = junction_precision + junction_recall;
+    return sum > 0 ? 2 * junction_precision * junction_recall / sum : 0;
+  }
 };
 
 // Junctions are nodes with 3 or more strokes, ends nodes with one; a prediction matches a truth
