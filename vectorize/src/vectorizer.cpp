@@ -50,6 +50,10 @@ bool fill_pinholes(cv::Mat& ink, double line_width) {
   return true;
 }
 
+// The ink thinned and traced, its pinholes filled first. The line width, which decides whether a
+// key is consolidated, is measured before the filling, as that decision was measured: a pencil's
+// grain holds many pinholes, and filled, its lines read up to a third wider (rough 30-0: 2.81 ->
+// 3.62 px), which would close its bundles wider.
 Traced trace(const cv::Mat& scan_ink) {
   cv::Mat ink = scan_ink != 0, skeleton = thin_ink(ink);
   const double line_width = typical_line_width(ink, skeleton);
