@@ -88,8 +88,8 @@ void run_vectorize_eval(const VectorizeEvalArguments& a) {
               "junc R", "junc F1", "end P", "end R", "strokes", "ratio", "lines", "ratio", "purity");
   for (const auto& [method, s] : c.methods) {
     std::printf("%-15s %9.3f %9.3f %7.3f %7.3f %7.3f %7.3f %7.3f %8zu %6.2f %6zu %6.2f %7.3f\n", method.c_str(),
-                s.chamfer_to_truth, s.chamfer_from_truth, s.junction_precision, s.junction_recall, s.junction_f1(), s.end_precision,
-                s.end_recall, s.strokes, s.stroke_ratio(), s.lines, s.line_ratio(), s.line_purity);
+                s.chamfer_to_truth, s.chamfer_from_truth, s.junction_precision, s.junction_recall, s.junction_f1(),
+                s.end_precision, s.end_recall, s.strokes, s.stroke_ratio(), s.lines, s.line_ratio(), s.line_purity);
   }
   std::printf("drawn again against the scan (strokes antialiased at their widths; potrace's outlines filled):\n");
   std::printf("%-15s %9s %12s %17s\n", "method", "ink IoU", "outline CD", "redraw CD x1e5");

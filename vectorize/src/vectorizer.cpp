@@ -33,21 +33,16 @@ struct Traced {
 bool fill_pinholes(cv::Mat& ink, double line_width) {
   cv::Mat labels, stats, centroids;
   const int n = cv::connectedComponentsWithStats(ink == 0, labels, stats, centroids, 4, CV_32S);
-  const double largest = 0.5 * line_width * line_width;
-  std::vector<bool> pinhole(static_cast<std::size_t>(n), false);
   bool any = false;
   for (int k = 1; k < n; ++k) {
-    const int x = stats.at<int>(k, cv::CC_STAT_LEFT), y = stats.at<int>(k, cv::CC_STAT_TOP);
-    const bool enclosed = x > 0 && y > 0 && x + stats.at<int>(k, cv::CC_STAT_WIDTH) < ink.cols &&
-                          y + stats.at<int>(k, cv::CC_STAT_HEIGHT) < ink.rows;
-    pinhole[static_cast<std::size_t>(k)] = enclosed && stats.at<int>(k, cv::CC_STAT_AREA) <= largest;
-    any = any || pinhole[static_cast<std::size_t>(k)];
+    const cv::Rect box(stats.at<int>(k, cv::CC_STAT_LEFT), stats.at<int>(k, cv::CC_STAT_TOP), stats.at<int>(k, cv::CC_STAT_WIDTH),
+                       stats.at<int>(k, cv::CC_STAT_HEIGHT));
+    const bool enclosed = box.x > 0 && box.y > 0 && box.br().x < ink.cols && box.br().y < ink.rows;
+    if (!enclosed || stats.at<int>(k, cv::CC_STAT_AREA) > 0.5 * line_width * line_width) continue;
+    ink(box).setTo(255, labels(box) == k);
+    any = true;
   }
-  if (!any) return false;
-  for (int y = 0; y < ink.rows; ++y)
-    for (int x = 0; x < ink.cols; ++x)
-      if (pinhole[static_cast<std::size_t>(labels.at<int>(y, x))]) ink.at<uchar>(y, x) = 255;
-  return true;
+  return any;
 }
 
 // The ink thinned and traced, its pinholes filled first. The line width, which decides whether a
