@@ -11,7 +11,7 @@ target_link_libraries(bench_contour PRIVATE celkit::contour celkit::core benchma
 target_compile_definitions(bench_contour PRIVATE CELKIT_DATA_DIR="${CELKIT_DATA_DIR}")
 
 add_executable(bench_vectorize bench_vectorize.cpp)
-target_link_libraries(bench_vectorize PRIVATE celkit::vectorize celkit::core benchmark::benchmark)
+target_link_libraries(bench_vectorize PRIVATE celkit::vectorize celkit::core benchmark::benchmark opencv_ximgproc)
 target_compile_definitions(bench_vectorize PRIVATE CELKIT_DATA_DIR="${CELKIT_DATA_DIR}")
 
 add_executable(bench_register bench_register.cpp)

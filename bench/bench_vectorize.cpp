@@ -5,12 +5,14 @@
 // tracing; celkit adds the cleanup and the stroke fitting.
 #include <celkit/core/image_io.h>
 #include <celkit/vectorize/ink_mask.h>
+#include <celkit/vectorize/thinning.h>
 #include <celkit/vectorize/vectorizer.h>
 
 #include <cstdio>
 #include <filesystem>
 
 #include <benchmark/benchmark.h>
+#include <opencv2/ximgproc.hpp>
 
 #include "median_reporter.h"
 
@@ -41,8 +43,23 @@ void BM_PlainSkeleton(benchmark::State& state) {
   state.counters["strokes"] = static_cast<double>(strokes);
 }
 
+// The thinning alone: celkit's, which evaluates only the ink, against OpenCV's, which it replaces
+// and reproduces pixel for pixel (thinning.h).
+void BM_Thinning(benchmark::State& state) {
+  const cv::Mat ink = vectorize::ink_mask(scan(static_cast<int>(state.range(0))));
+  for (auto _ : state) benchmark::DoNotOptimize(vectorize::thin_ink(ink).data);
+}
+
+void BM_OpenCvThinning(benchmark::State& state) {
+  const cv::Mat ink = vectorize::ink_mask(scan(static_cast<int>(state.range(0)))) != 0;
+  cv::Mat skeleton;
+  for (auto _ : state) cv::ximgproc::thinning(ink, skeleton, cv::ximgproc::THINNING_GUOHALL);
+}
+
 BENCHMARK(BM_Celkit)->DenseRange(0, kCount - 1)->Unit(benchmark::kMillisecond)->Repetitions(7)->ReportAggregatesOnly(true);
 BENCHMARK(BM_PlainSkeleton)->DenseRange(0, kCount - 1)->Unit(benchmark::kMillisecond)->Repetitions(7)->ReportAggregatesOnly(true);
+BENCHMARK(BM_Thinning)->DenseRange(0, kCount - 1)->Unit(benchmark::kMillisecond)->Repetitions(7)->ReportAggregatesOnly(true);
+BENCHMARK(BM_OpenCvThinning)->DenseRange(0, kCount - 1)->Unit(benchmark::kMillisecond)->Repetitions(7)->ReportAggregatesOnly(true);
 
 }  // namespace
 
@@ -54,6 +71,9 @@ int main(int argc, char** argv) {
     std::printf("%s (%dx%d): celkit %.1f ms, plain skeleton %.1f ms -> celkit takes %.2fx the baseline's time\n",
                 kScans[which], scan(which).cols, scan(which).rows, m["BM_Celkit" + arg], m["BM_PlainSkeleton" + arg],
                 m["BM_Celkit" + arg] / m["BM_PlainSkeleton" + arg]);
+    if (m.count("BM_Thinning" + arg) && m.count("BM_OpenCvThinning" + arg))
+      std::printf("  thinning alone: celkit %.1f ms, OpenCV's %.1f ms -> %.1fx faster\n", m["BM_Thinning" + arg],
+                  m["BM_OpenCvThinning" + arg], m["BM_OpenCvThinning" + arg] / m["BM_Thinning" + arg]);
   }
   benchmark::Shutdown();
   return 0;

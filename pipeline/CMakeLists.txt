@@ -35,4 +35,4 @@ celkit_module(NAME pipeline
     src/tween_keys.cpp
     src/vectorize_job.cpp
   PUBLIC_DEPS celkit::core celkit::segment celkit::contour celkit::register celkit::tween celkit::vectorize celkit::kort celkit::calm celkit::resequence
-  PRIVATE_DEPS opencv_imgproc opencv_video opencv_ximgproc nlohmann_json::nlohmann_json TBB::tbb)
+  PRIVATE_DEPS opencv_imgproc opencv_video nlohmann_json::nlohmann_json TBB::tbb)

@@ -67,7 +67,9 @@ celkit_test(vectorize_tests
   vectorize/cross_section_test.cpp
   vectorize/graph_cleanup_test.cpp
   vectorize/line_appearance_test.cpp
+  vectorize/thinning_test.cpp
   vectorize/vectorizer_test.cpp)
+target_link_libraries(vectorize_tests PRIVATE opencv_ximgproc)  # the reference the thinning is checked against
 celkit_test(pipeline_tests
   pipeline/build_library_test.cpp
   pipeline/earlier_outputs_test.cpp

@@ -9,6 +9,7 @@ celkit_module(NAME vectorize
     src/line_width.cpp
     src/pixel_graph.cpp
     src/potrace_outlines.cpp
+    src/thinning.cpp
     src/vectorizer.cpp
   PUBLIC_DEPS celkit::core opencv_core
-  PRIVATE_DEPS opencv_imgproc opencv_ximgproc celkit_potrace)
+  PRIVATE_DEPS opencv_imgproc celkit_potrace)

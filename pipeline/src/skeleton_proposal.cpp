@@ -6,7 +6,6 @@
 
 #include <nlohmann/json.hpp>
 #include <opencv2/imgproc.hpp>
-#include <opencv2/ximgproc.hpp>
 
 #include <celkit/core/error.h>
 #include <celkit/core/image_io.h>
@@ -16,6 +15,7 @@
 #include <celkit/segment/line_art_fill.h>
 #include <celkit/vectorize/graph_cleanup.h>
 #include <celkit/vectorize/pixel_graph.h>
+#include <celkit/vectorize/thinning.h>
 
 namespace celkit::pipeline {
 namespace {
@@ -82,7 +82,7 @@ SkeletonProposal propose_skeleton(const StrokeGraph& key, const SkeletonProposal
   out.silhouette = silhouette_of(key, o.min_part_share, o.mouth_share);
   cv::Mat radius, axis;
   cv::distanceTransform(out.silhouette, radius, cv::DIST_L2, cv::DIST_MASK_PRECISE);
-  cv::ximgproc::thinning(out.silhouette, axis, cv::ximgproc::THINNING_GUOHALL);
+  axis = vectorize::thin_ink(out.silhouette);
   vectorize::PixelGraph g = vectorize::trace_skeleton(axis);
   prune_bumps(g, radius, o.spur_radii);
   tween::Skeleton& s = out.skeleton;

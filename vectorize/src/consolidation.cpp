@@ -6,7 +6,7 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include <celkit/vectorize/pixel_graph.h>
+#include <celkit/vectorize/thinning.h>
 
 namespace celkit::vectorize {
 

@@ -4,7 +4,6 @@
 #include <set>
 
 #include <opencv2/imgproc.hpp>
-#include <opencv2/ximgproc.hpp>
 
 namespace celkit::vectorize {
 namespace {
@@ -172,18 +171,6 @@ void walk_loops(Tracing& tr) {
 }
 
 }  // namespace
-
-cv::Mat thin_ink(const cv::Mat& ink) {
-  const cv::Mat binary = ink != 0;
-  cv::Mat skeleton = cv::Mat::zeros(ink.size(), CV_8U), part;
-  const cv::Rect box = cv::boundingRect(binary);
-  if (box.empty()) return skeleton;
-  // One pixel of paper round the box: the thinning never deletes a pixel on its image's border.
-  const cv::Rect padded = cv::Rect(box.x - 1, box.y - 1, box.width + 2, box.height + 2) & cv::Rect(0, 0, ink.cols, ink.rows);
-  cv::ximgproc::thinning(binary(padded), part, cv::ximgproc::THINNING_GUOHALL);
-  part.copyTo(skeleton(padded));
-  return skeleton;
-}
 
 PixelGraph trace_skeleton(const cv::Mat& skeleton) {
   Tracing tr;

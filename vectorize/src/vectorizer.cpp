@@ -13,6 +13,7 @@
 #include <celkit/vectorize/line_appearance.h>
 #include <celkit/vectorize/line_width.h>
 #include <celkit/vectorize/pixel_graph.h>
+#include <celkit/vectorize/thinning.h>
 
 namespace celkit::vectorize {
 namespace {

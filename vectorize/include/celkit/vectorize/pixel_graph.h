@@ -29,11 +29,6 @@ struct PixelGraph {
   double length(const PixelChain& chain) const;
 };
 
-// The ink (CV_8U, nonzero = ink) thinned to a one-pixel-wide skeleton (Guo-Hall), 0/255. Only
-// the ink's bounding box is thinned: thinning reads 3x3 neighbourhoods, so the paper outside it
-// changes nothing, and a drawing that fills half the page thins in half the time.
-cv::Mat thin_ink(const cv::Mat& ink);
-
 // Traces a one-pixel-wide skeleton (CV_8U, nonzero = skeleton): a node at every end pixel (one
 // neighbour) and at every connected cluster of branch pixels (three or more neighbours, by the
 // crossing number), a chain along every path between nodes, and a node on every closed loop
