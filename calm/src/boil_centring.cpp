@@ -1,6 +1,7 @@
 #include <celkit/calm/boil_centring.h>
 
 #include <algorithm>
+#include <cmath>
 #include <set>
 
 #include <opencv2/core.hpp>
@@ -8,33 +9,59 @@
 #include <celkit/core/chamfer.h>
 #include <celkit/core/error.h>
 #include <celkit/core/nearest_points.h>
+#include <celkit/core/polyline.h>
 
 namespace celkit::calm {
 namespace {
 
 constexpr double kSampleSpacing = 0.5;  // px between the points a frame's strokes are snapped onto
+constexpr double kThicknessReachPx = 3.0;  // a frame's line this near a carried vertex gives it a thickness
 
-std::vector<cv::Point2d> stroke_samples(const StrokeGraph& g) {
-  std::vector<cv::Point2d> out;
+// Points along a frame's strokes, with the line's thickness at each.
+struct StrokeSamples {
+  std::vector<cv::Point2d> points;
+  std::vector<double> thickness;
+};
+
+StrokeSamples stroke_samples(const StrokeGraph& g) {
+  StrokeSamples out;
   for (const Stroke& s : g.strokes) {
-    const std::vector<cv::Point2d> points = sample_polyline(stroke_polyline(s), kSampleSpacing);
-    out.insert(out.end(), points.begin(), points.end());
+    const Polyline line = stroke_polyline(s);
+    const std::vector<double> widths = stroke_thickness(s);
+    std::vector<double> sampled;
+    const int count = std::max(2, static_cast<int>(std::ceil(arc_length(line) / kSampleSpacing)) + 1);
+    const Polyline points = resample(line, count, &widths, &sampled);
+    out.points.insert(out.points.end(), points.begin(), points.end());
+    out.thickness.insert(out.thickness.end(), sampled.begin(), sampled.end());
   }
   return out;
 }
 
 // Where frame j has each of `points`: the field's position, or the nearest point of frame j's
-// strokes where one lies within `snap_px` of it.
+// strokes where one lies within `snap_px` of it. `thickness` gets frame j's line thickness there,
+// or 0 where nothing was in reach.
 std::vector<cv::Point2d> carried_onto(const std::vector<cv::Point2d>& points, const MotionField& field,
-                                      const StrokeGraph& frame_j, double snap_px) {
+                                      const StrokeGraph& frame_j, double snap_px, std::vector<double>& thickness) {
   std::vector<cv::Point2d> carried(points.size());
+  thickness.assign(points.size(), 0.0);
   for (std::size_t q = 0; q < points.size(); ++q) carried[q] = field(points[q]);
-  if (snap_px <= 0 || frame_j.strokes.empty() || carried.empty()) return carried;
-  const std::vector<cv::Point2d> samples = stroke_samples(frame_j);
-  const std::vector<NearestPoints::Hit> hits = NearestPoints(samples).nearest(carried);
-  for (std::size_t q = 0; q < carried.size(); ++q)
-    if (hits[q].distance <= snap_px) carried[q] = samples[hits[q].index];
+  if (frame_j.strokes.empty() || carried.empty()) return carried;
+  const StrokeSamples samples = stroke_samples(frame_j);
+  const std::vector<NearestPoints::Hit> hits = NearestPoints(samples.points).nearest(carried);
+  const double reach = std::max(snap_px, kThicknessReachPx);
+  for (std::size_t q = 0; q < carried.size(); ++q) {
+    if (hits[q].distance > reach) continue;
+    thickness[q] = samples.thickness[hits[q].index];
+    if (hits[q].distance <= snap_px) carried[q] = samples.points[hits[q].index];
+  }
   return carried;
+}
+
+// The median of the thicknesses that frames gave a vertex (its own among them).
+double median_thickness(std::vector<double> widths) {
+  const auto middle = widths.begin() + static_cast<std::ptrdiff_t>(widths.size() / 2);
+  std::nth_element(widths.begin(), middle, widths.end());
+  return *middle;
 }
 
 }  // namespace
@@ -60,14 +87,17 @@ StrokeGraph centre_on_boil(const std::vector<StrokeGraph>& frames, int k, int ra
   for (int j = first; j <= last; ++j) taus.push_back(j - k);
   const std::vector<double> weights = centring_weights(taus);
   const StrokeGraph& frame = frames[k];
-  // The fitted displacement of every node and every vertex, summed over the frames.
+  // The fitted displacement of every node and every vertex, summed over the frames, and the
+  // thickness every frame gives each vertex.
   std::vector<cv::Point2d> node_move(frame.nodes.size(), cv::Point2d(0, 0));
   std::vector<std::vector<cv::Point2d>> vertex_move;
-  std::vector<cv::Point2d> interior;  // every stroke's interior vertices, in order
+  std::vector<cv::Point2d> vertices;  // every stroke's vertices, in order
+  std::vector<std::vector<double>> widths;
   for (const Stroke& s : frame.strokes) {
     vertex_move.emplace_back(s.points.size(), cv::Point2d(0, 0));
-    for (std::size_t i = 1; i + 1 < s.points.size(); ++i) interior.push_back(s.points[i].position);
+    for (const StrokeVertex& v : s.points) vertices.push_back(v.position), widths.push_back({v.thickness});
   }
+  std::vector<double> thickness;
   for (int j = first; j <= last; ++j) {
     if (j == k) continue;
     const double w = weights[j - first];
@@ -76,21 +106,26 @@ StrokeGraph centre_on_boil(const std::vector<StrokeGraph>& frames, int k, int ra
       const cv::Point2d at = frame.nodes[n].position;
       node_move[n] += w * (field(at) - at);
     }
-    const std::vector<cv::Point2d> carried = carried_onto(interior, field, frames[j], snap_px);
+    const std::vector<cv::Point2d> carried = carried_onto(vertices, field, frames[j], snap_px, thickness);
     std::size_t q = 0;
     for (std::size_t si = 0; si < frame.strokes.size(); ++si) {
       const auto& points = frame.strokes[si].points;
-      for (std::size_t i = 0; i < points.size(); ++i) {
-        const cv::Point2d to = i == 0 || i + 1 == points.size() ? field(points[i].position) : carried[q++];
+      for (std::size_t i = 0; i < points.size(); ++i, ++q) {
+        const cv::Point2d to = i == 0 || i + 1 == points.size() ? field(points[i].position) : carried[q];
         vertex_move[si][i] += w * (to - points[i].position);
+        if (thickness[q] > 0) widths[q].push_back(thickness[q]);
       }
     }
   }
   StrokeGraph out = frame;
   for (std::size_t n = 0; n < out.nodes.size(); ++n) out.nodes[n].position += node_move[n];
+  std::size_t q = 0;
   for (std::size_t si = 0; si < out.strokes.size(); ++si)
-    for (std::size_t i = 0; i < out.strokes[si].points.size(); ++i)
-      out.strokes[si].points[i].position += vertex_move[si][i];
+    for (std::size_t i = 0; i < out.strokes[si].points.size(); ++i, ++q) {
+      StrokeVertex& v = out.strokes[si].points[i];
+      v.position += vertex_move[si][i];
+      v.thickness = median_thickness(widths[q]);
+    }
   return out;
 }
 

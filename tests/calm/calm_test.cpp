@@ -288,5 +288,23 @@ TEST(BoilCentring, EachStrokesOwnOffsetIsFollowedBySnappingOntoTheOtherFramesStr
   EXPECT_LT(snapped, 0.05);
 }
 
+// The line weight boils too: a still figure, 2 px wide, redrawn 3 px wide in three frames of nine
+// and 1.5 px in one, but frame 4 itself heavy. Centred, every vertex takes the median of the
+// widths the frames give it, the drawing's own 2 px; the heavy passes, a minority, are outliers.
+TEST(BoilCentring, TheLineWeightIsTheMedianOfTheFramesNotTheHeavyPassesWeight) {
+  const std::vector<double> weight{2.0, 3.0, 2.0, 1.5, 3.0, 2.0, 3.0, 2.0, 2.0};
+  std::vector<StrokeGraph> frames;
+  for (double w : weight) {
+    StrokeGraph g = drawing(figure({120, 100}));
+    for (Stroke& st : g.strokes)
+      for (StrokeVertex& v : st.points) v.thickness = w;
+    frames.push_back(std::move(g));
+  }
+  for (const Stroke& st : centre_on_boil(frames, 4, 4).strokes)
+    for (const StrokeVertex& v : st.points) ASSERT_DOUBLE_EQ(v.thickness, 2.0);
+  for (const Stroke& st : centre_on_boil(frames, 4, 0).strokes)  // radius 0: as drawn
+    for (const StrokeVertex& v : st.points) ASSERT_DOUBLE_EQ(v.thickness, 3.0);
+}
+
 }  // namespace
 }  // namespace celkit::calm

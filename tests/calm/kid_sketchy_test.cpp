@@ -23,9 +23,9 @@ TEST(KidSketchy, NoiseFallsWithTheReductionAndAt100PercentFidelityBeatsTheInputA
   const CalmScore& averaging = c.scores[c.scores.size() - 2];
   ASSERT_EQ(averaging.method, "neighbourhood averaging");
   for (std::size_t k = 1; k < celkit.size(); ++k) EXPECT_LT(celkit[k].noise, celkit[k - 1].noise) << k;
-  // Measured: input noise 3.65, fidelity 2.53; celkit's noise 4.00 at 0 % (the input redrawn),
-  // 2.74, 1.73, 0.89 and 0.27 at 100 %, its fidelity 3.27 at 0 % and 1.99 at 100 %;
-  // neighbourhood averaging 1.68 and 2.56. The representative frames centred on their boil
+  // Measured: input noise 3.65, fidelity 2.53; celkit's noise 3.98 at 0 % (the input redrawn),
+  // 2.77, 1.72, 0.86 and 0.24 at 100 %, its fidelity 3.26 at 0 % and 1.85 at 100 %;
+  // neighbourhood averaging 1.67 and 2.55. The representative frames centred on their boil
   // gave most of the fidelity: without it, 100 % was 0.44 and 2.79.
   EXPECT_LT(celkit.back().noise, 0.12 * input.noise);
   EXPECT_LT(celkit.back().fidelity, input.fidelity - 0.2);

@@ -19,6 +19,14 @@
 // stroke's interior vertex is displaced onto the nearest point of frame j's strokes, where one
 // lies within `snap_px` of where the field carries it (the strokes' ends, and the nodes, go by
 // the field, so that strokes meeting at a node stay met).
+//
+// The line weight boils as well: a redrawn line is heavier in one frame, lighter in the next, and
+// a heavy pass reads a pixel or more wider. Each vertex takes the median of the thicknesses the
+// frames' strokes have where it is carried (within 3 px; its own among them), so that the
+// occasional heavy or light pass is an outlier rather than a share of the weight. On kid sketchy
+// (61 frames, 100 %) the median measured 0.271 / 2.035 noise / fidelity, the mean 0.267 / 2.092,
+// and each frame's own weight 0.306 / 2.148 (eval calm; fidelity counts every pixel under 0.99
+// as ink, so a wider line is farther from the clean drawing).
 #include <utility>
 #include <vector>
 
@@ -36,9 +44,9 @@ std::pair<int, int> centring_window(int frame_count, int k, int radius);
 // than two distinct taus.
 std::vector<double> centring_weights(const std::vector<double>& taus);
 
-// Frame k of `frames` carried by the fitted displacement at tau = 0, over the frames within
-// `radius` of it. Returned as it is when fewer than three frames are in reach (radius 0: the
-// paper's choice). The snap reaches past a boil's per-stroke offsets (1-2 px) but stays under
+// Frame k of `frames` carried by the fitted displacement at tau = 0, each vertex at the median
+// thickness, over the frames within `radius` of it. Returned as it is when fewer than three
+// frames are in reach (radius 0: the paper's choice). The snap reaches past a boil's per-stroke offsets (1-2 px) but stays under
 // the spacing of neighbouring lines; 0 moves every vertex by the field alone.
 StrokeGraph centre_on_boil(const std::vector<StrokeGraph>& frames, int k, int radius, const MotionOptions& motion = {},
                            double snap_px = 3.0);
