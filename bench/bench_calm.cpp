@@ -2,8 +2,12 @@
 // cores"): both passes on 15 of the kid's sketchy frames (the strokes vectorized beforehand), and
 // one reduction drawn, per frame; against the two baselines of `celkit eval calm` in the same
 // run: the paper's representative frames kept as drawn (no boil centring), neighbourhood
-// averaging (strokes) and the temporal median of the rasters (w = 7).
+// averaging (strokes) and the temporal median of the rasters (w = 7). Also core's nearest-point
+// search, which boil centring and neighbourhood averaging run on every frame pair, against
+// OpenCV's randomized kd-tree (cv::flann::Index), which it replaced.
 #include <celkit/calm/noise_control.h>
+#include <celkit/core/chamfer.h>
+#include <celkit/core/nearest_points.h>
 #include <celkit/core/image_io.h>
 #include <celkit/pipeline/calm_baselines.h>
 #include <celkit/pipeline/calm_job.h>
@@ -12,6 +16,7 @@
 #include <filesystem>
 
 #include <benchmark/benchmark.h>
+#include <opencv2/flann.hpp>
 
 #include "median_reporter.h"
 
@@ -62,10 +67,45 @@ void BM_TemporalMedian(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(pipeline::temporal_median(grey, 7));
 }
 
+// Frame 1's strokes sampled every half pixel, and frame 0's vertices, the queries.
+const std::pair<std::vector<cv::Point2d>, std::vector<cv::Point2d>>& search_case() {
+  static const auto c = [] {
+    std::pair<std::vector<cv::Point2d>, std::vector<cv::Point2d>> out;
+    for (const Stroke& s : strokes()[1].strokes) {
+      const auto points = sample_polyline(stroke_polyline(s), 0.5);
+      out.first.insert(out.first.end(), points.begin(), points.end());
+    }
+    for (const Stroke& s : strokes()[0].strokes)
+      for (const StrokeVertex& v : s.points) out.second.push_back(v.position);
+    return out;
+  }();
+  return c;
+}
+
+void BM_NearestPoints(benchmark::State& state) {
+  const auto& [points, queries] = search_case();
+  for (auto _ : state) benchmark::DoNotOptimize(NearestPoints(points).nearest(queries));
+}
+
+void BM_FlannRandomizedTree(benchmark::State& state) {
+  const auto& [points, queries] = search_case();
+  cv::Mat data(static_cast<int>(points.size()), 2, CV_32F), q(static_cast<int>(queries.size()), 2, CV_32F);
+  for (int i = 0; i < data.rows; ++i) data.at<float>(i, 0) = points[i].x, data.at<float>(i, 1) = points[i].y;
+  for (int i = 0; i < q.rows; ++i) q.at<float>(i, 0) = queries[i].x, q.at<float>(i, 1) = queries[i].y;
+  for (auto _ : state) {
+    cv::flann::Index tree(data, cv::flann::KDTreeIndexParams(1));
+    cv::Mat index, dist2;
+    tree.knnSearch(q, index, dist2, 1, cv::flann::SearchParams(-1));
+    benchmark::DoNotOptimize(index.data);
+  }
+}
+
 BENCHMARK(BM_Calm)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_CalmKeysAsDrawn)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_NeighbourhoodAveraging)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_TemporalMedian)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_NearestPoints)->Unit(benchmark::kMillisecond)->Repetitions(7)->ReportAggregatesOnly(true);
+BENCHMARK(BM_FlannRandomizedTree)->Unit(benchmark::kMillisecond)->Repetitions(7)->ReportAggregatesOnly(true);
 
 }  // namespace
 
@@ -79,6 +119,11 @@ int main(int argc, char** argv) {
                 m["BM_NeighbourhoodAveraging"] / kFrames,
                 m["BM_Calm"] / m["BM_NeighbourhoodAveraging"], m["BM_TemporalMedian"] / kFrames,
                 m["BM_Calm"] / m["BM_TemporalMedian"]);
+  }
+  if (m.count("BM_NearestPoints") && m.count("BM_FlannRandomizedTree")) {
+    std::printf("nearest points, %zu queries among %zu: celkit's single kd-tree %.2f ms, OpenCV's randomized kd-tree "
+                "%.2f ms (%.2fx)\n", search_case().second.size(), search_case().first.size(), m["BM_NearestPoints"],
+                m["BM_FlannRandomizedTree"], m["BM_FlannRandomizedTree"] / m["BM_NearestPoints"]);
   }
   benchmark::Shutdown();
   return 0;

@@ -1,5 +1,6 @@
 #pragma once
-// Exact nearest-neighbour queries among 2-D points (a k-d tree from OpenCV's FLANN).
+// Exact nearest-neighbour queries among 2-D points (a k-d tree from OpenCV's FLANN), the same
+// answer for the same points in every run.
 #include <memory>
 #include <vector>
 
