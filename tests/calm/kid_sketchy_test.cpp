@@ -24,8 +24,8 @@ TEST(KidSketchy, NoiseFallsWithTheReductionAndAt100PercentFidelityBeatsTheInputA
   ASSERT_EQ(averaging.method, "neighbourhood averaging");
   for (std::size_t k = 1; k < celkit.size(); ++k) EXPECT_LT(celkit[k].noise, celkit[k - 1].noise) << k;
   // Measured: input noise 3.65, fidelity 2.53; celkit's noise 3.98 at 0 % (the input redrawn),
-  // 2.77, 1.72, 0.86 and 0.24 at 100 %, its fidelity 3.26 at 0 % and 1.85 at 100 %;
-  // neighbourhood averaging 1.67 and 2.55. The representative frames centred on their boil
+  // 2.77, 1.73, 0.86 and 0.25 at 100 %, its fidelity 3.26 at 0 % and 1.86 at 100 %;
+  // neighbourhood averaging 1.66 and 2.55. The representative frames centred on their boil
   // gave most of the fidelity: without it, 100 % was 0.44 and 2.79.
   EXPECT_LT(celkit.back().noise, 0.12 * input.noise);
   EXPECT_LT(celkit.back().fidelity, input.fidelity - 0.2);
