@@ -1,5 +1,6 @@
 #include <celkit/vectorize/thinning.h>
 
+#include <algorithm>
 #include <array>
 #include <vector>
 
