@@ -7,8 +7,8 @@
 // OpenCV's randomized kd-tree (cv::flann::Index), which it replaced.
 #include <celkit/calm/noise_control.h>
 #include <celkit/core/chamfer.h>
-#include <celkit/core/nearest_points.h>
 #include <celkit/core/image_io.h>
+#include <celkit/core/nearest_points.h>
 #include <celkit/pipeline/calm_baselines.h>
 #include <celkit/pipeline/calm_job.h>
 

@@ -80,10 +80,9 @@ void prune_bumps(vectorize::PixelGraph& g, const cv::Mat& radius, double spur_ra
 SkeletonProposal propose_skeleton(const StrokeGraph& key, const SkeletonProposalOptions& o) {
   SkeletonProposal out;
   out.silhouette = silhouette_of(key, o.min_part_share, o.mouth_share);
-  cv::Mat radius, axis;
+  cv::Mat radius;
   cv::distanceTransform(out.silhouette, radius, cv::DIST_L2, cv::DIST_MASK_PRECISE);
-  axis = vectorize::thin_ink(out.silhouette);
-  vectorize::PixelGraph g = vectorize::trace_skeleton(axis);
+  vectorize::PixelGraph g = vectorize::trace_skeleton(vectorize::thin_ink(out.silhouette));
   prune_bumps(g, radius, o.spur_radii);
   tween::Skeleton& s = out.skeleton;
   std::map<int, int> joint_of_node;
