@@ -4,6 +4,7 @@
 // consolidated, consolidation.h). Both start from the decoded scan: ink mask, thinning,
 // tracing; celkit adds the cleanup and the stroke fitting.
 #include <celkit/core/image_io.h>
+#include <celkit/core/stroke_raster.h>
 #include <celkit/vectorize/ink_mask.h>
 #include <celkit/vectorize/thinning.h>
 #include <celkit/vectorize/vectorizer.h>
@@ -12,6 +13,7 @@
 #include <filesystem>
 
 #include <benchmark/benchmark.h>
+#include <opencv2/imgproc.hpp>
 #include <opencv2/ximgproc.hpp>
 
 #include "median_reporter.h"
@@ -56,10 +58,36 @@ void BM_OpenCvThinning(benchmark::State& state) {
   for (auto _ : state) cv::ximgproc::thinning(ink, skeleton, cv::ximgproc::THINNING_GUOHALL);
 }
 
+// Drawing the vectorized key antialiased: celkit's coverage from the distance to the stroke's
+// edge (stroke_raster.h), against the 4 x 4 supersampling it replaced (the strokes drawn at four
+// times the size, then averaged).
+const StrokeGraph& key(int which) {
+  static StrokeGraph graphs[kCount];
+  if (graphs[which].strokes.empty()) graphs[which] = vectorize::vectorize_image(scan(which));
+  return graphs[which];
+}
+
+void BM_RenderCoverage(benchmark::State& state) {
+  const StrokeGraph& g = key(static_cast<int>(state.range(0)));
+  for (auto _ : state) benchmark::DoNotOptimize(render_strokes_antialiased(g, {g.width, g.height}).data);
+}
+
+void BM_RenderSupersampled(benchmark::State& state) {
+  StrokeGraph fine = key(static_cast<int>(state.range(0)));
+  constexpr int n = 4;
+  for (Stroke& s : fine.strokes)
+    for (StrokeVertex& v : s.points) v.position = (v.position + cv::Point2d(0.5, 0.5)) * n - cv::Point2d(0.5, 0.5), v.thickness *= n;
+  const cv::Size size(fine.width, fine.height);
+  cv::Mat coverage;
+  for (auto _ : state) cv::resize(render_strokes(fine, size * n), coverage, size, 0, 0, cv::INTER_AREA);
+}
+
 BENCHMARK(BM_Celkit)->DenseRange(0, kCount - 1)->Unit(benchmark::kMillisecond)->Repetitions(7)->ReportAggregatesOnly(true);
 BENCHMARK(BM_PlainSkeleton)->DenseRange(0, kCount - 1)->Unit(benchmark::kMillisecond)->Repetitions(7)->ReportAggregatesOnly(true);
 BENCHMARK(BM_Thinning)->DenseRange(0, kCount - 1)->Unit(benchmark::kMillisecond)->Repetitions(7)->ReportAggregatesOnly(true);
 BENCHMARK(BM_OpenCvThinning)->DenseRange(0, kCount - 1)->Unit(benchmark::kMillisecond)->Repetitions(7)->ReportAggregatesOnly(true);
+BENCHMARK(BM_RenderCoverage)->DenseRange(0, kCount - 1)->Unit(benchmark::kMillisecond)->Repetitions(7)->ReportAggregatesOnly(true);
+BENCHMARK(BM_RenderSupersampled)->DenseRange(0, kCount - 1)->Unit(benchmark::kMillisecond)->Repetitions(7)->ReportAggregatesOnly(true);
 
 }  // namespace
 
@@ -74,6 +102,10 @@ int main(int argc, char** argv) {
     if (m.count("BM_Thinning" + arg) && m.count("BM_OpenCvThinning" + arg))
       std::printf("  thinning alone: celkit %.1f ms, OpenCV's %.1f ms -> %.1fx faster\n", m["BM_Thinning" + arg],
                   m["BM_OpenCvThinning" + arg], m["BM_OpenCvThinning" + arg] / m["BM_Thinning" + arg]);
+    if (m.count("BM_RenderCoverage" + arg) && m.count("BM_RenderSupersampled" + arg))
+      std::printf("  drawing it antialiased: celkit %.2f ms, 4 x 4 supersampling %.2f ms -> %.1fx faster\n",
+                  m["BM_RenderCoverage" + arg], m["BM_RenderSupersampled" + arg],
+                  m["BM_RenderSupersampled" + arg] / m["BM_RenderCoverage" + arg]);
   }
   benchmark::Shutdown();
   return 0;

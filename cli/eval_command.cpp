@@ -98,7 +98,8 @@ void run_vectorize_eval(const VectorizeEvalArguments& a) {
   if (c.report) {
     std::printf("celkit: line width %.2f px", c.report->line_width);
     if (c.report->lines_per_100_widths > 0) std::printf(", %.2f lines per 100 widths as drawn", c.report->lines_per_100_widths);
-    std::printf(": %s\n", c.report->consolidated ? "consolidated" : "kept as drawn");
+    std::printf(": %s", c.report->consolidated ? "consolidated" : "kept as drawn");
+    std::printf(", %zu of its lines faint marks\n", c.report->faint_marks);
   }
 }
 

@@ -29,9 +29,9 @@ void run_vectorize(const VectorizeArguments& a) {
   options.vectorize.consolidate = a.consolidate;
   options.progress = terminal_progress("scans");
   for (const auto& r : pipeline::run_vectorize_job(options)) {
-    std::printf("%s: %zu strokes in %zu lines%s, %zu junctions, %zu ends, %zu corners in %.3f s -> %s\n", r.scan.c_str(),
-                r.strokes, r.lines, r.report.consolidated ? " (consolidated)" : "", r.junctions, r.ends, r.corners,
-                r.seconds, r.graph.c_str());
+    std::printf("%s: %zu strokes in %zu lines%s (%zu faint marks), %zu junctions, %zu ends, %zu corners in %.3f s -> %s\n",
+                r.scan.c_str(), r.strokes, r.lines, r.report.consolidated ? " (consolidated)" : "", r.report.faint_marks,
+                r.junctions, r.ends, r.corners, r.seconds, r.graph.c_str());
   }
 }
 

@@ -66,6 +66,7 @@ celkit_test(vectorize_tests
   vectorize/consolidation_test.cpp
   vectorize/continuation_test.cpp
   vectorize/cross_section_test.cpp
+  vectorize/faint_marks_test.cpp
   vectorize/graph_cleanup_test.cpp
   vectorize/line_appearance_test.cpp
   vectorize/thinning_test.cpp

@@ -3,6 +3,7 @@ celkit_module(NAME vectorize
     src/consolidation.cpp
     src/continuation.cpp
     src/cross_section.cpp
+    src/faint_marks.cpp
     src/graph_cleanup.cpp
     src/ink_mask.cpp
     src/line_appearance.cpp

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include <opencv2/imgproc.hpp>
 
@@ -18,6 +19,51 @@ cv::Point fixed(cv::Point2d p) { return {cvRound(p.x * kScale), cvRound(p.y * kS
 // OpenCV's fills include every pixel their edges touch, which widens a shape by about a pixel:
 // the edges are drawn half a pixel inside, so a line of width w covers w pixels across.
 constexpr double kEdgeTie = 0.5;
+
+
+// Antialiasing as a box filter leaves it (each pixel the share of its square the ink covers),
+// from the signed distance to the ink's edge: a straight edge at distance d from a pixel's
+// centre, with unit normal n, covers the share clamp(1/2 - d / (|n.x| + |n.y|)) of the pixel. The
+// ramp is 1 px wide across an edge along the axes and sqrt(2) px across a diagonal one, as the
+// square's extent along n is; its mean is exact and its ends are where the square stops touching
+// the edge. A band (a line narrower than the ramp) is the difference of its two edges' shares.
+constexpr double kRampReach = 1.5;  // px past a stroke's edge that a pixel centre can be and still be touched
+
+struct EdgeDistance {
+  double distance;      // signed, negative inside
+  cv::Point2d normal;   // unit, outward
+  double half_width;    // the stroke's half-width at the nearest point
+};
+
+// The distance to one segment as drawn: the convex hull of the discs (a, ra) and (b, rb), round
+// at both ends and tapering linearly between them.
+EdgeDistance segment_distance(cv::Point2d p, cv::Point2d a, double ra, cv::Point2d b, double rb) {
+  const cv::Point2d pa = p - a, pb = p - b;
+  const double da = cv::norm(pa), db = cv::norm(pb);
+  const auto disc = [](cv::Point2d q, double d, double r) {
+    return EdgeDistance{d - r, d > 0 ? q / d : cv::Point2d(1, 0), r};
+  };
+  const double length = cv::norm(b - a);
+  if (length <= std::abs(ra - rb)) return da - ra < db - rb ? disc(pa, da, ra) : disc(pb, db, rb);
+  const cv::Point2d along = (b - a) / length, across(-along.y, along.x);
+  const double y = pa.dot(along), signed_x = pa.dot(across), x = std::abs(signed_x);
+  const double taper = (ra - rb) / length, cos_taper = std::sqrt(1 - taper * taper);
+  // The tangent lines of the two discs touch them where cos_taper * y - taper * x is 0 and
+  // cos_taper * length: nearer than that, the nearest point is on a disc.
+  const double k = cos_taper * y - taper * x;
+  if (k < 0) return disc(pa, da, ra);
+  if (k > cos_taper * length) return disc(pb, db, rb);
+  const cv::Point2d normal = (signed_x < 0 ? -cos_taper : cos_taper) * across + taper * along;
+  return {x * cos_taper + y * taper - ra, normal, ra + std::clamp(y / length, 0.0, 1.0) * (rb - ra)};
+}
+
+double pixel_coverage(cv::Point2d p, cv::Point2d a, double ra, cv::Point2d b, double rb) {
+  const EdgeDistance e = segment_distance(p, a, ra, b, rb);
+  if (e.distance >= kRampReach) return 0;
+  const double ramp = std::abs(e.normal.x) + std::abs(e.normal.y);
+  const auto share = [ramp](double inside) { return std::clamp(0.5 + inside / ramp, 0.0, 1.0); };
+  return share(-e.distance) - share(-e.distance - 2 * e.half_width);
+}
 
 }  // namespace
 
@@ -43,17 +89,28 @@ cv::Mat render_strokes(const StrokeGraph& graph, cv::Size size) {
   return ink;
 }
 
-cv::Mat render_strokes_antialiased(const StrokeGraph& graph, cv::Size size, int samples) {
-  if (samples <= 1) return render_strokes(graph, size);
-  // Pixel centres at integers on both grids: x on the fine grid is (x + 0.5) * samples - 0.5.
-  StrokeGraph fine = graph;
-  for (Stroke& s : fine.strokes)
-    for (StrokeVertex& v : s.points) {
-      v.position = (v.position + cv::Point2d(0.5, 0.5)) * samples - cv::Point2d(0.5, 0.5);
-      v.thickness *= samples;
+cv::Mat render_strokes_antialiased(const StrokeGraph& graph, cv::Size size) {
+  cv::Mat coverage(size, CV_8U, cv::Scalar(0));
+  const auto draw = [&](const StrokeVertex& u, const StrokeVertex& v) {
+    const double ru = 0.5 * std::max(0.0, u.thickness), rv = 0.5 * std::max(0.0, v.thickness);
+    const double reach = std::max(ru, rv) + kRampReach;
+    const cv::Rect box = cv::Rect(cv::Point(static_cast<int>(std::floor(std::min(u.position.x, v.position.x) - reach)),
+                                            static_cast<int>(std::floor(std::min(u.position.y, v.position.y) - reach))),
+                                  cv::Point(static_cast<int>(std::ceil(std::max(u.position.x, v.position.x) + reach)) + 1,
+                                            static_cast<int>(std::ceil(std::max(u.position.y, v.position.y) + reach)) + 1)) &
+                         cv::Rect(0, 0, size.width, size.height);
+    for (int y = box.y; y < box.y + box.height; ++y) {
+      std::uint8_t* row = coverage.ptr<std::uint8_t>(y);
+      for (int x = box.x; x < box.x + box.width; ++x) {
+        const std::uint8_t c = cv::saturate_cast<std::uint8_t>(255 * pixel_coverage({double(x), double(y)}, u.position, ru, v.position, rv));
+        row[x] = std::max(row[x], c);
+      }
     }
-  cv::Mat coverage;
-  cv::resize(render_strokes(fine, size * samples), coverage, size, 0, 0, cv::INTER_AREA);
+  };
+  for (const auto& s : graph.strokes) {
+    if (s.points.size() == 1) draw(s.points[0], s.points[0]);
+    for (std::size_t i = 1; i < s.points.size(); ++i) draw(s.points[i - 1], s.points[i]);
+  }
   return coverage;
 }
 

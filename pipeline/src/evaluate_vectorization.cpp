@@ -18,6 +18,7 @@
 #include <celkit/core/stroke_raster.h>
 #include <celkit/core/svg_polylines.h>
 #include <celkit/pipeline/evaluate_tween.h>
+#include <celkit/vectorize/faint_marks.h>
 #include <celkit/vectorize/ink_mask.h>
 #include <celkit/vectorize/line_appearance.h>
 #include <celkit/vectorize/potrace_outlines.h>
@@ -277,7 +278,9 @@ VectorizationComparison compare_vectorization(const std::filesystem::path& scan,
                                               const VectorizationEvalOptions& options) {
   const cv::Mat image = read_image(scan);
   const cv::Mat ink = vectorize::ink_mask(image);
-  const VectorTruth truth = read_vector_truth(svg, image.size(), options.visible_only ? ink : cv::Mat());
+  // Drawn lightly is drawn: the faint marks are visible ink as well.
+  const cv::Mat visible = options.visible_only ? ink | vectorize::faint_mark_mask(vectorize::ink_contrast(image), ink, {}) : cv::Mat();
+  const VectorTruth truth = read_vector_truth(svg, image.size(), visible);
   VectorizationComparison c;
   StrokeGraph ours;
   if (options.graph.empty()) {
@@ -327,7 +330,8 @@ nlohmann::json to_json(const VectorizationComparison& c) {
   if (c.report) {
     doc["vectorized"] = {{"line_width_px", c.report->line_width},
                          {"lines_per_100_widths", c.report->lines_per_100_widths},
-                         {"consolidated", c.report->consolidated}};
+                         {"consolidated", c.report->consolidated},
+                         {"faint_marks", c.report->faint_marks}};
   }
   return doc;
 }

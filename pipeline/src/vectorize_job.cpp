@@ -77,7 +77,8 @@ std::vector<VectorizedScan> run_vectorize_job(const VectorizeJobOptions& o) {
     for (const auto& [path, kind] : {std::pair{r.graph, "stroke graph"}, {r.svg, "stroke graph svg"}, {r.overlay, "preview"}}) {
       outputs.push_back({{"path", single ? path.filename().string() : fs::relative(path, o.output).string()},
                          {"kind", kind}, {"scan", scan.string()},
-                         {"consolidated", r.report.consolidated}, {"line_width_px", r.report.line_width}});
+                         {"consolidated", r.report.consolidated}, {"line_width_px", r.report.line_width},
+                         {"faint_marks", r.report.faint_marks}});
     }
     done.push_back(r);
     o.progress(i + 1, o.scans.size());

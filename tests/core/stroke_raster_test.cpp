@@ -3,6 +3,7 @@
 #include <celkit/core/stroke_raster.h>
 #include <celkit/core/svg_polylines.h>
 
+#include <cmath>
 #include <fstream>
 
 #include <gtest/gtest.h>
@@ -35,9 +36,35 @@ TEST(StrokeRaster, AntialiasedCoverageIsTheShareOfEachPixelCovered) {
   EXPECT_EQ(between.at<std::uint8_t>(12, 30), 0);
   const cv::Mat on = render_strokes_antialiased(horizontal_line(10, 2), {60, 30});
   EXPECT_EQ(on.at<std::uint8_t>(10, 30), 255);
-  EXPECT_NEAR(on.at<std::uint8_t>(9, 30), 128, 32);
-  EXPECT_NEAR(on.at<std::uint8_t>(11, 30), 128, 32);
+  EXPECT_NEAR(on.at<std::uint8_t>(9, 30), 128, 1);
+  EXPECT_NEAR(on.at<std::uint8_t>(11, 30), 128, 1);
   EXPECT_EQ(on.at<std::uint8_t>(8, 30), 0);
+}
+
+TEST(StrokeRaster, ALineNarrowerThanAPixelIsLighterNotWider) {
+  const cv::Mat thin = render_strokes_antialiased(horizontal_line(10, 0.4), {60, 30});
+  EXPECT_NEAR(thin.at<std::uint8_t>(10, 30), 0.4 * 255, 1);
+  EXPECT_EQ(thin.at<std::uint8_t>(9, 30), 0);
+  EXPECT_EQ(thin.at<std::uint8_t>(11, 30), 0);
+}
+
+TEST(StrokeRaster, ADiagonalLineCoversItsAreaAndTouchesOnlyThePixelsItReaches) {
+  // 6 px wide at 45 degrees: a pixel whose centre is within 3 - sqrt(2)/2 of the middle line
+  // lies wholly inside, one beyond 3 + sqrt(2)/2 does not touch it; the total is the area.
+  StrokeGraph g;
+  g.width = g.height = 60;
+  const double w = 6;
+  g.nodes = {{0, {10, 12}, {0}}, {1, {45, 47}, {0}}};
+  g.strokes = {{0, 0, 1, {{{10, 12}, w}, {{45, 47}, w}}}};
+  const cv::Mat c = render_strokes_antialiased(g, {60, 60});
+  for (int y = 20; y < 40; ++y)
+    for (int x = 20; x < 40; ++x) {
+      const double d = std::abs((y - 12) - (x - 10)) / std::sqrt(2.0);
+      if (d <= w / 2 - std::sqrt(0.5)) EXPECT_EQ(c.at<std::uint8_t>(y, x), 255) << x << "," << y;
+      if (d >= w / 2 + std::sqrt(0.5)) EXPECT_EQ(c.at<std::uint8_t>(y, x), 0) << x << "," << y;
+    }
+  const double area = 35 * std::sqrt(2.0) * w + CV_PI * w * w / 4;
+  EXPECT_NEAR(cv::sum(c)[0] / 255, area, 0.01 * area);
 }
 
 TEST(StrokeRaster, LineArtIsTheCoverageBlurredAndDarkenedByTheAppearance) {

@@ -29,7 +29,7 @@ cv::Mat lightness(const cv::Mat& image) {
 
 }  // namespace
 
-cv::Mat ink_mask(const cv::Mat& image) {
+cv::Mat ink_contrast(const cv::Mat& image) {
   const cv::Mat l = lightness(image);
   // The paper: closing removes dark lines thinner than the window; the blur smooths its seams.
   const int window = std::max(15, static_cast<int>(std::lround(0.02 * std::hypot(l.cols, l.rows))) | 1);
@@ -39,9 +39,12 @@ cv::Mat ink_mask(const cv::Mat& image) {
   if (cv::countNonZero(paper < kDarkPaper) > static_cast<int>(paper.total() / 2)) {
     throw InputError("the image is dark almost everywhere (no light paper to find ink on): not line art");
   }
-  cv::Mat contrast = 1.0 - l / cv::max(paper, kDarkPaper);  // 0 on paper, towards 1 for black ink
+  return 1.0 - l / cv::max(paper, kDarkPaper);  // 0 on paper, towards 1 for black ink
+}
+
+cv::Mat ink_mask(const cv::Mat& image) {
   cv::Mat contrast8;
-  contrast.convertTo(contrast8, CV_8U, 255.0);
+  ink_contrast(image).convertTo(contrast8, CV_8U, 255.0);
   cv::Mat unused;
   const double otsu = cv::threshold(contrast8, unused, 0, 255, cv::THRESH_BINARY | cv::THRESH_OTSU);
   const double level = std::max(otsu, 255.0 * kMinInkContrast);

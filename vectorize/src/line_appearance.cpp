@@ -14,6 +14,9 @@ constexpr double kNearLinesPx = 6;     // the fit looks this far around the draw
 constexpr double kBlurStepPx = 0.25;
 constexpr double kMaxBlurPx = 2.0;
 constexpr double kLightestInk = 0.05;  // the darkness is at least this
+// A wider blur is taken only if it fits by this share better: on a tie (sigma 0.25 px is nearly no
+// blur on the pixel grid) the sharper look wins, not the 8-bit rounding.
+constexpr double kBlurGain = 0.005;
 
 }  // namespace
 
@@ -49,8 +52,8 @@ LineAppearance fit_line_appearance(const StrokeGraph& graph, const cv::Mat& imag
     const double var_b = sbb - sb * sb / n, cov = sbd - sb * sd / n, var_d = sdd - sd * sd / n;
     if (n < 2 || var_b <= 0) continue;
     const double k = std::clamp(cov / var_b, kLightestInk, 1.0);
-    const double error = var_d - 2 * k * cov + k * k * var_b;  // the residual with the best offset
-    if (best_error < 0 || error < best_error) best_error = error, best = {k, sigma};
+    const double error = std::max(0.0, var_d - 2 * k * cov + k * k * var_b);  // the residual with the best offset
+    if (best_error < 0 || error < (1 - kBlurGain) * best_error) best_error = error, best = {k, sigma};
   }
   return best;
 }

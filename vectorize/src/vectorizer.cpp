@@ -256,8 +256,19 @@ StrokeGraph vectorize_image(const cv::Mat& image, const VectorizeOptions& option
 
 StrokeGraph vectorize_image(const cv::Mat& image, const cv::Mat& ink, const VectorizeOptions& options,
                             VectorizeReport* report) {
-  StrokeGraph graph = vectorize_ink(ink, options, report);
+  VectorizeReport r;
+  StrokeGraph graph = vectorize_ink(ink, options, &r);
   graph.appearance = fit_line_appearance(graph, image);
+  if (report) *report = r;
+  // A consolidated key is a rough drawing cleaned up: its light passes are the roughs.
+  if (!options.faint.enabled || r.consolidated) return graph;
+  const cv::Mat contrast = ink_contrast(image);
+  VectorizeOptions marks_options = options;
+  marks_options.consolidate.mode = Consolidate::Off;  // a hatch is not a bundle of passes
+  StrokeGraph marks = vectorize_ink(faint_mark_mask(contrast, ink, options.faint), marks_options);
+  measure_faint_widths(marks, contrast, graph.appearance.darkness);
+  if (report) report->faint_marks = marks.chains.size();
+  append_marks(graph, marks);
   return graph;
 }
 

@@ -12,10 +12,12 @@ namespace celkit {
 cv::Mat render_strokes(const StrokeGraph& graph, cv::Size size);
 
 // The same drawing antialiased as a renderer (or a scanner) leaves it: CV_8U, each pixel the
-// share of its area the strokes cover, 0-255, from `samples` x `samples` samples a pixel (the
-// strokes drawn at that scale, then averaged). A redraw in this form is comparable with a scan's
-// grey edges.
-cv::Mat render_strokes_antialiased(const StrokeGraph& graph, cv::Size size, int samples = 4);
+// share of its area the strokes cover, 0-255, at the strokes' own widths (a line narrower than a
+// pixel is lighter, not wider). The share is found from the distance to the stroke's edge, which
+// is exact for a straight edge along the axes and keeps the mean and the reach of the exact share
+// at any angle; where strokes overlap, the larger share. A redraw in this form is comparable
+// with a scan's grey edges.
+cv::Mat render_strokes_antialiased(const StrokeGraph& graph, cv::Size size);
 
 // The graph drawn as its scan looks: the antialiased coverage blurred by the graph's
 // appearance.edge_blur_px and darkened by its appearance.darkness, dark lines on white (255),

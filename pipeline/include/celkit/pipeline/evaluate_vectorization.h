@@ -70,7 +70,7 @@ InkScores score_ink(const cv::Mat& coverage, const cv::Mat& art, const cv::Mat& 
 struct VectorizationEvalOptions {
   std::filesystem::path graph;  // celkit's graph to score; empty: vectorize the scan now
   double radius = 3.0;          // px within which junctions and ends match
-  bool visible_only = false;    // keep only the truth near the scan's ink (read_vector_truth)
+  bool visible_only = false;    // keep only the truth near the scan's ink and faint marks (read_vector_truth)
   vectorize::ConsolidateOptions consolidate;  // when vectorizing now
 };
 

@@ -11,8 +11,13 @@ namespace celkit::vectorize {
 
 inline constexpr double kMinInkContrast = 0.25;  // ink is at least 25 % darker than its paper
 
-// CV_8U 0/255. Throws InputError if the paper itself is dark (a black or mostly-ink image, whose
-// estimated paper is darker than 25 % of white over half of the image): that is not line art.
+// The contrast against the paper (CV_32F): 0 on paper, towards 1 for black ink, negative where
+// the image is lighter than its paper. Throws InputError as ink_mask() does.
+cv::Mat ink_contrast(const cv::Mat& image);
+
+// CV_8U 0/255: the contrast above the threshold. Throws InputError if the paper itself is dark
+// (a black or mostly-ink image, whose estimated paper is darker than 25 % of white over half of
+// the image): that is not line art.
 cv::Mat ink_mask(const cv::Mat& image);
 
 }  // namespace celkit::vectorize

@@ -9,6 +9,7 @@
 #include <celkit/core/stroke_graph.h>
 #include <celkit/vectorize/consolidation.h>
 #include <celkit/vectorize/continuation.h>
+#include <celkit/vectorize/faint_marks.h>
 #include <celkit/vectorize/graph_cleanup.h>
 
 namespace celkit::vectorize {
@@ -21,6 +22,7 @@ struct VectorizeOptions {
   double simplify_width_px = 0.5;  // ... and on the thickness
   double corner_degrees = 60;    // a turn sharper than this, over a line width, splits a stroke
   ContinuationOptions continuation;  // strokes joined into the drawn lines (the graph's chains)
+  FaintMarkOptions faint;            // marks lighter than the ink threshold (scans only)
 };
 
 // What the vectorizer measured on the key and chose.
@@ -28,13 +30,16 @@ struct VectorizeReport {
   double line_width = 0;            // typical_line_width() of the ink
   double lines_per_100_widths = 0;  // of the key as drawn (0 when consolidation was forced on)
   bool consolidated = false;
+  std::size_t faint_marks = 0;      // lines among the graph's that are faint marks
 };
 
 // From an ink mask (CV_8U, nonzero = ink). An empty mask gives an empty graph of its size.
 StrokeGraph vectorize_ink(const cv::Mat& ink, const VectorizeOptions& options = {}, VectorizeReport* report = nullptr);
 
 // From a scan or photograph: ink_mask() then vectorize_ink(), and the lines' look fitted to the
-// scan (line_appearance.h). The second form takes the scan's ink mask already found.
+// scan (line_appearance.h); then, on a key kept as drawn, the faint marks (faint_marks.h) traced
+// the same way and appended (a consolidated key is a rough drawing cleaned up, whose light
+// passes are the roughs). The second form takes the scan's ink mask already found.
 StrokeGraph vectorize_image(const cv::Mat& image, const VectorizeOptions& options = {}, VectorizeReport* report = nullptr);
 StrokeGraph vectorize_image(const cv::Mat& image, const cv::Mat& ink, const VectorizeOptions& options = {},
                             VectorizeReport* report = nullptr);

@@ -1,0 +1,83 @@
+// Faint marks: a line lighter than the ink threshold is traced and drawn as light as it is; shading,
+// a shadow and paper noise are not marks.
+#include <celkit/vectorize/faint_marks.h>
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <celkit/core/stroke_raster.h>
+#include <celkit/vectorize/ink_mask.h>
+#include <celkit/vectorize/vectorizer.h>
+
+namespace celkit::vectorize {
+namespace {
+
+// White paper with a black line 3 px wide (rows 9-11), the drawing's ink.
+cv::Mat page_with_ink() {
+  cv::Mat page(60, 80, CV_8U, cv::Scalar(255));
+  page.rowRange(9, 12).colRange(10, 70).setTo(0);
+  return page;
+}
+
+TEST(FaintMarks, ALineLighterThanTheInkThresholdIsTracedAsLightAsItIs) {
+  // Row 40, one pixel wide at 20 % contrast: under the 25 % that ink needs at least.
+  cv::Mat page = page_with_ink();
+  page.row(40).colRange(10, 70).setTo(204);
+  ASSERT_EQ(cv::countNonZero(ink_mask(page).rowRange(30, 50)), 0);
+  VectorizeReport report;
+  const StrokeGraph g = vectorize_image(page, {}, &report);
+  EXPECT_NO_THROW(g.validate());
+  EXPECT_EQ(report.faint_marks, 1u);
+  ASSERT_EQ(g.chains.size(), 2u);
+  // The mark is the strokes away from the black line: along row 40, over most of its length, at
+  // the ink it holds: 0.2 of a pixel of ink across, over the lines' darkness.
+  double left = 1e9, right = 0;
+  for (const Stroke& s : g.strokes) {
+    if (s.points.front().position.y < 30) continue;
+    for (const StrokeVertex& v : s.points) {
+      EXPECT_NEAR(v.position.y, 40, 0.5);
+      EXPECT_NEAR(v.thickness * g.appearance.darkness, 0.2, 0.02);
+      left = std::min(left, v.position.x), right = std::max(right, v.position.x);
+    }
+  }
+  EXPECT_LT(left, 13);
+  EXPECT_GT(right, 66);
+  // Drawn again, the mark is as light as on paper.
+  EXPECT_NEAR(render_line_art(g).at<std::uint8_t>(40, 40), 204, 8);
+}
+
+TEST(FaintMarks, ShadingAShadowAndPaperNoiseAreNotMarks) {
+  cv::Mat page = page_with_ink();
+  cv::Mat grey;
+  page.convertTo(grey, CV_32F, 1.0 / 255);
+  for (int x = 0; x < 80; ++x) grey.col(x).rowRange(25, 60) -= 0.2f * static_cast<float>(x) / 79;  // a shadow
+  cv::circle(grey, {40, 42}, 8, cv::Scalar(0.85), cv::FILLED);                                 // shading
+  cv::Mat noise(grey.size(), CV_32F);
+  cv::RNG rng(7);
+  rng.fill(noise, cv::RNG::NORMAL, 0, 0.02);
+  grey += noise;
+  const cv::Mat ink = ink_mask(grey);
+  ASSERT_EQ(cv::countNonZero(ink.rowRange(25, 60)), 0);
+  EXPECT_EQ(cv::countNonZero(faint_mark_mask(ink_contrast(grey), ink, {})), 0);
+}
+
+TEST(FaintMarks, AppendedMarksTakeNewIds) {
+  StrokeGraph lines, marks;
+  lines.width = marks.width = 20, lines.height = marks.height = 20;
+  lines.nodes = {{0, {1, 1}, {0}}, {1, {9, 1}, {0}}};
+  lines.strokes = {{0, 0, 1, {{{1, 1}, 1}, {{9, 1}, 1}}}};
+  lines.chains = {{0, {0}}};
+  marks = lines;
+  append_marks(lines, marks);
+  EXPECT_NO_THROW(lines.validate());
+  ASSERT_EQ(lines.strokes.size(), 2u);
+  EXPECT_EQ(lines.strokes[1].id, 1);
+  EXPECT_EQ(lines.strokes[1].from, 2);
+  EXPECT_EQ(lines.chains[1].strokes, std::vector<int>{1});
+}
+
+}  // namespace
+}  // namespace celkit::vectorize

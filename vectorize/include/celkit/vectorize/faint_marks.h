@@ -1,0 +1,41 @@
+#pragma once
+// Faint marks: hatching, shading strokes and light construction lines, drawn with less pressure
+// than the ink threshold keeps (ink_mask.h), so that they would vanish from the redraw (issue 13:
+// "short marks (hatching, specks in the drawing) stay as their own short strokes").
+//
+// A mark a pixel wide or less, antialiased, is a broken trail of grey pixels, many lighter than
+// any threshold that paper noise allows. Smoothed across a pixel, its contrast becomes a
+// continuous ridge: the marks are the smoothed contrast above a level that the paper's own noise
+// sets, away from the lines already found, traced by the same pipeline as the ink. A faint mark
+// is lighter than the lines, not narrower in its trail, so its drawn width is the ink it holds: the
+// contrast summed across it, over the lines' darkness. Drawn again it is as light as on paper.
+#include <opencv2/core/mat.hpp>
+
+#include <celkit/core/stroke_graph.h>
+
+namespace celkit::vectorize {
+
+struct FaintMarkOptions {
+  bool enabled = true;
+  double smoothing_px = 0.7;      // Gaussian sigma across the mark before the threshold ...
+  double surround_px = 3;         // ... less the contrast smoothed over this sigma around it
+  double min_contrast = 0.06;     // the smoothed contrast a mark has at least ...
+  double noise_multiple = 5;      // ... and at least this many times the paper's noise
+  double clearance_px = 2;        // marks start this far from the ink (its own antialiased edge)
+  double min_length_px = 3;       // shorter trails (specks, grain) are not marks
+};
+
+// CV_8U 0/255, the faint marks' pixels. `contrast` is ink_contrast() of the scan, `ink` its ink
+// mask. The paper's noise is the robust spread (1.4826 x the median absolute deviation) of the
+// smoothed contrast more than 6 px from any ink.
+cv::Mat faint_mark_mask(const cv::Mat& contrast, const cv::Mat& ink, const FaintMarkOptions& options);
+
+// Gives each stroke of `marks` the width of the ink it holds: the median over its length (every
+// 0.5 px) of the contrast summed across it (1.5 px either side), over the lines' `darkness`, as
+// a line w wide of that darkness holds w x darkness of contrast across it.
+void measure_faint_widths(StrokeGraph& marks, const cv::Mat& contrast, double darkness);
+
+// Appends `marks` to `lines` with new ids, nodes, strokes and chains.
+void append_marks(StrokeGraph& lines, const StrokeGraph& marks);
+
+}  // namespace celkit::vectorize

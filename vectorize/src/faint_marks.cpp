@@ -1,0 +1,125 @@
+#include <celkit/vectorize/faint_marks.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include <opencv2/imgproc.hpp>
+
+#include <celkit/core/chamfer.h>
+#include <celkit/vectorize/thinning.h>
+
+namespace celkit::vectorize {
+namespace {
+
+constexpr double kPaperFromInkPx = 6;  // the paper's noise is measured this far from ink at least
+constexpr double kMadToSigma = 1.4826;
+constexpr double kAlongStepPx = 0.5;   // the cross-sections' spacing along a mark ...
+constexpr double kAcrossPx = 1.5;      // ... their reach either side of it ...
+constexpr double kAcrossStepPx = 0.25;  // ... and their step
+
+// The robust spread of `values` at the pixels of `where`: 1.4826 x their median absolute deviation.
+double robust_spread(const cv::Mat& values, const cv::Mat& where) {
+  std::vector<float> v;
+  for (int y = 0; y < values.rows; ++y) {
+    const float* p = values.ptr<float>(y);
+    const uchar* w = where.ptr<uchar>(y);
+    for (int x = 0; x < values.cols; ++x)
+      if (w[x]) v.push_back(p[x]);
+  }
+  if (v.empty()) return 0;
+  const auto median = [](std::vector<float>& a) {
+    std::nth_element(a.begin(), a.begin() + static_cast<long>(a.size() / 2), a.end());
+    return a[a.size() / 2];
+  };
+  const float m = median(v);
+  for (float& x : v) x = std::abs(x - m);
+  return kMadToSigma * median(v);
+}
+
+// Drops the connected parts of `mask` whose skeleton is shorter than `min_length` pixels.
+void drop_short_trails(cv::Mat& mask, double min_length) {
+  cv::Mat labels;
+  const int n = cv::connectedComponents(mask, labels, 8, CV_32S);
+  const cv::Mat skeleton = thin_ink(mask);
+  std::vector<int> length(static_cast<std::size_t>(n), 0);
+  for (int y = 0; y < mask.rows; ++y) {
+    const uchar* s = skeleton.ptr<uchar>(y);
+    const int* l = labels.ptr<int>(y);
+    for (int x = 0; x < mask.cols; ++x)
+      if (s[x]) ++length[static_cast<std::size_t>(l[x])];
+  }
+  for (int y = 0; y < mask.rows; ++y) {
+    uchar* m = mask.ptr<uchar>(y);
+    const int* l = labels.ptr<int>(y);
+    for (int x = 0; x < mask.cols; ++x)
+      if (m[x] && length[static_cast<std::size_t>(l[x])] < min_length) m[x] = 0;
+  }
+}
+
+}  // namespace
+
+cv::Mat faint_mark_mask(const cv::Mat& contrast, const cv::Mat& ink, const FaintMarkOptions& options) {
+  // A difference of Gaussians: the contrast smoothed across a mark, less the contrast around it,
+  // so that only thin lines stand out, not shading, shadows or uneven paper.
+  cv::Mat smoothed, around, from_ink;
+  cv::GaussianBlur(contrast, smoothed, {0, 0}, options.smoothing_px);
+  cv::GaussianBlur(contrast, around, {0, 0}, options.surround_px);
+  smoothed -= around;
+  cv::distanceTransform(ink == 0, from_ink, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+  const double noise = robust_spread(smoothed, from_ink > kPaperFromInkPx);
+  const double level = std::max(options.min_contrast, options.noise_multiple * noise);
+  cv::Mat mask = (smoothed > level) & (from_ink > options.clearance_px);
+  drop_short_trails(mask, options.min_length_px);
+  return mask;
+}
+
+void measure_faint_widths(StrokeGraph& marks, const cv::Mat& contrast, double darkness) {
+  const auto at = [&](cv::Point2d p) {  // bilinear, 0 off the image and where lighter than paper
+    const int x = static_cast<int>(std::floor(p.x)), y = static_cast<int>(std::floor(p.y));
+    if (x < 0 || y < 0 || x + 1 >= contrast.cols || y + 1 >= contrast.rows) return 0.0;
+    const double fx = p.x - x, fy = p.y - y;
+    const double c = (1 - fy) * ((1 - fx) * contrast.at<float>(y, x) + fx * contrast.at<float>(y, x + 1)) +
+                     fy * ((1 - fx) * contrast.at<float>(y + 1, x) + fx * contrast.at<float>(y + 1, x + 1));
+    return std::max(0.0, c);
+  };
+  for (Stroke& s : marks.strokes) {
+    const Polyline line = stroke_polyline(s);
+    const std::vector<cv::Point2d> samples = sample_polyline(line, kAlongStepPx);
+    std::vector<double> held;
+    for (std::size_t i = 1; i < samples.size(); ++i) {
+      const cv::Point2d d = samples[i] - samples[i - 1];
+      const double length = cv::norm(d);
+      if (length <= 0) continue;
+      const cv::Point2d across(-d.y / length, d.x / length);
+      double sum = 0;
+      for (double u = -kAcrossPx; u <= kAcrossPx + 1e-9; u += kAcrossStepPx) sum += at(samples[i] + u * across) * kAcrossStepPx;
+      held.push_back(sum);
+    }
+    if (held.empty()) held.push_back(at(line.front()));
+    std::nth_element(held.begin(), held.begin() + static_cast<long>(held.size() / 2), held.end());
+    for (StrokeVertex& v : s.points) v.thickness = held[held.size() / 2] / darkness;
+  }
+}
+
+void append_marks(StrokeGraph& lines, const StrokeGraph& marks) {
+  int node_base = 0, stroke_base = 0, chain_base = 0;
+  for (const auto& n : lines.nodes) node_base = std::max(node_base, n.id + 1);
+  for (const auto& s : lines.strokes) stroke_base = std::max(stroke_base, s.id + 1);
+  for (const auto& c : lines.chains) chain_base = std::max(chain_base, c.id + 1);
+  for (StrokeNode n : marks.nodes) {
+    n.id += node_base;
+    for (int& s : n.strokes) s += stroke_base;
+    lines.nodes.push_back(std::move(n));
+  }
+  for (Stroke s : marks.strokes) {
+    s.id += stroke_base, s.from += node_base, s.to += node_base;
+    lines.strokes.push_back(std::move(s));
+  }
+  for (StrokeChain c : marks.chains) {
+    c.id += chain_base;
+    for (int& s : c.strokes) s += stroke_base;
+    lines.chains.push_back(std::move(c));
+  }
+}
+
+}  // namespace celkit::vectorize
