@@ -20,50 +20,68 @@ cv::Point fixed(cv::Point2d p) { return {cvRound(p.x * kScale), cvRound(p.y * kS
 // the edges are drawn half a pixel inside, so a line of width w covers w pixels across.
 constexpr double kEdgeTie = 0.5;
 
-
 // Antialiasing as a box filter leaves it (each pixel the share of its square the ink covers),
 // from the signed distance to the ink's edge: a straight edge at distance d from a pixel's
 // centre, with unit normal n, covers the share clamp(1/2 - d / (|n.x| + |n.y|)) of the pixel. The
 // ramp is 1 px wide across an edge along the axes and sqrt(2) px across a diagonal one, as the
 // square's extent along n is; its mean is exact and its ends are where the square stops touching
 // the edge. A band (a line narrower than the ramp) is the difference of its two edges' shares.
-constexpr double kRampReach = 1.5;  // px past a stroke's edge that a pixel centre can be and still be touched
+constexpr double kRampReach = 0.75;  // px past a stroke's edge that a pixel's square can reach (sqrt(2) / 2)
 
-struct EdgeDistance {
-  double distance;      // signed, negative inside
-  cv::Point2d normal;   // unit, outward
-  double half_width;    // the stroke's half-width at the nearest point
-};
+// One segment as drawn: the convex hull of the discs (a, ra) and (b, rb), round at both ends and
+// tapering linearly between them. What does not depend on the pixel is found once.
+class DrawnSegment {
+ public:
+  DrawnSegment(cv::Point2d a, double ra, cv::Point2d b, double rb)
+      : a_(a), b_(b), ra_(ra), rb_(rb), length_(cv::norm(b - a)), discs_only_(length_ <= std::abs(ra - rb)) {
+    if (discs_only_) return;  // one disc holds the other
+    along_ = (b - a) / length_, across_ = {-along_.y, along_.x};
+    taper_ = (ra - rb) / length_, cos_taper_ = std::sqrt(1 - taper_ * taper_);
+  }
 
-// The distance to one segment as drawn: the convex hull of the discs (a, ra) and (b, rb), round
-// at both ends and tapering linearly between them.
-EdgeDistance segment_distance(cv::Point2d p, cv::Point2d a, double ra, cv::Point2d b, double rb) {
-  const cv::Point2d pa = p - a, pb = p - b;
-  const double da = cv::norm(pa), db = cv::norm(pb);
-  const auto disc = [](cv::Point2d q, double d, double r) {
-    return EdgeDistance{d - r, d > 0 ? q / d : cv::Point2d(1, 0), r};
+  // The share of the pixel centred at p that the segment covers.
+  double coverage(cv::Point2d p) const {
+    const Edge e = nearest_edge(p);
+    if (e.distance >= kRampReach) return 0;
+    const double ramp = std::abs(e.normal.x) + std::abs(e.normal.y);
+    const auto share = [ramp](double inside) { return std::clamp(0.5 + inside / ramp, 0.0, 1.0); };
+    return share(-e.distance) - share(-e.distance - 2 * e.half_width);
+  }
+
+ private:
+  struct Edge {
+    double distance;     // signed, negative inside
+    cv::Point2d normal;  // unit, outward
+    double half_width;   // the segment's half-width at the nearest point
   };
-  const double length = cv::norm(b - a);
-  if (length <= std::abs(ra - rb)) return da - ra < db - rb ? disc(pa, da, ra) : disc(pb, db, rb);
-  const cv::Point2d along = (b - a) / length, across(-along.y, along.x);
-  const double y = pa.dot(along), signed_x = pa.dot(across), x = std::abs(signed_x);
-  const double taper = (ra - rb) / length, cos_taper = std::sqrt(1 - taper * taper);
-  // The tangent lines of the two discs touch them where cos_taper * y - taper * x is 0 and
-  // cos_taper * length: nearer than that, the nearest point is on a disc.
-  const double k = cos_taper * y - taper * x;
-  if (k < 0) return disc(pa, da, ra);
-  if (k > cos_taper * length) return disc(pb, db, rb);
-  const cv::Point2d normal = (signed_x < 0 ? -cos_taper : cos_taper) * across + taper * along;
-  return {x * cos_taper + y * taper - ra, normal, ra + std::clamp(y / length, 0.0, 1.0) * (rb - ra)};
-}
 
-double pixel_coverage(cv::Point2d p, cv::Point2d a, double ra, cv::Point2d b, double rb) {
-  const EdgeDistance e = segment_distance(p, a, ra, b, rb);
-  if (e.distance >= kRampReach) return 0;
-  const double ramp = std::abs(e.normal.x) + std::abs(e.normal.y);
-  const auto share = [ramp](double inside) { return std::clamp(0.5 + inside / ramp, 0.0, 1.0); };
-  return share(-e.distance) - share(-e.distance - 2 * e.half_width);
-}
+  static Edge disc(cv::Point2d from_centre, double radius) {
+    const double d = cv::norm(from_centre);
+    return {d - radius, d > 0 ? from_centre / d : cv::Point2d(1, 0), radius};
+  }
+
+  Edge nearest_edge(cv::Point2d p) const {
+    const cv::Point2d pa = p - a_;
+    if (discs_only_) {
+      const Edge ea = disc(pa, ra_), eb = disc(p - b_, rb_);
+      return ea.distance < eb.distance ? ea : eb;
+    }
+    const double y = pa.dot(along_), signed_x = pa.dot(across_), x = std::abs(signed_x);
+    // The discs' common tangents touch them where cos_taper * y - taper * x is 0 and
+    // cos_taper * length: before and past those, the nearest point is on a disc.
+    const double k = cos_taper_ * y - taper_ * x;
+    if (k < 0) return disc(pa, ra_);
+    if (k > cos_taper_ * length_) return disc(p - b_, rb_);
+    const cv::Point2d normal = (signed_x < 0 ? -cos_taper_ : cos_taper_) * across_ + taper_ * along_;
+    return {x * cos_taper_ + y * taper_ - ra_, normal, ra_ + std::clamp(y / length_, 0.0, 1.0) * (rb_ - ra_)};
+  }
+
+  cv::Point2d a_, b_;
+  double ra_, rb_, length_;
+  bool discs_only_;
+  cv::Point2d along_, across_;
+  double taper_ = 0, cos_taper_ = 1;
+};
 
 }  // namespace
 
@@ -94,6 +112,7 @@ cv::Mat render_strokes_antialiased(const StrokeGraph& graph, cv::Size size) {
   const auto draw = [&](const StrokeVertex& u, const StrokeVertex& v) {
     const double ru = 0.5 * std::max(0.0, u.thickness), rv = 0.5 * std::max(0.0, v.thickness);
     const double reach = std::max(ru, rv) + kRampReach;
+    const DrawnSegment segment(u.position, ru, v.position, rv);
     const cv::Rect box = cv::Rect(cv::Point(static_cast<int>(std::floor(std::min(u.position.x, v.position.x) - reach)),
                                             static_cast<int>(std::floor(std::min(u.position.y, v.position.y) - reach))),
                                   cv::Point(static_cast<int>(std::ceil(std::max(u.position.x, v.position.x) + reach)) + 1,
@@ -102,7 +121,7 @@ cv::Mat render_strokes_antialiased(const StrokeGraph& graph, cv::Size size) {
     for (int y = box.y; y < box.y + box.height; ++y) {
       std::uint8_t* row = coverage.ptr<std::uint8_t>(y);
       for (int x = box.x; x < box.x + box.width; ++x) {
-        const std::uint8_t c = cv::saturate_cast<std::uint8_t>(255 * pixel_coverage({double(x), double(y)}, u.position, ru, v.position, rv));
+        const std::uint8_t c = cv::saturate_cast<std::uint8_t>(255 * segment.coverage({double(x), double(y)}));
         row[x] = std::max(row[x], c);
       }
     }

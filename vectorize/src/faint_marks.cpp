@@ -13,17 +13,19 @@ namespace {
 
 constexpr double kPaperFromInkPx = 6;  // the paper's noise is measured this far from ink at least
 constexpr double kMadToSigma = 1.4826;
+constexpr int kNoiseStride = 3;  // a ninth of the paper is plenty for a median
 constexpr double kAlongStepPx = 0.5;   // the cross-sections' spacing along a mark ...
 constexpr double kAcrossPx = 1.5;      // ... their reach either side of it ...
 constexpr double kAcrossStepPx = 0.25;  // ... and their step
 
-// The robust spread of `values` at the pixels of `where`: 1.4826 x their median absolute deviation.
+// The robust spread of `values` at the pixels of `where`, every kNoiseStride-th in each direction:
+// 1.4826 x their median absolute deviation.
 double robust_spread(const cv::Mat& values, const cv::Mat& where) {
   std::vector<float> v;
-  for (int y = 0; y < values.rows; ++y) {
+  for (int y = 0; y < values.rows; y += kNoiseStride) {
     const float* p = values.ptr<float>(y);
     const uchar* w = where.ptr<uchar>(y);
-    for (int x = 0; x < values.cols; ++x)
+    for (int x = 0; x < values.cols; x += kNoiseStride)
       if (w[x]) v.push_back(p[x]);
   }
   if (v.empty()) return 0;

@@ -42,9 +42,9 @@ cv::Mat ink_contrast(const cv::Mat& image) {
   return 1.0 - l / cv::max(paper, kDarkPaper);  // 0 on paper, towards 1 for black ink
 }
 
-cv::Mat ink_mask(const cv::Mat& image) {
+cv::Mat threshold_ink(const cv::Mat& contrast) {
   cv::Mat contrast8;
-  ink_contrast(image).convertTo(contrast8, CV_8U, 255.0);
+  contrast.convertTo(contrast8, CV_8U, 255.0);
   cv::Mat unused;
   const double otsu = cv::threshold(contrast8, unused, 0, 255, cv::THRESH_BINARY | cv::THRESH_OTSU);
   const double level = std::max(otsu, 255.0 * kMinInkContrast);
@@ -52,5 +52,7 @@ cv::Mat ink_mask(const cv::Mat& image) {
   cv::threshold(contrast8, ink, level, 255, cv::THRESH_BINARY);
   return ink;
 }
+
+cv::Mat ink_mask(const cv::Mat& image) { return threshold_ink(ink_contrast(image)); }
 
 }  // namespace celkit::vectorize

@@ -219,6 +219,46 @@ StrokeGraph fit_lines(Traced t, const VectorizeOptions& options, const CleanupOp
   return graph;
 }
 
+constexpr int kMarkMarginPx = 4;  // the marks are traced in their bounding box, this much wider
+
+cv::Rect add_margin(const cv::Rect& r, int margin, cv::Size size) {
+  return cv::Rect(r.x - margin, r.y - margin, r.width + 2 * margin, r.height + 2 * margin) & cv::Rect({0, 0}, size);
+}
+
+// A graph traced in a part of the image, moved to its place in the whole, of the whole's size.
+StrokeGraph shifted(StrokeGraph g, cv::Point offset, cv::Size size) {
+  const cv::Point2d d(offset);
+  for (StrokeNode& n : g.nodes) n.position += d;
+  for (Stroke& s : g.strokes)
+    for (StrokeVertex& v : s.points) v.position += d;
+  g.width = size.width, g.height = size.height;
+  return g;
+}
+
+// vectorize_ink() on the scan's ink, the look fitted, then the faint marks (`contrast` is the
+// scan's ink_contrast()) traced in the part of the scan that holds them.
+StrokeGraph vectorize_scan(const cv::Mat& image, const cv::Mat& contrast, const cv::Mat& ink, const VectorizeOptions& options,
+                           VectorizeReport* report) {
+  VectorizeReport r;
+  StrokeGraph graph = vectorize_ink(ink, options, &r);
+  graph.appearance = fit_line_appearance(graph, image);
+  // A consolidated key is a rough drawing cleaned up: its light passes are the roughs.
+  if (options.faint.enabled && !r.consolidated) {
+    const cv::Mat mask = faint_mark_mask(contrast, ink, options.faint);
+    if (cv::countNonZero(mask) > 0) {
+      const cv::Rect box = add_margin(cv::boundingRect(mask), kMarkMarginPx, mask.size());
+      VectorizeOptions marks_options = options;
+      marks_options.consolidate.mode = Consolidate::Off;  // a hatch is not a bundle of passes
+      StrokeGraph marks = shifted(vectorize_ink(mask(box).clone(), marks_options), box.tl(), mask.size());
+      measure_faint_widths(marks, contrast, graph.appearance.darkness);
+      r.faint_marks = marks.chains.size();
+      append_marks(graph, marks);
+    }
+  }
+  if (report) *report = r;
+  return graph;
+}
+
 }  // namespace
 
 double lines_per_100_widths(const StrokeGraph& graph, double line_width) {
@@ -251,25 +291,13 @@ StrokeGraph vectorize_ink(const cv::Mat& ink, const VectorizeOptions& options, V
 }
 
 StrokeGraph vectorize_image(const cv::Mat& image, const VectorizeOptions& options, VectorizeReport* report) {
-  return vectorize_image(image, ink_mask(image), options, report);
+  const cv::Mat contrast = ink_contrast(image);
+  return vectorize_scan(image, contrast, threshold_ink(contrast), options, report);
 }
 
 StrokeGraph vectorize_image(const cv::Mat& image, const cv::Mat& ink, const VectorizeOptions& options,
                             VectorizeReport* report) {
-  VectorizeReport r;
-  StrokeGraph graph = vectorize_ink(ink, options, &r);
-  graph.appearance = fit_line_appearance(graph, image);
-  if (report) *report = r;
-  // A consolidated key is a rough drawing cleaned up: its light passes are the roughs.
-  if (!options.faint.enabled || r.consolidated) return graph;
-  const cv::Mat contrast = ink_contrast(image);
-  VectorizeOptions marks_options = options;
-  marks_options.consolidate.mode = Consolidate::Off;  // a hatch is not a bundle of passes
-  StrokeGraph marks = vectorize_ink(faint_mark_mask(contrast, ink, options.faint), marks_options);
-  measure_faint_widths(marks, contrast, graph.appearance.darkness);
-  if (report) report->faint_marks = marks.chains.size();
-  append_marks(graph, marks);
-  return graph;
+  return vectorize_scan(image, ink_contrast(image), ink, options, report);
 }
 
 StrokeGraph plain_skeleton(const cv::Mat& ink) {

@@ -15,7 +15,10 @@ inline constexpr double kMinInkContrast = 0.25;  // ink is at least 25 % darker 
 // the image is lighter than its paper. Throws InputError as ink_mask() does.
 cv::Mat ink_contrast(const cv::Mat& image);
 
-// CV_8U 0/255: the contrast above the threshold. Throws InputError if the paper itself is dark
+// CV_8U 0/255: the contrast above the threshold (Otsu's, at least kMinInkContrast).
+cv::Mat threshold_ink(const cv::Mat& contrast);
+
+// threshold_ink(ink_contrast(image)). Throws InputError if the paper itself is dark
 // (a black or mostly-ink image, whose estimated paper is darker than 25 % of white over half of
 // the image): that is not line art.
 cv::Mat ink_mask(const cv::Mat& image);
