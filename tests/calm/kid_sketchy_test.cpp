@@ -23,13 +23,13 @@ TEST(KidSketchy, NoiseFallsWithTheReductionAndAt100PercentFidelityBeatsTheInputA
   const CalmScore& averaging = c.scores[c.scores.size() - 2];
   ASSERT_EQ(averaging.method, "neighbourhood averaging");
   for (std::size_t k = 1; k < celkit.size(); ++k) EXPECT_LT(celkit[k].noise, celkit[k - 1].noise) << k;
-  // Measured: input noise 3.65, fidelity 2.53; celkit's noise 4.03 at 0 % (the input redrawn),
-  // 2.89, 1.82, 0.95 and 0.30 at 100 %, its fidelity 2.87 at 0 % and 1.22 at 100 %;
-  // neighbourhood averaging 1.76 and 2.06; the temporal median 0.26 and 1.34 (on these 15 frames
+  // Measured: input noise 3.65, fidelity 2.53; celkit's noise 4.02 at 0 % (the input redrawn),
+  // 2.89, 1.83, 0.95 and 0.30 at 100 %, its fidelity 2.85 at 0 % and 1.21 at 100 %;
+  // neighbourhood averaging 1.75 and 2.04; the temporal median 0.26 and 1.34 (on these 15 frames
   // its window is clipped at both ends for a fifth of them; on all 61 its noise is 0.40). The
   // representative frames centred on their boil gave most of the fidelity (without it, 100 % was
   // 0.44 and 2.79 before the faint hatching was traced); the hatching, traced and drawn as light
-  // as it is, 1.86 -> 1.22.
+  // as it is, 1.86 -> 1.21.
   const CalmScore& median = c.scores.back();
   ASSERT_EQ(median.method.rfind("temporal median", 0), 0u);
   EXPECT_LT(celkit.back().noise, 0.12 * input.noise);

@@ -83,7 +83,7 @@ TEST(VectorizeQuality, RealLineArtAgainstGroundTruth) {
 TEST(VectorizeQuality, TheRedrawWithItsFaintMarksMatchesTheScan) {
   // `celkit eval vectorize` as the user runs it: the scan vectorized with its faint marks, drawn
   // again antialiased in its fitted look, against the scan. Measured (celkit / plain skeleton /
-  // potrace): kid redraw 0.508 / 0.802 / 1.884, ink IoU 0.845 / 0.673 / 0.847; with the 4 x 4
+  // potrace): kid redraw 0.482 / 0.802 / 1.884, ink IoU 0.845 / 0.673 / 0.847; with the 4 x 4
   // supersampling and no faint marks it was 0.776 and 0.836. jostc 4-0: redraw 7.02 (7.42 with
   // the supersampling), ink IoU 0.939; its JPEG ringing around every line gives no marks.
   VectorizationEvalOptions visible;
@@ -91,11 +91,11 @@ TEST(VectorizeQuality, TheRedrawWithItsFaintMarksMatchesTheScan) {
   const VectorizationComparison kid = compare_vectorization(test::data_dir() / "kid/lineart/frame_0000.png",
                                                             test::data_dir() / "kid/vector_gt/frame_0000_centerlines.svg", visible);
   ASSERT_EQ(kid.ink.size(), 4u);
-  EXPECT_LT(kid.ink[0].scores.redraw_chamfer, 0.53);
+  EXPECT_LT(kid.ink[0].scores.redraw_chamfer, 0.50);
   EXPECT_LT(kid.ink[0].scores.redraw_chamfer, kid.ink[1].scores.redraw_chamfer - 0.2);
   EXPECT_LT(kid.ink[0].scores.redraw_chamfer, kid.ink[2].scores.redraw_chamfer);
   EXPECT_GT(kid.ink[0].scores.iou, 0.835);
-  EXPECT_GT(kid.report->faint_marks, 20u);  // the blush's and the sleeve's hatching (measured 27 lines)
+  EXPECT_GT(kid.report->faint_marks, 20u);  // the blush's and the sleeve's hatching (measured 28 lines)
   EXPECT_LT(kid.methods[0].scores.chamfer_to_truth, 0.25);  // the marks lie on the visible truth
   const VectorizationComparison jostc =
       compare_vectorization(test::data_dir() / "jostc/clean/raster/4-0.png", test::data_dir() / "jostc/clean/svg/4-0.svg");

@@ -49,6 +49,22 @@ TEST(FaintMarks, ALineLighterThanTheInkThresholdIsTracedAsLightAsItIs) {
   EXPECT_NEAR(render_line_art(g).at<std::uint8_t>(40, 40), 204, 8);
 }
 
+TEST(FaintMarks, AMarkIsFollowedUpToTheInkItMeets) {
+  // Row 40 at 20 % contrast, through a speck of ink at column 40 (where a hatch crosses another,
+  // say): the mark is found more than 2 px from the ink and followed on up to 2 px from it; the
+  // pixel beside the speck is its antialiased edge.
+  cv::Mat page = page_with_ink();
+  page.row(40).colRange(10, 70).setTo(204);
+  page.at<uchar>(40, 40) = 40;
+  const cv::Mat ink = ink_mask(page);
+  ASSERT_EQ(ink.at<uchar>(40, 40), 255);
+  ASSERT_EQ(cv::countNonZero(ink.rowRange(30, 50)), 1);
+  const cv::Mat mask = faint_mark_mask(ink_contrast(page), ink, {});
+  for (const int x : {38, 42}) EXPECT_EQ(mask.at<uchar>(40, x), 255) << x;
+  for (const int x : {39, 41}) EXPECT_EQ(mask.at<uchar>(40, x), 0) << x;
+  EXPECT_EQ(cv::countNonZero(mask.row(37)), 0);  // the ridge only, not its flanks
+}
+
 TEST(FaintMarks, ShadingAShadowAndPaperNoiseAreNotMarks) {
   cv::Mat page = page_with_ink();
   cv::Mat grey;

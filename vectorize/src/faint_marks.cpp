@@ -70,7 +70,15 @@ cv::Mat faint_mark_mask(const cv::Mat& contrast, const cv::Mat& ink, const Faint
   cv::distanceTransform(ink == 0, from_ink, cv::DIST_L2, cv::DIST_MASK_PRECISE);
   const double noise = robust_spread(smoothed, from_ink > kPaperFromInkPx);
   const double level = std::max(options.min_contrast, options.noise_multiple * noise);
-  cv::Mat mask = (smoothed > level) & (from_ink > options.clearance_px);
+  const cv::Mat faint = smoothed > level;
+  cv::Mat mask = faint & (from_ink > options.clearance_px);
+  // A mark found clear of the ink is followed on towards it, as far as its own ridge goes: a
+  // hatch that meets a line keeps its end.
+  const cv::Mat reachable = faint & (from_ink > 1);
+  for (int k = 0; k < static_cast<int>(std::ceil(options.clearance_px)); ++k) {
+    cv::dilate(mask, mask, cv::Mat());
+    mask &= reachable;
+  }
   drop_short_trails(mask, options.min_length_px);
   return mask;
 }

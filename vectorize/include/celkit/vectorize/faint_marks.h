@@ -21,13 +21,15 @@ struct FaintMarkOptions {
   double surround_px = 3;         // ... less the contrast smoothed over this sigma around it
   double min_contrast = 0.06;     // the smoothed contrast a mark has at least ...
   double noise_multiple = 5;      // ... and at least this many times the paper's noise
-  double clearance_px = 2;        // marks start this far from the ink (its own antialiased edge)
+  double clearance_px = 2;        // marks are found this far from the ink (past its antialiased
+                                  // edge), then followed on along their ridge up to 1 px from it
   double min_length_px = 3;       // shorter trails (specks, grain) are not marks
 };
 
 // CV_8U 0/255, the faint marks' pixels. `contrast` is ink_contrast() of the scan, `ink` its ink
 // mask. The paper's noise is the robust spread (1.4826 x the median absolute deviation) of the
-// smoothed contrast more than 6 px from any ink.
+// smoothed contrast more than 6 px from any ink. A mark found clear of the ink is followed on
+// towards it as far as its ridge goes, so that a hatch that meets a line or a speck keeps its end.
 cv::Mat faint_mark_mask(const cv::Mat& contrast, const cv::Mat& ink, const FaintMarkOptions& options);
 
 // Gives each stroke of `marks` the width of the ink it holds: the median over its length (every
