@@ -38,6 +38,16 @@ void BM_Celkit(benchmark::State& state) {
   state.counters["strokes"] = static_cast<double>(strokes);
 }
 
+// The same without the faint marks (faint_marks.h), which the vectorizer traced before them.
+void BM_CelkitWithoutFaintMarks(benchmark::State& state) {
+  const cv::Mat& image = scan(static_cast<int>(state.range(0)));
+  vectorize::VectorizeOptions options;
+  options.faint.enabled = false;
+  std::size_t strokes = 0;
+  for (auto _ : state) strokes = vectorize::vectorize_image(image, options).strokes.size();
+  state.counters["strokes"] = static_cast<double>(strokes);
+}
+
 void BM_PlainSkeleton(benchmark::State& state) {
   const cv::Mat& image = scan(static_cast<int>(state.range(0)));
   std::size_t strokes = 0;
@@ -83,6 +93,7 @@ void BM_RenderSupersampled(benchmark::State& state) {
 }
 
 BENCHMARK(BM_Celkit)->DenseRange(0, kCount - 1)->Unit(benchmark::kMillisecond)->Repetitions(7)->ReportAggregatesOnly(true);
+BENCHMARK(BM_CelkitWithoutFaintMarks)->DenseRange(0, kCount - 1)->Unit(benchmark::kMillisecond)->Repetitions(7)->ReportAggregatesOnly(true);
 BENCHMARK(BM_PlainSkeleton)->DenseRange(0, kCount - 1)->Unit(benchmark::kMillisecond)->Repetitions(7)->ReportAggregatesOnly(true);
 BENCHMARK(BM_Thinning)->DenseRange(0, kCount - 1)->Unit(benchmark::kMillisecond)->Repetitions(7)->ReportAggregatesOnly(true);
 BENCHMARK(BM_OpenCvThinning)->DenseRange(0, kCount - 1)->Unit(benchmark::kMillisecond)->Repetitions(7)->ReportAggregatesOnly(true);
@@ -99,6 +110,9 @@ int main(int argc, char** argv) {
     std::printf("%s (%dx%d): celkit %.1f ms, plain skeleton %.1f ms -> celkit takes %.2fx the baseline's time\n",
                 kScans[which], scan(which).cols, scan(which).rows, m["BM_Celkit" + arg], m["BM_PlainSkeleton" + arg],
                 m["BM_Celkit" + arg] / m["BM_PlainSkeleton" + arg]);
+    if (m.count("BM_CelkitWithoutFaintMarks" + arg))
+      std::printf("  without the faint marks: %.1f ms -> they cost %.2fx\n", m["BM_CelkitWithoutFaintMarks" + arg],
+                  m["BM_Celkit" + arg] / m["BM_CelkitWithoutFaintMarks" + arg]);
     if (m.count("BM_Thinning" + arg) && m.count("BM_OpenCvThinning" + arg))
       std::printf("  thinning alone: celkit %.1f ms, OpenCV's %.1f ms -> %.1fx faster\n", m["BM_Thinning" + arg],
                   m["BM_OpenCvThinning" + arg], m["BM_OpenCvThinning" + arg] / m["BM_Thinning" + arg]);

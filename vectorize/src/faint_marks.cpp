@@ -67,7 +67,7 @@ cv::Mat faint_mark_mask(const cv::Mat& contrast, const cv::Mat& ink, const Faint
   cv::GaussianBlur(contrast, smoothed, {0, 0}, options.smoothing_px);
   cv::GaussianBlur(contrast, around, {0, 0}, options.surround_px);
   smoothed -= around;
-  cv::distanceTransform(ink == 0, from_ink, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+  cv::distanceTransform(ink == 0, from_ink, cv::DIST_L2, cv::DIST_MASK_5);  // within 3 % of exact; the levels are 1, 2 and 6 px
   const double noise = robust_spread(smoothed, from_ink > kPaperFromInkPx);
   const double level = std::max(options.min_contrast, options.noise_multiple * noise);
   const cv::Mat faint = smoothed > level;
