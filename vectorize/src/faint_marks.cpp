@@ -18,6 +18,13 @@ constexpr double kAlongStepPx = 0.5;   // the cross-sections' spacing along a ma
 constexpr double kAcrossPx = 1.5;      // ... their reach either side of it ...
 constexpr double kAcrossStepPx = 0.25;  // ... and their step
 
+// The upper median, reordering `v` (not empty).
+template <typename T>
+T median(std::vector<T>& v) {
+  std::nth_element(v.begin(), v.begin() + static_cast<long>(v.size() / 2), v.end());
+  return v[v.size() / 2];
+}
+
 // The robust spread of `values` at the pixels of `where`, every kNoiseStride-th in each direction:
 // 1.4826 x their median absolute deviation.
 double robust_spread(const cv::Mat& values, const cv::Mat& where) {
@@ -29,10 +36,6 @@ double robust_spread(const cv::Mat& values, const cv::Mat& where) {
       if (w[x]) v.push_back(p[x]);
   }
   if (v.empty()) return 0;
-  const auto median = [](std::vector<float>& a) {
-    std::nth_element(a.begin(), a.begin() + static_cast<long>(a.size() / 2), a.end());
-    return a[a.size() / 2];
-  };
   const float m = median(v);
   for (float& x : v) x = std::abs(x - m);
   return kMadToSigma * median(v);
@@ -106,8 +109,8 @@ void measure_faint_widths(StrokeGraph& marks, const cv::Mat& contrast, double da
       held.push_back(sum);
     }
     if (held.empty()) held.push_back(at(line.front()));
-    std::nth_element(held.begin(), held.begin() + static_cast<long>(held.size() / 2), held.end());
-    for (StrokeVertex& v : s.points) v.thickness = held[held.size() / 2] / darkness;
+    const double width = median(held) / darkness;
+    for (StrokeVertex& v : s.points) v.thickness = width;
   }
 }
 
