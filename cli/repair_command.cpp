@@ -27,6 +27,7 @@ constexpr const char* kAboutRepairEval =
 struct RepairEvalArguments {
   std::filesystem::path library, truth;
   std::vector<std::string> frames;
+  int weave_window = pipeline::kWeaveWindow;
   bool json = false;
 };
 
@@ -40,7 +41,7 @@ void run_repair(pipeline::RepairOptions& o) {
 }
 
 void run_repair_eval(const RepairEvalArguments& a) {
-  const pipeline::RepairComparison c = pipeline::compare_repair(a.library, a.truth, a.frames);
+  const pipeline::RepairComparison c = pipeline::compare_repair(a.library, a.truth, a.frames, {}, a.weave_window);
   if (a.json) return (void)std::printf("%s\n", pipeline::to_json(c).dump().c_str());
   std::printf("%-22s %8s %9s %8s\n", "method", "IoU", "PSNR dB", "SSIM");
   for (const auto& f : c.frames) {
@@ -51,12 +52,21 @@ void run_repair_eval(const RepairEvalArguments& a) {
   for (const auto& [method, s] : c.mean) std::printf("  %-20s %8.4f %9.2f %8.4f\n", method.c_str(), s.iou, s.psnr, s.ssim);
 }
 
+void add_weave_window(CLI::App* cmd, int& window) {
+  cmd->add_option("--weave-window", window,
+                  "Good frames on each side of a hole whose silhouettes' line a remade frame is moved onto, off its "
+                  "two keys' gate weave (0: left where the keys' blend puts it)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 1000));
+}
+
 }  // namespace
 
 void add_library_repair(CLI::App& library) {
   const auto [cmd, o] = add_command<pipeline::RepairOptions>(library, "repair", kAboutRepair, run_repair);
   cmd->add_option("library", o->library, "The library folder (celkit library build)")->required();
   cmd->add_option("--frames", o->frames, "Stems of the frames to remake (default: the flagged ones)");
+  add_weave_window(cmd, o->weave_window);
   add_output_folder(cmd, o->output);
 }
 
@@ -67,6 +77,7 @@ void add_repair_eval(CLI::App& eval) {
       ->required()
       ->check(CLI::ExistingDirectory);
   cmd->add_option("--frames", a->frames, "Stems of the frames to treat as damaged")->required();
+  add_weave_window(cmd, a->weave_window);
   add_json_flag(cmd, a->json);
 }
 

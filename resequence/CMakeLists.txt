@@ -1,6 +1,7 @@
 celkit_module(NAME resequence
   SOURCES
     src/frame_index.cpp
+    src/gate_weave.cpp
     src/isomap_embedding.cpp
     src/neighbour_graph.cpp
     src/sequence_path.cpp

@@ -48,7 +48,8 @@ celkit_test(calm_tests
   calm/calm_test.cpp
   calm/kid_sketchy_test.cpp)
 celkit_test(resequence_tests
-  resequence/resequence_test.cpp)
+  resequence/resequence_test.cpp
+  resequence/gate_weave_test.cpp)
 celkit_test(register_tests
   register/elastic_registration_test.cpp
   register/navier_lame_solver_test.cpp)

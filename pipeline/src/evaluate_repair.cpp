@@ -33,7 +33,7 @@ cv::Mat true_frame(const CharacterLibrary& library, int i, const fs::path& truth
 }  // namespace
 
 RepairComparison compare_repair(const fs::path& library_path, const fs::path& truth, const std::vector<std::string>& frames,
-                                const RasterInbetweenOptions& options) {
+                                const RasterInbetweenOptions& options, int weave_window) {
   const CharacterLibrary library(library_path);
   if (frames.empty()) throw InputError("eval repair: name the frames to treat as damaged");
   std::vector<int> damaged;
@@ -42,7 +42,7 @@ RepairComparison compare_repair(const fs::path& library_path, const fs::path& tr
     if (i < 0) throw InputError((library_path / "manifest.json").string() + ": no frame " + stem + " in the library");
     damaged.push_back(i);
   }
-  const std::vector<RepairSource> sources = repair_sources(library, damaged);
+  const std::vector<RepairSource> sources = repair_sources(library, damaged, weave_window);
   for (const RepairSource& s : sources)
     if (s.b < 0) throw InputError("eval repair: " + library.stem(s.frame) + " has a good frame on one side only");
   const auto start = SteadyClock::now();

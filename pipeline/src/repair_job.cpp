@@ -15,6 +15,7 @@
 #include <celkit/core/mask_metrics.h>
 #include <celkit/core/output_lock.h>
 #include <celkit/core/stopwatch.h>
+#include <celkit/core/rgba.h>
 #include <celkit/pipeline/preview.h>
 
 namespace celkit::pipeline {
@@ -61,6 +62,24 @@ void copy_atomically(const fs::path& from, const fs::path& to) {
   write_atomically(to, [&](const fs::path& tmp) { fs::copy_file(from, tmp, fs::copy_options::overwrite_existing); });
 }
 
+// The frame moved by d pixels (premultiplied, so that the edge blends with transparency).
+cv::Mat shifted(const cv::Mat& rgba, cv::Point2d d) {
+  if (d == cv::Point2d(0, 0)) return rgba;
+  const cv::Matx23d move(1, 0, d.x, 0, 1, d.y);
+  cv::Mat out;
+  cv::warpAffine(premultiply(straight_rgba(rgba)), out, move, rgba.size(), cv::INTER_LINEAR, cv::BORDER_CONSTANT,
+                 cv::Scalar::all(0));
+  return unpremultiply(out, rgba.depth());
+}
+
+// The frames around a hole where their silhouettes stand, against the hole's first key.
+std::vector<resequence::FramePosition> positions(const CharacterLibrary& library, const RepairSource& s) {
+  std::vector<resequence::FramePosition> out;
+  const cv::Mat reference = library.mask(s.a);
+  for (int i : s.around) out.push_back({i, resequence::silhouette_offset(reference, library.mask(i))});
+  return out;
+}
+
 cv::Mat sheet(const CharacterLibrary& library, const std::vector<RepairedFrame>& repaired) {
   std::vector<SheetTile> tiles;
   for (std::size_t k = 0; k < std::min(kSheetFrames, repaired.size()); ++k) {
@@ -80,13 +99,15 @@ bool is_damaged(const FrameRecord& r) {
   return r.failed() || r.area == 0;
 }
 
-std::vector<RepairSource> repair_sources(const CharacterLibrary& library, const std::vector<int>& damaged) {
+std::vector<RepairSource> repair_sources(const CharacterLibrary& library, const std::vector<int>& damaged,
+                                         int weave_window) {
   std::vector<bool> bad(library.size(), false);
   for (int i : damaged) bad[i] = true;
   const auto good = [&](int i) { return !bad[i] && library.unusable(i).empty(); };
   std::vector<RepairSource> sources;
   for (int k : damaged) {
-    RepairSource s{k};
+    RepairSource s;
+    s.frame = k;
     for (int i = k - 1; i >= 0 && s.a < 0; --i)
       if (good(i)) s.a = i;
     for (int i = k + 1; i < static_cast<int>(library.size()) && s.b < 0; ++i)
@@ -94,6 +115,11 @@ std::vector<RepairSource> repair_sources(const CharacterLibrary& library, const 
     if (s.a < 0 && s.b < 0) throw InputError("repair: " + library.stem(k) + " has no good frame to be remade from");
     if (s.a < 0) std::swap(s.a, s.b);  // held: the one good side
     if (s.b >= 0) s.t = static_cast<double>(k - s.a) / (s.b - s.a);
+    for (int side : {-1, 1}) {
+      int taken = 0;
+      for (int i = k + side; s.b >= 0 && taken < weave_window && i >= 0 && i < static_cast<int>(library.size()); i += side)
+        if (good(i)) s.around.push_back(i), ++taken;
+    }
     sources.push_back(s);
   }
   return sources;
@@ -109,10 +135,15 @@ std::vector<RepairedFrame> repair_frames(const CharacterLibrary& library, const 
   tbb::parallel_for(std::size_t{0}, list.size(), [&](std::size_t h) {
     const auto [keys, members] = list[h];
     if (keys.second < 0) {
-      for (std::size_t k : members) out[k] = {sources[k], library.cutout(keys.first)};
+      for (std::size_t k : members) out[k] = {sources[k], library.cutout(keys.first), {}};
     } else {
       const RasterInbetween inbetween = library_inbetween(library, keys.first, keys.second, options);
-      for (std::size_t k : members) out[k] = {sources[k], inbetween.at(sources[k].t).rgba};
+      const std::vector<resequence::FramePosition> around = positions(library, sources[members.front()]);
+      for (std::size_t k : members) {
+        const RepairSource& s = sources[k];
+        const resequence::WeaveEstimate weave = resequence::weave_correction(around, s.a, s.b, s.frame);
+        out[k] = {s, shifted(inbetween.at(s.t).rgba, weave.shift), weave};
+      }
     }
     progress(done += members.size(), sources.size());
   });
@@ -127,7 +158,8 @@ RepairSummary run_repair_job(const RepairOptions& o) {
     throw InputError(o.output.string() + ": the repaired library goes to another folder than the library");
   const std::vector<int> damaged = frames_to_repair(library, o);
   if (damaged.empty()) throw InputError(o.library.string() + ": no frame is flagged for repair; name them with --frames");
-  const std::vector<RepairedFrame> repaired = repair_frames(library, repair_sources(library, damaged), o.inbetween, o.progress);
+  const std::vector<RepairedFrame> repaired =
+      repair_frames(library, repair_sources(library, damaged, o.weave_window), o.inbetween, o.progress);
 
   const OutputLock lock(o.output);
   LibraryManifest manifest{library.settings(), library.frames()};
@@ -147,6 +179,8 @@ RepairSummary run_repair_job(const RepairOptions& o) {
       ++summary.held;
     } else {
       entry["a"] = library.stem(r.source.a), entry["b"] = library.stem(r.source.b), entry["t"] = r.source.t;
+      entry["weave_shift_px"] = {r.weave.shift.x, r.weave.shift.y};
+      entry["weave_px"] = r.weave.weave_px;
       ++summary.repaired;
     }
     report.push_back(entry);

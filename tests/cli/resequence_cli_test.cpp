@@ -173,6 +173,9 @@ TEST(RepairCli, AFlaggedFrameIsRemadeFromItsGoodNeighboursIntoANewLibrary) {
   EXPECT_EQ(report["frames"][0]["a"], "frame_0028");
   EXPECT_EQ(report["frames"][0]["b"], "frame_0034");
   EXPECT_NEAR(report["frames"][0]["t"].get<double>(), 1.0 / 3, 1e-9);
+  // The kid's true masks carry the scan's weave: the frames around the hole scatter by pixels.
+  EXPECT_GT(report["frames"][0]["weave_px"].get<double>(), 0.5);
+  EXPECT_EQ(report["frames"][0]["weave_shift_px"].size(), 2u);
   const nlohmann::json out = read_json(dir / "out/manifest.json");
   ASSERT_EQ(out["frames"].size(), 31u);
   EXPECT_EQ(out["frames"][16]["method"], "repair");
@@ -198,11 +201,26 @@ TEST(RepairCli, EvalScoresTheRepairOfAFiveFrameHoleBesideTheBaselines) {
   ASSERT_EQ(m.size(), 5u);
   EXPECT_EQ(m[0]["method"], "celkit");
   EXPECT_EQ(m[4]["method"], "DIS flow midpoint");
-  // Measured: celkit IoU 0.978, PSNR 16.16 dB; holding the nearer frame 0.961, 13.43 dB.
-  EXPECT_GT(m[0]["iou"].get<double>(), 0.97);
-  EXPECT_GT(m[0]["psnr_db"].get<double>(), 15.5);
-  EXPECT_GT(m[0]["iou"].get<double>(), m[1]["iou"].get<double>() + 0.01) << "better than holding a frame";
-  EXPECT_GT(m[0]["psnr_db"].get<double>(), m[1]["psnr_db"].get<double>() + 1.0);
+  // Measured: celkit IoU 0.991, PSNR 21.24 dB; holding the nearer frame 0.961, 13.43 dB; the
+  // cross-dissolve 0.970, 16.22 dB; DIS 0.974, 15.96 dB. Every frame here carries the scan's
+  // gate weave (up to 2 px), and the repair is moved off its keys' weave onto the motion.
+  EXPECT_GT(m[0]["iou"].get<double>(), 0.985);
+  EXPECT_GT(m[0]["psnr_db"].get<double>(), 19.5);
+  for (std::size_t i = 1; i < m.size(); ++i) {
+    SCOPED_TRACE(m[i]["method"].get<std::string>());
+    EXPECT_GT(m[0]["iou"].get<double>(), m[i]["iou"].get<double>() + 0.01);
+    EXPECT_GT(m[0]["psnr_db"].get<double>(), m[i]["psnr_db"].get<double>() + 3.0);
+  }
+  // Left on the blend of its keys' weaves (measured 0.978, 16.16 dB), the repair is level with the
+  // cross-dissolve.
+  const auto plain = run_celkit("eval repair " + kid_library().string() + " --truth " +
+                                (test::data_dir() / "kid/rgba").string() +
+                                " --frames frame_0026 frame_0028 frame_0030 frame_0032 frame_0034 --json --weave-window 0");
+  ASSERT_EQ(plain.exit_code, 0) << plain.output;
+  const nlohmann::json plain_doc = nlohmann::json::parse(plain.output);
+  const auto& p = plain_doc["frames"][0]["methods"][0];
+  EXPECT_GT(m[0]["psnr_db"].get<double>(), p["psnr_db"].get<double>() + 3.0);
+  EXPECT_LT(p["psnr_db"].get<double>(), 17.5);
 }
 
 TEST(RepairCli, BadInputIsRefusedInOneLineWithNothingWritten) {

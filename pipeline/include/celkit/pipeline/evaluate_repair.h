@@ -34,7 +34,8 @@ struct RepairComparison {
 // Throws InputError naming the file: a stem not in the library, no truth at all or a mis-sized one, a
 // frame with a good frame on one side only (nothing to inbetween).
 RepairComparison compare_repair(const std::filesystem::path& library, const std::filesystem::path& truth,
-                                const std::vector<std::string>& frames, const RasterInbetweenOptions& options = {});
+                                const std::vector<std::string>& frames, const RasterInbetweenOptions& options = {},
+                                int weave_window = kWeaveWindow);
 
 // {"frames": [{"stem", "a", "b", "t", "methods": [...]}], "mean": [...], "seconds"}; methods as
 // evaluate_inbetween.h's to_json.

@@ -5,25 +5,39 @@
 // after it in the sequence, at t = its place between them; with a good frame on one side only,
 // it is that frame held. Frames in one hole share one fit of their two keys.
 //
+// A remade frame is then moved off its keys' gate weave (resequence/gate_weave.h) onto the line
+// that the silhouettes of the good frames around the hole trace: the weave window's nearest good
+// frames on each side, its two keys among them. The kid's scans weave by up to 2 px a frame, and
+// the blend of two keys' weaves is what a plain inbetween inherits.
+//
 // OUT is a library again: OUT/masks, OUT/cutouts (every frame; the good ones copied), a
 // manifest.json whose repaired records say method "repair", OUT/repair.json (per frame what it
 // was remade from: {"stem", "a", "b", "t"} or {"stem", "held"}) and OUT/contact_sheet.png (each
-// repaired frame before and after).
+// repaired frame before and after). repair.json's "weave_shift_px" is the move off the keys' weave, "weave_px"
+// the scatter it was judged by.
 #include <filesystem>
 #include <string>
 #include <vector>
 
 #include <opencv2/core/mat.hpp>
+#include <opencv2/core/types.hpp>
 
 #include <celkit/core/progress.h>
 #include <celkit/pipeline/character_library.h>
 #include <celkit/pipeline/raster_inbetween.h>
+#include <celkit/resequence/gate_weave.h>
 
 namespace celkit::pipeline {
+
+// Four good frames on each side: the kid's five-frame holes at frames 15, 30 and 45, their weave
+// removed, score 22.5, 23.2 and 23.7 dB against 17.0, 15.9 and 16.8 with none; two frames a side
+// score 20.8, 18.8 and 23.2, six 22.0, 22.9 and 24.7.
+constexpr int kWeaveWindow = 4;
 
 struct RepairOptions {
   std::filesystem::path library, output;
   std::vector<std::string> frames;  // stems to remake; empty = the flagged ones (is_damaged)
+  int weave_window = kWeaveWindow;  // good frames on each side that fix the motion; 0 = no weave removal
   RasterInbetweenOptions inbetween;
   Progress progress;                // one unit per frame remade
 };
@@ -33,19 +47,23 @@ struct RepairSource {
   int frame = 0;
   int a = -1, b = -1;
   double t = 0;
+  std::vector<int> around;  // the good frames whose silhouettes fix the motion (a and b among them)
 };
 
 struct RepairedFrame {
   RepairSource source;
-  cv::Mat rgba;  // straight RGBA at the library's depth
+  cv::Mat rgba;                    // straight RGBA at the library's depth
+  resequence::WeaveEstimate weave;  // the move off the keys' weave (zero when none is seen)
 };
 
 // Failed, empty, area_jump or low_confidence: what `repair` remakes by default.
 bool is_damaged(const FrameRecord& record);
 
 // For each of `damaged` (library frame indices), its source: the nearest frames before and after
-// that are neither damaged nor unusable. Throws InputError if a frame has no good frame at all.
-std::vector<RepairSource> repair_sources(const CharacterLibrary& library, const std::vector<int>& damaged);
+// that are neither damaged nor unusable, and the `weave_window` nearest good frames on each side
+// (none for a held frame, or with a window of 0). Throws InputError if a frame has no good frame.
+std::vector<RepairSource> repair_sources(const CharacterLibrary& library, const std::vector<int>& damaged,
+                                         int weave_window = kWeaveWindow);
 
 // The frames remade (one fit per pair of keys, in parallel). Throws as RasterInbetween does.
 std::vector<RepairedFrame> repair_frames(const CharacterLibrary& library, const std::vector<RepairSource>& sources,

@@ -1,0 +1,49 @@
+#pragma once
+// Gate weave: a film transfer (or a loose peg bar) jitters every frame as a whole by a pixel or
+// two, independently from frame to frame, on top of the character's own smooth motion. A frame
+// remade from its two good neighbours (de Juan & Bodenheimer Sec. 1, "restoring damaged
+// sequences") inherits the blend of their two jitters; the place it belongs is on the motion that
+// the good frames around it trace, where the jitter averages out.
+//
+// Positions are the silhouette's translation against one reference frame (phase correlation of
+// the masks); the motion is a straight line per axis, fitted by least squares to the good frames
+// around the hole. A straight line fits the slow motions of a held library (breathing, sway, a
+// cycle's frames over a few frames); over a strongly accelerating motion its chord is off by the
+// acceleration, which is why the window is a few frames on each side and nothing wider.
+#include <vector>
+
+#include <opencv2/core/mat.hpp>
+#include <opencv2/core/types.hpp>
+
+namespace celkit::resequence {
+
+// Where `mask`'s silhouette stands against `reference`'s (both CV_8U, nonzero inside, one size):
+// the translation d, in pixels, with mask(x + d) ~ reference(x). Zero if either is empty.
+cv::Point2d silhouette_offset(const cv::Mat& reference, const cv::Mat& mask);
+
+struct FramePosition {
+  int frame = 0;          // the frame's place in the sequence
+  cv::Point2d position;   // its silhouette's offset, pixels
+};
+
+// Jitter smaller than this is not taken for weave. The kid's clean frames scatter by 0.01-0.02 px
+// about a quadratic through them (what phase correlation resolves), its scans by 1.9-2.2 px; a
+// shift of 0.02 px alone costs a clean repair 0.08 dB, by resampling.
+constexpr double kMinWeavePx = 0.25;
+
+struct WeaveEstimate {
+  cv::Point2d shift;    // the move onto the motion; zero when no weave is seen
+  double weave_px = 0;  // rms scatter of the positions about a quadratic through them, pixels
+};
+
+// The shift that moves a frame remade at sequence place k between frames a and b from the blend
+// of their places, (1 - t) pos(a) + t pos(b) with t = (k - a) / (b - a), onto the least-squares
+// line through `around` (which holds a and b) at k.
+//
+// Only when `around` shows weave: jitter that no smooth motion explains, the scatter about a
+// quadratic (which a curved motion fits, and frame-to-frame jitter does not) of kMinWeavePx or
+// more. Zero with fewer than four frames around, or when a or b is not among them. Throws
+// InputError if a frame appears twice.
+WeaveEstimate weave_correction(const std::vector<FramePosition>& around, int a, int b, double k);
+
+}  // namespace celkit::resequence

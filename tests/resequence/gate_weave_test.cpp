@@ -1,0 +1,68 @@
+// Gate weave on cases with exact answers: a disc moved by a known step, and frames on a known
+// motion with a jitter that leaves their least-squares line where the motion is.
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <opencv2/imgproc.hpp>
+
+#include <celkit/core/error.h>
+#include <celkit/resequence/gate_weave.h>
+
+namespace celkit::resequence {
+namespace {
+
+cv::Mat disc(cv::Point centre) {
+  cv::Mat m(cv::Size(300, 200), CV_8U, cv::Scalar(0));
+  cv::circle(m, centre, 40, 255, cv::FILLED);
+  return m;
+}
+
+TEST(GateWeave, TheSilhouettesOffsetIsTheMoveOfADisc) {
+  const cv::Point2d d = silhouette_offset(disc({150, 100}), disc({153, 98}));
+  EXPECT_NEAR(d.x, 3, 0.1);
+  EXPECT_NEAR(d.y, -2, 0.1);
+  EXPECT_EQ(silhouette_offset(disc({150, 100}), cv::Mat::zeros(200, 300, CV_8U)), cv::Point2d(0, 0));
+}
+
+// Frames 0..3 and 7..10 around a hole at 4..6, on the motion (0.5 j, -0.25 j). The jitter
+// (+1, -1, -1, +1, +1, -1, -1, +1) per axis sums to 0 and to 0 against j, so the frames'
+// least-squares line is the motion itself, and the frames a = 3 and b = 7 are both off it by +1.
+std::vector<FramePosition> jittered(double amplitude_x, double amplitude_y) {
+  const int frames[] = {0, 1, 2, 3, 7, 8, 9, 10};
+  const double jitter[] = {1, -1, -1, 1, 1, -1, -1, 1};
+  std::vector<FramePosition> out;
+  for (int i = 0; i < 8; ++i)
+    out.push_back({frames[i], {0.5 * frames[i] + amplitude_x * jitter[i], -0.25 * frames[i] + amplitude_y * jitter[i]}});
+  return out;
+}
+
+TEST(GateWeave, ARemadeFrameIsMovedOffItsKeysJitterOntoTheMotion) {
+  const WeaveEstimate e = weave_correction(jittered(1, -2), 3, 7, 5);
+  EXPECT_NEAR(e.shift.x, -1, 1e-9);  // the blend of a and b is off by (+1, -2); the line is not
+  EXPECT_NEAR(e.shift.y, 2, 1e-9);
+  EXPECT_GT(e.weave_px, kMinWeavePx);
+  // Nearer a, the blend holds more of a's jitter; a and b's are the same here, so the same move.
+  EXPECT_NEAR(weave_correction(jittered(1, -2), 3, 7, 4).shift.x, -1, 1e-9);
+}
+
+TEST(GateWeave, ACurvedMotionWithoutJitterIsLeftWhereTheBlendPutsIt) {
+  std::vector<FramePosition> curved;
+  for (int j : {0, 1, 2, 3, 7, 8, 9, 10}) curved.push_back({j, {0.2 * j * j, 3.0 * j}});
+  const WeaveEstimate e = weave_correction(curved, 3, 7, 5);
+  EXPECT_LT(e.weave_px, 1e-9);  // a quadratic explains it all: no weave
+  EXPECT_EQ(e.shift, cv::Point2d(0, 0));
+  // So is a jitter too small to be told from what the measurement resolves.
+  EXPECT_EQ(weave_correction(jittered(0.05, 0.05), 3, 7, 5).shift, cv::Point2d(0, 0));
+}
+
+TEST(GateWeave, TooFewFramesOrKeysNotAmongThemGiveNoMoveAndARepeatedFrameIsRefused) {
+  std::vector<FramePosition> three = {{0, {1, 0}}, {3, {-1, 0}}, {7, {1, 0}}};
+  EXPECT_EQ(weave_correction(three, 3, 7, 5).shift, cv::Point2d(0, 0));
+  EXPECT_EQ(weave_correction(jittered(1, 1), 4, 7, 5).shift, cv::Point2d(0, 0));
+  std::vector<FramePosition> twice = jittered(1, 1);
+  twice.push_back(twice.front());
+  EXPECT_THROW(weave_correction(twice, 3, 7, 5), InputError);
+}
+
+}  // namespace
+}  // namespace celkit::resequence
