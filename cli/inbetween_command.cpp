@@ -19,7 +19,7 @@ constexpr const char* kAboutInbetween =
 struct InbetweenArguments {
   pipeline::InbetweenJobOptions job;
   ContourChoices contour;
-  std::string texture = "closer";
+  std::string texture = "blend";
 };
 
 void run_inbetween(InbetweenArguments& a) {
@@ -41,8 +41,8 @@ void add_inbetween_command(CLI::App& app) {
   const auto [cmd, args] = add_command<InbetweenArguments>(app, "inbetween", kAboutInbetween, run_inbetween);
   add_layer_job(cmd, args->job, args->contour);
   cmd->add_option("--texture", args->texture,
-                  "Which registration fills each contour: closer (by Hausdorff distance, the paper's rule), a-to-b "
-                  "(ER1), b-to-a (ER2) or blend (both, cross-dissolved)")
+                  "Which registration fills each contour: blend (both, cross-dissolved at t), closer (by Hausdorff "
+                  "distance, the paper's rule), a-to-b (ER1) or b-to-a (ER2)")
       ->check(CLI::IsMember({"closer", "a-to-b", "b-to-a", "blend"}))
       ->capture_default_str();
   registration::ElasticOptions& elastic = args->job.inbetween.elastic;

@@ -11,6 +11,7 @@ celkit_module(NAME contour_formats
 celkit_module(NAME contour
   SOURCES
     src/boundary_trace.cpp
+    src/edge_softness.cpp
     src/character_inbetween.cpp
     src/implicit_mesh.cpp
     src/layer_alignment.cpp

@@ -38,6 +38,7 @@ celkit_test(segment_tests
   segment/svm_training_test.cpp)
 celkit_test(contour_tests
   contour/boundary_trace_test.cpp
+  contour/edge_softness_test.cpp
   contour/kid_contour_test.cpp
   contour/layer_inbetween_test.cpp
   contour/layer_partition_test.cpp
@@ -52,7 +53,8 @@ celkit_test(resequence_tests
   resequence/gate_weave_test.cpp)
 celkit_test(register_tests
   register/elastic_registration_test.cpp
-  register/navier_lame_solver_test.cpp)
+  register/navier_lame_solver_test.cpp
+  register/texture_fill_test.cpp)
 celkit_test(kort_tests
   kort/kort_test.cpp
   kort/shot_motion_test.cpp)

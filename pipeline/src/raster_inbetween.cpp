@@ -8,6 +8,7 @@
 #include <opencv2/imgproc.hpp>
 #include <tbb/parallel_for.h>
 
+#include <celkit/contour/edge_softness.h>
 #include <celkit/contour/polygon_raster.h>
 #include <celkit/core/error.h>
 #include <celkit/core/rgba.h>
@@ -51,6 +52,23 @@ void check_keys(const cv::Mat& a, const cv::Mat& b, const contour::LayerPartitio
   }
 }
 
+// 1 where the key shows layer i's place, 0 where a layer painted in front of it covers it
+// (contours().layers() are back to front), on the crop.
+cv::Mat unhidden(const contour::LayerPartition& key, const std::vector<contour::LayerInfo>& layers, std::size_t i,
+                 cv::Rect crop) {
+  cv::Mat front(crop.size(), CV_8U, cv::Scalar(0));
+  for (std::size_t j = i + 1; j < layers.size(); ++j) front |= contour::layer_mask(key, layers[j].id)(crop);
+  cv::Mat weight;
+  cv::Mat(front == 0).convertTo(weight, CV_32F, 1.0 / 255);
+  return weight;
+}
+
+double alpha_softness(const cv::Mat& premultiplied) {
+  cv::Mat alpha;
+  cv::extractChannel(premultiplied, alpha, 3);
+  return contour::edge_softness(alpha);
+}
+
 // The Hausdorff distance of the texture a choice used.
 double closest(const registration::TextureChoice& c) {
   switch (c.used) {
@@ -58,6 +76,20 @@ double closest(const registration::TextureChoice& c) {
     case registration::TextureDirection::BToA: return c.hausdorff_ba;
     default: return std::min(c.hausdorff_ab, c.hausdorff_ba);
   }
+}
+
+// A gap between layers is at most twice this wide.
+constexpr int kSeamReachPx = 3;
+
+// Pixels within kSeamReachPx of two layers or more.
+cv::Mat between_layers(const contour::CharacterFrame& contours) {
+  const cv::Mat disc = cv::getStructuringElement(cv::MORPH_ELLIPSE, {2 * kSeamReachPx + 1, 2 * kSeamReachPx + 1});
+  cv::Mat count(contours.labels.size(), CV_8U, cv::Scalar(0)), near;
+  for (const auto& layer : contours.layers) {
+    cv::dilate(layer.second.mask, near, disc);
+    cv::add(count, 1, count, near);
+  }
+  return count >= 2;
 }
 
 }  // namespace
@@ -70,6 +102,7 @@ RasterInbetween::RasterInbetween(const cv::Mat& key_a, const cv::Mat& key_b, con
       options_(options),
       contours_((check_keys(key_a, key_b, a), a), b, options.contour, edits) {
   const cv::Mat pa = premultiply(straight_rgba(key_a)), pb = premultiply(straight_rgba(key_b));
+  key_softness_ = 0.5 * (alpha_softness(pa) + alpha_softness(pb));
   const auto& layers = contours_.layers();
   registrations_.resize(layers.size());
   const bool whole = layers.size() > 1;  // with one layer the character's registration is the layer's
@@ -86,8 +119,13 @@ RasterInbetween::RasterInbetween(const cv::Mat& key_a, const cv::Mat& key_b, con
     r.texture_b = layer_texture(pb, mb, r.crop);
     const cv::Mat la = registration::luminance_over_white(r.texture_a);
     const cv::Mat lb = registration::luminance_over_white(r.texture_b);
-    r.a_to_b = registration::register_elastic(la, lb, options_.elastic);
-    r.b_to_a = registration::register_elastic(lb, la, options_.elastic);
+    // A layer's registration counts only what both keys show of it: the places a layer in front
+    // covers pull nothing (the character's registration has nothing in front).
+    const bool hidden = !character && i + 1 < layers.size();
+    const cv::Mat wa = hidden ? unhidden(a, layers, i, r.crop) : cv::Mat();
+    const cv::Mat wb = hidden ? unhidden(b, layers, i, r.crop) : cv::Mat();
+    r.a_to_b = registration::register_elastic(la, lb, options_.elastic, wa, wb);
+    r.b_to_a = registration::register_elastic(lb, la, options_.elastic, wb, wa);
     r.seconds = seconds_since(start);
     if (!character) progress(++done, layers.size());
   });
@@ -101,14 +139,44 @@ RasterInbetween::RasterInbetween(const cv::Mat& key_a, const cv::Mat& key_b, con
 }
 
 registration::TextureChoice RasterInbetween::layer_texture_at(std::size_t i, double t, const cv::Mat& contour,
-                                                              cv::Rect roi, bool character) const {
+                                                              const cv::Mat& in_front, cv::Rect roi,
+                                                              bool character) const {
   const LayerRegistration& r = character ? whole_ : registrations_[i];
   const cv::Mat& ta = character ? layer_in_whole_[i].first : r.texture_a;
   const cv::Mat& tb = character ? layer_in_whole_[i].second : r.texture_b;
   const cv::Rect local = roi - r.crop.tl();
   const cv::Mat er1 = registration::warp_texture(ta, registration::intermediate_positions(r.a_to_b, t, local));
   const cv::Mat er2 = registration::warp_texture(tb, registration::intermediate_positions(r.b_to_a, 1 - t, local));
-  return registration::choose_texture(er1, er2, contour, t, options_.direction);
+  return registration::choose_texture(er1, er2, contour, t, options_.direction, in_front);
+}
+
+void RasterInbetween::fill_seams(const contour::CharacterFrame& contours, double t, cv::Mat& canvas,
+                                 cv::Mat& coverage) const {
+  if (layer_in_whole_.empty()) return;
+  const cv::Rect roi = whole_.crop;
+  cv::Mat seam = between_layers(contours)(roi) & (coverage(roi) < 1.0f);
+  if (cv::countNonZero(seam) == 0) return;
+  cv::Mat inside(roi.size(), CV_8U, cv::Scalar(0));
+  for (const auto& layer : contours.layers) inside |= layer.second.mask(roi);
+  const cv::Rect local(0, 0, roi.width, roi.height);
+  const cv::Mat er1 = registration::warp_texture(whole_.texture_a, registration::intermediate_positions(whole_.a_to_b, t, local));
+  const cv::Mat er2 = registration::warp_texture(whole_.texture_b, registration::intermediate_positions(whole_.b_to_a, 1 - t, local));
+  const cv::Mat texture = registration::choose_texture(er1, er2, inside, t, options_.direction).texture;
+  cv::Mat alpha;
+  cv::extractChannel(texture, alpha, 3);
+  seam &= alpha >= 0.5f;
+  cv::Mat target = canvas(roi), cover = coverage(roi);
+  for (int y = 0; y < roi.height; ++y) {
+    const uchar* s = seam.ptr<uchar>(y);
+    const cv::Vec4f* c = texture.ptr<cv::Vec4f>(y);
+    cv::Vec4f* o = target.ptr<cv::Vec4f>(y);
+    float* k = cover.ptr<float>(y);
+    for (int x = 0; x < roi.width; ++x) {
+      if (!s[x]) continue;
+      if (o[x][3] < 0.5f) o[x] = c[x] * (1.0f / c[x][3]);  // no layer's pixel: the character's texture
+      k[x] = 1;
+    }
+  }
 }
 
 RasterFrame RasterInbetween::at(double t) const {
@@ -124,15 +192,19 @@ RasterFrame RasterInbetween::at(double t) const {
     if (cv::countNonZero(slice.mask) == 0) continue;
     // Everything the contour and both keys' layer cover, in image pixels (the character's
     // registration is evaluated there too: its crop holds the layer's).
-    const bool whole = !layer_in_whole_.empty() && options_.direction == registration::TextureDirection::Closer;
+    const bool whole = !layer_in_whole_.empty();
     const cv::Rect roi = (cv::boundingRect(slice.mask) | r.crop) & image;
     const cv::Mat contour = slice.mask(roi);
     // Sec. 4.3's rule over the layer's two registrations, and over the character's two when it
     // has more than one layer: the texture whose silhouette is closest to the contour.
-    registration::TextureChoice choice = layer_texture_at(i, t, contour, roi, false);
+    cv::Mat in_front;  // none for the front layer
+    for (std::size_t j = i + 1; j < frame.contours.layers.size(); ++j)
+      in_front = in_front.empty() ? frame.contours.layers[j].second.mask(roi).clone()
+                                  : cv::Mat(in_front | frame.contours.layers[j].second.mask(roi));
+    registration::TextureChoice choice = layer_texture_at(i, t, contour, in_front, roi, false);
     bool character = false;
     if (whole) {
-      registration::TextureChoice other = layer_texture_at(i, t, contour, roi, true);
+      registration::TextureChoice other = layer_texture_at(i, t, contour, in_front, roi, true);
       if (closest(other) < closest(choice)) choice = std::move(other), character = true;
     }
     const cv::Mat filled = premultiply(registration::fill_contour(choice.texture, contour));
@@ -146,8 +218,10 @@ RasterFrame RasterInbetween::at(double t) const {
   }
   // The layers were clipped to their contours pixel by pixel; the edge of the whole character is
   // antialiased by the contours' coverage (layers meeting along an edge sum to 1 there), with
-  // the nearest colour in the pixels only partly covered.
+  // the nearest colour in the pixels only partly covered, and softened to the keys' edge.
   cv::min(coverage, 1.0, coverage);
+  fill_seams(frame.contours, t, canvas, coverage);
+  coverage = contour::soften_edge(coverage, key_softness_);
   if (cv::countNonZero(coverage) > 0) {
     cv::Mat straight = registration::fill_contour(canvas, coverage > 0);
     cv::insertChannel(coverage, straight, 3);

@@ -42,9 +42,10 @@ inline cv::Point2f rigid_at(const cv::Matx23d& r, double qx, double qy) {
           static_cast<float>(r(1, 0) * qx + r(1, 1) * qy + r(1, 2))};
 }
 
-// One level of the pyramid: the source with its gradients, and the destination.
+// One level of the pyramid: the source with its gradients, the destination, and the weight of
+// each pixel's difference from each side (empty: 1 everywhere).
 struct Level {
-  cv::Mat source, gx, gy, destination;
+  cv::Mat source, gx, gy, destination, source_weight, destination_weight;
 };
 
 // Everything one level's time steps need, so each step reads as the paper's equation.
@@ -69,13 +70,20 @@ class LevelSolver {
     }
   }
 
-  // 1/2 sum of squared differences of the source at rigid(x + u(x)); the residual is kept in
-  // `residual_`.
+  // 1/2 sum of w (S(rigid(x + u(x))) - D(x))^2, with w the destination's weight at x times the
+  // source's where x lands; the weighted residual w (S - D) is kept in `residual_`.
   double distance(const cv::Mat& ux, const cv::Mat& uy) {
     positions(ux, uy);
     cv::remap(level_.source, warped_, px_, py_, cv::INTER_LINEAR, cv::BORDER_REPLICATE);
-    cv::subtract(warped_, level_.destination, residual_);
-    return 0.5 * residual_.dot(residual_);
+    cv::subtract(warped_, level_.destination, difference_);
+    if (level_.destination_weight.empty()) {
+      residual_ = difference_;
+      return 0.5 * residual_.dot(residual_);
+    }
+    cv::remap(level_.source_weight, weight_, px_, py_, cv::INTER_LINEAR, cv::BORDER_REPLICATE);
+    cv::multiply(weight_, level_.destination_weight, weight_);
+    cv::multiply(difference_, weight_, residual_);
+    return 0.5 * residual_.dot(difference_);
   }
 
   // The force f = -(S(phi) - D) d S(phi)/du at the positions of the last distance() call:
@@ -144,7 +152,7 @@ class LevelSolver {
   const Level& level_;
   cv::Matx23d rigid_;
   NavierLameSolver solver_;
-  cv::Mat px_, py_, warped_, residual_, gx_, gy_;  // reused from step to step
+  cv::Mat px_, py_, warped_, difference_, weight_, residual_, gx_, gy_;  // reused from step to step
 };
 
 cv::Mat gradient(const cv::Mat& image, bool along_x) {
@@ -183,7 +191,8 @@ Grid padded_grid(cv::Size picture, int coarsest_side) {
 
 // Both images scaled by sqrt(w) (w/2 (S - D)^2 = 1/2 (sqrt(w) S - sqrt(w) D)^2), padded onto the
 // grid, and halved level by level.
-std::vector<Level> image_pyramid(const cv::Mat& source, const cv::Mat& destination, const Grid& g, double data_weight) {
+std::vector<Level> image_pyramid(const cv::Mat& source, const cv::Mat& destination, const Grid& g, double data_weight,
+                                 const cv::Mat& source_weight, const cv::Mat& destination_weight) {
   const auto pad = [&](const cv::Mat& image) {
     cv::Mat out;
     cv::copyMakeBorder(image, out, g.offset.y, g.size.height - image.rows - g.offset.y, g.offset.x,
@@ -193,9 +202,14 @@ std::vector<Level> image_pyramid(const cv::Mat& source, const cv::Mat& destinati
   std::vector<Level> pyramid(g.levels + 1);
   const double scale = std::sqrt(data_weight);
   pyramid[0].source = pad(source * scale), pyramid[0].destination = pad(destination * scale);
+  const bool weighted = !source_weight.empty();
+  if (weighted) pyramid[0].source_weight = pad(source_weight), pyramid[0].destination_weight = pad(destination_weight);
   for (int l = 1; l <= g.levels; ++l) {
     cv::pyrDown(pyramid[l - 1].source, pyramid[l].source);
     cv::pyrDown(pyramid[l - 1].destination, pyramid[l].destination);
+    if (!weighted) continue;
+    cv::pyrDown(pyramid[l - 1].source_weight, pyramid[l].source_weight);
+    cv::pyrDown(pyramid[l - 1].destination_weight, pyramid[l].destination_weight);
   }
   return pyramid;
 }
@@ -250,10 +264,15 @@ cv::Mat Registration::source_positions() const {
   return out;
 }
 
-Registration register_elastic(const cv::Mat& source, const cv::Mat& destination, const ElasticOptions& o) {
+Registration register_elastic(const cv::Mat& source, const cv::Mat& destination, const ElasticOptions& o,
+                              const cv::Mat& source_weight, const cv::Mat& destination_weight) {
   if (source.empty() || source.type() != CV_32FC1 || destination.type() != CV_32FC1 ||
       source.size() != destination.size()) {
     throw InputError("elastic registration: needs two single-channel float images of one size");
+  }
+  const auto fits = [&](const cv::Mat& w) { return w.type() == CV_32FC1 && w.size() == source.size(); };
+  if (source_weight.empty() != destination_weight.empty() || (!source_weight.empty() && !(fits(source_weight) && fits(destination_weight)))) {
+    throw InputError("elastic registration: the weights are two single-channel float images of the images' size, or none");
   }
   if (o.max_iterations < 1 || o.coarsest_side < 2 || o.finest_level < 0 || !(o.relative_decrease > 0) || !(o.data_weight > 0)) {
     throw InputError("elastic registration: bad options (iterations >= 1, coarsest side >= 2, finest level >= 0, "
@@ -270,7 +289,7 @@ Registration register_elastic(const cv::Mat& source, const cv::Mat& destination,
   }
 
   const Grid grid = padded_grid(source.size(), o.coarsest_side);
-  std::vector<Level> pyramid = image_pyramid(source, destination, grid, o.data_weight);
+  std::vector<Level> pyramid = image_pyramid(source, destination, grid, o.data_weight, source_weight, destination_weight);
   cv::Mat ux, uy;
   result.iterations = solve_coarse_to_fine(pyramid, grid, result.rigid, o, ux, uy);
   const cv::Rect picture(grid.offset, source.size());

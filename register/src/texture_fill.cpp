@@ -16,15 +16,26 @@ cv::Mat solid(const cv::Mat& texture) {
   return alpha >= 0.5f;
 }
 
+// The mask with every hole filled: what is not reachable from outside it.
+cv::Mat without_holes(const cv::Mat& mask) {
+  cv::Mat outside;
+  cv::copyMakeBorder(mask, outside, 1, 1, 1, 1, cv::BORDER_CONSTANT, 0);
+  cv::floodFill(outside, cv::Point(0, 0), 255);
+  return mask | ~outside(cv::Rect(1, 1, mask.cols, mask.rows));
+}
+
 }  // namespace
 
 TextureChoice choose_texture(const cv::Mat& er1, const cv::Mat& er2, const cv::Mat& contour, double t,
-                             TextureDirection direction) {
+                             TextureDirection direction, const cv::Mat& in_front) {
   CV_Assert(er1.type() == CV_32FC4 && er2.type() == CV_32FC4 && er1.size() == er2.size() &&
-            er1.size() == contour.size());
+            er1.size() == contour.size() && (in_front.empty() || in_front.size() == contour.size()));
   TextureChoice choice;
-  choice.hausdorff_ab = hausdorff_distance(solid(er1), contour);
-  choice.hausdorff_ba = hausdorff_distance(solid(er2), contour);
+  // With the layers in front, the places they hide close up; the slivers left where a hidden
+  // place and the layer in front do not meet exactly are holes, filled.
+  const auto with_front = [&](const cv::Mat& m) { return in_front.empty() ? m : without_holes(m | in_front); };
+  choice.hausdorff_ab = hausdorff_distance(with_front(solid(er1)), with_front(contour));
+  choice.hausdorff_ba = hausdorff_distance(with_front(solid(er2)), with_front(contour));
   choice.used = direction != TextureDirection::Closer ? direction
                 : choice.hausdorff_ba < choice.hausdorff_ab ? TextureDirection::BToA
                                                             : TextureDirection::AToB;

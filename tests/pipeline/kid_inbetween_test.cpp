@@ -47,7 +47,7 @@ TEST(KidInbetween, IdenticalKeysGiveTheKeyBack) {
   const InbetweenScores s = score_inbetween(premultiply(straight_rgba(frame.rgba)), premultiply(straight_rgba(key)));
   print("identical keys", s);
   EXPECT_GT(s.iou, 0.999);  // measured 0.9997
-  EXPECT_GT(s.psnr, 32.5);  // measured 33.1 dB: the soft edge comes from the contours, not the cutout's
+  EXPECT_GT(s.psnr, 33.5);  // measured 34.5 dB (33.1 before the edge took the keys' softness)
 }
 
 TEST(KidInbetween, BeatsTheShapeAndDissolveBaselinesOnTheHeldOutMiddleFrame) {
@@ -57,24 +57,56 @@ TEST(KidInbetween, BeatsTheShapeAndDissolveBaselinesOnTheHeldOutMiddleFrame) {
   const InbetweenScores ours = score_inbetween(premultiply(straight_rgba(frame.rgba)), truth);
   print("celkit", ours);
   for (const auto& [name, s] : baselines(a, b, truth)) {
-    if (name == "DIS flow midpoint") continue;  // ahead here: see below
+    if (name == "DIS flow midpoint") {  // ahead on PSNR and SSIM here (22.64 dB, 0.918), behind on IoU (0.9937)
+      EXPECT_GT(ours.iou, s.iou) << name;
+      continue;
+    }
     EXPECT_GT(ours.iou, s.iou) << name;
     EXPECT_GT(ours.psnr, s.psnr) << name;
     EXPECT_GT(ours.ssim, s.ssim) << name;
     EXPECT_LT(ours.edge_chamfer, s.edge_chamfer) << name;
   }
-  // What celkit reaches, less a tolerance for floating-point drift (measured 0.9934, 21.46 dB,
-  // 0.892, 0.40 px; with each layer's own registrations only, 21.36 dB, 0.885, 0.41 px). DIS
-  // optical-flow midpoint warping does better on every figure here (22.6 dB, 0.918, printed
-  // above; IoU by 0.0003).
-  EXPECT_GT(ours.iou, 0.993);
-  EXPECT_GT(ours.psnr, 21.2);
-  EXPECT_GT(ours.ssim, 0.885);
-  EXPECT_LT(ours.edge_chamfer, 0.45);
-  // Sec. 4.3's rule took the character's registration for at least one layer (the body).
-  bool character = false;
-  for (const auto& layer : frame.layers) character |= layer.whole_character;
-  EXPECT_TRUE(character);
+  // What celkit reaches, less a tolerance for floating-point drift (measured 0.9943, 22.29 dB,
+  // 0.910, 0.34 px; before the occlusion weights, the seams, the keys' edge softness and the
+  // blend of both registrations: 0.9934, 21.48 dB, 0.893, 0.39 px).
+  EXPECT_GT(ours.iou, 0.994);
+  EXPECT_GT(ours.psnr, 22.1);
+  EXPECT_GT(ours.ssim, 0.905);
+  EXPECT_LT(ours.edge_chamfer, 0.37);
+}
+
+// A grey card with a red square in front of it that slides 10 px between the keys. In each key
+// the card's layer has a hole where the square is; at t the card's contour and the square's need
+// not meet exactly, and the card's edge along the square was never an outline: the composite is
+// whole over the card (without filling the gap, 29 pixels of it were not covered whole).
+TEST(RasterInbetween, LayersMeetWhereTheKeysLayersMet) {
+  const auto key = [](int square_x, cv::Mat& rgba) {
+    rgba = cv::Mat(160, 220, CV_8UC4, cv::Scalar::all(0));
+    contour::LayerPartition p;
+    p.labels = cv::Mat(rgba.size(), CV_16U, cv::Scalar(0));
+    p.depth = CV_8U;
+    p.layers = {{1, "card"}, {2, "square"}};
+    const cv::Rect card(40, 30, 140, 100), square(square_x, 60, 30, 40);
+    rgba(card).setTo(cv::Scalar(120, 120, 120, 255));
+    p.labels(card).setTo(1);
+    rgba(square).setTo(cv::Scalar(220, 30, 30, 255));
+    p.labels(square).setTo(2);
+    return p;
+  };
+  cv::Mat a, b;
+  const contour::LayerPartition la = key(75, a), lb = key(85, b);
+  const RasterFrame frame = RasterInbetween(a, b, la, lb).at(0.5);
+  cv::Mat alpha;
+  cv::extractChannel(frame.rgba, alpha, 3);
+  const cv::Mat inside = alpha(cv::Rect(44, 34, 132, 92));  // the card, less the edge's ramp
+  double lo = 0;
+  cv::minMaxLoc(inside, &lo);
+  EXPECT_EQ(lo, 255) << cv::countNonZero(inside < 255) << " pixels of the card not covered whole";
+  // The square is halfway, red, and the card grey around it.
+  const cv::Vec4b square = frame.rgba.at<cv::Vec4b>(80, 95), card = frame.rgba.at<cv::Vec4b>(80, 150);
+  EXPECT_EQ(square[3], 255);
+  EXPECT_GT(square[0], 180);
+  EXPECT_NEAR(card[0], 120, 10);
 }
 
 // A real character (morevna's Sita, CC0) turned by 0, 8 and 16 degrees about the picture's centre
@@ -107,8 +139,8 @@ TEST(RigidInbetween, ALargerTurnOfARealCharacterBeatsEveryBaseline) {
     EXPECT_GT(ours.iou, s.iou) << name;
     EXPECT_GT(ours.psnr, s.psnr) << name;
   }
-  EXPECT_GT(ours.iou, 0.996);  // measured 0.9969; DIS 0.952
-  EXPECT_GT(ours.psnr, 27.0);  // measured 27.54 dB; DIS 15.2 dB
+  EXPECT_GT(ours.iou, 0.996);  // measured 0.9970; DIS 0.952
+  EXPECT_GT(ours.psnr, 27.0);  // measured 27.26 dB (27.68 with Sec. 4.3's pick of one registration); DIS 15.2 dB
 }
 
 }  // namespace

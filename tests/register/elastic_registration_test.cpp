@@ -8,6 +8,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <celkit/core/error.h>
 #include <celkit/core/image_io.h>
 #include <celkit/register/elastic_registration.h>
 #include "support/test_support.h"
@@ -78,6 +79,39 @@ TEST(ElasticRegistration, RecoversAKnownSmoothWarpOfARealFrame) {
               mean, worst, r.distance_before, r.distance_after, r.iterations);
   EXPECT_LT(mean, 0.5);  // measured 0.451 px
   EXPECT_LT(r.distance_after, 0.05 * r.distance_before);  // measured 0.019
+}
+
+// The same warp, with a dark block painted over part of the destination (a layer in front, say):
+// unweighted, the field around the block is pulled towards it; with the block weighted 0, the
+// field around it is the one the picture gives without any block.
+TEST(ElasticRegistration, PixelsOfWeightZeroPullNothing) {
+  const cv::Mat source = kid_luminance(30);
+  const cv::Mat truth = positions_of(bump_field(source.size(), {290, 420}, 110, {6, -4}));
+  cv::Mat destination;
+  cv::remap(source, destination, truth, cv::noArray(), cv::INTER_LINEAR, cv::BORDER_REPLICATE);
+  const cv::Mat clean = destination.clone();
+  const cv::Rect block(250, 380, 70, 70);
+  destination(block).setTo(0.1f);
+  cv::Mat weight_d(source.size(), CV_32F, cv::Scalar(1));
+  weight_d(block).setTo(0.0f);
+  const cv::Mat weight_s(source.size(), CV_32F, cv::Scalar(1));
+  cv::Mat near(source.size(), CV_8U, cv::Scalar(0));  // 20 px around the block, on the character
+  near(cv::Rect(block.x - 20, block.y - 20, block.width + 40, block.height + 40)).setTo(255);
+  near(block).setTo(0);
+  near &= source < 0.98f;
+  ElasticOptions options;
+  options.rigid = false;
+  const auto plain = endpoint_error(register_elastic(source, destination, options).source_positions(), truth, near);
+  const auto weighted =
+      endpoint_error(register_elastic(source, destination, options, weight_s, weight_d).source_positions(), truth, near);
+  const auto none = endpoint_error(register_elastic(source, clean, options).source_positions(), truth, near);
+  std::printf("block over the destination: mean endpoint error around it %.3f px unweighted, %.3f px weighted, %.3f without the block\n",
+              plain.first, weighted.first, none.first);
+  // Measured 3.29 px unweighted, 2.12 weighted, 2.08 with no block at all (the picture pins the
+  // field only loosely there).
+  EXPECT_GT(plain.first, none.first + 0.8);
+  EXPECT_LT(weighted.first, none.first + 0.15);
+  EXPECT_THROW(register_elastic(source, destination, options, weight_s, cv::Mat()), InputError);
 }
 
 TEST(ElasticRegistration, PreAlignmentFindsARigidMotion) {

@@ -5,10 +5,18 @@
 // then the layers composited in paint order into one RGBA image.
 //
 // With more than one layer, the whole character is registered too (both directions), and each
-// layer's texture is the closest to its contour by Sec. 4.3's Hausdorff rule among four: its own
-// ER1 and ER2 and the character's ER1 and ER2 carrying the layer's pixels. A layer registered
+// layer's texture comes from its own registrations or the character's (carrying the layer's
+// pixels), whichever is closer to its contour by Sec. 4.3's Hausdorff rule; within them, the
+// direction option's (ER1, ER2, the closer of the two, or both blended). A layer's own
+// registration counts only what both keys show of it: where a layer in front hides it, its
+// pixels pull nothing. A layer registered
 // alone slides freely along its neighbours, which suits large motions; the character's
 // registration keeps the texture continuous across layers, which suits small ones.
+//
+// Layers meet where the keys' layers met: a gap that opens between two layers' contours (a back
+// layer's edge was an occlusion, not an outline) is filled from the character's registration.
+// The composite's outline is the contours' coverage made as soft as the keys' own edges
+// (contour/edge_softness.h), never crisper than the exact coverage.
 #include <map>
 #include <string>
 #include <vector>
@@ -26,7 +34,10 @@ namespace celkit::pipeline {
 struct RasterInbetweenOptions {
   contour::ContourOptions contour;    // the layers' inbetween contours
   registration::ElasticOptions elastic;  // the texture registration (mu, lambda, pyramid)
-  registration::TextureDirection direction = registration::TextureDirection::Closer;
+  // Blend (both registrations, weighted by t as a cross-dissolve) by default: on the kid 0/60 -> 30
+  // it scores 22.29 dB against 21.94 with Sec. 4.3's pick of one (Closer), and the kid's repairs
+  // 21.79/23.49/23.38 against 21.68/23.44/23.26; Sita's rigid turn 27.26 against 27.68 (DIS 15.2).
+  registration::TextureDirection direction = registration::TextureDirection::Blend;
 };
 
 // One layer's two registrations, on a crop around both keys' layer.
@@ -78,10 +89,16 @@ class RasterInbetween {
   std::vector<LayerRegistration> registrations_;
   LayerRegistration whole_;
   std::vector<std::pair<cv::Mat, cv::Mat>> layer_in_whole_;  // per layer, its pixels of each key on whole_.crop
+  double key_softness_ = 0;  // the mean of the keys' edge softness, px
 
-  // Layer i's texture at t from its own registrations or the character's, over `roi` (image px).
-  registration::TextureChoice layer_texture_at(std::size_t i, double t, const cv::Mat& contour, cv::Rect roi,
-                                               bool character) const;
+  // Pixels between two layers that their contours do not cover whole, where the character's registration
+  // carries texture to, filled with it (canvas premultiplied, coverage summed over layers).
+  void fill_seams(const contour::CharacterFrame& contours, double t, cv::Mat& canvas, cv::Mat& coverage) const;
+
+  // Layer i's texture at t from its own registrations or the character's, over `roi` (image px);
+  // `in_front` is what the layers in front of it cover at t (registration::choose_texture).
+  registration::TextureChoice layer_texture_at(std::size_t i, double t, const cv::Mat& contour, const cv::Mat& in_front,
+                                               cv::Rect roi, bool character) const;
 };
 
 }  // namespace celkit::pipeline

@@ -46,7 +46,14 @@ struct Registration {
 
 // Registers `source` onto `destination`. Throws InputError if the images are not CV_32FC1 of
 // one non-empty size, NumericError if the field stops being finite or grows beyond the image.
-Registration register_elastic(const cv::Mat& source, const cv::Mat& destination, const ElasticOptions& options = {});
+//
+// Weights (CV_32F in [0, 1], the images' size; both or neither) say how much each pixel's
+// difference counts: the distance becomes 1/2 sum w_D(x) w_S(rigid(x + u)) (S - D)^2, so a pixel
+// of weight 0 in either image (hidden behind another layer, say) pulls nothing, and the field
+// there follows the elastic potential from its neighbours. The rigid pre-alignment and the
+// distances reported are unweighted.
+Registration register_elastic(const cv::Mat& source, const cv::Mat& destination, const ElasticOptions& options = {},
+                              const cv::Mat& source_weight = {}, const cv::Mat& destination_weight = {});
 
 // Any celkit image (grey, grey+alpha, RGB, RGBA; 8/16-bit or float) as the luminance the
 // registration works on: Rec. 709 luma in [0, 1], alpha composited over white.

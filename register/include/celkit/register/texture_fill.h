@@ -22,8 +22,12 @@ struct TextureChoice {
   double hausdorff_ba = 0;   // px, ER2's silhouette against C
 };
 
+// `in_front` (optional): what layers painted in front of this one cover at t. Both silhouettes
+// and C are taken together with it, so that only real outlines are compared, not the edges of
+// the places where a layer in front hides this one (which a layer registered alone keeps where
+// its keys had them).
 TextureChoice choose_texture(const cv::Mat& er1, const cv::Mat& er2, const cv::Mat& contour, double t,
-                             TextureDirection direction = TextureDirection::Closer);
+                             TextureDirection direction = TextureDirection::Closer, const cv::Mat& in_front = {});
 
 // Straight (unassociated) RGBA CV_32FC4: alpha 1 inside `contour`, 0 outside; inside, the
 // texture's colour where its alpha is at least 1/2, else the colour of the nearest such pixel.
