@@ -159,8 +159,9 @@ void RasterInbetween::fill_seams(const contour::CharacterFrame& contours, double
   cv::Mat inside(roi.size(), CV_8U, cv::Scalar(0));
   for (const auto& layer : contours.layers) inside |= layer.second.mask(roi);
   const cv::Rect local(0, 0, roi.width, roi.height);
-  const cv::Mat er1 = registration::warp_texture(whole_.texture_a, registration::intermediate_positions(whole_.a_to_b, t, local));
-  const cv::Mat er2 = registration::warp_texture(whole_.texture_b, registration::intermediate_positions(whole_.b_to_a, 1 - t, local));
+  using registration::intermediate_positions, registration::warp_texture;
+  const cv::Mat er1 = warp_texture(whole_.texture_a, intermediate_positions(whole_.a_to_b, t, local));
+  const cv::Mat er2 = warp_texture(whole_.texture_b, intermediate_positions(whole_.b_to_a, 1 - t, local));
   const cv::Mat texture = registration::choose_texture(er1, er2, inside, t, options_.direction).texture;
   cv::Mat alpha;
   cv::extractChannel(texture, alpha, 3);

@@ -117,7 +117,8 @@ std::vector<RepairSource> repair_sources(const CharacterLibrary& library, const 
     if (s.b >= 0) s.t = static_cast<double>(k - s.a) / (s.b - s.a);
     for (int side : {-1, 1}) {
       int taken = 0;
-      for (int i = k + side; s.b >= 0 && taken < weave_window && i >= 0 && i < static_cast<int>(library.size()); i += side)
+      const int n = static_cast<int>(library.size());
+      for (int i = k + side; s.b >= 0 && taken < weave_window && i >= 0 && i < n; i += side)
         if (good(i)) s.around.push_back(i), ++taken;
     }
     sources.push_back(s);

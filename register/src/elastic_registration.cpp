@@ -271,8 +271,10 @@ Registration register_elastic(const cv::Mat& source, const cv::Mat& destination,
     throw InputError("elastic registration: needs two single-channel float images of one size");
   }
   const auto fits = [&](const cv::Mat& w) { return w.type() == CV_32FC1 && w.size() == source.size(); };
-  if (source_weight.empty() != destination_weight.empty() || (!source_weight.empty() && !(fits(source_weight) && fits(destination_weight)))) {
-    throw InputError("elastic registration: the weights are two single-channel float images of the images' size, or none");
+  if (source_weight.empty() != destination_weight.empty() ||
+      (!source_weight.empty() && !(fits(source_weight) && fits(destination_weight)))) {
+    throw InputError("elastic registration: the weights are two single-channel float images of the images' size, "
+                     "or none");
   }
   if (o.max_iterations < 1 || o.coarsest_side < 2 || o.finest_level < 0 || !(o.relative_decrease > 0) || !(o.data_weight > 0)) {
     throw InputError("elastic registration: bad options (iterations >= 1, coarsest side >= 2, finest level >= 0, "

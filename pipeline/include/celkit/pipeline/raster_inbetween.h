@@ -91,8 +91,9 @@ class RasterInbetween {
   std::vector<std::pair<cv::Mat, cv::Mat>> layer_in_whole_;  // per layer, its pixels of each key on whole_.crop
   double key_softness_ = 0;  // the mean of the keys' edge softness, px
 
-  // Pixels between two layers that their contours do not cover whole, where the character's registration
-  // carries texture to, filled with it (canvas premultiplied, coverage summed over layers).
+  // Pixels between two layers that their contours do not cover whole, where the character's
+  // registration carries texture to, filled with it (canvas premultiplied, coverage summed over
+  // layers).
   void fill_seams(const contour::CharacterFrame& contours, double t, cv::Mat& canvas, cv::Mat& coverage) const;
 
   // Layer i's texture at t from its own registrations or the character's, over `roi` (image px);
