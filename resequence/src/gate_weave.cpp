@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <utility>
 #include <set>
 #include <string>
 
@@ -16,6 +15,10 @@ namespace {
 
 // Room around both silhouettes, so that the correlation's wrap-around meets only empty pixels.
 constexpr int kMarginPx = 16;
+// A frame off the robust line by more than 3 robust deviations (1.4826 median residuals) and 1 px
+// is an outlier. The kid's scans weave by up to 2 px a frame: 8 frames' residuals stay within 3 px.
+constexpr double kOutlierSpread = 3.0;
+constexpr double kOutlierFloorPx = 1.0;
 
 // A side the DFT handles fast, and even: on an odd side cv::phaseCorrelate reads a move half a
 // pixel off (measured: a disc moved by (3, -2) read as (3.5, -1.5)).
@@ -33,9 +36,18 @@ cv::Mat padded(const cv::Mat& mask, cv::Rect region, cv::Size size) {
 }
 
 // Least squares of one axis against powers of the frame place (centred and scaled for
-// conditioning): the fitted value at k, and the residual sum of squares.
-std::pair<double, double> polynomial_fit(const std::vector<FramePosition>& around, bool along_x, int degree, double k,
-                                         double scale) {
+// conditioning): the fitted value at k, and each frame's residual.
+struct AxisFit {
+  double at_k = 0;
+  std::vector<double> residual;
+  double squares() const {
+    double sum = 0;
+    for (double r : residual) sum += r * r;
+    return sum;
+  }
+};
+
+AxisFit polynomial_fit(const std::vector<FramePosition>& around, bool along_x, int degree, double k, double scale) {
   const int n = static_cast<int>(around.size());
   cv::Mat design(n, degree + 1, CV_64F), value(n, 1, CV_64F), coefficients;
   for (int i = 0; i < n; ++i) {
@@ -45,7 +57,40 @@ std::pair<double, double> polynomial_fit(const std::vector<FramePosition>& aroun
   }
   cv::solve(design, value, coefficients, cv::DECOMP_SVD);
   const cv::Mat residual = design * coefficients - value;
-  return {coefficients.at<double>(0), residual.dot(residual)};
+  return {coefficients.at<double>(0), std::vector<double>(residual.begin<double>(), residual.end<double>())};
+}
+
+double median(std::vector<double> v) {
+  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+  return v[v.size() / 2];
+}
+
+// Each frame's residual from the Theil-Sen line of one axis (the median of the pairwise slopes,
+// then the median intercept), which a few frames far off do not tilt.
+std::vector<double> robust_residuals(const std::vector<FramePosition>& around, bool along_x) {
+  const auto value = [&](const FramePosition& f) { return along_x ? f.position.x : f.position.y; };
+  std::vector<double> slopes, intercepts, out;
+  for (std::size_t i = 0; i < around.size(); ++i)
+    for (std::size_t j = i + 1; j < around.size(); ++j)
+      slopes.push_back((value(around[j]) - value(around[i])) / (around[j].frame - around[i].frame));
+  const double slope = median(slopes);
+  for (const FramePosition& f : around) intercepts.push_back(value(f) - slope * f.frame);
+  const double intercept = median(intercepts);
+  for (const FramePosition& f : around) out.push_back(value(f) - intercept - slope * f.frame);
+  return out;
+}
+
+// The frames but those far off the line through them (a frame segmented in part, say): more
+// than kOutlierSpread robust deviations and kOutlierFloorPx from it. The keys a and b stay.
+std::vector<FramePosition> without_outliers(const std::vector<FramePosition>& around, int a, int b) {
+  const std::vector<double> x = robust_residuals(around, true), y = robust_residuals(around, false);
+  std::vector<double> off(around.size());
+  for (std::size_t i = 0; i < around.size(); ++i) off[i] = std::hypot(x[i], y[i]);
+  const double limit = std::max(kOutlierFloorPx, kOutlierSpread * 1.4826 * median(off));
+  std::vector<FramePosition> kept;
+  for (std::size_t i = 0; i < around.size(); ++i)
+    if (off[i] <= limit || around[i].frame == a || around[i].frame == b) kept.push_back(around[i]);
+  return kept;
 }
 
 }  // namespace
@@ -75,15 +120,17 @@ WeaveEstimate weave_correction(const std::vector<FramePosition>& around, int a, 
     span = std::max(span, std::abs(f.frame - k));
   }
   WeaveEstimate e;
-  const int n = static_cast<int>(around.size());
-  if (n < 4 || !pa || !pb || a == b) return e;
-  const auto [qx, sx] = polynomial_fit(around, true, 2, k, span);
-  const auto [qy, sy] = polynomial_fit(around, false, 2, k, span);
-  e.weave_px = std::sqrt((sx + sy) / (n - 3));
+  if (around.size() < 4 || !pa || !pb || a == b) return e;
+  const std::vector<FramePosition> kept = without_outliers(around, a, b);
+  const int n = static_cast<int>(kept.size());
+  if (n < 4) return e;
+  e.weave_px = std::sqrt((polynomial_fit(kept, true, 2, k, span).squares() +
+                          polynomial_fit(kept, false, 2, k, span).squares()) / (n - 3));
   if (e.weave_px < kMinWeavePx) return e;
   const double t = (k - a) / (b - a);
   const cv::Point2d blend = (1 - t) * pa->position + t * pb->position;
-  e.shift = cv::Point2d(polynomial_fit(around, true, 1, k, span).first, polynomial_fit(around, false, 1, k, span).first) - blend;
+  const cv::Point2d on_line(polynomial_fit(kept, true, 1, k, span).at_k, polynomial_fit(kept, false, 1, k, span).at_k);
+  e.shift = on_line - blend;
   return e;
 }
 

@@ -45,6 +45,19 @@ TEST(GateWeave, ARemadeFrameIsMovedOffItsKeysJitterOntoTheMotion) {
   EXPECT_NEAR(weave_correction(jittered(1, -2), 3, 7, 4).shift.x, -1, 1e-9);
 }
 
+TEST(GateWeave, AFrameFarOffTheLineIsLeftOut) {
+  std::vector<FramePosition> around = jittered(1, -2);
+  around.push_back({12, {0.5 * 12 + 30, -0.25 * 12}});  // a frame segmented in part: 30 px off
+  const WeaveEstimate e = weave_correction(around, 3, 7, 5);
+  EXPECT_NEAR(e.shift.x, -1, 1e-9);
+  EXPECT_NEAR(e.shift.y, 2, 1e-9);
+  // On clean frames, a frame 1.5 px off is an outlier too, and no weave is left to remove.
+  std::vector<FramePosition> clean;
+  for (int j : {0, 1, 2, 3, 7, 8, 9, 10}) clean.push_back({j, {0.5 * j, 0.0}});
+  clean[1].position.x += 1.5;
+  EXPECT_EQ(weave_correction(clean, 3, 7, 5).shift, cv::Point2d(0, 0));
+}
+
 TEST(GateWeave, ACurvedMotionWithoutJitterIsLeftWhereTheBlendPutsIt) {
   std::vector<FramePosition> curved;
   for (int j : {0, 1, 2, 3, 7, 8, 9, 10}) curved.push_back({j, {0.2 * j * j, 3.0 * j}});

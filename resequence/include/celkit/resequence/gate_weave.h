@@ -40,10 +40,11 @@ struct WeaveEstimate {
 // of their places, (1 - t) pos(a) + t pos(b) with t = (k - a) / (b - a), onto the least-squares
 // line through `around` (which holds a and b) at k.
 //
-// Only when `around` shows weave: jitter that no smooth motion explains, the scatter about a
-// quadratic (which a curved motion fits, and frame-to-frame jitter does not) of kMinWeavePx or
-// more. Zero with fewer than four frames around, or when a or b is not among them. Throws
-// InputError if a frame appears twice.
+// Frames far off the line through the others (more than 3 robust deviations and 1 px: a frame
+// segmented in part, say) are left out first; a and b never are. Then only when the rest show
+// weave: jitter that no smooth motion explains, the scatter about a quadratic (which a curved
+// motion fits, and frame-to-frame jitter does not) of kMinWeavePx or more. Zero with fewer than
+// four frames left, or when a or b is not among them. Throws InputError if a frame appears twice.
 WeaveEstimate weave_correction(const std::vector<FramePosition>& around, int a, int b, double k);
 
 }  // namespace celkit::resequence
