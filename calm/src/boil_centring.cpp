@@ -8,6 +8,7 @@
 
 #include <celkit/core/chamfer.h>
 #include <celkit/core/error.h>
+#include <celkit/core/median.h>
 #include <celkit/core/nearest_points.h>
 #include <celkit/core/polyline.h>
 
@@ -55,13 +56,6 @@ std::vector<cv::Point2d> carried_onto(const std::vector<cv::Point2d>& points, co
     if (hits[q].distance <= snap_px) carried[q] = samples.points[hits[q].index];
   }
   return carried;
-}
-
-// The median of the thicknesses that frames gave a vertex (its own among them).
-double median_thickness(std::vector<double> widths) {
-  const auto middle = widths.begin() + static_cast<std::ptrdiff_t>(widths.size() / 2);
-  std::nth_element(widths.begin(), middle, widths.end());
-  return *middle;
 }
 
 }  // namespace
@@ -124,7 +118,7 @@ StrokeGraph centre_on_boil(const std::vector<StrokeGraph>& frames, int k, int ra
     for (std::size_t i = 0; i < out.strokes[si].points.size(); ++i, ++q) {
       StrokeVertex& v = out.strokes[si].points[i];
       v.position += vertex_move[si][i];
-      v.thickness = median_thickness(widths[q]);
+      v.thickness = upper_median(widths[q]);  // of the thicknesses the frames gave it, its own among them
     }
   return out;
 }

@@ -92,6 +92,15 @@ cv::Mat between_layers(const contour::CharacterFrame& contours) {
   return count >= 2;
 }
 
+// Textures of both keys carried to t by a registration's two fields (ER1, ER2), over `local`
+// (pixels of the registration's crop).
+std::pair<cv::Mat, cv::Mat> carried_to(const LayerRegistration& r, const cv::Mat& ta, const cv::Mat& tb, double t,
+                                       cv::Rect local) {
+  using registration::intermediate_positions, registration::warp_texture;
+  return {warp_texture(ta, intermediate_positions(r.a_to_b, t, local)),
+          warp_texture(tb, intermediate_positions(r.b_to_a, 1 - t, local))};
+}
+
 }  // namespace
 
 RasterInbetween::RasterInbetween(const cv::Mat& key_a, const cv::Mat& key_b, const contour::LayerPartition& a,
@@ -144,9 +153,7 @@ registration::TextureChoice RasterInbetween::layer_texture_at(std::size_t i, dou
   const LayerRegistration& r = character ? whole_ : registrations_[i];
   const cv::Mat& ta = character ? layer_in_whole_[i].first : r.texture_a;
   const cv::Mat& tb = character ? layer_in_whole_[i].second : r.texture_b;
-  const cv::Rect local = roi - r.crop.tl();
-  const cv::Mat er1 = registration::warp_texture(ta, registration::intermediate_positions(r.a_to_b, t, local));
-  const cv::Mat er2 = registration::warp_texture(tb, registration::intermediate_positions(r.b_to_a, 1 - t, local));
+  const auto [er1, er2] = carried_to(r, ta, tb, t, roi - r.crop.tl());
   return registration::choose_texture(er1, er2, contour, t, options_.direction, in_front);
 }
 
@@ -158,10 +165,7 @@ void RasterInbetween::fill_seams(const contour::CharacterFrame& contours, double
   if (cv::countNonZero(seam) == 0) return;
   cv::Mat inside(roi.size(), CV_8U, cv::Scalar(0));
   for (const auto& layer : contours.layers) inside |= layer.second.mask(roi);
-  const cv::Rect local(0, 0, roi.width, roi.height);
-  using registration::intermediate_positions, registration::warp_texture;
-  const cv::Mat er1 = warp_texture(whole_.texture_a, intermediate_positions(whole_.a_to_b, t, local));
-  const cv::Mat er2 = warp_texture(whole_.texture_b, intermediate_positions(whole_.b_to_a, 1 - t, local));
+  const auto [er1, er2] = carried_to(whole_, whole_.texture_a, whole_.texture_b, t, {0, 0, roi.width, roi.height});
   const cv::Mat texture = registration::choose_texture(er1, er2, inside, t, options_.direction).texture;
   cv::Mat alpha;
   cv::extractChannel(texture, alpha, 3);

@@ -76,7 +76,8 @@ cv::Mat shifted(const cv::Mat& rgba, cv::Point2d d) {
 std::vector<resequence::FramePosition> positions(const CharacterLibrary& library, const RepairSource& s) {
   std::vector<resequence::FramePosition> out;
   const cv::Mat reference = library.mask(s.a);
-  for (int i : s.around) out.push_back({i, resequence::silhouette_offset(reference, library.mask(i))});
+  for (int i : s.around)
+    out.push_back({i, resequence::silhouette_offset(reference, i == s.a ? reference : library.mask(i))});
   return out;
 }
 
@@ -115,10 +116,10 @@ std::vector<RepairSource> repair_sources(const CharacterLibrary& library, const 
     if (s.a < 0 && s.b < 0) throw InputError("repair: " + library.stem(k) + " has no good frame to be remade from");
     if (s.a < 0) std::swap(s.a, s.b);  // held: the one good side
     if (s.b >= 0) s.t = static_cast<double>(k - s.a) / (s.b - s.a);
+    const int n = static_cast<int>(library.size());
     for (int side : {-1, 1}) {
-      int taken = 0;
-      const int n = static_cast<int>(library.size());
-      for (int i = k + side; s.b >= 0 && taken < weave_window && i >= 0 && i < n; i += side)
+      if (s.b < 0) break;  // held: nothing to move
+      for (int i = k + side, taken = 0; taken < weave_window && i >= 0 && i < n; i += side)
         if (good(i)) s.around.push_back(i), ++taken;
     }
     sources.push_back(s);

@@ -34,8 +34,9 @@ TextureChoice choose_texture(const cv::Mat& er1, const cv::Mat& er2, const cv::M
   // With the layers in front, the places they hide close up; the slivers left where a hidden
   // place and the layer in front do not meet exactly are holes, filled.
   const auto with_front = [&](const cv::Mat& m) { return in_front.empty() ? m : without_holes(m | in_front); };
-  choice.hausdorff_ab = hausdorff_distance(with_front(solid(er1)), with_front(contour));
-  choice.hausdorff_ba = hausdorff_distance(with_front(solid(er2)), with_front(contour));
+  const cv::Mat target = with_front(contour);
+  choice.hausdorff_ab = hausdorff_distance(with_front(solid(er1)), target);
+  choice.hausdorff_ba = hausdorff_distance(with_front(solid(er2)), target);
   choice.used = direction != TextureDirection::Closer ? direction
                 : choice.hausdorff_ba < choice.hausdorff_ab ? TextureDirection::BToA
                                                             : TextureDirection::AToB;

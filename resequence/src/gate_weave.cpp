@@ -9,6 +9,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include <celkit/core/error.h>
+#include <celkit/core/median.h>
 
 namespace celkit::resequence {
 namespace {
@@ -60,11 +61,6 @@ AxisFit polynomial_fit(const std::vector<FramePosition>& around, bool along_x, i
   return {coefficients.at<double>(0), std::vector<double>(residual.begin<double>(), residual.end<double>())};
 }
 
-double median(std::vector<double> v) {
-  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-  return v[v.size() / 2];
-}
-
 // Each frame's residual from the Theil-Sen line of one axis (the median of the pairwise slopes,
 // then the median intercept), which a few frames far off do not tilt.
 std::vector<double> robust_residuals(const std::vector<FramePosition>& around, bool along_x) {
@@ -73,9 +69,9 @@ std::vector<double> robust_residuals(const std::vector<FramePosition>& around, b
   for (std::size_t i = 0; i < around.size(); ++i)
     for (std::size_t j = i + 1; j < around.size(); ++j)
       slopes.push_back((value(around[j]) - value(around[i])) / (around[j].frame - around[i].frame));
-  const double slope = median(slopes);
+  const double slope = upper_median(std::move(slopes));
   for (const FramePosition& f : around) intercepts.push_back(value(f) - slope * f.frame);
-  const double intercept = median(intercepts);
+  const double intercept = upper_median(std::move(intercepts));
   for (const FramePosition& f : around) out.push_back(value(f) - intercept - slope * f.frame);
   return out;
 }
@@ -86,7 +82,7 @@ std::vector<FramePosition> without_outliers(const std::vector<FramePosition>& ar
   const std::vector<double> x = robust_residuals(around, true), y = robust_residuals(around, false);
   std::vector<double> off(around.size());
   for (std::size_t i = 0; i < around.size(); ++i) off[i] = std::hypot(x[i], y[i]);
-  const double limit = std::max(kOutlierFloorPx, kOutlierSpread * 1.4826 * median(off));
+  const double limit = std::max(kOutlierFloorPx, kOutlierSpread * 1.4826 * upper_median(off));
   std::vector<FramePosition> kept;
   for (std::size_t i = 0; i < around.size(); ++i)
     if (off[i] <= limit || around[i].frame == a || around[i].frame == b) kept.push_back(around[i]);

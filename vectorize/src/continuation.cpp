@@ -7,6 +7,8 @@
 #include <set>
 #include <tuple>
 
+#include <celkit/core/median.h>
+
 namespace celkit::vectorize {
 namespace {
 
@@ -34,8 +36,7 @@ Leaving leaving(const Stroke& s, bool at_start, double min_reach) {
     widths.push_back(at(k).thickness);
     if (cv::norm(at(k).position - origin) >= reach) break;
   }
-  std::nth_element(widths.begin(), widths.begin() + static_cast<long>(widths.size() / 2), widths.end());
-  return {leaving_direction(s, at_start, reach), std::max(widths[widths.size() / 2], 1e-6)};
+  return {leaving_direction(s, at_start, reach), std::max(upper_median(std::move(widths)), 1e-6)};
 }
 
 // How far from straight a line through two ends would turn, degrees (0: straight on).

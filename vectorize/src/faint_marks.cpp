@@ -6,6 +6,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include <celkit/core/chamfer.h>
+#include <celkit/core/median.h>
 #include <celkit/vectorize/thinning.h>
 
 namespace celkit::vectorize {
@@ -18,13 +19,6 @@ constexpr double kAlongStepPx = 0.5;   // the cross-sections' spacing along a ma
 constexpr double kAcrossPx = 1.5;      // ... their reach either side of it ...
 constexpr double kAcrossStepPx = 0.25;  // ... and their step
 
-// The upper median, reordering `v` (not empty).
-template <typename T>
-T median(std::vector<T>& v) {
-  std::nth_element(v.begin(), v.begin() + static_cast<long>(v.size() / 2), v.end());
-  return v[v.size() / 2];
-}
-
 // The robust spread of `values` at the pixels of `where`, every kNoiseStride-th in each direction:
 // 1.4826 x their median absolute deviation.
 double robust_spread(const cv::Mat& values, const cv::Mat& where) {
@@ -36,9 +30,9 @@ double robust_spread(const cv::Mat& values, const cv::Mat& where) {
       if (w[x]) v.push_back(p[x]);
   }
   if (v.empty()) return 0;
-  const float m = median(v);
+  const float m = upper_median(v);
   for (float& x : v) x = std::abs(x - m);
-  return kMadToSigma * median(v);
+  return kMadToSigma * upper_median(std::move(v));
 }
 
 // Drops the connected parts of `mask` whose skeleton is shorter than `min_length` pixels.
@@ -109,7 +103,7 @@ void measure_faint_widths(StrokeGraph& marks, const cv::Mat& contrast, double da
       held.push_back(sum);
     }
     if (held.empty()) held.push_back(at(line.front()));
-    const double width = median(held) / darkness;
+    const double width = upper_median(std::move(held)) / darkness;
     for (StrokeVertex& v : s.points) v.thickness = width;
   }
 }

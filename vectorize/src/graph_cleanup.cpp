@@ -6,6 +6,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include <celkit/core/median.h>
 #include <celkit/core/polyline.h>
 
 namespace celkit::vectorize {
@@ -13,16 +14,11 @@ namespace {
 
 constexpr double kContinuation = 25 * CV_PI / 180;  // a line continues if it turns less than this
 
-double median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::nth_element(v.begin(), v.begin() + static_cast<long>(v.size() / 2), v.end());
-  return v[v.size() / 2];
-}
-
 // The median width of a chain, over its middle half (its ends sit in the junctions).
 double chain_width(const PixelChain& c, const LineWidth& width) {
   const auto w = width.along(c.pixels);
-  return median(std::vector<double>(w.begin() + static_cast<long>(w.size() / 4), w.end() - static_cast<long>(w.size() / 4)));
+  std::vector<double> middle(w.begin() + static_cast<long>(w.size() / 4), w.end() - static_cast<long>(w.size() / 4));
+  return middle.empty() ? 0 : upper_median(std::move(middle));
 }
 
 // The chain's pixels oriented to start at `node`.

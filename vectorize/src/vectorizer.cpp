@@ -5,6 +5,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include <celkit/core/median.h>
 #include <celkit/core/polyline.h>
 #include <celkit/vectorize/consolidation.h>
 #include <celkit/vectorize/continuation.h>
@@ -161,9 +162,7 @@ StrokeGraph to_strokes(const PixelGraph& g, const Traced& t, cv::Size size, cons
     auto w = t.width.along(c.pixels);
     // Where strokes meet, the ink of all of them falls in the measuring window: no vertex of a
     // chain is taken wider than 1.5 times the chain's median width.
-    std::vector<double> sorted = w;
-    std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(sorted.size() / 2), sorted.end());
-    const double widest = kWidestOverMedian * sorted[sorted.size() / 2];
+    const double widest = kWidestOverMedian * upper_median(w);
     for (auto& x : w) x = std::min(x, widest);
     for (std::size_t i = 0; i < c.pixels.size(); ++i) v.push_back({cv::Point2d(c.pixels[i]), w[i]});
     v.front().position = g.nodes[static_cast<std::size_t>(c.from)].position;
