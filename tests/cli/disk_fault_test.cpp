@@ -62,8 +62,8 @@ std::string tween_into(const fs::path& out, bool larger) {
 
 std::string calm_into(const fs::path& out, bool larger) {
   std::string frames;
-  for (int i = 0; i < 4; ++i) frames += " " + (test::data_dir() / "kid/sketchy/frames").string() + "/frame_000" + std::to_string(i) + ".png";
-  return "calm" + frames + " --window 3 --reductions " + (larger ? "0,0.5,1" : "1") + " -o " + out.string();
+  for (int i = 0; i < 3; ++i) frames += " " + (test::data_dir() / "kid/sketchy/frames").string() + "/frame_000" + std::to_string(i) + ".png";
+  return "calm" + frames + " --window 1 --reductions " + (larger ? "0.5,1" : "1") + " -o " + out.string();
 }
 
 // A library of the kid's frames 0, 30 and 60, made once (test_support.h).

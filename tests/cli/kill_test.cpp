@@ -141,9 +141,11 @@ TEST(KilledJobs, InbetweenLeavesCompleteFilesAndRerunsCleanly) {
 }
 
 TEST(KilledJobs, CalmLeavesCompleteFilesAndRerunsCleanly) {
+  // Three frames at two reductions write every kind of file calm writes, in a quarter of the
+  // time eight frames took.
   std::string frames;
-  for (int i = 0; i < 8; ++i) frames += " " + kid("sketchy/frames/frame_000" + std::to_string(i) + ".png");
-  kill_at_several_points("calm", "calm" + frames + " --window 4 --reductions 0.5,1");
+  for (int i = 0; i < 3; ++i) frames += " " + kid("sketchy/frames/frame_000" + std::to_string(i) + ".png");
+  kill_at_several_points("calm", "calm" + frames + " --window 1 --reductions 0.5,1");
 }
 
 TEST(KilledJobs, ResequenceLeavesCompleteFilesAndRerunsCleanly) {

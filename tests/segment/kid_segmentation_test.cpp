@@ -21,9 +21,14 @@ struct SequenceScore {
   double mean = 0, min = 1;
 };
 
+struct KidScores {
+  std::vector<SequenceScore> by_method;  // in the order asked for
+  Method auto_method = Method::Auto;     // what Auto resolves to with the trained model
+};
+
 // Trains on the scribbles of frames 0, 30 and 60 of data/kid/<set>, segments every step-th frame
 // with each method (one model, one run) and scores the masks against the true masks.
-std::vector<SequenceScore> segment_kid(const std::string& set, FeatureSet features, int step,
+KidScores segment_kid(const std::string& set, FeatureSet features, int step,
                                        const std::vector<Method>& methods) {
   const auto kid = test::data_dir() / "kid" / set;
   std::vector<TrainingFrame> training;
@@ -34,7 +39,8 @@ std::vector<SequenceScore> segment_kid(const std::string& set, FeatureSet featur
   options.features = features;
   const SegmentationModel model = train_model(training, options);
   const auto frames = list_frames(kid / "frames");
-  std::vector<SequenceScore> scores;
+  KidScores scores;
+  scores.auto_method = auto_method(model);
   for (const Method method : methods) {
     const Segmenter segmenter(model, Classification::Tabulated, method);
     SequenceScore score;
@@ -56,23 +62,24 @@ std::vector<SequenceScore> segment_kid(const std::string& set, FeatureSet featur
       ++count;
     }
     score.mean = sum / count;
-    scores.push_back(score);
+    scores.by_method.push_back(score);
   }
   return scores;
 }
 
 TEST(KidSegmentation, RgbModelReachesMeasuredIouOnAll61Frames) {
-  const auto s = segment_kid("scanned", FeatureSet::Rgb, 1, {Method::Paper, Method::Exposure, Method::Auto});
+  const auto k = segment_kid("scanned", FeatureSet::Rgb, 1, {Method::Paper, Method::Exposure});
+  const auto& s = k.by_method;
   EXPECT_GE(s[0].mean, 0.975);  // the paper's method: measured 0.9811
   EXPECT_GE(s[0].min, 0.970);   // measured 0.9748
   EXPECT_GE(s[1].mean, 0.978);  // with exposure matching: measured 0.9822
   EXPECT_GE(s[1].min, 0.978);   // measured 0.9816
-  EXPECT_EQ(s[2].mean, s[1].mean);  // auto: the paint covers its silhouette (100 %), so exposure
+  EXPECT_EQ(k.auto_method, Method::Exposure);  // the paint covers its silhouette (100 %)
 }
 
 TEST(KidSegmentation, RgbFlowModelReachesMeasuredIou) {
   // Every 5th frame (flow costs more). The background is static, so flow adds little here.
-  const auto s = segment_kid("scanned", FeatureSet::RgbFlow, 5, {Method::Paper});
+  const auto s = segment_kid("scanned", FeatureSet::RgbFlow, 5, {Method::Paper}).by_method;
   EXPECT_GE(s[0].mean, 0.975);  // measured on all 61 frames: mean 0.9802, min 0.9731
   EXPECT_GE(s[0].min, 0.965);
 }
@@ -81,12 +88,13 @@ TEST(KidSegmentation, RgbFlowModelReachesMeasuredIou) {
 // whole frames of wood across the colour SVM's boundary (the paper's method: frame 55 at 0.39);
 // matched to the training frames' exposure first, every frame holds.
 TEST(KidSegmentation, OverWoodExposureMatchingHoldsWhereThePapersMethodFails) {
-  const auto s = segment_kid("scanned_wood", FeatureSet::Rgb, 1, {Method::Paper, Method::Exposure, Method::Auto});
+  const auto k = segment_kid("scanned_wood", FeatureSet::Rgb, 1, {Method::Paper, Method::Exposure});
+  const auto& s = k.by_method;
   EXPECT_LT(s[0].mean, 0.95);   // measured 0.9194
   EXPECT_LT(s[0].min, 0.5);     // measured 0.3909 (frame 55)
   EXPECT_GE(s[1].mean, 0.970);  // measured 0.9728
   EXPECT_GE(s[1].min, 0.965);   // measured 0.9699 (frame 22)
-  EXPECT_EQ(s[2].mean, s[1].mean);  // auto: exposure (coverage 98 %)
+  EXPECT_EQ(k.auto_method, Method::Exposure);  // coverage 98 %
 }
 
 }  // namespace
