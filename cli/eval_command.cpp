@@ -108,12 +108,14 @@ struct InbetweenEvalArguments {
   ContourChoices contour;
   std::filesystem::path truth;
   double t = 0.5;
+  bool keep_still = true;
   bool json = false;
 };
 
 void run_inbetween_eval(const InbetweenEvalArguments& a) {
   pipeline::RasterInbetweenOptions options;
   options.contour = a.contour.contour_options();
+  options.keep_still = a.keep_still;
   const pipeline::InbetweenComparison c = pipeline::compare_inbetween(a.keys, a.truth, a.t, options);
   if (a.json) return print_json(pipeline::to_json(c));
   std::printf("%s at t = %.3g between %s and %s (PSNR and SSIM inside the union of the silhouettes)\n",
@@ -212,6 +214,7 @@ void add_inbetween_eval(CLI::App* eval) {
   const auto [cmd, a] = add_command<InbetweenEvalArguments>(*eval, "inbetween", kAboutEvalInbetween, run_inbetween_eval);
   add_layer_inputs(cmd, a->keys, a->contour);
   add_truth_at_t(cmd, a->truth, "The true frame at t (a cutout)", a->t, a->json);
+  add_keep_still(cmd, a->keep_still);
 }
 
 void add_tween_eval(CLI::App* eval) {

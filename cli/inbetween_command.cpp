@@ -45,6 +45,7 @@ void add_inbetween_command(CLI::App& app) {
                   "distance, the paper's rule), a-to-b (ER1) or b-to-a (ER2)")
       ->check(CLI::IsMember({"closer", "a-to-b", "b-to-a", "blend"}))
       ->capture_default_str();
+  add_keep_still(cmd, args->job.inbetween.keep_still);
   registration::ElasticOptions& elastic = args->job.inbetween.elastic;
   cmd->add_option("--mu", elastic.mu, "Lame's mu of the elastic registration")
       ->check(CLI::Range(1e-3, 1e3))

@@ -64,6 +64,13 @@ void add_timing(CLI::App* cmd, std::string& timing, const std::string& fallback)
                                           fallback + ")");
 }
 
+void add_keep_still(CLI::App* cmd, bool& keep_still) {
+  cmd->add_option("--keep-still", keep_still,
+                  "Where both keys are the same image and the inbetween shows only that, moved by under a pixel, "
+                  "keep the keys' pixels (false: every pixel from the contour and the registration)")
+      ->capture_default_str();
+}
+
 void add_output_folder(CLI::App* cmd, std::filesystem::path& output) {
   cmd->add_option("-o,--output", output, "Output folder")->required();
 }

@@ -54,6 +54,7 @@ celkit_test(resequence_tests
 celkit_test(register_tests
   register/elastic_registration_test.cpp
   register/navier_lame_solver_test.cpp
+  register/still_pixels_test.cpp
   register/texture_fill_test.cpp)
 celkit_test(kort_tests
   kort/kort_test.cpp

@@ -138,6 +138,7 @@ InbetweenJobSummary run_inbetween_job(const InbetweenJobOptions& o) {
   manifest.update({{"format", "celkit-inbetween-run"},
                    {"elastic", {{"mu", e.mu}, {"lambda", e.lambda}, {"data_weight", e.data_weight}}},
                    {"texture", direction_name(o.inbetween.direction)},
+                   {"keep_still", o.inbetween.keep_still},
                    {"fit_seconds", summary.fit_seconds}, {"render_seconds", summary.render_seconds},
                    {"registrations", registration_records(inbetween.registrations())},
                    {"frames", texture_records(frames)}, {"outputs", outputs}});

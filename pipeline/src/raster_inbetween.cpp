@@ -63,6 +63,20 @@ cv::Mat unhidden(const contour::LayerPartition& key, const std::vector<contour::
   return weight;
 }
 
+// The key's pixels outside every layer and at least a pixel beyond their edges (where the
+// layers' own antialiasing is), premultiplied, on the crop; empty if there are none.
+cv::Mat fringe_texture(const cv::Mat& premultiplied_key, const contour::LayerPartition& key, cv::Rect crop) {
+  cv::Mat near_layers;
+  cv::dilate(key.labels(crop) > 0, near_layers, cv::getStructuringElement(cv::MORPH_RECT, {3, 3}));
+  cv::Mat alpha;
+  cv::extractChannel(premultiplied_key(crop), alpha, 3);
+  const cv::Mat fringe = (alpha > 0) & (key.labels(crop) == 0);
+  if (cv::countNonZero(fringe) == 0) return {};
+  cv::Mat out(crop.size(), CV_32FC4, cv::Scalar::all(0));
+  premultiplied_key(crop).copyTo(out, fringe);
+  return out;
+}
+
 double alpha_softness(const cv::Mat& premultiplied) {
   cv::Mat alpha;
   cv::extractChannel(premultiplied, alpha, 3);
@@ -92,13 +106,16 @@ cv::Mat between_layers(const contour::CharacterFrame& contours) {
   return count >= 2;
 }
 
-// Textures of both keys carried to t by a registration's two fields (ER1, ER2), over `local`
-// (pixels of the registration's crop).
-std::pair<cv::Mat, cv::Mat> carried_to(const LayerRegistration& r, const cv::Mat& ta, const cv::Mat& tb, double t,
-                                       cv::Rect local) {
-  using registration::intermediate_positions, registration::warp_texture;
-  return {warp_texture(ta, intermediate_positions(r.a_to_b, t, local)),
-          warp_texture(tb, intermediate_positions(r.b_to_a, 1 - t, local))};
+// Where each pixel of `local` (pixels of the registration's crop) reads key A and key B at t,
+// along a registration's two fields (ER1, ER2).
+std::pair<cv::Mat, cv::Mat> positions_at(const LayerRegistration& r, double t, cv::Rect local) {
+  using registration::intermediate_positions;
+  return {intermediate_positions(r.a_to_b, t, local), intermediate_positions(r.b_to_a, 1 - t, local)};
+}
+
+// Textures of both keys carried to t, read at positions_at's.
+std::pair<cv::Mat, cv::Mat> carried_to(const cv::Mat& ta, const cv::Mat& tb, const std::pair<cv::Mat, cv::Mat>& at) {
+  return {registration::warp_texture(ta, at.first), registration::warp_texture(tb, at.second)};
 }
 
 }  // namespace
@@ -112,6 +129,7 @@ RasterInbetween::RasterInbetween(const cv::Mat& key_a, const cv::Mat& key_b, con
       contours_((check_keys(key_a, key_b, a), a), b, options.contour, edits) {
   const cv::Mat pa = premultiply(straight_rgba(key_a)), pb = premultiply(straight_rgba(key_b));
   key_softness_ = 0.5 * (alpha_softness(pa) + alpha_softness(pb));
+  if (options_.keep_still) still_ = registration::still_pixels(pa, pb);
   const auto& layers = contours_.layers();
   registrations_.resize(layers.size());
   const bool whole = layers.size() > 1;  // with one layer the character's registration is the layer's
@@ -138,6 +156,12 @@ RasterInbetween::RasterInbetween(const cv::Mat& key_a, const cv::Mat& key_b, con
     r.seconds = seconds_since(start);
     if (!character) progress(++done, layers.size());
   });
+  const cv::Rect crop = whole ? whole_.crop : registrations_.front().crop;
+  fringe_ = {fringe_texture(pa, a, crop), fringe_texture(pb, b, crop)};
+  if (fringe_.first.empty() != fringe_.second.empty()) {  // one key has none: carry nothing from it
+    cv::Mat& none = fringe_.first.empty() ? fringe_.first : fringe_.second;
+    none = cv::Mat(crop.size(), CV_32FC4, cv::Scalar::all(0));
+  }
   if (!whole) return;
   // Each layer's pixels on the character's crop, for the character's registration to carry.
   layer_in_whole_.resize(layers.size());
@@ -153,19 +177,19 @@ registration::TextureChoice RasterInbetween::layer_texture_at(std::size_t i, dou
   const LayerRegistration& r = character ? whole_ : registrations_[i];
   const cv::Mat& ta = character ? layer_in_whole_[i].first : r.texture_a;
   const cv::Mat& tb = character ? layer_in_whole_[i].second : r.texture_b;
-  const auto [er1, er2] = carried_to(r, ta, tb, t, roi - r.crop.tl());
+  const auto [er1, er2] = carried_to(ta, tb, positions_at(r, t, roi - r.crop.tl()));
   return registration::choose_texture(er1, er2, contour, t, options_.direction, in_front);
 }
 
-void RasterInbetween::fill_seams(const contour::CharacterFrame& contours, double t, cv::Mat& canvas,
-                                 cv::Mat& coverage) const {
+void RasterInbetween::fill_seams(const contour::CharacterFrame& contours, double t,
+                                 const std::pair<cv::Mat, cv::Mat>& moved, cv::Mat& canvas, cv::Mat& coverage) const {
   if (layer_in_whole_.empty()) return;
   const cv::Rect roi = whole_.crop;
   cv::Mat seam = between_layers(contours)(roi) & (coverage(roi) < 1.0f);
   if (cv::countNonZero(seam) == 0) return;
   cv::Mat inside(roi.size(), CV_8U, cv::Scalar(0));
   for (const auto& layer : contours.layers) inside |= layer.second.mask(roi);
-  const auto [er1, er2] = carried_to(whole_, whole_.texture_a, whole_.texture_b, t, {0, 0, roi.width, roi.height});
+  const auto [er1, er2] = carried_to(whole_.texture_a, whole_.texture_b, moved);
   const cv::Mat texture = registration::choose_texture(er1, er2, inside, t, options_.direction).texture;
   cv::Mat alpha;
   cv::extractChannel(texture, alpha, 3);
@@ -182,6 +206,15 @@ void RasterInbetween::fill_seams(const contour::CharacterFrame& contours, double
       k[x] = 1;
     }
   }
+}
+
+void RasterInbetween::lay_fringe_under(double t, const std::pair<cv::Mat, cv::Mat>& moved, cv::Mat& canvas) const {
+  if (fringe_.first.empty()) return;
+  const auto [from_a, from_b] = carried_to(fringe_.first, fringe_.second, moved);
+  cv::Mat fringe;
+  cv::addWeighted(from_a, 1 - t, from_b, t, 0, fringe);
+  cv::Mat target = canvas(character().crop);
+  over(target, fringe).copyTo(target);
 }
 
 RasterFrame RasterInbetween::at(double t) const {
@@ -225,13 +258,18 @@ RasterFrame RasterInbetween::at(double t) const {
   // antialiased by the contours' coverage (layers meeting along an edge sum to 1 there), with
   // the nearest colour in the pixels only partly covered, and softened to the keys' edge.
   cv::min(coverage, 1.0, coverage);
-  fill_seams(frame.contours, t, canvas, coverage);
+  // The character's fields at t over its crop, which the seams and the fringe share.
+  const bool carries = !layer_in_whole_.empty() || !fringe_.first.empty();
+  const auto moved = carries ? positions_at(character(), t, {{0, 0}, character().crop.size()}) : std::pair<cv::Mat, cv::Mat>{};
+  fill_seams(frame.contours, t, moved, canvas, coverage);
   coverage = contour::soften_edge(coverage, key_softness_);
   if (cv::countNonZero(coverage) > 0) {
     cv::Mat straight = registration::fill_contour(canvas, coverage > 0);
     cv::insertChannel(coverage, straight, 3);
     canvas = premultiply(straight);
   }
+  lay_fringe_under(t, moved, canvas);
+  if (options_.keep_still) registration::keep_still_pixels(still_, canvas);
   frame.rgba = unpremultiply(canvas, depth_);
   return frame;
 }

@@ -46,8 +46,10 @@ TEST(KidInbetween, IdenticalKeysGiveTheKeyBack) {
   ASSERT_EQ(frame.rgba.type(), CV_8UC4);
   const InbetweenScores s = score_inbetween(premultiply(straight_rgba(frame.rgba)), premultiply(straight_rgba(key)));
   print("identical keys", s);
-  EXPECT_GT(s.iou, 0.999);  // measured 0.9997
-  EXPECT_GT(s.psnr, 33.5);  // measured 34.5 dB (33.1 before the edge took the keys' softness)
+  // Every pixel is still (register/still_pixels.h): the key itself, the scores' 99 dB. Without
+  // that step, 0.9997 and 34.5 dB.
+  EXPECT_GT(s.iou, 0.9999);
+  EXPECT_GT(s.psnr, 98.0);
 }
 
 TEST(KidInbetween, BeatsTheShapeAndDissolveBaselinesOnTheHeldOutMiddleFrame) {
@@ -56,23 +58,20 @@ TEST(KidInbetween, BeatsTheShapeAndDissolveBaselinesOnTheHeldOutMiddleFrame) {
   const RasterFrame frame = RasterInbetween(a, b, kid_layers(0), kid_layers(60)).at(0.5);
   const InbetweenScores ours = score_inbetween(premultiply(straight_rgba(frame.rgba)), truth);
   print("celkit", ours);
-  for (const auto& [name, s] : baselines(a, b, truth)) {
-    if (name == "DIS flow midpoint") {  // ahead on PSNR and SSIM here (22.64 dB, 0.918), behind on IoU (0.9937)
-      EXPECT_GT(ours.iou, s.iou) << name;
-      continue;
-    }
+  for (const auto& [name, s] : baselines(a, b, truth)) {  // DIS is the nearest: 0.9937, 22.64 dB, 0.918, 0.30 px
     EXPECT_GT(ours.iou, s.iou) << name;
     EXPECT_GT(ours.psnr, s.psnr) << name;
     EXPECT_GT(ours.ssim, s.ssim) << name;
     EXPECT_LT(ours.edge_chamfer, s.edge_chamfer) << name;
   }
-  // What celkit reaches, less a tolerance for floating-point drift (measured 0.9943, 22.29 dB,
-  // 0.910, 0.34 px; before the occlusion weights, the seams, the keys' edge softness and the
-  // blend of both registrations: 0.9934, 21.48 dB, 0.893, 0.39 px).
+  // What celkit reaches, less a tolerance for floating-point drift (measured 0.9945, 22.73 dB,
+  // 0.919, 0.291 px; before the still pixels and the shadow carried, 0.9943, 22.29 dB, 0.910,
+  // 0.34 px; before the occlusion weights, the seams, the keys' edge softness and the blend of
+  // both registrations: 0.9934, 21.48 dB, 0.893, 0.39 px).
   EXPECT_GT(ours.iou, 0.994);
-  EXPECT_GT(ours.psnr, 22.1);
-  EXPECT_GT(ours.ssim, 0.905);
-  EXPECT_LT(ours.edge_chamfer, 0.37);
+  EXPECT_GT(ours.psnr, 22.6);
+  EXPECT_GT(ours.ssim, 0.915);
+  EXPECT_LT(ours.edge_chamfer, 0.30);
 }
 
 // A grey card with a red square in front of it that slides 10 px between the keys. In each key
@@ -107,6 +106,37 @@ TEST(RasterInbetween, LayersMeetWhereTheKeysLayersMet) {
   EXPECT_EQ(square[3], 255);
   EXPECT_GT(square[0], 180);
   EXPECT_NEAR(card[0], 120, 10);
+}
+
+// A card with a drop shadow, grey at 40 % below and right of it outside its layer, slides 20 px
+// between the keys: at t = 0.5 the shadow is there, 10 px on, as dark as in the keys (without
+// carrying what lies outside the layers, it was gone).
+TEST(RasterInbetween, ADropShadowOutsideTheLayersMovesWithTheCharacter) {
+  const auto key = [](int x, cv::Mat& rgba) {
+    rgba = cv::Mat(160, 240, CV_8UC4, cv::Scalar::all(0));
+    contour::LayerPartition p;
+    p.labels = cv::Mat(rgba.size(), CV_16U, cv::Scalar(0));
+    p.depth = CV_8U;
+    p.layers = {{1, "card"}};
+    const cv::Rect card(x, 40, 100, 70);
+    rgba(card + cv::Point(4, 4)).setTo(cv::Scalar(40, 40, 40, 102));
+    rgba(card).setTo(cv::Scalar(200, 160, 90, 255));
+    p.labels(card).setTo(1);
+    return p;
+  };
+  cv::Mat a, b;
+  const contour::LayerPartition la = key(50, a), lb = key(70, b);
+  const RasterFrame frame = RasterInbetween(a, b, la, lb).at(0.5);
+  cv::Mat alpha;
+  cv::extractChannel(frame.rgba, alpha, 3);
+  // The shadow's strip below the card at t (card at x 60..160, y 40..110; shadow to y 114).
+  const double below = cv::mean(alpha(cv::Rect(70, 111, 80, 2)))[0];
+  const double right = cv::mean(alpha(cv::Rect(161, 50, 2, 50)))[0];
+  EXPECT_NEAR(below, 102, 15);
+  EXPECT_NEAR(right, 102, 15);
+  EXPECT_LT(cv::mean(alpha(cv::Rect(70, 118, 80, 4)))[0], 5);  // and nothing beyond it
+  const cv::Vec4b shadow = frame.rgba.at<cv::Vec4b>(112, 110);
+  EXPECT_NEAR(shadow[0], 40, 10);
 }
 
 // A real character (morevna's Sita, CC0) turned by 0, 8 and 16 degrees about the picture's centre

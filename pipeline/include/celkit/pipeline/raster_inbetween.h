@@ -16,7 +16,11 @@
 // Layers meet where the keys' layers met: a gap that opens between two layers' contours (a back
 // layer's edge was an occlusion, not an outline) is filled from the character's registration.
 // The composite's outline is the contours' coverage made as soft as the keys' own edges
-// (contour/edge_softness.h), never crisper than the exact coverage.
+// (contour/edge_softness.h), never crisper than the exact coverage. What the keys hold outside
+// every layer, at least a pixel beyond their edges (a drop shadow, a glow), is carried by the
+// character's registration, both keys blended at t, and laid under the layers. Last, where the keys are the
+// same image and the inbetween shows only that image moved by under a pixel, the keys are kept
+// (register/still_pixels.h): nothing moved there.
 #include <map>
 #include <string>
 #include <vector>
@@ -27,6 +31,7 @@
 #include <celkit/contour/character_inbetween.h>
 #include <celkit/core/progress.h>
 #include <celkit/register/elastic_registration.h>
+#include <celkit/register/still_pixels.h>
 #include <celkit/register/texture_fill.h>
 
 namespace celkit::pipeline {
@@ -35,9 +40,11 @@ struct RasterInbetweenOptions {
   contour::ContourOptions contour;    // the layers' inbetween contours
   registration::ElasticOptions elastic;  // the texture registration (mu, lambda, pyramid)
   // Blend (both registrations, weighted by t as a cross-dissolve) by default: on the kid 0/60 -> 30
-  // it scores 22.29 dB against 21.94 with Sec. 4.3's pick of one (Closer), and the kid's repairs
-  // 21.79/23.49/23.38 against 21.68/23.44/23.26; Sita's rigid turn 27.26 against 27.68 (DIS 15.2).
+  // it scores 22.73 dB against 22.46 with Sec. 4.3's pick of one (Closer), and the kid's repairs
+  // 21.79/23.49/23.38 against 21.68/23.44/23.26; Sita's rigid turn 27.26 against 27.68 (DIS 15.2;
+  // both before the still pixels and the fringe).
   registration::TextureDirection direction = registration::TextureDirection::Blend;
+  bool keep_still = true;  // keep the keys where they agree (register/still_pixels.h)
 };
 
 // One layer's two registrations, on a crop around both keys' layer.
@@ -90,11 +97,20 @@ class RasterInbetween {
   LayerRegistration whole_;
   std::vector<std::pair<cv::Mat, cv::Mat>> layer_in_whole_;  // per layer, its pixels of each key on whole_.crop
   double key_softness_ = 0;  // the mean of the keys' edge softness, px
+  registration::StillPixels still_;  // empty unless options_.keep_still
+  std::pair<cv::Mat, cv::Mat> fringe_;  // each key's pixels outside its layers, on the character's crop; empty if none
 
   // Pixels between two layers that their contours do not cover whole, where the character's
   // registration carries texture to, filled with it (canvas premultiplied, coverage summed over
-  // layers).
-  void fill_seams(const contour::CharacterFrame& contours, double t, cv::Mat& canvas, cv::Mat& coverage) const;
+  // layers). `moved`: where the character's crop reads each key at t.
+  void fill_seams(const contour::CharacterFrame& contours, double t, const std::pair<cv::Mat, cv::Mat>& moved,
+                  cv::Mat& canvas, cv::Mat& coverage) const;
+
+  // The character's registration: its own with more than one layer, else the one layer's.
+  const LayerRegistration& character() const { return layer_in_whole_.empty() ? registrations_.front() : whole_; }
+
+  // The keys' fringe carried to t, laid under the premultiplied canvas.
+  void lay_fringe_under(double t, const std::pair<cv::Mat, cv::Mat>& moved, cv::Mat& canvas) const;
 
   // Layer i's texture at t from its own registrations or the character's, over `roi` (image px);
   // `in_front` is what the layers in front of it cover at t (registration::choose_texture).
