@@ -45,6 +45,11 @@ void run_resequence(ResequenceArguments& a) {
               s.library_frames, s.inbetweens, s.jumps, s.max_jump, s.filled);
   std::printf("largest step on the output %.2f px; index %.2f s, fill %.2f s, write %.2f s\n", s.largest_step,
               s.index_seconds, s.fill_seconds, s.write_seconds);
+  if (a.job.frames > 0 && s.frames > static_cast<std::size_t>(a.job.frames)) {
+    const std::size_t more = s.frames - a.job.frames;
+    std::printf("%zu frame%s more than --frames %d: steps still above %.2f px on the output were halved\n", more,
+                more == 1 ? "" : "s", a.job.frames, s.max_jump);
+  }
   for (const std::string& p : s.problems) std::printf("not filled: %s\n", p.c_str());
   std::printf("outputs in %s; look at %s and %s\n", a.job.output.c_str(), (a.job.output / "map.png").c_str(),
               (a.job.output / "preview.gif").c_str());
