@@ -66,8 +66,8 @@ void add_timing(CLI::App* cmd, std::string& timing, const std::string& fallback)
 
 void add_keep_still(CLI::App* cmd, bool& keep_still) {
   cmd->add_option("--keep-still", keep_still,
-                  "Where both keys are the same image and the inbetween shows only that, moved by under a pixel, "
-                  "keep the keys' pixels (false: every pixel from the contour and the registration)")
+                  "Where the keys are the same image, or moved by under a pixel, and the inbetween shows only "
+                  "that, keep the keys' cross-dissolve (false: every pixel from the contour and the registration)")
       ->capture_default_str();
 }
 

@@ -36,7 +36,7 @@ void add_layer_job(CLI::App* command, pipeline::LayerJobOptions& job, ContourCho
 void add_keys(CLI::App* command, std::filesystem::path& key_a, std::filesystem::path& key_b, const std::string& what);
 
 void add_timing(CLI::App* command, std::string& timing, const std::string& fallback);
-// --keep-still: the raster inbetween keeps the keys where they agree (register/still_pixels.h).
+// --keep-still: the raster inbetween keeps the keys where nothing moved (register/still_pixels.h).
 void add_keep_still(CLI::App* command, bool& keep_still);
 void add_output_folder(CLI::App* command, std::filesystem::path& output);
 void add_json_flag(CLI::App* command, bool& json);

@@ -77,6 +77,22 @@ cv::Mat fringe_texture(const cv::Mat& premultiplied_key, const contour::LayerPar
   return out;
 }
 
+// 1 where the registration moves the pixel by under registration::kStillMotionPx both ways, 0
+// elsewhere and outside its crop.
+cv::Mat moved_little(const LayerRegistration& r, cv::Size image) {
+  cv::Mat slow(image, CV_8U, cv::Scalar(0));
+  const cv::Mat ab = r.a_to_b.source_positions(), ba = r.b_to_a.source_positions();
+  for (int y = 0; y < ab.rows; ++y) {
+    const cv::Point2f *p = ab.ptr<cv::Point2f>(y), *q = ba.ptr<cv::Point2f>(y);
+    uchar* s = slow.ptr<uchar>(y + r.crop.y) + r.crop.x;
+    for (int x = 0; x < ab.cols; ++x) {
+      const cv::Point2f here(static_cast<float>(x), static_cast<float>(y));
+      s[x] = std::max(cv::norm(p[x] - here), cv::norm(q[x] - here)) < registration::kStillMotionPx;
+    }
+  }
+  return slow;
+}
+
 double alpha_softness(const cv::Mat& premultiplied) {
   cv::Mat alpha;
   cv::extractChannel(premultiplied, alpha, 3);
@@ -129,7 +145,6 @@ RasterInbetween::RasterInbetween(const cv::Mat& key_a, const cv::Mat& key_b, con
       contours_((check_keys(key_a, key_b, a), a), b, options.contour, edits) {
   const cv::Mat pa = premultiply(straight_rgba(key_a)), pb = premultiply(straight_rgba(key_b));
   key_softness_ = 0.5 * (alpha_softness(pa) + alpha_softness(pb));
-  if (options_.keep_still) still_ = registration::still_pixels(pa, pb);
   const auto& layers = contours_.layers();
   registrations_.resize(layers.size());
   const bool whole = layers.size() > 1;  // with one layer the character's registration is the layer's
@@ -156,7 +171,9 @@ RasterInbetween::RasterInbetween(const cv::Mat& key_a, const cv::Mat& key_b, con
     r.seconds = seconds_since(start);
     if (!character) progress(++done, layers.size());
   });
-  const cv::Rect crop = whole ? whole_.crop : registrations_.front().crop;
+  const LayerRegistration& character = whole ? whole_ : registrations_.front();
+  const cv::Rect crop = character.crop;
+  if (options_.keep_still) still_ = registration::still_pixels(pa, pb, moved_little(character, size_));
   fringe_ = {fringe_texture(pa, a, crop), fringe_texture(pb, b, crop)};
   if (fringe_.first.empty() != fringe_.second.empty()) {  // one key has none: carry nothing from it
     cv::Mat& none = fringe_.first.empty() ? fringe_.first : fringe_.second;
@@ -269,7 +286,7 @@ RasterFrame RasterInbetween::at(double t) const {
     canvas = premultiply(straight);
   }
   lay_fringe_under(t, moved, canvas);
-  if (options_.keep_still) registration::keep_still_pixels(still_, canvas);
+  if (options_.keep_still) registration::keep_still_pixels(still_, t, canvas);
   frame.rgba = unpremultiply(canvas, depth_);
   return frame;
 }

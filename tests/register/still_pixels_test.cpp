@@ -1,6 +1,8 @@
 // Keeping the keys where nothing moved, on exact cases: an edge that both keys share comes back
-// exactly from an inbetween that moved it; a square that moves keeps its inbetween wherever it
-// passes, over a background or a coat that both keys show alike; the ramp into a still region.
+// exactly from an inbetween that moved it; an edge that moved by under a pixel where the
+// registration says so becomes the keys' cross-dissolve, and one that moved 3 px does not; a
+// hand that moves keeps its inbetween wherever it passes, over a background or a coat that both
+// keys show alike; the ramp into a still region.
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
@@ -42,8 +44,25 @@ TEST(StillPixels, AnEdgeBothKeysShareComesBackExactlyFromAnInbetweenThatMovedIt)
   const cv::Mat key = coat(50.5);
   cv::Mat inbetween = coat(50.8);  // the rebuild put the edge 0.3 px off
   ASSERT_GT(max_difference(inbetween, key, {0, 0, kFrame.width, kFrame.height}), 0.29);
-  keep_still_pixels(still_pixels(key, key), inbetween);
+  keep_still_pixels(still_pixels(key, key), 0.5, inbetween);
   EXPECT_EQ(max_difference(inbetween, key, {0, 0, kFrame.width, kFrame.height}), 0);  // identical keys: all still
+}
+
+TEST(StillPixels, AnEdgeThatMovedUnderAPixelWhereTheRegistrationSaysSoIsTheKeysCrossDissolve) {
+  const cv::Mat a = coat(50.5), b = coat(51.1), slow(kFrame, CV_8U, cv::Scalar(1));
+  const cv::Rect edge(48, 0, 6, kFrame.height);
+  cv::Mat dissolve;
+  cv::addWeighted(a, 0.75, b, 0.25, 0, dissolve);
+  const cv::Mat rebuilt = coat(50.9);  // the rebuild's edge at t = 0.25, 0.25 px off
+  cv::Mat with_field = rebuilt.clone(), without = rebuilt.clone();
+  keep_still_pixels(still_pixels(a, b, slow), 0.25, with_field);
+  EXPECT_LT(max_difference(with_field, dissolve, edge), 1e-6);
+  keep_still_pixels(still_pixels(a, b), 0.25, without);  // no field: only agreeing keys are still
+  EXPECT_LT(max_difference(without, rebuilt, edge), 1e-6);
+  // An edge that moved 3 px lies outside the other key's range: the inbetween stays.
+  cv::Mat far = coat(52);
+  keep_still_pixels(still_pixels(a, coat(53.5), slow), 0.5, far);
+  EXPECT_LT(max_difference(far, coat(52), edge), 1e-6);
 }
 
 TEST(StillPixels, AHandThatMovesKeepsItsInbetweenWhereverItPasses) {
@@ -56,7 +75,7 @@ TEST(StillPixels, AHandThatMovesKeepsItsInbetweenWhereverItPasses) {
   const StillPixels still = still_pixels(a, b);
   const cv::Mat weight = still_weight(still, inbetween);
   EXPECT_EQ(cv::countNonZero(weight(at_t)), 0);  // nothing of the hand is taken for still
-  keep_still_pixels(still, inbetween);
+  keep_still_pixels(still, 0.5, inbetween);
   EXPECT_EQ(max_difference(inbetween, exact, at_t), 0);
   // Away from the hand's three places (by the ramp), the coat's edge is the keys' again.
   EXPECT_EQ(max_difference(inbetween, exact, {45, 0, 15, 26}), 0);
@@ -87,7 +106,8 @@ TEST(StillPixels, KeysOrAnInbetweenOfAnotherKindAreRefused) {
   EXPECT_THROW(still_pixels(a, grey), NumericError);
   EXPECT_THROW(still_pixels(a, cv::Mat(cv::Size(10, 10), CV_32FC4, cv::Scalar::all(0))), NumericError);
   cv::Mat small(cv::Size(10, 10), CV_32FC4, cv::Scalar::all(0));
-  EXPECT_THROW(keep_still_pixels(still_pixels(a, a), small), NumericError);
+  EXPECT_THROW(keep_still_pixels(still_pixels(a, a), 0.5, small), NumericError);
+  EXPECT_THROW(still_pixels(a, a, cv::Mat(cv::Size(10, 10), CV_8U, cv::Scalar(1))), NumericError);
 }
 
 }  // namespace

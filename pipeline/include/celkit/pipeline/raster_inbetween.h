@@ -19,8 +19,9 @@
 // (contour/edge_softness.h), never crisper than the exact coverage. What the keys hold outside
 // every layer, at least a pixel beyond their edges (a drop shadow, a glow), is carried by the
 // character's registration, both keys blended at t, and laid under the layers. Last, where the keys are the
-// same image and the inbetween shows only that image moved by under a pixel, the keys are kept
-// (register/still_pixels.h): nothing moved there.
+// same image, or moved by under a pixel by the character's registration and their own 3 x 3
+// ranges, and the inbetween shows only that, the keys' cross-dissolve is kept
+// (register/still_pixels.h).
 #include <map>
 #include <string>
 #include <vector>
