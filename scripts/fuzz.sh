@@ -19,7 +19,10 @@ case "${1:-}" in
   '') ;;
   *) seconds=$1 ;;
 esac
-cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ -DCELKIT_FUZZ=ON > /dev/null
+# -O1 with line tables, as the sanitizer build: what the sanitizers' authors recommend, and it
+# compiles in about half the time of -O2 with full debug information.
+cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
+  "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -gline-tables-only -DNDEBUG" -DCELKIT_FUZZ=ON > /dev/null
 cmake --build build-fuzz --target fuzzers
 mkdir -p build-fuzz/findings
 for seeds in fuzz/corpus/*/; do

@@ -18,6 +18,9 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <opencv2/imgproc.hpp>
+
+#include <celkit/core/image_io.h>
 #include <celkit/core/json_io.h>
 #include <celkit/core/output_lock.h>
 
@@ -60,10 +63,27 @@ std::string tween_into(const fs::path& out, bool larger) {
          " -o " + out.string();
 }
 
+// The kid's first three sketchy frames at half size, made once: the faults do not depend on the
+// frames' size, and calm on them takes a quarter of the time (most of all under the sanitizers).
+const std::string& half_size_sketchy_frames() {
+  static const std::string frames = [] {
+    const fs::path dir = test::scratch_dir("calm_half_size");
+    std::string list;
+    for (int i = 0; i < 3; ++i) {
+      const std::string name = "frame_000" + std::to_string(i) + ".png";
+      cv::Mat half;
+      cv::resize(read_image(test::data_dir() / "kid/sketchy/frames" / name), half, {}, 0.5, 0.5, cv::INTER_AREA);
+      write_image(dir / name, half);
+      list += " " + (dir / name).string();
+    }
+    return list;
+  }();
+  return frames;
+}
+
 std::string calm_into(const fs::path& out, bool larger) {
-  std::string frames;
-  for (int i = 0; i < 3; ++i) frames += " " + (test::data_dir() / "kid/sketchy/frames").string() + "/frame_000" + std::to_string(i) + ".png";
-  return "calm" + frames + " --window 1 --reductions " + (larger ? "0.5,1" : "1") + " -o " + out.string();
+  return "calm" + half_size_sketchy_frames() + " --window 1 --reductions " + (larger ? "0.5,1" : "1") + " -o " +
+         out.string();
 }
 
 // A library of the kid's frames 0, 30 and 60, made once (test_support.h).
