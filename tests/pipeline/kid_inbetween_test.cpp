@@ -3,6 +3,7 @@
 // real character turned by a known rigid motion.
 #include <cstdio>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -74,6 +75,25 @@ TEST(KidInbetween, BeatsTheShapeAndDissolveBaselinesOnTheHeldOutMiddleFrame) {
   EXPECT_LT(ours.edge_chamfer, 0.31);
 }
 
+// A partition of an image of `size` with `layers` and no pixel labelled yet.
+contour::LayerPartition unlabelled(cv::Size size, std::vector<contour::LayerInfo> layers) {
+  contour::LayerPartition p;
+  p.labels = cv::Mat(size, CV_16U, cv::Scalar(0));
+  p.depth = CV_8U;
+  p.layers = std::move(layers);
+  return p;
+}
+
+// The inbetween at t = 0.5 of the keys that `key(x, rgba)` draws at x = xa and x = xb, and its alpha.
+template <class Key>
+std::pair<RasterFrame, cv::Mat> halfway(const Key& key, int xa, int xb) {
+  cv::Mat a, b;
+  const contour::LayerPartition la = key(xa, a), lb = key(xb, b);
+  std::pair<RasterFrame, cv::Mat> out{RasterInbetween(a, b, la, lb).at(0.5), cv::Mat()};
+  cv::extractChannel(out.first.rgba, out.second, 3);
+  return out;
+}
+
 // A grey card with a red square in front of it that slides 10 px between the keys. In each key
 // the card's layer has a hole where the square is; at t the card's contour and the square's need
 // not meet exactly, and the card's edge along the square was never an outline: the composite is
@@ -81,10 +101,7 @@ TEST(KidInbetween, BeatsTheShapeAndDissolveBaselinesOnTheHeldOutMiddleFrame) {
 TEST(RasterInbetween, LayersMeetWhereTheKeysLayersMet) {
   const auto key = [](int square_x, cv::Mat& rgba) {
     rgba = cv::Mat(160, 220, CV_8UC4, cv::Scalar::all(0));
-    contour::LayerPartition p;
-    p.labels = cv::Mat(rgba.size(), CV_16U, cv::Scalar(0));
-    p.depth = CV_8U;
-    p.layers = {{1, "card"}, {2, "square"}};
+    contour::LayerPartition p = unlabelled(rgba.size(), {{1, "card"}, {2, "square"}});
     const cv::Rect card(40, 30, 140, 100), square(square_x, 60, 30, 40);
     rgba(card).setTo(cv::Scalar(120, 120, 120, 255));
     p.labels(card).setTo(1);
@@ -92,11 +109,7 @@ TEST(RasterInbetween, LayersMeetWhereTheKeysLayersMet) {
     p.labels(square).setTo(2);
     return p;
   };
-  cv::Mat a, b;
-  const contour::LayerPartition la = key(75, a), lb = key(85, b);
-  const RasterFrame frame = RasterInbetween(a, b, la, lb).at(0.5);
-  cv::Mat alpha;
-  cv::extractChannel(frame.rgba, alpha, 3);
+  const auto [frame, alpha] = halfway(key, 75, 85);
   const cv::Mat inside = alpha(cv::Rect(44, 34, 132, 92));  // the card, less the edge's ramp
   double lo = 0;
   cv::minMaxLoc(inside, &lo);
@@ -114,21 +127,14 @@ TEST(RasterInbetween, LayersMeetWhereTheKeysLayersMet) {
 TEST(RasterInbetween, ADropShadowOutsideTheLayersMovesWithTheCharacter) {
   const auto key = [](int x, cv::Mat& rgba) {
     rgba = cv::Mat(160, 240, CV_8UC4, cv::Scalar::all(0));
-    contour::LayerPartition p;
-    p.labels = cv::Mat(rgba.size(), CV_16U, cv::Scalar(0));
-    p.depth = CV_8U;
-    p.layers = {{1, "card"}};
+    contour::LayerPartition p = unlabelled(rgba.size(), {{1, "card"}});
     const cv::Rect card(x, 40, 100, 70);
     rgba(card + cv::Point(4, 4)).setTo(cv::Scalar(40, 40, 40, 102));
     rgba(card).setTo(cv::Scalar(200, 160, 90, 255));
     p.labels(card).setTo(1);
     return p;
   };
-  cv::Mat a, b;
-  const contour::LayerPartition la = key(50, a), lb = key(70, b);
-  const RasterFrame frame = RasterInbetween(a, b, la, lb).at(0.5);
-  cv::Mat alpha;
-  cv::extractChannel(frame.rgba, alpha, 3);
+  const auto [frame, alpha] = halfway(key, 50, 70);
   // The shadow's strip below the card at t (card at x 60..160, y 40..110; shadow to y 114).
   const double below = cv::mean(alpha(cv::Rect(70, 111, 80, 2)))[0];
   const double right = cv::mean(alpha(cv::Rect(161, 50, 2, 50)))[0];
