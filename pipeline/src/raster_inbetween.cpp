@@ -63,18 +63,11 @@ cv::Mat unhidden(const contour::LayerPartition& key, const std::vector<contour::
   return weight;
 }
 
-// The key's pixels outside every layer and at least a pixel beyond their edges (where the
-// layers' own antialiasing is), premultiplied, on the crop; empty if there are none.
-cv::Mat fringe_texture(const cv::Mat& premultiplied_key, const contour::LayerPartition& key, cv::Rect crop) {
-  cv::Mat near_layers;
-  cv::dilate(key.labels(crop) > 0, near_layers, cv::getStructuringElement(cv::MORPH_RECT, {3, 3}));
+// Where the key shows something that no layer holds (a drop shadow, a glow).
+cv::Mat outside_layers(const cv::Mat& premultiplied_key, const contour::LayerPartition& key) {
   cv::Mat alpha;
-  cv::extractChannel(premultiplied_key(crop), alpha, 3);
-  const cv::Mat fringe = (alpha > 0) & (key.labels(crop) == 0);
-  if (cv::countNonZero(fringe) == 0) return {};
-  cv::Mat out(crop.size(), CV_32FC4, cv::Scalar::all(0));
-  premultiplied_key(crop).copyTo(out, fringe);
-  return out;
+  cv::extractChannel(premultiplied_key, alpha, 3);
+  return (alpha > 0) & (key.labels == 0);
 }
 
 // 1 where the registration moves the pixel by under registration::kStillMotionPx both ways, 0
@@ -171,14 +164,10 @@ RasterInbetween::RasterInbetween(const cv::Mat& key_a, const cv::Mat& key_b, con
     r.seconds = seconds_since(start);
     if (!character) progress(++done, layers.size());
   });
-  const LayerRegistration& character = whole ? whole_ : registrations_.front();
-  const cv::Rect crop = character.crop;
-  if (options_.keep_still) still_ = registration::still_pixels(pa, pb, moved_little(character, size_));
-  fringe_ = {fringe_texture(pa, a, crop), fringe_texture(pb, b, crop)};
-  if (fringe_.first.empty() != fringe_.second.empty()) {  // one key has none: carry nothing from it
-    cv::Mat& none = fringe_.first.empty() ? fringe_.first : fringe_.second;
-    none = cv::Mat(crop.size(), CV_32FC4, cv::Scalar::all(0));
-  }
+  if (options_.keep_still) still_ = registration::still_pixels(pa, pb, moved_little(character(), size_));
+  const cv::Mat fringe_a = outside_layers(pa, a), fringe_b = outside_layers(pb, b);
+  if (cv::countNonZero(fringe_a) + cv::countNonZero(fringe_b) > 0)
+    fringe_ = {layer_texture(pa, fringe_a, character().crop), layer_texture(pb, fringe_b, character().crop)};
   if (!whole) return;
   // Each layer's pixels on the character's crop, for the character's registration to carry.
   layer_in_whole_.resize(layers.size());

@@ -17,11 +17,10 @@
 // layer's edge was an occlusion, not an outline) is filled from the character's registration.
 // The composite's outline is the contours' coverage made as soft as the keys' own edges
 // (contour/edge_softness.h), never crisper than the exact coverage. What the keys hold outside
-// every layer, at least a pixel beyond their edges (a drop shadow, a glow), is carried by the
-// character's registration, both keys blended at t, and laid under the layers. Last, where the keys are the
-// same image, or moved by under a pixel by the character's registration and their own 3 x 3
-// ranges, and the inbetween shows only that, the keys' cross-dissolve is kept
-// (register/still_pixels.h).
+// every layer (a drop shadow, a glow) is carried by the character's registration, both keys
+// blended at t, and laid under the layers. Last, where the keys are the same image, or moved by
+// under a pixel by the character's registration and their own 3 x 3 ranges, and the inbetween
+// shows only that, the keys' cross-dissolve is kept (register/still_pixels.h).
 #include <map>
 #include <string>
 #include <vector>
@@ -45,7 +44,7 @@ struct RasterInbetweenOptions {
   // 21.79/23.49/23.38 against 21.68/23.44/23.26; Sita's rigid turn 27.26 against 27.68 (DIS 15.2;
   // both before the still pixels and the fringe).
   registration::TextureDirection direction = registration::TextureDirection::Blend;
-  bool keep_still = true;  // keep the keys where they agree (register/still_pixels.h)
+  bool keep_still = true;  // keep the keys where nothing moved (register/still_pixels.h)
 };
 
 // One layer's two registrations, on a crop around both keys' layer.
@@ -108,7 +107,7 @@ class RasterInbetween {
                   cv::Mat& canvas, cv::Mat& coverage) const;
 
   // The character's registration: its own with more than one layer, else the one layer's.
-  const LayerRegistration& character() const { return layer_in_whole_.empty() ? registrations_.front() : whole_; }
+  const LayerRegistration& character() const { return registrations_.size() > 1 ? whole_ : registrations_.front(); }
 
   // The keys' fringe carried to t, laid under the premultiplied canvas.
   void lay_fringe_under(double t, const std::pair<cv::Mat, cv::Mat>& moved, cv::Mat& canvas) const;
