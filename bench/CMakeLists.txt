@@ -3,7 +3,7 @@
 find_package(benchmark CONFIG REQUIRED)
 add_executable(bench_segment bench_segment.cpp)
 target_link_libraries(bench_segment PRIVATE celkit::pipeline celkit::segment celkit::core benchmark::benchmark
-                      opencv_imgproc Threads::Threads)
+                      opencv_imgproc TBB::tbb Threads::Threads)
 target_compile_definitions(bench_segment PRIVATE CELKIT_DATA_DIR="${CELKIT_DATA_DIR}")
 
 add_executable(bench_contour bench_contour.cpp)

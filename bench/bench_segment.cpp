@@ -2,7 +2,7 @@
 // frame; training with grid search <= 10 s for about 200 samples").
 //  - apply: the decision table against libsvm's svm_predict per pixel (the paper's method) on the
 //    same 720x480 frame, with the agreement of their labels;
-//  - table build, once per model;
+//  - table build, once per model, against every 8-bit colour's decision in libsvm's arithmetic;
 //  - training with grid search, ~200 and 2000 samples;
 //  (the library build's speed is bench_library's);
 //  - the default method (exposure matching) against the paper's on a frame of the kid over wood,
@@ -13,11 +13,13 @@
 #include <celkit/core/frame_sequence.h>
 #include <celkit/core/image_io.h>
 #include <celkit/core/mask_metrics.h>
+#include <celkit/segment/decision_table.h>
 #include <celkit/segment/features.h>
 #include <celkit/segment/morphology.h>
 #include <celkit/segment/segmenter.h>
 #include <celkit/segment/train_model.h>
 
+#include <atomic>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -26,6 +28,7 @@
 #include <benchmark/benchmark.h>
 #include "median_reporter.h"
 #include <opencv2/imgproc.hpp>
+#include <tbb/parallel_for.h>
 
 namespace {
 namespace fs = std::filesystem;
@@ -156,9 +159,32 @@ void BM_ApplyLibsvm(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(segmenter.classify(frame_720x480()));
 }
 
+const segment::SegmentationModel& table_model(int which) { return which == 2 ? wood_model() : model_for(which); }
+
+// The table of the kid's grid-searched model (0), the soft-margin model (1) and the wood model
+// (2: large coefficients, whose interval bounds decide few octree boxes).
 void BM_TableBuild(benchmark::State& state) {
-  const segment::SvmClassifier classifier(kid_model().svm.libsvm_model, 3);
+  const segment::SvmClassifier classifier(table_model(static_cast<int>(state.range(0))).svm.libsvm_model, 3);
   for (auto _ : state) benchmark::DoNotOptimize(segment::DecisionTable(classifier));
+}
+
+// The peer: every 8-bit colour's decision in libsvm's arithmetic, on the same threads, which is
+// what the table costs where no octree box is decided and the kernel is not factored.
+void BM_EveryColourExact(benchmark::State& state) {
+  const segment::SvmClassifier classifier(table_model(static_cast<int>(state.range(0))).svm.libsvm_model, 3);
+  for (auto _ : state) {
+    std::atomic<long> character{0};
+    tbb::parallel_for(0, 256, [&](int r) {
+      long count = 0;
+      for (int g = 0; g < 256; ++g)
+        for (int b = 0; b < 256; ++b) {
+          const double x[3] = {r / 255.0, g / 255.0, b / 255.0};
+          count += classifier.is_character(x);
+        }
+      character += count;
+    });
+    benchmark::DoNotOptimize(character.load());
+  }
 }
 
 void BM_TrainGridSearch(benchmark::State& state) {
@@ -171,7 +197,8 @@ BENCHMARK(BM_ApplyWood)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Repetiti
 BENCHMARK(BM_ApplyDrawings)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Repetitions(7)->ReportAggregatesOnly(true);
 BENCHMARK(BM_ApplyTable)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Repetitions(7)->ReportAggregatesOnly(true);
 BENCHMARK(BM_ApplyLibsvm)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Repetitions(3)->Iterations(2)->ReportAggregatesOnly(true);
-BENCHMARK(BM_TableBuild)->Unit(benchmark::kMillisecond)->Repetitions(3)->ReportAggregatesOnly(true);
+BENCHMARK(BM_TableBuild)->DenseRange(0, 2)->Unit(benchmark::kMillisecond)->Repetitions(3)->ReportAggregatesOnly(true);
+BENCHMARK(BM_EveryColourExact)->DenseRange(0, 2)->Unit(benchmark::kMillisecond)->Repetitions(3)->Iterations(1)->ReportAggregatesOnly(true);
 BENCHMARK(BM_TrainGridSearch)->Arg(100)->Arg(1000)->Unit(benchmark::kMillisecond)->Repetitions(3)->Iterations(1)->ReportAggregatesOnly(true);
 
 double label_agreement(const segment::SegmentationModel& model) {
@@ -210,6 +237,18 @@ int main(int argc, char** argv) {
       std::printf(" %s %.4f / %.4f", kDrawingNames[i], drawing_iou(i, segment::Method::Paper),
                   drawing_iou(i, segment::Method::LineArt));
     std::printf("\n");
+  }
+  for (int which : {0, 1, 2}) {
+    const std::string arg = "/" + std::to_string(which);
+    if (!m.count("BM_TableBuild" + arg) || !m.count("BM_EveryColourExact" + arg)) continue;
+    const segment::SegmentationModel& model = table_model(which);
+    const segment::DecisionTable table(segment::SvmClassifier(model.svm.libsvm_model, 3));
+    std::printf("table build, %s model (%d SVs): %.1f ms, every colour in libsvm's arithmetic %.0f ms -> %.0fx; "
+                "%d of %d cells on the boundary, %zu colours evaluated in libsvm's arithmetic\n",
+                which == 0 ? "kid grid-searched" : which == 1 ? "kid soft-margin" : "wood", model.svm.support_vectors,
+                m["BM_TableBuild" + arg], m["BM_EveryColourExact" + arg],
+                m["BM_EveryColourExact" + arg] / m["BM_TableBuild" + arg], table.stats().boundary_cells,
+                table.stats().boundary_cells + table.stats().decided_cells, table.stats().exact_colours);
   }
   if (m.count("BM_TrainGridSearch/100"))
     std::printf("training with grid search: %.0f ms for 200 samples, %.0f ms for 2000 samples\n",

@@ -14,5 +14,5 @@ celkit_module(NAME segment
     src/svm_training.cpp
     src/train_model.cpp
   PUBLIC_DEPS celkit::core opencv_core
-  PRIVATE_DEPS opencv_imgproc celkit_libsvm nlohmann_json::nlohmann_json TBB::tbb)
+  PRIVATE_DEPS opencv_imgproc Eigen3::Eigen celkit_libsvm nlohmann_json::nlohmann_json TBB::tbb)
 

@@ -4,6 +4,7 @@
 #include <atomic>
 #include <cmath>
 
+#include <Eigen/Core>
 #include <tbb/parallel_for.h>
 
 #include <celkit/core/error.h>
@@ -22,37 +23,92 @@ static_assert(1 << kDepth == kCells);
 inline int cell_of_8bit(int c) { return std::min(kCells - 1, c * kCells / 255); }
 inline int cell_of_unit(double v) { return std::clamp(static_cast<int>(v * kCells), 0, kCells - 1); }
 
-// Bounds of the decision value over the box [lo, hi] (per axis), by interval bounds on each
-// RBF term. The caller compares them with a margin for rounding.
+// Bounds of the decision value over the octree's boxes, by interval bounds on each RBF term:
+// exp(-gamma far^2) <= k <= exp(-gamma near^2), near and far the box's nearest and farthest
+// distances from the support vector. Both factor over the axes like the kernel itself, so each
+// axis's factors are tabulated once for every interval [j, j + 1] / 2^L of every level L, and a
+// box's bound on a term is a product of three table entries. The caller compares the bounds
+// with a margin for rounding.
 struct Interval {
   double low, high;
 };
 
-Interval decision_bounds(const SvmClassifier& svm, const double lo[3], const double hi[3]) {
-  double low = -svm.rho(), high = -svm.rho();
-  const double gamma = svm.gamma();
-  for (int i = 0; i < svm.support_vector_count(); ++i) {
-    const double* s = svm.support_vector(i);
-    double near2 = 0, far2 = 0;
+class BoxBounds {
+ public:
+  explicit BoxBounds(const SvmClassifier& svm) : svm_(svm) {
+    const int n = svm.support_vector_count(), intervals = (2 << kDepth) - 1;
     for (int k = 0; k < 3; ++k) {
-      const double below = lo[k] - s[k], above = s[k] - hi[k];
-      const double near = std::max({below, above, 0.0});
-      const double far = std::max(std::abs(lo[k] - s[k]), std::abs(hi[k] - s[k]));
-      near2 += near * near;
-      far2 += far * far;
+      near_[k].resize(n, intervals);
+      far_[k].resize(n, intervals);
     }
-    const double a = svm.coefficient(i);
-    const double kmax = std::exp(-gamma * near2), kmin = std::exp(-gamma * far2);
-    if (a >= 0) {
-      low += a * kmin;
-      high += a * kmax;
-    } else {
-      low += a * kmax;
-      high += a * kmin;
+    for (int level = 0; level <= kDepth; ++level) {
+      const double size = 1.0 / (1 << level);
+      for (int j = 0; j < 1 << level; ++j) {
+        const double lo = j * size, hi = lo + size;
+        for (int i = 0; i < n; ++i)
+          for (int k = 0; k < 3; ++k) {
+            const double s = svm.support_vector(i)[k];
+            const double near = std::max({lo - s, s - hi, 0.0});
+            const double far = std::max(std::abs(lo - s), std::abs(hi - s));
+            near_[k](i, index(level, j)) = std::exp(-svm.gamma() * near * near);
+            far_[k](i, index(level, j)) = std::exp(-svm.gamma() * far * far);
+          }
+      }
     }
   }
-  return {low, high};
-}
+
+  // Bounds over the box of cell coordinates (x, y, z) at `level`.
+  Interval operator()(int level, const int (&cell)[3]) const {
+    double low = -svm_.rho(), high = -svm_.rho();
+    const int c[3] = {index(level, cell[0]), index(level, cell[1]), index(level, cell[2])};
+    for (int i = 0; i < svm_.support_vector_count(); ++i) {
+      const double kmax = near_[0](i, c[0]) * near_[1](i, c[1]) * near_[2](i, c[2]);
+      const double kmin = far_[0](i, c[0]) * far_[1](i, c[1]) * far_[2](i, c[2]);
+      const double a = svm_.coefficient(i);
+      low += a * (a >= 0 ? kmin : kmax);
+      high += a * (a >= 0 ? kmax : kmin);
+    }
+    return {low, high};
+  }
+
+ private:
+  static int index(int level, int j) { return (1 << level) - 1 + j; }
+  const SvmClassifier& svm_;
+  Eigen::MatrixXd near_[3], far_[3];  // per axis: (support vector, interval)
+};
+
+// The RBF kernel factors over the channels: exp(-gamma |x - s|^2) = prod_k exp(-gamma (x_k - s_k)^2).
+// With each channel's factor tabulated at the 256 8-bit levels, the decision values of all
+// 256 x 256 colours (g, b) at one red value are one matrix product,
+//   D(g, b) = sum_i [coef_i e_red,i(r) e_green,i(g)] e_blue,i(b),
+// with no exp per colour. Its rounding differs from libsvm's term-by-term sum by a few units in
+// the last place of sum_i |coef_i|, far below the table's slack.
+class ChannelKernels {
+ public:
+  explicit ChannelKernels(const SvmClassifier& svm) : coefficients_(svm.support_vector_count()) {
+    const int n = svm.support_vector_count();
+    for (int k = 0; k < 3; ++k) factors_[k].resize(n, 256);
+    for (int i = 0; i < n; ++i) {
+      coefficients_[i] = svm.coefficient(i);
+      for (int k = 0; k < 3; ++k)
+        for (int v = 0; v < 256; ++v) {
+          const double d = unit_feature(v, 255.0) - svm.support_vector(i)[k];
+          factors_[k](i, v) = std::exp(-svm.gamma() * d * d);
+        }
+    }
+  }
+
+  // D(g, b) for one red value r: the decision values without rho.
+  Eigen::MatrixXd decisions_at_red(int r) const {
+    const Eigen::VectorXd weights = coefficients_.cwiseProduct(factors_[0].col(r));
+    const Eigen::MatrixXd green = factors_[1].transpose() * weights.asDiagonal();  // (g, i)
+    return green * factors_[2];
+  }
+
+ private:
+  Eigen::VectorXd coefficients_;
+  Eigen::MatrixXd factors_[3];  // per channel: (support vector, 8-bit level)
+};
 
 }  // namespace
 
@@ -69,14 +125,12 @@ DecisionTable::DecisionTable(const SvmClassifier& classifier)
   struct Box {
     int level, x, y, z;  // cell coordinates at this level
   };
+  const BoxBounds bounds(classifier);
   std::vector<Box> work{{0, 0, 0, 0}};
   while (!work.empty()) {
     const Box box = work.back();
     work.pop_back();
-    const double size = 1.0 / (1 << box.level);
-    const double lo[3] = {box.x * size, box.y * size, box.z * size};
-    const double hi[3] = {lo[0] + size, lo[1] + size, lo[2] + size};
-    const Interval f = decision_bounds(classifier, lo, hi);
+    const Interval f = bounds(box.level, {box.x, box.y, box.z});
     const bool all_positive = f.low > slack, all_non_positive = f.high < -slack;
     if (all_positive || all_non_positive) {
       const bool character = classifier.is_character_decision(all_positive ? 1.0 : -1.0);
@@ -92,10 +146,12 @@ DecisionTable::DecisionTable(const SvmClassifier& classifier)
     }
   }
 
-  // Stage 2: the 8-bit bit table. Decided cells are copied; boundary cells evaluated exactly.
+  // Stage 2: the 8-bit bit table. Decided cells are copied; boundary cells are evaluated.
   // Work is split by red value, so threads write disjoint words of bits_ (g, b vary in a word).
+  const ChannelKernels kernels(classifier);
   std::atomic<std::size_t> exact{0};
   tbb::parallel_for(0, 256, [&](int r) {
+    const Eigen::MatrixXd values = kernels.decisions_at_red(r);  // (g, b), without rho
     std::size_t evaluated = 0;
     const int cr = cell_of_8bit(r);
     for (int g = 0; g < 256; ++g) {
@@ -104,9 +160,14 @@ DecisionTable::DecisionTable(const SvmClassifier& classifier)
         const Cell cell = cell_class(cr, cg, cell_of_8bit(b));
         bool character = cell == kCharacter;
         if (cell == kBoundary) {
-          const double x[3] = {unit_feature(r, 255.0), unit_feature(g, 255.0), unit_feature(b, 255.0)};
-          character = classifier.is_character(x);
-          ++evaluated;
+          const double value = values(g, b) - classifier.rho();
+          if (std::abs(value) > slack) {
+            character = classifier.is_character_decision(value);
+          } else {  // too near zero for the factored sum's rounding: libsvm's own arithmetic
+            const double x[3] = {unit_feature(r, 255.0), unit_feature(g, 255.0), unit_feature(b, 255.0)};
+            character = classifier.is_character(x);
+            ++evaluated;
+          }
         }
         if (character) {
           const std::uint32_t i = (std::uint32_t(r) << 16) | (std::uint32_t(g) << 8) | b;

@@ -4,6 +4,7 @@
 #include <celkit/segment/svm_training.h>
 #include <celkit/segment/train_model.h>
 
+#include <cstdio>
 #include <random>
 
 #include <opencv2/core.hpp>
@@ -85,6 +86,26 @@ TEST(DecisionTable, AgreesWithLibsvmOnRandomColoursOfAHardModel) {
     const double x[3] = {r / 255.0, g / 255.0, b / 255.0};
     ASSERT_EQ(table.is_character(r, g, b), classifier.predict_libsvm(x)) << r << "," << g << "," << b;
   }
+}
+
+TEST(DecisionTable, ColoursOnTheBoundaryTakeLibsvmsOwnArithmetic) {
+  // Two support vectors of opposite sign, red 100 and 156 apart: the decision value is zero, up
+  // to rounding, on the plane red = 128. Its 65536 colours are where the factored sum and
+  // libsvm's term-by-term sum could round to opposite signs, so the table must take libsvm's.
+  char model[512];
+  std::snprintf(model, sizeof model,
+                "svm_type c_svc\nkernel_type rbf\ngamma 3\nnr_class 2\ntotal_sv 2\nrho 0\nlabel 1 -1\n"
+                "nr_sv 1 1\nSV\n1 1:%.17g 2:0.5 3:0.5\n-1 1:%.17g 2:0.5 3:0.5\n",
+                100 / 255.0, 156 / 255.0);
+  const SvmClassifier classifier(model, 3);
+  const DecisionTable table(classifier);
+  EXPECT_GE(table.stats().exact_colours, 65536u);
+  for (int r = 120; r <= 136; ++r)
+    for (int g = 0; g < 256; g += 3)
+      for (int b = 0; b < 256; ++b) {
+        const double x[3] = {r / 255.0, g / 255.0, b / 255.0};
+        ASSERT_EQ(table.is_character(r, g, b), classifier.predict_libsvm(x)) << r << "," << g << "," << b;
+      }
 }
 
 }  // namespace

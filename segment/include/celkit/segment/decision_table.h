@@ -5,7 +5,10 @@
 //     RBF term, exp(-gamma d_max^2) <= k <= exp(-gamma d_min^2), bound the decision value over
 //     the whole (continuous) box; a box whose bound excludes zero has one class everywhere.
 //  2. Cells whose bound straddles zero are "boundary" cells: every 8-bit colour in them is
-//     evaluated exactly (SvmClassifier::decision, libsvm's own arithmetic).
+//     evaluated. The RBF kernel factors over the channels, so one red value's 256 x 256 (g, b)
+//     decision values are one matrix product of per-channel kernel tables (no exp per colour);
+//     a colour whose value lies within the rounding slack of zero is evaluated again in
+//     libsvm's own arithmetic (SvmClassifier::decision).
 // The result: an exact 2^24-entry bit table for 8-bit images, and for 16-bit and float images
 // the 64^3 cell classes with an exact per-pixel evaluation in boundary cells only.
 #include <cstdint>
@@ -35,7 +38,7 @@ class DecisionTable {
   struct Stats {
     int decided_cells = 0;          // 64^3 cells of one class throughout
     int boundary_cells = 0;         // cells the decision surface may cross
-    std::size_t exact_colours = 0;  // 8-bit colours evaluated exactly while building
+    std::size_t exact_colours = 0;  // 8-bit colours evaluated in libsvm's arithmetic while building
   };
   const Stats& stats() const { return stats_; }
 
