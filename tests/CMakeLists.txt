@@ -9,8 +9,12 @@ target_compile_definitions(celkit_test_support PUBLIC CELKIT_TEST_DATA_DIR="${CE
 target_link_libraries(celkit_test_support PUBLIC celkit::pipeline celkit::core GTest::gtest opencv_imgproc)
 
 # One test executable per module; tests read data/ and, for CLI tests, run the celkit binary.
+# The tests' own code compiles unoptimised, in half the time: what they run is the modules and
+# the celkit binary, built as the tree says (Release, or -O1 under the sanitizers), and no test
+# asserts on time.
 function(celkit_test NAME)
   add_executable(${NAME} ${ARGN})
+  target_compile_options(${NAME} PRIVATE -O0)
   target_link_libraries(${NAME} PRIVATE celkit_test_support celkit::pipeline celkit::resequence celkit::calm celkit::contour celkit::register celkit::tween celkit::kort celkit::vectorize celkit::segment celkit::core GTest::gtest_main
                         opencv_imgproc nlohmann_json::nlohmann_json Threads::Threads)
   gtest_discover_tests(${NAME} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
