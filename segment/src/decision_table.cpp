@@ -120,8 +120,14 @@ DecisionTable::DecisionTable(const SvmClassifier& classifier)
   double coefficient_sum = std::abs(classifier.rho());
   for (int i = 0; i < classifier.support_vector_count(); ++i) coefficient_sum += std::abs(classifier.coefficient(i));
   const double slack = 1e-9 * coefficient_sum;  // far above the rounding of the bound sums
+  decide_cells(slack);
+  tabulate_8bit(slack);
+  for (Cell c : cells_) ++(c == kBoundary ? stats_.boundary_cells : stats_.decided_cells);
+}
 
-  // Stage 1: octree with interval bounds. A box decided at any level fills its cells.
+// Stage 1: octree with interval bounds. A box decided at any level fills its cells.
+void DecisionTable::decide_cells(double slack) {
+  const SvmClassifier& classifier = *classifier_;
   struct Box {
     int level, x, y, z;  // cell coordinates at this level
   };
@@ -145,9 +151,12 @@ DecisionTable::DecisionTable(const SvmClassifier& classifier)
                         2 * box.z + ((child >> 2) & 1)});
     }
   }
+}
 
-  // Stage 2: the 8-bit bit table. Decided cells are copied; boundary cells are evaluated.
-  // Work is split by red value, so threads write disjoint words of bits_ (g, b vary in a word).
+// Stage 2: the 8-bit bit table. Decided cells are copied; boundary cells are evaluated.
+// Work is split by red value, so threads write disjoint words of bits_ (g, b vary in a word).
+void DecisionTable::tabulate_8bit(double slack) {
+  const SvmClassifier& classifier = *classifier_;
   const ChannelKernels kernels(classifier);
   std::atomic<std::size_t> exact{0};
   tbb::parallel_for(0, 256, [&](int r) {
@@ -178,7 +187,6 @@ DecisionTable::DecisionTable(const SvmClassifier& classifier)
     exact += evaluated;
   });
   stats_.exact_colours = exact;
-  for (Cell c : cells_) ++(c == kBoundary ? stats_.boundary_cells : stats_.decided_cells);
 }
 
 template <typename T>

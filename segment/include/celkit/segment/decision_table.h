@@ -47,6 +47,8 @@ class DecisionTable {
  private:
   enum Cell : std::uint8_t { kBackground = 0, kCharacter = 1, kBoundary = 2 };
   Cell cell_class(int cr, int cg, int cb) const { return cells_[(cr * kCellsPerAxis + cg) * kCellsPerAxis + cb]; }
+  void decide_cells(double slack);   // stage 1 (see the top of this file)
+  void tabulate_8bit(double slack);  // stage 2
   template <typename T>
   void classify_rows(const cv::Mat& rgb, cv::Mat& mask) const;
 
