@@ -1,5 +1,10 @@
 #include <celkit/segment/segmenter.h>
 
+#include <algorithm>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include <celkit/core/error.h>
 
 #include <opencv2/core.hpp>
@@ -45,19 +50,25 @@ cv::Mat Segmenter::classify(const cv::Mat& frame, const cv::Mat& flow) const {
   if (table_) return table_->classify(rgb);
   if (needs_flow() && (flow.type() != CV_32FC1 || flow.size() != frame.size()))
     throw InputError("the model uses rgb+flow features but no flow of the frame's size was given");
+  // Per pixel, in libsvm's arithmetic (a flow model has no table): rows in parallel (TBB, in the
+  // caller's task arena). libsvm's own svm_predict, the paper's baseline, runs as the paper ran
+  // it, one pixel after another (a grain of every row: one task).
   cv::Mat mask(frame.size(), CV_8U);
-  double x[4];
-  for (int y = 0; y < rgb.rows; ++y) {
-    std::uint8_t* out = mask.ptr<std::uint8_t>(y);
-    for (int c = 0; c < rgb.cols; ++c) {
-      const auto f = rgb_feature(rgb, c, y);
-      std::copy(f.begin(), f.end(), x);
-      if (needs_flow()) x[3] = flow.at<float>(y, c) / model_.flow_scale;
-      const bool character =
-          classification_ == Classification::Libsvm ? classifier_.predict_libsvm(x) : classifier_.is_character(x);
-      out[c] = character ? 255 : 0;
+  const int grain = classification_ == Classification::Libsvm ? std::max(1, rgb.rows) : 1;
+  tbb::parallel_for(tbb::blocked_range<int>(0, rgb.rows, grain), [&](const tbb::blocked_range<int>& rows) {
+    double x[4];
+    for (int y = rows.begin(); y < rows.end(); ++y) {
+      std::uint8_t* out = mask.ptr<std::uint8_t>(y);
+      for (int c = 0; c < rgb.cols; ++c) {
+        const auto f = rgb_feature(rgb, c, y);
+        std::copy(f.begin(), f.end(), x);
+        if (needs_flow()) x[3] = flow.at<float>(y, c) / model_.flow_scale;
+        const bool character =
+            classification_ == Classification::Libsvm ? classifier_.predict_libsvm(x) : classifier_.is_character(x);
+        out[c] = character ? 255 : 0;
+      }
     }
-  }
+  });
   return mask;
 }
 
