@@ -160,9 +160,12 @@ void DecisionTable::tabulate_8bit(double slack) {
   const ChannelKernels kernels(classifier);
   std::atomic<std::size_t> exact{0};
   tbb::parallel_for(0, 256, [&](int r) {
-    const Eigen::MatrixXd values = kernels.decisions_at_red(r);  // (g, b), without rho
-    std::size_t evaluated = 0;
     const int cr = cell_of_8bit(r);
+    // The decision values only where some cell of this red slab is undecided.
+    const auto slab = cells_.begin() + static_cast<std::ptrdiff_t>(cr) * kCells * kCells;
+    const bool undecided = std::find(slab, slab + kCells * kCells, kBoundary) != slab + kCells * kCells;
+    const Eigen::MatrixXd values = undecided ? kernels.decisions_at_red(r) : Eigen::MatrixXd();  // (g, b), without rho
+    std::size_t evaluated = 0;
     for (int g = 0; g < 256; ++g) {
       const int cg = cell_of_8bit(g);
       for (int b = 0; b < 256; ++b) {
