@@ -1,5 +1,5 @@
 // celkit eval segment --masks DIR --truth DIR [--threshold X] [--json]
-// celkit eval vectorize --scan S --truth T.svg [--graph G.json] [--visible-only] [--json]
+// celkit eval vectorize --scan S --truth T.svg [--graph G.json] [--visible-only] [--overlay PNG] [--json]
 // celkit eval inbetween KEY_A KEY_B --layers-a LA --layers-b LB --truth T [--t 0.5] [--json]
 // celkit eval tween KEY_A KEY_B --truth T [--t 0.5] [--edits E] [--skeleton-a SA [--skeleton-b SB]]
 //                  [--matcher all|betweenit|kort] [--paths all|spiral|coons] [--seed N] [--translation-unit F] [--json]
@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
+#include <celkit/core/image_io.h>
 #include <celkit/pipeline/evaluate_inbetween.h>
 #include <celkit/pipeline/evaluate_match.h>
 #include <celkit/pipeline/evaluate_segmentation.h>
@@ -74,13 +75,14 @@ void run_segment_eval(const SegmentEvalArguments& a) {
 }
 
 struct VectorizeEvalArguments {
-  std::filesystem::path scan, truth;
+  std::filesystem::path scan, truth, overlay;
   pipeline::VectorizationEvalOptions options;
   bool json = false;
 };
 
 void run_vectorize_eval(const VectorizeEvalArguments& a) {
   const pipeline::VectorizationComparison c = pipeline::compare_vectorization(a.scan, a.truth, a.options);
+  if (!a.overlay.empty()) write_image(a.overlay, pipeline::vectorization_overlay(read_image(a.scan), c));
   if (a.json) return print_json(pipeline::to_json(c));
   std::printf("%s against %s: %zu true strokes, %zu junctions, %zu ends; matches within %.1f px\n", a.scan.c_str(),
               a.truth.c_str(), c.truth_strokes, c.truth_junctions, c.truth_ends, a.options.radius);
@@ -206,6 +208,9 @@ void add_vectorize_eval(CLI::App* eval) {
   cmd->add_option("--radius", a->options.radius, "Match junctions and ends within this many px")->capture_default_str();
   cmd->add_flag("--visible-only", a->options.visible_only,
                 "Keep only the truth within 2 px of the scan's ink (truth that includes hidden strokes)");
+  cmd->add_option("--overlay", a->overlay,
+                  "Also write this PNG: the truth (grey) under celkit's strokes, true junctions and ends found "
+                  "(green) or missed (orange), celkit's that match nothing (red)");
   add_consolidate_options(cmd, a->options.consolidate);
   add_json_flag(cmd, a->json);
 }

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 #include <optional>
+#include <tuple>
 
 #include <nlohmann/json.hpp>
 #include <opencv2/imgproc.hpp>
@@ -55,21 +56,6 @@ std::vector<cv::Point2d> merge_close(const std::vector<cv::Point2d>& points, dou
     if (!merged) out.push_back(p), count.push_back(1);
   }
   return out;
-}
-
-// Precision and recall of predicted against true points, matched one to one, nearest first.
-std::pair<double, double> match(const std::vector<cv::Point2d>& predicted, const std::vector<cv::Point2d>& truth, double radius) {
-  if (predicted.empty() || truth.empty()) return {predicted.empty() ? 1.0 : 0.0, truth.empty() ? 1.0 : 0.0};
-  std::vector<std::tuple<double, std::size_t, std::size_t>> pairs;
-  for (std::size_t i = 0; i < predicted.size(); ++i)
-    for (std::size_t j = 0; j < truth.size(); ++j)
-      if (const double d = cv::norm(predicted[i] - truth[j]); d <= radius) pairs.emplace_back(d, i, j);
-  std::sort(pairs.begin(), pairs.end());
-  std::vector<bool> used_p(predicted.size()), used_t(truth.size());
-  double matched = 0;
-  for (const auto& [d, i, j] : pairs)
-    if (!used_p[i] && !used_t[j]) used_p[i] = used_t[j] = true, ++matched;
-  return {matched / predicted.size(), matched / truth.size()};
 }
 
 // The drawing's polylines scaled onto the raster and sampled every kSample px. With `near_ink`,
@@ -208,6 +194,19 @@ double line_purity(const StrokeGraph& graph, const VectorTruth& truth) {
 
 }  // namespace
 
+PointMatch match_points(const std::vector<cv::Point2d>& predicted, const std::vector<cv::Point2d>& truth, double radius) {
+  PointMatch m;
+  m.predicted.assign(predicted.size(), false), m.truth.assign(truth.size(), false);
+  std::vector<std::tuple<double, std::size_t, std::size_t>> pairs;
+  for (std::size_t i = 0; i < predicted.size(); ++i)
+    for (std::size_t j = 0; j < truth.size(); ++j)
+      if (const double d = cv::norm(predicted[i] - truth[j]); d <= radius) pairs.emplace_back(d, i, j);
+  std::sort(pairs.begin(), pairs.end());
+  for (const auto& [d, i, j] : pairs)
+    if (!m.predicted[i] && !m.truth[j]) m.predicted[i] = m.truth[j] = true, ++m.matched;
+  return m;
+}
+
 VectorTruth read_vector_truth(const std::filesystem::path& svg, cv::Size size, const cv::Mat& visible_ink) {
   const SvgPolylines drawing = read_svg_polylines(svg);
   cv::Mat near_ink;
@@ -265,8 +264,8 @@ VectorScores score_vectorization(const StrokeGraph& graph, const VectorTruth& tr
     if (n.is_junction()) junctions.push_back(n.position);
     if (n.is_end()) ends.push_back(n.position);
   }
-  std::tie(s.junction_precision, s.junction_recall) = match(junctions, truth.junctions, radius);
-  std::tie(s.end_precision, s.end_recall) = match(ends, truth.ends, radius);
+  std::tie(s.junction_precision, s.junction_recall) = match_points(junctions, truth.junctions, radius).precision_recall();
+  std::tie(s.end_precision, s.end_recall) = match_points(ends, truth.ends, radius).precision_recall();
   s.strokes = graph.strokes.size();
   s.lines = graph.chains.empty() ? graph.strokes.size() : graph.chains.size();
   s.line_purity = line_purity(graph, truth);
@@ -294,6 +293,7 @@ VectorizationComparison compare_vectorization(const std::filesystem::path& scan,
   StrokeGraph plain = vectorize::plain_skeleton(ink);
   plain.appearance = vectorize::fit_line_appearance(plain, image);
   c.scan = scan, c.truth = svg, c.options = options;
+  c.expected = truth, c.graph = ours;
   c.truth_strokes = truth.strokes, c.truth_junctions = truth.junctions.size(), c.truth_ends = truth.ends.size();
   c.methods = {{"celkit", score_vectorization(ours, truth, options.radius)},
                {"plain skeleton", score_vectorization(plain, truth, options.radius)}};

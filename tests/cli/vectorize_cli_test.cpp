@@ -53,9 +53,11 @@ TEST(VectorizeCli, BlankIsEmptyBlackAndMisuseAreErrors) {
 }
 
 TEST(VectorizeCli, EvalScoresCelkitAndThePlainSkeletonInOneRun) {
+  const auto dir = test::scratch_dir("eval_vectorize");
   const auto r = run_celkit("eval vectorize --scan " + data("jostc/clean/raster/4-0.png") + " --truth " +
-                            data("jostc/clean/svg/4-0.svg") + " --json");
+                            data("jostc/clean/svg/4-0.svg") + " --overlay " + (dir / "scores.png").string() + " --json");
   ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(read_image(dir / "scores.png").size(), read_image(data("jostc/clean/raster/4-0.png")).size());
   const auto doc = nlohmann::json::parse(r.output);
   ASSERT_EQ(doc["methods"].size(), 2u);
   EXPECT_EQ(doc["methods"][0]["method"], "celkit");

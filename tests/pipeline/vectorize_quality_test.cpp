@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include <gtest/gtest.h>
+#include <opencv2/imgproc.hpp>
 
 #include <celkit/core/image_io.h>
 #include <celkit/core/stroke_raster.h>
@@ -149,6 +150,48 @@ TEST(VectorizeQuality, TrueJunctionsAreWhereThreeBranchesMeetNotWhereTheSvgsPath
   EXPECT_LT(cv::norm(found[1] - cv::Point2d(24.5, 87)), 0.1);
   // The join and the overdraw leave no free end either: the free ends are the lines' own.
   EXPECT_EQ(truth.ends.size(), 2u + 2u + 3u + 4u);
+}
+
+TEST(VectorizeQuality, PointsMatchOneToOneNearestPairFirst) {
+  const PointMatch m = match_points({{0, 0}, {1.5, 0}, {40, 40}}, {{1, 0}, {20, 20}}, 3.0);
+  EXPECT_EQ(m.predicted, (std::vector<bool>{false, true, false}));  // (1.5, 0) is the nearer
+  EXPECT_EQ(m.truth, (std::vector<bool>{true, false}));
+  EXPECT_EQ(m.precision_recall(), (std::pair<double, double>{1.0 / 3, 0.5}));
+  EXPECT_EQ(match_points({}, {{1, 0}}, 3.0).precision_recall(), (std::pair<double, double>{1.0, 0.0}));
+}
+
+TEST(VectorizeQuality, TheOverlayRingsTheTruesPointsFoundAndMissed) {
+  // A T drawn 3 px wide; the truth has it and an X that is not drawn at all. The T's junction is
+  // found (a green ring on it), the X's is missed (an orange ring), and nothing is ringed red.
+  const auto dir = test::scratch_dir("vectorization_overlay");
+  cv::Mat scan(100, 100, CV_8UC1, cv::Scalar(255));
+  cv::line(scan, {10, 50}, {90, 50}, cv::Scalar(0), 3);
+  cv::line(scan, {50, 50}, {50, 90}, cv::Scalar(0), 3);
+  write_image(dir / "t.png", scan);
+  std::ofstream(dir / "truth.svg") << R"(<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 100 100">)"
+                                   << R"(<path d="M10.5 50.5 L90.5 50.5"/><path d="M50.5 50.5 L50.5 90.5"/>)"
+                                   << R"(<path d="M10 10 L30 30"/><path d="M10 30 L30 10"/></svg>)";
+  const VectorizationComparison c = compare_vectorization(dir / "t.png", dir / "truth.svg");
+  const cv::Mat picture = vectorization_overlay(scan, c);
+  ASSERT_EQ(picture.type(), CV_8UC3);
+  // Pixels within 6 px of `centre` that are mostly `colour` (the rings are antialiased).
+  const auto ringed = [&](cv::Point centre, cv::Vec3d colour) {
+    int count = 0;
+    for (int y = centre.y - 6; y <= centre.y + 6; ++y)
+      for (int x = centre.x - 6; x <= centre.x + 6; ++x) {
+        const cv::Vec3d p = picture.at<cv::Vec3b>(y, x);
+        const cv::Vec3d white(255, 255, 255);
+        // p = white + a (colour - white) with a >= 0.6, and little of anything else
+        const double a = (p - white).dot(colour - white) / (colour - white).dot(colour - white);
+        count += a >= 0.6 && cv::norm(p - (white + a * (colour - white))) < 40;
+      }
+    return count;
+  };
+  const cv::Vec3d found(20, 160, 60), missed(255, 140, 0), wrong(220, 30, 30);
+  EXPECT_GT(ringed({50, 50}, found), 4);
+  EXPECT_EQ(ringed({50, 50}, missed), 0);
+  EXPECT_GT(ringed({20, 20}, missed), 4);
+  EXPECT_EQ(ringed({50, 50}, wrong), 0);
 }
 
 TEST(VectorizeQuality, RoughKeysConsolidateIntoTheLinesTheyMean) {

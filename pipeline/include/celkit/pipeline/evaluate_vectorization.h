@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json_fwd.hpp>
@@ -28,6 +29,18 @@ struct VectorTruth {
 // Ends are the ends of open polylines; junctions are ends that touch another polyline (a T) and
 // crossings between polylines (an X), merged within 2 px.
 VectorTruth read_vector_truth(const std::filesystem::path& svg, cv::Size size, const cv::Mat& visible_ink = {});
+
+// Predicted points matched one to one to true points within a radius, nearest pairs first.
+struct PointMatch {
+  std::vector<bool> predicted, truth;  // which points found a partner
+  std::size_t matched = 0;
+  // Precision and recall; an empty side scores 1 for the other's emptiness and 0 otherwise.
+  std::pair<double, double> precision_recall() const {
+    if (predicted.empty() || truth.empty()) return {predicted.empty() ? 1.0 : 0.0, truth.empty() ? 1.0 : 0.0};
+    return {static_cast<double>(matched) / predicted.size(), static_cast<double>(matched) / truth.size()};
+  }
+};
+PointMatch match_points(const std::vector<cv::Point2d>& predicted, const std::vector<cv::Point2d>& truth, double radius);
 
 struct VectorScores {
   double chamfer_to_truth = 0, chamfer_from_truth = 0;  // px: mean distance of each curve's points to the other
@@ -86,6 +99,8 @@ struct VectorizationComparison {
     std::string method;
     InkScores scores;
   };
+  VectorTruth expected;          // the truth as scored
+  StrokeGraph graph;             // celkit's graph as scored
   std::vector<Method> methods;  // celkit, plain skeleton
   // celkit, plain skeleton, potrace, and the scan's own ink mask: the floor of the redraw
   // distance for any vectorization that draws only the ink (JPEG noise and a grey paper are
@@ -100,6 +115,12 @@ VectorizationComparison compare_vectorization(const std::filesystem::path& scan,
 //  "methods": [{"method", "scores": {...}}],
 //  "ink": [{"method", "iou", "outline_chamfer_px", "redraw_chamfer_x1e5"}],
 //  "vectorized": {"line_width_px", "lines_per_100_widths", "consolidated"}   (when vectorized now)}
+// What a person checks the scores by: the scan faded, the truth's lines thick in grey under
+// celkit's strokes, and the points matched within the radius: true junctions and ends found
+// (green rings) or missed (orange), celkit's junctions (red crosses) and ends (red rings) that
+// match nothing.
+cv::Mat vectorization_overlay(const cv::Mat& scan, const VectorizationComparison& comparison);
+
 nlohmann::json to_json(const VectorScores& scores);
 nlohmann::json to_json(const VectorizationComparison& comparison);
 
