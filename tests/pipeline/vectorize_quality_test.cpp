@@ -34,19 +34,21 @@ TEST(VectorizeQuality, RealLineArtAgainstGroundTruth) {
   //   kid       Chamfer 0.226 / 0.356 to truth, 0.500 / 0.533 from it; junction P 0.720 / 0.688,
   //             R 0.592 / 0.736 (F1 0.650 / 0.711); end P 0.446 / 0.358, R 0.259 / 0.303; strokes
   //             352 / 419 for 123 (35 of them dots, both trace them: the blush's hatching breaks
-  //             into specks of ink); ink IoU 0.845 / 0.673; 198 lines (chains through
+  //             into specks of ink); ink IoU 0.849 / 0.673; 198 lines (chains through
   //             junctions), 1.61 per true stroke.
   //   jostc 2-0 Chamfer 0.996 / 1.048 and 0.548 / 0.607; junction P 0.692 / 0.643, R 0.818 / 0.818
-  //             (F1 0.750); end P 0.562 / 0.438; ink IoU 0.909 / 0.803; 19 lines for 12 (1.58).
+  //             (F1 0.750); end P 0.562 / 0.438; ink IoU 0.917 / 0.811; 19 lines for 12 (1.58).
   //   jostc 4-0 Chamfer 0.460 / 0.476 and 0.447 / 0.465; junction P 0.643 / 0.474, R 0.900 / 0.900
-  //             (F1 0.750); end P 0.750 / 0.706; ink IoU 0.939 / 0.854; 25 lines for 24 (1.04).
+  //             (F1 0.750); end P 0.750 / 0.706; ink IoU 0.939 / 0.845; 25 lines for 24 (1.04).
   // celkit's strokes lie on the middle of their ink (cross_section.h), the skeleton's half a pixel
-  // off on lines of even width. Its cleanup buys end (and on jostc junction) precision; it loses
-  // part of the kid's hatch marks (short 1 px strokes in small grids, collapsed by junction
-  // merging); its dots (a lone skeleton pixel each) keep the specks.
+  // off on lines of even width, and they meet without the blob of merged ink at a junction
+  // (narrow_junction_ends: kid 0.845 -> 0.849, 2-0 0.909 -> 0.917). Its cleanup buys end (and
+  // on jostc junction) precision; it loses part of the kid's hatch marks (short 1 px strokes in
+  // small grids, collapsed by junction merging); its dots (a lone skeleton pixel each) keep the
+  // specks.
   for (const Case& c :
-       {Case{"kid/lineart/frame_0000.png", "kid/vector_gt/frame_0000_centerlines.svg", true, 0.226, 0.500, 0.845, 1.61, 0.650},
-        Case{"jostc/clean/raster/2-0.png", "jostc/clean/svg/2-0.svg", false, 0.996, 0.548, 0.909, 1.58, 0.750},
+       {Case{"kid/lineart/frame_0000.png", "kid/vector_gt/frame_0000_centerlines.svg", true, 0.226, 0.500, 0.849, 1.61, 0.650},
+        Case{"jostc/clean/raster/2-0.png", "jostc/clean/svg/2-0.svg", false, 0.996, 0.548, 0.917, 1.58, 0.750},
         Case{"jostc/clean/raster/4-0.png", "jostc/clean/svg/4-0.svg", false, 0.460, 0.447, 0.939, 1.04, 0.750}}) {
     const cv::Mat image = read_image(test::data_dir() / c.scan);
     const cv::Mat ink = vectorize::ink_mask(image);
@@ -58,9 +60,10 @@ TEST(VectorizeQuality, RealLineArtAgainstGroundTruth) {
       const StrokeGraph g = plain ? vectorize::plain_skeleton(ink) : vectorize::vectorize_ink(ink, {}, &report);
       const VectorScores s = scores[plain] = score_vectorization(g, truth);
       ink_iou[plain] = score_ink(render_strokes_antialiased(g, ink.size()), render_line_art(g), ink, image).iou;
-      std::printf("%-28s %-8s chamfer %.3f / %.3f px, junctions P %.3f R %.3f, ends P %.3f R %.3f, strokes %zu / %zu (%.2f)\n",
+      std::printf("%-28s %-8s chamfer %.3f / %.3f px, junctions P %.3f R %.3f, ends P %.3f R %.3f, strokes %zu / %zu (%.2f), "
+                  "ink IoU %.4f\n",
                   c.scan, plain ? "skeleton" : "celkit", s.chamfer_to_truth, s.chamfer_from_truth, s.junction_precision,
-                  s.junction_recall, s.end_precision, s.end_recall, s.strokes, s.truth_strokes, s.stroke_ratio());
+                  s.junction_recall, s.end_precision, s.end_recall, s.strokes, s.truth_strokes, s.stroke_ratio(), ink_iou[plain]);
     }
     const VectorScores& ours = scores[0];
     const VectorScores& plain = scores[1];
@@ -84,7 +87,7 @@ TEST(VectorizeQuality, RealLineArtAgainstGroundTruth) {
 TEST(VectorizeQuality, TheRedrawWithItsFaintMarksMatchesTheScan) {
   // `celkit eval vectorize` as the user runs it: the scan vectorized with its faint marks, drawn
   // again antialiased in its fitted look, against the scan. Measured (celkit / plain skeleton /
-  // potrace): kid redraw 0.482 / 0.802 / 1.884, ink IoU 0.845 / 0.673 / 0.847; with the 4 x 4
+  // potrace): kid redraw 0.474 / 0.802 / 1.884, ink IoU 0.849 / 0.673 / 0.847; with the 4 x 4
   // supersampling and no faint marks it was 0.776 and 0.836. jostc 4-0: redraw 7.02 (7.42 with
   // the supersampling), ink IoU 0.939; its JPEG ringing around every line gives no marks.
   VectorizationEvalOptions visible;
@@ -95,7 +98,7 @@ TEST(VectorizeQuality, TheRedrawWithItsFaintMarksMatchesTheScan) {
   EXPECT_LT(kid.ink[0].scores.redraw_chamfer, 0.50);
   EXPECT_LT(kid.ink[0].scores.redraw_chamfer, kid.ink[1].scores.redraw_chamfer - 0.2);
   EXPECT_LT(kid.ink[0].scores.redraw_chamfer, kid.ink[2].scores.redraw_chamfer);
-  EXPECT_GT(kid.ink[0].scores.iou, 0.835);
+  EXPECT_GT(kid.ink[0].scores.iou, 0.845);
   EXPECT_GT(kid.report->faint_marks, 20u);  // the blush's and the sleeve's hatching (measured 28 lines)
   EXPECT_LT(kid.methods[0].scores.chamfer_to_truth, 0.25);  // the marks lie on the visible truth
   const VectorizationComparison jostc =

@@ -76,5 +76,26 @@ TEST(CrossSection, FreeEndsReachTheTipsOfTheirInk) {
   EXPECT_NO_THROW(g.validate());
 }
 
+TEST(CrossSection, AtAJunctionAStrokeTakesItsWidthFromBeyondTheMergedInk) {
+  // A T: stroke 0 runs from the junction (node 0) to a free end; strokes 1 and 2 are the bar.
+  // Stroke 0's widths from the junction out: 5 and 4 (the merged blob, at 0 and 0.5 px), then 3
+  // at 2.5 px and 2 from 5 px on. Its median width is 3, so the blob is the 1.5 px around the
+  // junction: its two vertices there take 3, the width of the first vertex beyond. Its free end
+  // keeps its width; so do the bar's strokes, already narrower at the junction than beyond.
+  StrokeGraph g;
+  g.width = g.height = 40;
+  g.nodes = {{0, {10, 10}, {}}, {1, {10, 30}, {}}, {2, {0, 10}, {}}, {3, {20, 10}, {}}};
+  g.strokes = {{0, 0, 1, {{{10, 10}, 5}, {{10, 10.5}, 4}, {{10, 12.5}, 3}, {{10, 15}, 2}, {{10, 20}, 2}, {{10, 30}, 2}}},
+               {1, 2, 0, {{{0, 10}, 2}, {{5, 10}, 2}, {{10, 10}, 1.5}}},
+               {2, 0, 3, {{{10, 10}, 2}, {{10.5, 10}, 1}, {{15, 10}, 3}, {{20, 10}, 3}}}};
+  g.order_strokes_ccw();
+  narrow_junction_ends(g);
+  const auto widths = [&](int id) { return stroke_thickness(g.strokes[static_cast<std::size_t>(id)]); };
+  EXPECT_EQ(widths(0), (std::vector<double>{3, 3, 3, 2, 2, 2}));
+  EXPECT_EQ(widths(1), (std::vector<double>{2, 2, 1.5}));
+  EXPECT_EQ(widths(2), (std::vector<double>{2, 1, 3, 3}));
+  EXPECT_NO_THROW(g.validate());
+}
+
 }  // namespace
 }  // namespace celkit::vectorize

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <map>
 
+#include <celkit/core/median.h>
+
 namespace celkit::vectorize {
 namespace {
 
@@ -101,6 +103,23 @@ void extend_free_ends(StrokeGraph& g, const cv::Mat& ink, const CrossSectionOpti
         s.points.push_back(tip);
       for (StrokeNode& nd : g.nodes)
         if (nd.id == node) nd.position = tip.position;
+    }
+  }
+}
+
+void narrow_junction_ends(StrokeGraph& g) {
+  std::map<int, int> degree;
+  for (const Stroke& s : g.strokes) ++degree[s.from], ++degree[s.to];
+  for (Stroke& s : g.strokes) {
+    const std::size_t n = s.points.size();
+    if (n < 3) continue;
+    const double zone = 0.5 * upper_median(stroke_thickness(s));
+    for (const bool at_start : {true, false}) {
+      if (degree[at_start ? s.from : s.to] < 3) continue;
+      const auto at = [&](std::size_t k) -> StrokeVertex& { return s.points[at_start ? k : n - 1 - k]; };
+      std::size_t beyond = 1;
+      while (beyond + 1 < n && cv::norm(at(beyond).position - at(0).position) < zone) ++beyond;
+      for (std::size_t k = 0; k < beyond; ++k) at(k).thickness = std::min(at(k).thickness, at(beyond).thickness);
     }
   }
 }

@@ -214,7 +214,10 @@ StrokeGraph fit_lines(Traced t, const VectorizeOptions& options, const CleanupOp
   dissolve_passing_nodes(t.graph);
   StrokeGraph graph = to_strokes(t.graph, t, t.ink.size(), &options);
   extend_free_ends(graph, t.ink);
+  // The continuation compares the widths as traced, over two line widths from the node: narrowed
+  // first, some of its ends would read one vertex's width there (jostc 4-0 loses a line's join).
   graph.chains = chain_strokes(graph, options.continuation);
+  narrow_junction_ends(graph);
   return graph;
 }
 

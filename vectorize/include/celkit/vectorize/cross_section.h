@@ -29,4 +29,13 @@ void centre_on_ink(std::vector<StrokeVertex>& vertices, const cv::Mat& ink, cons
 // so it tapers to the tip as a drawn line does. The node moves with it.
 void extend_free_ends(StrokeGraph& graph, const cv::Mat& ink, const CrossSectionOptions& options = {});
 
+// Where strokes meet, the ink of every branch merges: within half a line width of the junction
+// the stroke lies inside the other branches' ink, no cross-section measures it, and its width
+// there is the merged blob's. Each stroke's vertices nearer a junction (a node of three strokes
+// or more) than half its median width take the width of its first vertex beyond, where that is
+// narrower: drawn again, the strokes meet without a blob (issue 13). The redraw's ink IoU: kid
+// frame 0 0.8453 -> 0.8490; jostc clean 2-0, 4-0, 5-0, 7-0, 11-0 +0.001 to +0.008 (0-0 -0.002);
+// jostc rough +0.005 to +0.016. Where the strokes run is not touched.
+void narrow_junction_ends(StrokeGraph& graph);
+
 }  // namespace celkit::vectorize
