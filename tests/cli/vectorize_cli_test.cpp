@@ -65,7 +65,7 @@ TEST(VectorizeCli, EvalScoresCelkitAndThePlainSkeletonInOneRun) {
   // The same figures as tests/pipeline/vectorize_quality_test.cpp.
   EXPECT_NEAR(doc["methods"][0]["scores"]["chamfer_to_truth_px"].get<double>(), 0.456, 0.02);
   EXPECT_EQ(doc["ink"][0]["method"], "celkit");
-  EXPECT_NEAR(doc["ink"][0]["iou"].get<double>(), 0.935, 0.01);
+  EXPECT_NEAR(doc["ink"][0]["iou"].get<double>(), 0.950, 0.01);
   EXPECT_GT(doc["ink"][0]["redraw_chamfer_x1e5"].get<double>(), 0);
   EXPECT_EQ(doc["methods"][0]["scores"]["truth_strokes"], 24);
 }

@@ -13,19 +13,40 @@ namespace {
 
 std::filesystem::path data(const std::string& rest) { return test::data_dir() / rest; }
 
-MatchComparison kid_match(const std::string& a, const std::string& b) {
+MatchComparison kid_match(const std::string& a, const std::string& b, std::uint64_t seed = 1) {
+  kort::KortOptions o;
+  o.seed = seed;
   return compare_matchers(data("kid/lineart/frame_" + a + ".png"), data("kid/lineart/frame_" + b + ".png"),
-                          data("kid/stroke_labels/frame_" + a + ".png"), data("kid/stroke_labels/frame_" + b + ".png"));
+                          data("kid/stroke_labels/frame_" + a + ".png"), data("kid/stroke_labels/frame_" + b + ".png"), o);
+}
+
+// Kort's assignment is a Metropolis search: on the kid's keys its recall moves by up to 0.05
+// from one seed to the next, more than most changes to the graphs it matches do. The kid tests
+// take its mean over seeds 1 to 4; correspondence tracing is deterministic.
+struct SeedMean {
+  MatchComparison first;  // seed 1
+  double precision = 0, recall = 0;
+};
+SeedMean kid_match_seeds(const std::string& a, const std::string& b) {
+  SeedMean m;
+  constexpr int kSeeds = 4;
+  for (int seed = 1; seed <= kSeeds; ++seed) {
+    const MatchComparison c = kid_match(a, b, static_cast<std::uint64_t>(seed));
+    if (seed == 1) m.first = c;
+    m.precision += c.matchers[0].precision / kSeeds, m.recall += c.matchers[0].recall / kSeeds;
+  }
+  return m;
 }
 
 TEST(KortQuality, KidKeysMatchAgainstTheTrueStrokeLabels) {
-  const MatchComparison c = kid_match("0000", "0060");
+  const SeedMean m = kid_match_seeds("0000", "0060");
+  const MatchComparison& c = m.first;
   ASSERT_EQ(c.matchers.size(), 3u);
-  const MatcherScore &kort = c.matchers[0], &cta = c.matchers[1];
-  EXPECT_GT(kort.precision, 0.92);  // measured 0.949 (332 of 350 matched strokes right)
-  EXPECT_GT(kort.recall, 0.84);     // 0.871 (0.909 before the faint hatching was traced); proximity: 0.845
-  EXPECT_GE(kort.recall, cta.recall);
-  EXPECT_GT(cta.precision, 0.95);   // 0.967
+  const MatcherScore& cta = c.matchers[1];
+  EXPECT_GT(m.precision, 0.92);  // measured 0.945
+  EXPECT_GT(m.recall, 0.85);     // 0.869 (seeds 1-4: 0.843, 0.898, 0.874, 0.859); proximity: 0.848
+  EXPECT_GE(m.recall, cta.recall);
+  EXPECT_GT(cta.precision, 0.95);  // 0.967
   // The Metropolis assignment keeps every rule; the Hungarian algorithm, exact on the rules of
   // one assignment, is its lower bound, and they come within 1 %.
   EXPECT_LE(c.kort.hungarian_cost, c.kort.metropolis_cost + 1e-9);
@@ -33,21 +54,20 @@ TEST(KortQuality, KidKeysMatchAgainstTheTrueStrokeLabels) {
 }
 
 TEST(KortQuality, KidMiddleKeyToTheLast) {
-  const MatchComparison c = kid_match("0030", "0060");
-  // Measured 0.939 and 0.929; correspondence tracing 0.986 and 0.937, three strokes more of 381:
-  // on this near-still pair the two are level, within 1 % (before the faint hatching was traced,
-  // 0.954 and 0.945 against 1.000 and 0.951 of 348).
-  EXPECT_GT(c.matchers[0].precision, 0.92);
-  EXPECT_GT(c.matchers[0].recall, 0.92);
-  EXPECT_GE(c.matchers[0].recall, c.matchers[1].recall - 0.01);
+  const SeedMean m = kid_match_seeds("0030", "0060");
+  // Measured 0.953 and 0.927 (seeds 1-4: 0.919, 0.914, 0.943, 0.932); correspondence tracing
+  // 0.983 and 0.932: on this near-still pair the two are level, within 1 %.
+  EXPECT_GT(m.precision, 0.92);
+  EXPECT_GT(m.recall, 0.91);
+  EXPECT_GE(m.recall, m.first.matchers[1].recall - 0.01);
 }
 
 TEST(KortQuality, KidFirstKeyToTheMiddle) {
   // Where Kort's recall stays below correspondence tracing's (0.898): the head turns further
   // than the kid's 1 % unit of translation lets a chain move.
-  const MatchComparison c = kid_match("0000", "0030");
-  EXPECT_GT(c.matchers[0].precision, 0.92);  // measured 0.942
-  EXPECT_GT(c.matchers[0].recall, 0.83);     // 0.858
+  const SeedMean m = kid_match_seeds("0000", "0030");
+  EXPECT_GT(m.precision, 0.92);  // measured 0.950
+  EXPECT_GT(m.recall, 0.87);     // 0.890 (seeds 1-4: 0.895, 0.890, 0.903, 0.872)
 }
 
 TEST(KortQuality, JostcHandThatTurnsBeatsLinearAndTheNearestKey) {

@@ -39,8 +39,8 @@ TEST(TweenQuality, KidScansVectorizedToTheHeldOutFrame) {
   // The keys vectorized onto their ink (cross_section.h) and drawn antialiased as the scans are:
   // the inbetween is nearer the true frame than either key.
   const auto c = compare("kid/lineart/frame_0000.png", "kid/lineart/frame_0060.png", "kid/lineart/frame_0030.png");
-  EXPECT_LT(c.celkit, 1.00);                // measured 0.941, with the faint hatching traced
-  EXPECT_LT(c.celkit, 1.01 * c.linear);     // 0.940: on this near-translation the two tie
+  EXPECT_LT(c.celkit, 1.00);                // measured 0.936, with the faint hatching traced
+  EXPECT_LT(c.celkit, 1.01 * c.linear);     // 0.947: on this near-translation the two tie
   EXPECT_LT(c.celkit, c.dissolve);          // 2.96
   EXPECT_LT(c.celkit, c.nearest);   // 1.789, the nearer key's scan itself
 }
@@ -59,12 +59,14 @@ TEST(TweenQuality, JostcSequence4Key1HeldOut) {
 
 TEST(TweenQuality, JostcSequence2Key1HeldOut) {
   // Not a tight pair: the hand turns and changes pose, and holding the nearer key (49.30) beats
-  // every trajectory. 22 of 29 strokes match; linear trajectories do better here too (55.71).
+  // every trajectory; linear trajectories do better here too.
   // It was 65.23 (linear 54.69) before the vectorizer resolved cusps (graph_cleanup.h): one
   // finger tip of key 2-2 became a cusp instead of a junction and a spur, and on so loose a
-  // pair that changes which strokes match; 71.98 before the keys' appearance was fitted.
+  // pair that changes which strokes match; 71.98 before the keys' appearance was fitted; 73.01
+  // before the widths were measured on the ink's smooth boundary (cross_section.h), which makes
+  // key 2-2's elbow bend a corner and its stroke two: 19 strokes match, linear 76.36.
   const auto c = compare("jostc/clean/raster/2-0.png", "jostc/clean/raster/2-2.png", "jostc/clean/raster/2-1.png");
-  EXPECT_LT(c.celkit, 74.0);        // measured 73.01
+  EXPECT_LT(c.celkit, 87.0);        // measured 85.38
   EXPECT_LT(c.celkit, c.dissolve);  // 136.83
 }
 

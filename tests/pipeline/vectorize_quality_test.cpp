@@ -34,22 +34,24 @@ TEST(VectorizeQuality, RealLineArtAgainstGroundTruth) {
   //   kid       Chamfer 0.226 / 0.356 to truth, 0.500 / 0.533 from it; junction P 0.720 / 0.688,
   //             R 0.592 / 0.736 (F1 0.650 / 0.711); end P 0.446 / 0.358, R 0.259 / 0.303; strokes
   //             352 / 419 for 123 (35 of them dots, both trace them: the blush's hatching breaks
-  //             into specks of ink); ink IoU 0.849 / 0.673; 198 lines (chains through
+  //             into specks of ink); ink IoU 0.876 / 0.673; 198 lines (chains through
   //             junctions), 1.61 per true stroke.
   //   jostc 2-0 Chamfer 0.996 / 1.048 and 0.548 / 0.607; junction P 0.692 / 0.643, R 0.818 / 0.818
-  //             (F1 0.750); end P 0.562 / 0.438; ink IoU 0.917 / 0.811; 19 lines for 12 (1.58).
+  //             (F1 0.750); end P 0.625 / 0.438; ink IoU 0.926 / 0.811; 19 lines for 12 (1.58).
   //   jostc 4-0 Chamfer 0.460 / 0.476 and 0.447 / 0.465; junction P 0.643 / 0.474, R 0.900 / 0.900
-  //             (F1 0.750); end P 0.750 / 0.706; ink IoU 0.939 / 0.845; 25 lines for 24 (1.04).
+  //             (F1 0.750); end P 0.750 / 0.706; ink IoU 0.950 / 0.845; 25 lines for 24 (1.04).
   // celkit's strokes lie on the middle of their ink (cross_section.h), the skeleton's half a pixel
   // off on lines of even width, and they meet without the blob of merged ink at a junction
-  // (narrow_junction_ends: kid 0.845 -> 0.849, 2-0 0.909 -> 0.917). Its cleanup buys end (and
+  // (narrow_junction_ends: kid 0.845 -> 0.849, 2-0 0.909 -> 0.917), and their widths are
+  // measured on the ink's smooth boundary, not its pixels' staircase (kid 0.849 -> 0.876, 2-0
+  // 0.917 -> 0.926, 4-0 0.939 -> 0.950). Its cleanup buys end (and
   // on jostc junction) precision; it loses part of the kid's hatch marks (short 1 px strokes in
   // small grids, collapsed by junction merging); its dots (a lone skeleton pixel each) keep the
   // specks.
   for (const Case& c :
-       {Case{"kid/lineart/frame_0000.png", "kid/vector_gt/frame_0000_centerlines.svg", true, 0.226, 0.500, 0.849, 1.61, 0.650},
-        Case{"jostc/clean/raster/2-0.png", "jostc/clean/svg/2-0.svg", false, 0.996, 0.548, 0.917, 1.58, 0.750},
-        Case{"jostc/clean/raster/4-0.png", "jostc/clean/svg/4-0.svg", false, 0.460, 0.447, 0.939, 1.04, 0.750}}) {
+       {Case{"kid/lineart/frame_0000.png", "kid/vector_gt/frame_0000_centerlines.svg", true, 0.226, 0.500, 0.876, 1.61, 0.650},
+        Case{"jostc/clean/raster/2-0.png", "jostc/clean/svg/2-0.svg", false, 0.996, 0.548, 0.926, 1.58, 0.750},
+        Case{"jostc/clean/raster/4-0.png", "jostc/clean/svg/4-0.svg", false, 0.460, 0.447, 0.950, 1.04, 0.750}}) {
     const cv::Mat image = read_image(test::data_dir() / c.scan);
     const cv::Mat ink = vectorize::ink_mask(image);
     const VectorTruth truth = read_vector_truth(test::data_dir() / c.truth, image.size(), c.visible_only ? ink : cv::Mat());
@@ -87,9 +89,9 @@ TEST(VectorizeQuality, RealLineArtAgainstGroundTruth) {
 TEST(VectorizeQuality, TheRedrawWithItsFaintMarksMatchesTheScan) {
   // `celkit eval vectorize` as the user runs it: the scan vectorized with its faint marks, drawn
   // again antialiased in its fitted look, against the scan. Measured (celkit / plain skeleton /
-  // potrace): kid redraw 0.474 / 0.802 / 1.884, ink IoU 0.849 / 0.673 / 0.847; with the 4 x 4
-  // supersampling and no faint marks it was 0.776 and 0.836. jostc 4-0: redraw 7.02 (7.42 with
-  // the supersampling), ink IoU 0.939; its JPEG ringing around every line gives no marks.
+  // potrace): kid redraw 0.442 / 0.802 / 1.884, ink IoU 0.876 / 0.673 / 0.847; with the 4 x 4
+  // supersampling and no faint marks it was 0.776 and 0.836. jostc 4-0: redraw 7.00 (7.42 with
+  // the supersampling), ink IoU 0.950; its JPEG ringing around every line gives no marks.
   VectorizationEvalOptions visible;
   visible.visible_only = true;
   const VectorizationComparison kid = compare_vectorization(test::data_dir() / "kid/lineart/frame_0000.png",
@@ -98,14 +100,14 @@ TEST(VectorizeQuality, TheRedrawWithItsFaintMarksMatchesTheScan) {
   EXPECT_LT(kid.ink[0].scores.redraw_chamfer, 0.50);
   EXPECT_LT(kid.ink[0].scores.redraw_chamfer, kid.ink[1].scores.redraw_chamfer - 0.2);
   EXPECT_LT(kid.ink[0].scores.redraw_chamfer, kid.ink[2].scores.redraw_chamfer);
-  EXPECT_GT(kid.ink[0].scores.iou, 0.845);
+  EXPECT_GT(kid.ink[0].scores.iou, 0.865);
   EXPECT_GT(kid.report->faint_marks, 20u);  // the blush's and the sleeve's hatching (measured 28 lines)
   EXPECT_LT(kid.methods[0].scores.chamfer_to_truth, 0.25);  // the marks lie on the visible truth
   const VectorizationComparison jostc =
       compare_vectorization(test::data_dir() / "jostc/clean/raster/4-0.png", test::data_dir() / "jostc/clean/svg/4-0.svg");
   EXPECT_EQ(jostc.report->faint_marks, 0u);
   EXPECT_LT(jostc.ink[0].scores.redraw_chamfer, 7.2);
-  EXPECT_GT(jostc.ink[0].scores.iou, 0.93);
+  EXPECT_GT(jostc.ink[0].scores.iou, 0.94);
 }
 
 TEST(VectorizeQuality, LinePurityIsTheShareOfEachLineOnItsOwnTrueStroke) {
@@ -199,16 +201,16 @@ TEST(VectorizeQuality, TheOverlayRingsTheTruesPointsFoundAndMissed) {
 
 TEST(VectorizeQuality, RoughKeysConsolidateIntoTheLinesTheyMean) {
   // Measured, consolidated by default (auto) / kept as drawn (--consolidate off):
-  //   20-0  Chamfer 1.752 / 1.688 to truth, 1.247 / 0.665 from it; 82 / 209 lines for 44 (1.86 / 4.75)
-  //   24-0  Chamfer 1.173 / 1.533, 1.183 / 0.758; 42 / 157 lines for 43 (0.98 / 3.65)
-  //   30-0  Chamfer 1.804 / 3.036, 1.989 / 1.848; 25 / 273 lines for 14 (1.79 / 19.5) (pencil on grey paper)
+  //   20-0  Chamfer 1.728 to truth, 1.233 from it; 80 / 175 lines for 44 (1.82 / 3.98)
+  //   24-0  Chamfer 1.163, 1.178; 45 / 98 lines for 43 (1.05 / 2.28)
+  //   30-0  Chamfer 1.776, 1.957; 25 / 105 lines for 14 (1.79 / 7.5) (pencil on grey paper)
   // The bundle's centre line lies off some single passes of the truth (Chamfer from the truth
   // grows on 20-0 and 24-0), and hatching the clean drawing leaves out stays (to the truth).
   struct Rough {
     const char* key;
     double chamfer_to, chamfer_from, line_ratio;  // consolidated, within 0.02 (px) and 0.05
   };
-  for (const Rough& c : {Rough{"20-0", 1.752, 1.247, 1.86}, Rough{"24-0", 1.173, 1.183, 0.98}, Rough{"30-0", 1.804, 1.989, 1.79}}) {
+  for (const Rough& c : {Rough{"20-0", 1.728, 1.233, 1.82}, Rough{"24-0", 1.163, 1.178, 1.05}, Rough{"30-0", 1.776, 1.957, 1.79}}) {
     const std::string scan = std::string("jostc/rough/raster/") + c.key + ".png";
     const cv::Mat ink = vectorize::ink_mask(read_image(test::data_dir() / scan));
     const VectorTruth truth = read_vector_truth(test::data_dir() / (std::string("jostc/rough/svg/") + c.key + ".svg"), ink.size());

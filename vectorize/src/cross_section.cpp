@@ -9,9 +9,18 @@
 namespace celkit::vectorize {
 namespace {
 
+// Whether p is inside the ink's boundary: the half-level contour of the mask interpolated
+// bilinearly between pixel centres. Along the axes it is the pixels' own edge; across a
+// diagonal it runs through the staircase's steps, not round its corners, which a nearest-pixel
+// test follows (and so measured diagonal lines up to a pixel too wide).
 bool is_ink(const cv::Mat& ink, cv::Point2d p) {
-  const int x = static_cast<int>(std::lround(p.x)), y = static_cast<int>(std::lround(p.y));
-  return x >= 0 && y >= 0 && x < ink.cols && y < ink.rows && ink.at<std::uint8_t>(y, x) != 0;
+  const int x = static_cast<int>(std::floor(p.x)), y = static_cast<int>(std::floor(p.y));
+  const double fx = p.x - x, fy = p.y - y;
+  const auto at = [&](int u, int v) {
+    return u >= 0 && v >= 0 && u < ink.cols && v < ink.rows && ink.at<std::uint8_t>(v, u) != 0 ? 1.0 : 0.0;
+  };
+  const double level = (1 - fy) * ((1 - fx) * at(x, y) + fx * at(x + 1, y)) + fy * ((1 - fx) * at(x, y + 1) + fx * at(x + 1, y + 1));
+  return level >= 0.5;
 }
 
 // The last sample from `p` along `direction`, in steps, that is still ink, up to `reach`;

@@ -4,7 +4,11 @@
 // Here every vertex is moved along its normal to the middle of the ink's cross-section there,
 // and takes the cross-section's length as its thickness: the stroke drawn again covers the ink
 // it came from. Where the cross-section runs into other ink (a junction, a touching line) the
-// vertex keeps its place and its measured width.
+// vertex keeps its place and its measured width. The cross-section ends at the ink's boundary
+// drawn smooth, the half-level contour of the mask interpolated bilinearly between pixel
+// centres: along the axes that is the pixels' own edge, but across a diagonal line it runs
+// through the staircase's steps where the nearest pixel's test follows its corners, which
+// measured diagonal lines up to a pixel too wide (redraw ink IoU, kid frame 0: 0.849 -> 0.876).
 #include <vector>
 
 #include <opencv2/core/mat.hpp>
