@@ -111,16 +111,16 @@ struct VectorizationComparison {
 VectorizationComparison compare_vectorization(const std::filesystem::path& scan, const std::filesystem::path& truth,
                                               const VectorizationEvalOptions& options = {});
 
-// {"scan", "truth", "radius_px", "visible_only", "truth_junctions", "truth_ends",
-//  "methods": [{"method", "scores": {...}}],
-//  "ink": [{"method", "iou", "outline_chamfer_px", "redraw_chamfer_x1e5"}],
-//  "vectorized": {"line_width_px", "lines_per_100_widths", "consolidated"}   (when vectorized now)}
 // What a person checks the scores by: the scan faded, the truth's lines thick in grey under
 // celkit's strokes, and the points matched within the radius: true junctions and ends found
 // (green rings) or missed (orange), celkit's junctions (red crosses) and ends (red rings) that
 // match nothing.
 cv::Mat vectorization_overlay(const cv::Mat& scan, const VectorizationComparison& comparison);
 
+// {"scan", "truth", "radius_px", "visible_only", "truth_junctions", "truth_ends",
+//  "methods": [{"method", "scores": {...}}],
+//  "ink": [{"method", "iou", "outline_chamfer_px", "redraw_chamfer_x1e5"}],
+//  "vectorized": {"line_width_px", "lines_per_100_widths", "consolidated"}   (when vectorized now)}
 nlohmann::json to_json(const VectorScores& scores);
 nlohmann::json to_json(const VectorizationComparison& comparison);
 
