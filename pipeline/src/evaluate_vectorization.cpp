@@ -207,6 +207,15 @@ PointMatch match_points(const std::vector<cv::Point2d>& predicted, const std::ve
   return m;
 }
 
+GraphPoints graph_points(const StrokeGraph& graph) {
+  GraphPoints p;
+  for (const auto& n : graph.nodes) {
+    if (n.is_junction()) p.junctions.push_back(n.position);
+    if (n.is_end()) p.ends.push_back(n.position);
+  }
+  return p;
+}
+
 VectorTruth read_vector_truth(const std::filesystem::path& svg, cv::Size size, const cv::Mat& visible_ink) {
   const SvgPolylines drawing = read_svg_polylines(svg);
   cv::Mat near_ink;
@@ -250,7 +259,7 @@ InkScores score_ink(const cv::Mat& coverage, const cv::Mat& art, const cv::Mat& 
 
 VectorScores score_vectorization(const StrokeGraph& graph, const VectorTruth& truth, double radius) {
   VectorScores s;
-  std::vector<cv::Point2d> predicted, expected, junctions, ends;
+  std::vector<cv::Point2d> predicted, expected;
   for (const auto& stroke : graph.strokes) {
     const auto samples = sample_polyline(stroke_polyline(stroke), kSample);
     predicted.insert(predicted.end(), samples.begin(), samples.end());
@@ -260,12 +269,9 @@ VectorScores score_vectorization(const StrokeGraph& graph, const VectorTruth& tr
     const ChamferDistance d = chamfer_distance(predicted, expected);
     s.chamfer_to_truth = d.a_to_b, s.chamfer_from_truth = d.b_to_a;
   }
-  for (const auto& n : graph.nodes) {
-    if (n.is_junction()) junctions.push_back(n.position);
-    if (n.is_end()) ends.push_back(n.position);
-  }
-  std::tie(s.junction_precision, s.junction_recall) = match_points(junctions, truth.junctions, radius).precision_recall();
-  std::tie(s.end_precision, s.end_recall) = match_points(ends, truth.ends, radius).precision_recall();
+  const GraphPoints points = graph_points(graph);
+  std::tie(s.junction_precision, s.junction_recall) = match_points(points.junctions, truth.junctions, radius).precision_recall();
+  std::tie(s.end_precision, s.end_recall) = match_points(points.ends, truth.ends, radius).precision_recall();
   s.strokes = graph.strokes.size();
   s.lines = graph.chains.empty() ? graph.strokes.size() : graph.chains.size();
   s.line_purity = line_purity(graph, truth);

@@ -28,11 +28,7 @@ cv::Mat vectorization_overlay(const cv::Mat& scan, const VectorizationComparison
   cv::addWeighted(picture, 0.25, cv::Mat(picture.size(), picture.type(), cv::Scalar(255, 255, 255)), 0.75, 0, picture);
   draw_polylines(picture, c.expected.polylines, kTruthLine, 3, false);
   for (const auto& s : c.graph.strokes) draw_polylines(picture, {stroke_polyline(s)}, layer_colour(s.id + 1), 1, false);
-  std::vector<cv::Point2d> junctions, ends;
-  for (const auto& n : c.graph.nodes) {
-    if (n.is_junction()) junctions.push_back(n.position);
-    if (n.is_end()) ends.push_back(n.position);
-  }
+  const auto [junctions, ends] = graph_points(c.graph);
   const int ring = std::max(3, cvRound(c.options.radius));
   const PointMatch j = match_points(junctions, c.expected.junctions, c.options.radius);
   const PointMatch e = match_points(ends, c.expected.ends, c.options.radius);

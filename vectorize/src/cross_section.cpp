@@ -56,6 +56,13 @@ void interpolate_widths(std::vector<StrokeVertex>& v, const std::vector<bool>& m
   }
 }
 
+// The number of stroke ends at every node (a loop counts twice).
+std::map<int, int> node_degrees(const StrokeGraph& g) {
+  std::map<int, int> degree;
+  for (const Stroke& s : g.strokes) ++degree[s.from], ++degree[s.to];
+  return degree;
+}
+
 }  // namespace
 
 void centre_on_ink(std::vector<StrokeVertex>& v, const cv::Mat& ink, const CrossSectionOptions& o) {
@@ -85,8 +92,7 @@ void centre_on_ink(std::vector<StrokeVertex>& v, const cv::Mat& ink, const Cross
 }
 
 void extend_free_ends(StrokeGraph& g, const cv::Mat& ink, const CrossSectionOptions& o) {
-  std::map<int, int> degree;
-  for (const Stroke& s : g.strokes) ++degree[s.from], ++degree[s.to];
+  std::map<int, int> degree = node_degrees(g);
   for (Stroke& s : g.strokes) {
     for (const bool at_start : {true, false}) {
       const int node = at_start ? s.from : s.to;
@@ -117,8 +123,7 @@ void extend_free_ends(StrokeGraph& g, const cv::Mat& ink, const CrossSectionOpti
 }
 
 void narrow_junction_ends(StrokeGraph& g) {
-  std::map<int, int> degree;
-  for (const Stroke& s : g.strokes) ++degree[s.from], ++degree[s.to];
+  std::map<int, int> degree = node_degrees(g);
   for (Stroke& s : g.strokes) {
     const std::size_t n = s.points.size();
     if (n < 3) continue;

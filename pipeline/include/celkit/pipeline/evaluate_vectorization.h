@@ -42,6 +42,13 @@ struct PointMatch {
 };
 PointMatch match_points(const std::vector<cv::Point2d>& predicted, const std::vector<cv::Point2d>& truth, double radius);
 
+// A graph's points as the scores count them: its junctions (nodes of 3 strokes or more) and its
+// free ends (nodes of one), in node order.
+struct GraphPoints {
+  std::vector<cv::Point2d> junctions, ends;
+};
+GraphPoints graph_points(const StrokeGraph& graph);
+
 struct VectorScores {
   double chamfer_to_truth = 0, chamfer_from_truth = 0;  // px: mean distance of each curve's points to the other
   double junction_precision = 0, junction_recall = 0;
