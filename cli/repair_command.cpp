@@ -54,8 +54,9 @@ void run_repair_eval(const RepairEvalArguments& a) {
 
 void add_weave_window(CLI::App* cmd, int& window) {
   cmd->add_option("--weave-window", window,
-                  "Good frames on each side of a hole whose silhouettes' line a remade frame is moved onto, off its "
-                  "two keys' gate weave (0: left where the keys' blend puts it)")
+                  "Good frames on each side of a hole that the line a remade frame is moved onto, off its two keys' "
+                  "gate weave, may be fitted to; it takes as many as the motion allows, at least 4 "
+                  "(0: left where the keys' blend puts it)")
       ->capture_default_str()
       ->check(CLI::Range(0, 1000));
 }

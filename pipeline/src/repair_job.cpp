@@ -74,10 +74,12 @@ cv::Mat shifted(const cv::Mat& rgba, cv::Point2d d) {
 
 // The frames around a hole where their silhouettes stand, against the hole's first key.
 std::vector<resequence::FramePosition> positions(const CharacterLibrary& library, const RepairSource& s) {
-  std::vector<resequence::FramePosition> out;
+  std::vector<resequence::FramePosition> out(s.around.size());
   const cv::Mat reference = library.mask(s.a);
-  for (int i : s.around)
-    out.push_back({i, resequence::silhouette_offset(reference, i == s.a ? reference : library.mask(i))});
+  tbb::parallel_for(std::size_t{0}, s.around.size(), [&](std::size_t k) {
+    const int i = s.around[k];
+    out[k] = {i, resequence::silhouette_offset(reference, i == s.a ? reference : library.mask(i))};
+  });
   return out;
 }
 
@@ -183,6 +185,7 @@ RepairSummary run_repair_job(const RepairOptions& o) {
       entry["a"] = library.stem(r.source.a), entry["b"] = library.stem(r.source.b), entry["t"] = r.source.t;
       entry["weave_shift_px"] = {r.weave.shift.x, r.weave.shift.y};
       entry["weave_px"] = r.weave.weave_px;
+      entry["weave_frames"] = r.weave.frames;
       ++summary.repaired;
     }
     report.push_back(entry);

@@ -20,6 +20,7 @@ constexpr int kMarginPx = 16;
 // is an outlier. The kid's scans weave by up to 2 px a frame: 8 frames' residuals stay within 3 px.
 constexpr double kOutlierSpread = 3.0;
 constexpr double kOutlierFloorPx = 1.0;
+constexpr double kWeaveAgreement = 2.0;  // standard deviations a wider window's line may move by
 
 // A side the DFT handles fast, and even: on an odd side cv::phaseCorrelate reads a move half a
 // pixel off (measured: a disc moved by (3, -2) read as (3.5, -1.5)).
@@ -37,10 +38,12 @@ cv::Mat padded(const cv::Mat& mask, cv::Rect region, cv::Size size) {
 }
 
 // Least squares of one axis against powers of the frame place (centred and scaled for
-// conditioning): the fitted value at k, and each frame's residual.
+// conditioning): the fitted value at k, each frame's residual, and the sum of the squared weights
+// by which the frames' values make the value at k (its variance is that times the noise's).
 struct AxisFit {
   double at_k = 0;
   std::vector<double> residual;
+  double leverage = 0;
   double squares() const {
     double sum = 0;
     for (double r : residual) sum += r * r;
@@ -50,7 +53,7 @@ struct AxisFit {
 
 AxisFit polynomial_fit(const std::vector<FramePosition>& around, bool along_x, int degree, double k, double scale) {
   const int n = static_cast<int>(around.size());
-  cv::Mat design(n, degree + 1, CV_64F), value(n, 1, CV_64F), coefficients;
+  cv::Mat design(n, degree + 1, CV_64F), value(n, 1, CV_64F), coefficients, at_k = cv::Mat::zeros(degree + 1, 1, CV_64F), z;
   for (int i = 0; i < n; ++i) {
     const double s = (around[i].frame - k) / scale;
     for (int d = 0; d <= degree; ++d) design.at<double>(i, d) = std::pow(s, d);
@@ -58,7 +61,11 @@ AxisFit polynomial_fit(const std::vector<FramePosition>& around, bool along_x, i
   }
   cv::solve(design, value, coefficients, cv::DECOMP_SVD);
   const cv::Mat residual = design * coefficients - value;
-  return {coefficients.at<double>(0), std::vector<double>(residual.begin<double>(), residual.end<double>())};
+  at_k.at<double>(0) = 1;
+  cv::solve(design.t() * design, at_k, z, cv::DECOMP_SVD);
+  const cv::Mat weights = design * z;
+  return {coefficients.at<double>(0), std::vector<double>(residual.begin<double>(), residual.end<double>()),
+          weights.dot(weights)};
 }
 
 // Each frame's residual from the Theil-Sen line of one axis (the median of the pairwise slopes,
@@ -89,6 +96,38 @@ std::vector<FramePosition> without_outliers(const std::vector<FramePosition>& ar
   return kept;
 }
 
+// The `side` frames nearest k on each side (fewer where there are fewer).
+std::vector<FramePosition> nearest_each_side(const std::vector<FramePosition>& frames, double k, int side) {
+  std::vector<FramePosition> before, after;
+  for (const FramePosition& f : frames) (f.frame < k ? before : after).push_back(f);
+  const auto by_distance = [&](const FramePosition& p, const FramePosition& q) { return std::abs(p.frame - k) < std::abs(q.frame - k); };
+  std::sort(before.begin(), before.end(), by_distance);
+  std::sort(after.begin(), after.end(), by_distance);
+  before.resize(std::min<std::size_t>(before.size(), side));
+  after.resize(std::min<std::size_t>(after.size(), side));
+  before.insert(before.end(), after.begin(), after.end());
+  return before;
+}
+
+double span_about(const std::vector<FramePosition>& frames, double k) {
+  double span = 1;
+  for (const FramePosition& f : frames) span = std::max(span, std::abs(f.frame - k));
+  return span;
+}
+
+// The line through `window` at k, and the standard deviation that the frames' jitter (of
+// variance `noise` per axis) gives its value there.
+struct LineAtK {
+  cv::Point2d at_k;
+  double sd = 0;
+};
+
+LineAtK line_at(const std::vector<FramePosition>& window, double k, double noise) {
+  const double scale = span_about(window, k);
+  const AxisFit x = polynomial_fit(window, true, 1, k, scale), y = polynomial_fit(window, false, 1, k, scale);
+  return {{x.at_k, y.at_k}, std::sqrt(noise * x.leverage)};  // the leverage is the same on both axes
+}
+
 }  // namespace
 
 cv::Point2d silhouette_offset(const cv::Mat& reference, const cv::Mat& mask) {
@@ -105,28 +144,45 @@ cv::Point2d silhouette_offset(const cv::Mat& reference, const cv::Mat& mask) {
 
 WeaveEstimate weave_correction(const std::vector<FramePosition>& around, int a, int b, double k) {
   std::set<int> seen;
-  const FramePosition* pa = nullptr;
-  const FramePosition* pb = nullptr;
-  double span = 1;
+  bool has_a = false, has_b = false;
   for (const FramePosition& f : around) {
     if (!seen.insert(f.frame).second)
       throw InputError("gate weave: frame " + std::to_string(f.frame) + " is given twice");
-    if (f.frame == a) pa = &f;
-    if (f.frame == b) pb = &f;
-    span = std::max(span, std::abs(f.frame - k));
+    has_a = has_a || f.frame == a, has_b = has_b || f.frame == b;
   }
   WeaveEstimate e;
-  if (around.size() < 4 || !pa || !pb || a == b) return e;
-  const std::vector<FramePosition> kept = without_outliers(around, a, b);
-  const int n = static_cast<int>(kept.size());
+  if (around.size() < 4 || !has_a || !has_b || a == b) return e;
+  // The frames nearest the hole, `side` a side, but those far off the line through them.
+  const auto window = [&](int side) { return without_outliers(nearest_each_side(around, k, side), a, b); };
+  const std::vector<FramePosition> local = window(kWeaveSide);
+  const int n = static_cast<int>(local.size());
   if (n < 4) return e;
-  e.weave_px = std::sqrt((polynomial_fit(kept, true, 2, k, span).squares() +
-                          polynomial_fit(kept, false, 2, k, span).squares()) / (n - 3));
+  const double scale = span_about(local, k);
+  e.weave_px = std::sqrt((polynomial_fit(local, true, 2, k, scale).squares() +
+                          polynomial_fit(local, false, 2, k, scale).squares()) / (n - 3));
   if (e.weave_px < kMinWeavePx) return e;
+  // Lepski's rule: widen while the wider line stays, on each axis, within kWeaveAgreement
+  // standard deviations of every narrower line's value; a bias the widening brings in shows as
+  // a drift out of them.
+  const double noise = 0.5 * e.weave_px * e.weave_px;  // per axis
+  std::vector<LineAtK> accepted{line_at(local, k, noise)};
+  e.frames = n;
+  for (int side = kWeaveSide + 1; nearest_each_side(around, k, side).size() > nearest_each_side(around, k, side - 1).size();
+       ++side) {
+    const std::vector<FramePosition> wider = window(side);
+    const LineAtK fit = line_at(wider, k, noise);
+    const bool agrees = std::all_of(accepted.begin(), accepted.end(), [&](const LineAtK& l) {
+      return std::abs(fit.at_k.x - l.at_k.x) <= kWeaveAgreement * l.sd && std::abs(fit.at_k.y - l.at_k.y) <= kWeaveAgreement * l.sd;
+    });
+    if (!agrees) break;
+    accepted.push_back(fit), e.frames = static_cast<int>(wider.size());
+  }
+  const LineAtK& best = accepted.back();
+  const auto place = [&](int frame) {
+    return std::find_if(around.begin(), around.end(), [&](const FramePosition& f) { return f.frame == frame; })->position;
+  };
   const double t = (k - a) / (b - a);
-  const cv::Point2d blend = (1 - t) * pa->position + t * pb->position;
-  const cv::Point2d on_line(polynomial_fit(kept, true, 1, k, span).at_k, polynomial_fit(kept, false, 1, k, span).at_k);
-  e.shift = on_line - blend;
+  e.shift = best.at_k - ((1 - t) * place(a) + t * place(b));
   return e;
 }
 

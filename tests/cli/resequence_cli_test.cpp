@@ -201,7 +201,7 @@ TEST(RepairCli, EvalScoresTheRepairOfAFiveFrameHoleBesideTheBaselines) {
   ASSERT_EQ(m.size(), 5u);
   EXPECT_EQ(m[0]["method"], "celkit");
   EXPECT_EQ(m[4]["method"], "DIS flow midpoint");
-  // Measured: celkit IoU 0.991, PSNR 21.24 dB; holding the nearer frame 0.961, 13.43 dB; the
+  // Measured: celkit IoU 0.990, PSNR 20.83 dB; holding the nearer frame 0.961, 13.43 dB; the
   // cross-dissolve 0.970, 16.22 dB; DIS 0.974, 15.96 dB. Every frame here carries the scan's
   // gate weave (up to 2 px), and the repair is moved off its keys' weave onto the motion.
   EXPECT_GT(m[0]["iou"].get<double>(), 0.985);

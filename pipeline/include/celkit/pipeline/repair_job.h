@@ -6,15 +6,16 @@
 // it is that frame held. Frames in one hole share one fit of their two keys.
 //
 // A remade frame is then moved off its keys' gate weave (resequence/gate_weave.h) onto the line
-// that the silhouettes of the good frames around the hole trace: the weave window's nearest good
-// frames on each side, its two keys among them. The kid's scans weave by up to 2 px a frame, and
-// the blend of two keys' weaves is what a plain inbetween inherits.
+// that the silhouettes of the good frames around the hole trace: of the weave window's nearest
+// good frames on each side (its two keys among them), as many as the motion allows. The kid's
+// scans weave by up to 2 px a frame, and the blend of two keys' weaves is what a plain inbetween
+// inherits.
 //
 // OUT is a library again: OUT/masks, OUT/cutouts (every frame; the good ones copied), a
 // manifest.json whose repaired records say method "repair", OUT/repair.json (per frame what it
 // was remade from: {"stem", "a", "b", "t"} or {"stem", "held"}) and OUT/contact_sheet.png (each
-// repaired frame before and after). repair.json's "weave_shift_px" is the move off the keys' weave, "weave_px"
-// the scatter it was judged by.
+// repaired frame before and after). repair.json's "weave_shift_px" is the move off the keys'
+// weave, "weave_px" the scatter it was judged by, "weave_frames" the frames the line was fitted to.
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -29,15 +30,16 @@
 
 namespace celkit::pipeline {
 
-// Four good frames on each side: the kid's five-frame holes at frames 15, 30 and 45, their weave
-// removed, score 22.5, 23.2 and 23.7 dB against 17.0, 15.9 and 16.8 with none; two frames a side
-// score 20.8, 18.8 and 23.2, six 22.0, 22.9 and 24.7.
-constexpr int kWeaveWindow = 4;
+// Up to sixteen good frames on each side, of which the line takes as many as its rule allows
+// (resequence/gate_weave.h). The kid's five-frame holes at k = 6, 9, ..., 54 (17 holes, frame k
+// scored against the clean frame): 22.80 dB on average, against 22.19 with four frames a side
+// always and 22.85 with sixteen always.
+constexpr int kWeaveWindow = 16;
 
 struct RepairOptions {
   std::filesystem::path library, output;
   std::vector<std::string> frames;  // stems to remake; empty = the flagged ones (is_damaged)
-  int weave_window = kWeaveWindow;  // good frames on each side that fix the motion; 0 = no weave removal
+  int weave_window = kWeaveWindow;  // good frames on each side the motion may be fitted to; 0 = no weave removal
   RasterInbetweenOptions inbetween;
   Progress progress;                // one unit per frame remade
 };

@@ -7,9 +7,13 @@
 //
 // Positions are the silhouette's translation against one reference frame (phase correlation of
 // the masks); the motion is a straight line per axis, fitted by least squares to the good frames
-// around the hole. A straight line fits the slow motions of a held library (breathing, sway, a
-// cycle's frames over a few frames); over a strongly accelerating motion its chord is off by the
-// acceleration, which is why the window is a few frames on each side and nothing wider.
+// around the hole. How many: the more frames, the more of their jitter averages out, but over a
+// curving motion the line's chord is off by the curve. So the line is fitted to the nearest
+// kWeaveSide frames on each side, then to one more on each side at a time while Lepski's rule
+// holds: the wider line's value at the hole stays within two standard deviations (the jitter's,
+// measured on the nearest frames, through the line's leverage there) of every narrower line's.
+// A bias that the wider frames bring in shows as a drift out of those bounds. A slow motion (the
+// kid's breathing) takes every frame it is given; an accelerating one stays near the hole.
 #include <vector>
 
 #include <opencv2/core/mat.hpp>
@@ -31,20 +35,26 @@ struct FramePosition {
 // shift of 0.02 px alone costs a clean repair 0.08 dB, by resampling.
 constexpr double kMinWeavePx = 0.25;
 
+// Frames on each side of the hole that the weave is judged on and the window starts from.
+constexpr int kWeaveSide = 4;
+
 struct WeaveEstimate {
   cv::Point2d shift;    // the move onto the motion; zero when no weave is seen
-  double weave_px = 0;  // rms scatter of the positions about a quadratic through them, pixels
+  double weave_px = 0;  // rms scatter about a quadratic of the kWeaveSide nearest frames a side, pixels
+  int frames = 0;       // the frames the line was fitted to (0 when no move was made)
 };
 
 // The shift that moves a frame remade at sequence place k between frames a and b from the blend
 // of their places, (1 - t) pos(a) + t pos(b) with t = (k - a) / (b - a), onto the least-squares
-// line through `around` (which holds a and b) at k.
+// line at k through the frames of `around` (which holds a and b) nearest k, as many as the
+// expected error above chooses, at least kWeaveSide a side where there are so many.
 //
 // Frames far off the line through the others (more than 3 robust deviations and 1 px: a frame
-// segmented in part, say) are left out first; a and b never are. Then only when the rest show
-// weave: jitter that no smooth motion explains, the scatter about a quadratic (which a curved
-// motion fits, and frame-to-frame jitter does not) of kMinWeavePx or more. Zero with fewer than
-// four frames left, or when a or b is not among them. Throws InputError if a frame appears twice.
+// segmented in part, say) are left out first; a and b never are. Then only when the frames show
+// weave: jitter that no smooth motion explains, the scatter about a quadratic through the
+// kWeaveSide nearest frames a side (which a curved motion fits, and frame-to-frame jitter does
+// not) of kMinWeavePx or more. Zero with fewer than four frames left, or when a or b is not among
+// them. Throws InputError if a frame appears twice.
 WeaveEstimate weave_correction(const std::vector<FramePosition>& around, int a, int b, double k);
 
 }  // namespace celkit::resequence
