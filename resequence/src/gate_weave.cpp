@@ -167,8 +167,9 @@ WeaveEstimate weave_correction(const std::vector<FramePosition>& around, int a, 
   const double noise = 0.5 * e.weave_px * e.weave_px;  // per axis
   std::vector<LineAtK> accepted{line_at(local, k, noise)};
   e.frames = n;
-  for (int side = kWeaveSide + 1; nearest_each_side(around, k, side).size() > nearest_each_side(around, k, side - 1).size();
-       ++side) {
+  const auto before = std::count_if(around.begin(), around.end(), [&](const FramePosition& f) { return f.frame < k; });
+  const int most = static_cast<int>(std::max<long>(before, static_cast<long>(around.size()) - before));
+  for (int side = kWeaveSide + 1; side <= most; ++side) {
     const std::vector<FramePosition> wider = window(side);
     const LineAtK fit = line_at(wider, k, noise);
     const bool agrees = std::all_of(accepted.begin(), accepted.end(), [&](const LineAtK& l) {
