@@ -55,8 +55,8 @@ void run_repair_eval(const RepairEvalArguments& a) {
 void add_weave_window(CLI::App* cmd, int& window) {
   cmd->add_option("--weave-window", window,
                   "Good frames on each side of a hole that the line a remade frame is moved onto, off its two keys' "
-                  "gate weave, may be fitted to; it takes as many as the motion allows, at least 4 "
-                  "(0: left where the keys' blend puts it)")
+                  "gate weave, may be fitted to; it starts from the 4 nearest and takes as many more as the motion "
+                  "allows (0: left where the keys' blend puts it)")
       ->capture_default_str()
       ->check(CLI::Range(0, 1000));
 }

@@ -46,8 +46,8 @@ struct WeaveEstimate {
 
 // The shift that moves a frame remade at sequence place k between frames a and b from the blend
 // of their places, (1 - t) pos(a) + t pos(b) with t = (k - a) / (b - a), onto the least-squares
-// line at k through the frames of `around` (which holds a and b) nearest k, as many as the
-// expected error above chooses, at least kWeaveSide a side where there are so many.
+// line at k through the frames of `around` (which holds a and b) nearest k: the kWeaveSide
+// nearest on each side (fewer where there are fewer), widened as far as Lepski's rule above allows.
 //
 // Frames far off the line through the others (more than 3 robust deviations and 1 px: a frame
 // segmented in part, say) are left out first; a and b never are. Then only when the frames show
