@@ -27,7 +27,10 @@ constexpr const char* kAboutSegment =
 
 constexpr const char* kAboutEvalVectorize =
     "A stroke graph against vector ground truth (SVG centrelines), with the plain thinning skeleton in the same "
-    "run: Chamfer distance both ways (px), junction and end precision and recall, stroke count ratio";
+    "run: Chamfer distance both ways (px), junction and end precision and recall, stroke and line counts against the "
+    "truth's; then each drawn again (potrace's outlines too) against the scan: ink IoU, outline Chamfer distance, "
+    "AnimeInbet's Chamfer distance x 1e5 against the scan and against its marks on white (its paper and paper noise "
+    "taken out)";
 
 constexpr const char* kAboutEvalInbetween =
     "A raster inbetween against the true frame held out between the keys, with the baselines in the same run "
@@ -94,9 +97,11 @@ void run_vectorize_eval(const VectorizeEvalArguments& a) {
                 s.end_precision, s.end_recall, s.strokes, s.stroke_ratio(), s.lines, s.line_ratio(), s.line_purity);
   }
   std::printf("drawn again against the scan (strokes antialiased at their widths; potrace's outlines filled):\n");
-  std::printf("%-15s %9s %12s %17s\n", "method", "ink IoU", "outline CD", "redraw CD x1e5");
-  for (const auto& [method, s] : c.ink)
-    std::printf("%-15s %9.4f %12.3f %17.3f\n", method.c_str(), s.iou, s.outline_chamfer, s.redraw_chamfer);
+  std::printf("%-15s %9s %12s %17s %17s\n", "method", "ink IoU", "outline CD", "redraw CD x1e5", "on marks x1e5");
+  for (const auto& [method, s] : c.ink) {
+    std::printf("%-15s %9.4f %12.3f %17.3f %17.3f\n", method.c_str(), s.iou, s.outline_chamfer, s.redraw_chamfer,
+                s.redraw_marks_chamfer);
+  }
   if (c.report) {
     std::printf("celkit: line width %.2f px", c.report->line_width);
     if (c.report->lines_per_100_widths > 0) std::printf(", %.2f lines per 100 widths as drawn", c.report->lines_per_100_widths);

@@ -239,11 +239,13 @@ VectorTruth read_vector_truth(const std::filesystem::path& svg, cv::Size size, c
   return truth;
 }
 
-InkScores score_ink(const cv::Mat& coverage, const cv::Mat& art, const cv::Mat& ink, const cv::Mat& scan) {
+InkScores score_ink(const cv::Mat& coverage, const cv::Mat& art, const cv::Mat& ink, const cv::Mat& scan,
+                    const cv::Mat& marks) {
   InkScores s;
   const cv::Mat drawn = coverage > 127;
   s.iou = iou(drawn, ink != 0);
   s.redraw_chamfer = animeinbet_chamfer(art, scan);
+  s.redraw_marks_chamfer = animeinbet_chamfer(art, marks);
   const auto boundary = [](const cv::Mat& m) {
     std::vector<std::vector<cv::Point>> contours;
     cv::findContours(m != 0, contours, cv::RETR_LIST, cv::CHAIN_APPROX_NONE);
@@ -304,13 +306,14 @@ VectorizationComparison compare_vectorization(const std::filesystem::path& scan,
   c.methods = {{"celkit", score_vectorization(ours, truth, options.radius)},
                {"plain skeleton", score_vectorization(plain, truth, options.radius)}};
   const cv::Mat potrace = contour::rasterize_polygons(vectorize::potrace_outlines(ink), ink.size()) != 0;
+  const cv::Mat marks = vectorize::marks_on_white(image);
   const auto drawn = [&](const StrokeGraph& g) {
-    return score_ink(render_strokes_antialiased(g, ink.size()), render_line_art(g), ink, image);
+    return score_ink(render_strokes_antialiased(g, ink.size()), render_line_art(g), ink, image, marks);
   };
   c.ink = {{"celkit", drawn(ours)},
            {"plain skeleton", drawn(plain)},
-           {"potrace", score_ink(potrace, 255 - potrace, ink, image)},
-           {"scan's ink mask", score_ink(ink, 255 - ink, ink, image)}};
+           {"potrace", score_ink(potrace, 255 - potrace, ink, image, marks)},
+           {"scan's ink mask", score_ink(ink, 255 - ink, ink, image, marks)}};
   return c;
 }
 
@@ -332,7 +335,8 @@ nlohmann::json to_json(const VectorizationComparison& c) {
     doc["ink"].push_back({{"method", method},
                           {"iou", s.iou},
                           {"outline_chamfer_px", s.outline_chamfer},
-                          {"redraw_chamfer_x1e5", s.redraw_chamfer}});
+                          {"redraw_chamfer_x1e5", s.redraw_chamfer},
+                          {"redraw_marks_chamfer_x1e5", s.redraw_marks_chamfer}});
   if (c.report) {
     doc["vectorized"] = {{"line_width_px", c.report->line_width},
                          {"lines_per_100_widths", c.report->lines_per_100_widths},

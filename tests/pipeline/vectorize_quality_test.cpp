@@ -53,7 +53,7 @@ TEST(VectorizeQuality, RealLineArtAgainstGroundTruth) {
         Case{"jostc/clean/raster/2-0.png", "jostc/clean/svg/2-0.svg", false, 0.996, 0.548, 0.926, 1.58, 0.750},
         Case{"jostc/clean/raster/4-0.png", "jostc/clean/svg/4-0.svg", false, 0.460, 0.447, 0.950, 1.04, 0.750}}) {
     const cv::Mat image = read_image(test::data_dir() / c.scan);
-    const cv::Mat ink = vectorize::ink_mask(image);
+    const cv::Mat ink = vectorize::ink_mask(image), marks = vectorize::marks_on_white(image);
     const VectorTruth truth = read_vector_truth(test::data_dir() / c.truth, image.size(), c.visible_only ? ink : cv::Mat());
     VectorScores scores[2];
     double ink_iou[2];
@@ -61,7 +61,7 @@ TEST(VectorizeQuality, RealLineArtAgainstGroundTruth) {
     for (bool plain : {false, true}) {
       const StrokeGraph g = plain ? vectorize::plain_skeleton(ink) : vectorize::vectorize_ink(ink, {}, &report);
       const VectorScores s = scores[plain] = score_vectorization(g, truth);
-      ink_iou[plain] = score_ink(render_strokes_antialiased(g, ink.size()), render_line_art(g), ink, image).iou;
+      ink_iou[plain] = score_ink(render_strokes_antialiased(g, ink.size()), render_line_art(g), ink, image, marks).iou;
       std::printf("%-28s %-8s chamfer %.3f / %.3f px, junctions P %.3f R %.3f, ends P %.3f R %.3f, strokes %zu / %zu (%.2f), "
                   "ink IoU %.4f\n",
                   c.scan, plain ? "skeleton" : "celkit", s.chamfer_to_truth, s.chamfer_from_truth, s.junction_precision,
@@ -108,6 +108,24 @@ TEST(VectorizeQuality, TheRedrawWithItsFaintMarksMatchesTheScan) {
   EXPECT_EQ(jostc.report->faint_marks, 0u);
   EXPECT_LT(jostc.ink[0].scores.redraw_chamfer, 7.2);
   EXPECT_GT(jostc.ink[0].scores.iou, 0.94);
+}
+
+TEST(VectorizeQuality, OnThePhotographedSketchTheRedrawIsScoredAgainstItsMarksNotItsGreyPaper) {
+  // jostc rough 30-0 is a photograph: its paper is grey (about 60 % of white) and grainy, so
+  // against the scan itself every pixel is ink and every method scores in the thousands
+  // (measured: celkit 4962, the ink mask 4980). Against the scan's marks on white the figures
+  // part: celkit 8.99, the plain skeleton 8.98, potrace 9.56, the ink mask 9.46. On kid frame 0,
+  // a render on white, the two scores are one (0.442).
+  const VectorizationComparison photo = compare_vectorization(test::data_dir() / "jostc/rough/raster/30-0.png",
+                                                              test::data_dir() / "jostc/rough/svg/30-0.svg");
+  ASSERT_EQ(photo.ink.size(), 4u);
+  EXPECT_GT(photo.ink[3].scores.redraw_chamfer, 1000);  // the grey paper, all ink to the raw score
+  EXPECT_LT(photo.ink[0].scores.redraw_marks_chamfer, 9.5);
+  EXPECT_LT(photo.ink[0].scores.redraw_marks_chamfer, photo.ink[2].scores.redraw_marks_chamfer);
+  EXPECT_GT(photo.ink[0].scores.iou, 0.80);
+  const VectorizationComparison render = compare_vectorization(test::data_dir() / "kid/lineart/frame_0000.png",
+                                                               test::data_dir() / "kid/vector_gt/frame_0000_centerlines.svg");
+  EXPECT_NEAR(render.ink[0].scores.redraw_marks_chamfer, render.ink[0].scores.redraw_chamfer, 1e-9);
 }
 
 TEST(VectorizeQuality, LinePurityIsTheShareOfEachLineOnItsOwnTrueStroke) {

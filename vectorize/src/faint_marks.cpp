@@ -2,11 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include <opencv2/imgproc.hpp>
 
 #include <celkit/core/chamfer.h>
 #include <celkit/core/median.h>
+#include <celkit/vectorize/ink_mask.h>
 #include <celkit/vectorize/thinning.h>
 
 namespace celkit::vectorize {
@@ -127,6 +129,29 @@ void append_marks(StrokeGraph& lines, const StrokeGraph& marks) {
     for (int& s : c.strokes) s += stroke_base;
     lines.chains.push_back(std::move(c));
   }
+}
+
+cv::Mat marks_on_white(const cv::Mat& image) {
+  const cv::Mat contrast = ink_contrast(image), ink = threshold_ink(contrast);
+  cv::Mat reach;
+  cv::distanceTransform((ink | faint_mark_mask(contrast, ink, {})) == 0, reach, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+  std::vector<float> blank;
+  for (int y = 0; y < contrast.rows; ++y) {
+    const float* c = contrast.ptr<float>(y);
+    const float* r = reach.ptr<float>(y);
+    for (int x = 0; x < contrast.cols; ++x)
+      if (r[x] > kBlankPaperReach) blank.push_back(c[x]);
+  }
+  float noise = 0;  // blank paper's contrast is under the ink threshold, so the noise is under 1
+  if (!blank.empty()) {
+    const auto at = blank.begin() + static_cast<std::ptrdiff_t>(kPaperNoiseQuantile * static_cast<double>(blank.size() - 1));
+    std::nth_element(blank.begin(), at, blank.end());
+    noise = std::max(0.0f, *at);
+  }
+  const cv::Mat marks = cv::min(cv::max(contrast - noise, 0.0) / (1.0 - noise), 1.0);
+  cv::Mat grey;
+  marks.convertTo(grey, CV_8U, -255.0, 255.0);
+  return grey;
 }
 
 }  // namespace celkit::vectorize

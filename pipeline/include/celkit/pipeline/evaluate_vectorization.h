@@ -75,14 +75,17 @@ VectorScores score_vectorization(const StrokeGraph& graph, const VectorTruth& tr
 // What outline tracers (potrace) and stroke graphs both give: the ink they cover, drawn again.
 // `coverage` is the redraw's coverage (CV_8U, 0-255: antialiased for strokes, 0/255 for filled
 // outlines), `art` the redraw as line art (dark on white: render_line_art for a graph, in its
-// fitted appearance), `ink` the scan's ink mask, `scan` the scan itself. IoU of the coverage
-// above half against the ink, the Chamfer distance (px, both ways averaged) between the two
-// masks' boundaries, and the art's AnimeInbet Chamfer distance (x1e5, evaluate_tween.h)
-// against the scan: how far the drawing drawn again is from the drawing.
+// fitted appearance), `ink` the scan's ink mask, `scan` the scan itself and `marks` its marks on
+// white (vectorize::marks_on_white). IoU of the coverage above half against the ink, the Chamfer
+// distance (px, both ways averaged) between the two masks' boundaries, and the art's AnimeInbet
+// Chamfer distance (x1e5, evaluate_tween.h) against the scan and against its marks: how far the
+// drawing drawn again is from the drawing. Against the scan itself, a grey paper is ink
+// everywhere and JPEG noise is ink around every line; against the marks, neither is.
 struct InkScores {
-  double iou = 0, outline_chamfer = 0, redraw_chamfer = 0;
+  double iou = 0, outline_chamfer = 0, redraw_chamfer = 0, redraw_marks_chamfer = 0;
 };
-InkScores score_ink(const cv::Mat& coverage, const cv::Mat& art, const cv::Mat& ink, const cv::Mat& scan);
+InkScores score_ink(const cv::Mat& coverage, const cv::Mat& art, const cv::Mat& ink, const cv::Mat& scan,
+                    const cv::Mat& marks);
 
 // `celkit eval vectorize`: celkit's stroke graph (vectorized now, or the one given) and the plain
 // thinning skeleton scored against the same truth in one run, and the ink each covers beside
@@ -126,7 +129,7 @@ cv::Mat vectorization_overlay(const cv::Mat& scan, const VectorizationComparison
 
 // {"scan", "truth", "radius_px", "visible_only", "truth_junctions", "truth_ends",
 //  "methods": [{"method", "scores": {...}}],
-//  "ink": [{"method", "iou", "outline_chamfer_px", "redraw_chamfer_x1e5"}],
+//  "ink": [{"method", "iou", "outline_chamfer_px", "redraw_chamfer_x1e5", "redraw_marks_chamfer_x1e5"}],
 //  "vectorized": {"line_width_px", "lines_per_100_widths", "consolidated"}   (when vectorized now)}
 nlohmann::json to_json(const VectorScores& scores);
 nlohmann::json to_json(const VectorizationComparison& comparison);

@@ -40,4 +40,16 @@ void measure_faint_widths(StrokeGraph& marks, const cv::Mat& contrast, double da
 // Appends `marks` to `lines` with new ids, nodes, strokes and chains.
 void append_marks(StrokeGraph& lines, const StrokeGraph& marks);
 
+// The scan's marks, its ink and its faint marks, as they would lie on clean white paper (CV_8U
+// grey, 255 = paper), for scores written for renders on white: AnimeInbet's Chamfer distance
+// counts every pixel below 99 % of white as ink, so a grey paper is ink everywhere and paper
+// grain or compression noise is ink wherever it is. The paper's tone is divided out
+// (ink_contrast), and so is its noise: blank paper (further than kBlankPaperReach from any ink or
+// faint mark) reaches a contrast whose kPaperNoiseQuantile is the paper's noise ceiling, and only
+// contrast above it is a mark, rescaled so black stays black. A render on white paper, noiseless,
+// comes back as its own grey. Throws InputError as ink_mask() does.
+inline constexpr double kBlankPaperReach = 10.0;      // px
+inline constexpr double kPaperNoiseQuantile = 0.999;  // of blank paper's contrast
+cv::Mat marks_on_white(const cv::Mat& image);
+
 }  // namespace celkit::vectorize
