@@ -5,6 +5,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(OpenImageIO CONFIG REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
+find_package(EXPAT REQUIRED)  # CMake's FindEXPAT: the SVG reader's XML parser (libexpat1-dev)
 
 # libsvm ships neither a CMake config nor a pkg-config file.
 find_path(LIBSVM_INCLUDE_DIR libsvm/svm.h REQUIRED)

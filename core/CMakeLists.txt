@@ -15,7 +15,8 @@ celkit_module(NAME core
     src/segment_crossing.cpp
     src/stroke_graph.cpp
     src/stroke_raster.cpp
+    src/svg_path_data.cpp
     src/svg_polylines.cpp
     src/timing.cpp
   PUBLIC_DEPS opencv_core nlohmann_json::nlohmann_json
-  PRIVATE_DEPS opencv_flann opencv_imgproc OpenImageIO::OpenImageIO)
+  PRIVATE_DEPS opencv_flann opencv_imgproc OpenImageIO::OpenImageIO EXPAT::EXPAT)

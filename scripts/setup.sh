@@ -8,7 +8,7 @@ packages=(
   cmake g++ ninja-build pkg-config
   libopencv-dev libsvm-dev libeigen3-dev libopenimageio-dev openimageio-tools
   libopenvdb-dev libboost-iostreams-dev libtbb-dev libcgal-dev libpotrace-dev
-  libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev
+  libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev libexpat1-dev
   clang libclang-rt-14-dev
   slurm-wlm munge
 )

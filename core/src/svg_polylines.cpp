@@ -1,10 +1,18 @@
 #include <celkit/core/svg_polylines.h>
 
 #include <cctype>
+#include <climits>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <iomanip>
+#include <map>
+#include <memory>
+#include <set>
 #include <sstream>
+#include <string>
+
+#include <expat.h>
 
 #include <celkit/core/error.h>
 
@@ -28,174 +36,227 @@ std::vector<double> numbers(const std::string& text) {
   return out;
 }
 
-// The value of attribute `name` of one element's tag, empty if it has none. Scanned by hand:
-// std::regex recurses once per character and overflows the stack on a path of some 100 kB.
-std::string attribute(const std::string& element, const std::string& name) {
-  const std::string key = name + "=\"";
-  for (std::size_t at = element.find(key); at != std::string::npos; at = element.find(key, at + 1)) {
-    if (at == 0 || !std::isspace(static_cast<unsigned char>(element[at - 1]))) continue;
-    const std::size_t begin = at + key.size(), end = element.find('"', begin);
-    if (end == std::string::npos) return {};
-    return element.substr(begin, end - begin);
+using Attributes = std::map<std::string, std::string>;
+
+double number_or(const Attributes& a, const std::string& name, double fallback) {
+  const auto it = a.find(name);
+  if (it == a.end()) return fallback;
+  const auto v = numbers(it->second);
+  return v.empty() ? fallback : v.front();
+}
+
+// One transform of a list, as a 3x3 matrix.
+cv::Matx33d one_transform(const std::string& name, const std::vector<double>& v) {
+  const std::size_t n = v.size();
+  if (name == "matrix" && n == 6) return {v[0], v[2], v[4], v[1], v[3], v[5], 0, 0, 1};
+  if (name == "translate" && (n == 1 || n == 2)) return {1, 0, v[0], 0, 1, n == 2 ? v[1] : 0, 0, 0, 1};
+  if (name == "scale" && (n == 1 || n == 2)) return {v[0], 0, 0, 0, n == 2 ? v[1] : v[0], 0, 0, 0, 1};
+  const double a = (n > 0 ? v[0] : 0) * CV_PI / 180;
+  if (name == "rotate" && (n == 1 || n == 3)) {
+    const double cx = n == 3 ? v[1] : 0, cy = n == 3 ? v[2] : 0, c = std::cos(a), s = std::sin(a);
+    // translate(cx, cy) rotate(a) translate(-cx, -cy)
+    return {c, -s, cx - c * cx + s * cy, s, c, cy - s * cx - c * cy, 0, 0, 1};
   }
-  return {};
+  if (name == "skewX" && n == 1) return {1, std::tan(a), 0, 0, 1, 0, 0, 0, 1};
+  if (name == "skewY" && n == 1) return {1, 0, 0, std::tan(a), 1, 0, 0, 0, 1};
+  throw InputError("unsupported transform \"" + name + "\" with " + std::to_string(n) + " arguments");
 }
 
-// Every tag `<name ...>` of the text (the name followed by a space, '/' or '>'), whole.
-std::vector<std::string> tags(const std::string& text, const std::string& name) {
-  std::vector<std::string> out;
-  const std::string open = "<" + name;
-  for (std::size_t at = text.find(open); at != std::string::npos; at = text.find(open, at + 1)) {
-    const std::size_t after = at + open.size();
-    if (after >= text.size()) break;
-    const char c = text[after];
-    if (!std::isspace(static_cast<unsigned char>(c)) && c != '>' && c != '/') continue;
-    const std::size_t end = text.find('>', after);
-    if (end == std::string::npos) break;
-    out.push_back(text.substr(at, end + 1 - at));
+// A transform list such as "translate(10 20) rotate(45, 5 5)": the product, left to right.
+cv::Matx33d transform_list(const std::string& text) {
+  cv::Matx33d m = cv::Matx33d::eye();
+  std::size_t at = 0;
+  while (true) {
+    while (at < text.size() && (std::isspace(static_cast<unsigned char>(text[at])) || text[at] == ',')) ++at;
+    if (at >= text.size()) return m;
+    const std::size_t open = text.find('(', at), close = text.find(')', at);
+    if (open == std::string::npos || close == std::string::npos || close < open)
+      throw InputError("unsupported transform \"" + text + "\"");
+    std::string name = text.substr(at, open - at);
+    while (!name.empty() && std::isspace(static_cast<unsigned char>(name.back()))) name.pop_back();
+    m = m * one_transform(name, numbers(text.substr(open + 1, close - open - 1)));
+    at = close + 1;
   }
-  return out;
 }
 
-cv::Point2d bezier(cv::Point2d a, cv::Point2d b, cv::Point2d c, cv::Point2d d, double t) {
-  const double u = 1 - t;
-  return u * u * u * a + 3 * u * u * t * b + 3 * u * t * t * c + t * t * t * d;
+// A length in user units (px): a number with no unit or an absolute one.
+double user_length(const std::string& text) {
+  const char* begin = text.c_str();
+  char* end = nullptr;
+  const double v = std::strtod(begin, &end);
+  if (end == begin) return NAN;
+  std::string unit(end);
+  while (!unit.empty() && std::isspace(static_cast<unsigned char>(unit.back()))) unit.pop_back();
+  static const std::map<std::string, double> px_per = {{"", 1},   {"px", 1},         {"pt", 4.0 / 3},    {"pc", 16},
+                                                       {"in", 96}, {"cm", 96 / 2.54}, {"mm", 96 / 25.4}};
+  const auto it = px_per.find(unit);
+  return it == px_per.end() ? NAN : v * it->second;
 }
 
-// A path's transform attribute: translate(tx[, ty]) or matrix(a b c d e f), as the 2x3 matrix
-// [a c e; b d f]; identity without one.
-cv::Matx23d path_transform(const std::string& element, const std::filesystem::path& file) {
-  const std::string transform = attribute(element, "transform");
-  if (transform.empty()) return {1, 0, 0, 0, 1, 0};
-  const auto v = numbers(transform);
-  if (transform.rfind("translate", 0) == 0 && !v.empty()) return {1, 0, v[0], 0, 1, v.size() > 1 ? v[1] : 0};
-  if (transform.rfind("matrix", 0) == 0 && v.size() == 6) return {v[0], v[2], v[4], v[1], v[3], v[5]};
-  throw InputError(file.string() + ": unsupported transform \"" + transform + "\"");
+// A basic shape (SVG 1.1 Sec. 9) as the path data it equals; empty if it draws nothing.
+std::string shape_path(const std::string& name, const Attributes& a) {
+  std::ostringstream d;
+  d << std::setprecision(17);
+  const auto n = [&](const char* key) { return number_or(a, key, 0); };
+  if (name == "line") {
+    d << "M" << n("x1") << "," << n("y1") << " L" << n("x2") << "," << n("y2");
+  } else if (name == "polyline" || name == "polygon") {
+    const auto it = a.find("points");
+    const auto v = it == a.end() ? std::vector<double>{} : numbers(it->second);
+    for (std::size_t k = 0; k + 1 < v.size(); k += 2) d << (k == 0 ? "M" : " L") << v[k] << "," << v[k + 1];
+    if (name == "polygon" && v.size() >= 4) d << " Z";
+  } else if (name == "rect") {
+    const double x = n("x"), y = n("y"), w = n("width"), h = n("height");
+    if (!(w > 0 && h > 0)) return {};
+    double rx = number_or(a, "rx", -1), ry = number_or(a, "ry", -1);
+    if (rx < 0) rx = std::max(0.0, ry);
+    if (ry < 0) ry = rx;
+    rx = std::min(rx, w / 2), ry = std::min(ry, h / 2);
+    const auto corner = [&](double px, double py) { d << " A" << rx << "," << ry << " 0 0 1 " << px << "," << py; };
+    d << "M" << x + rx << "," << y << " H" << x + w - rx;
+    corner(x + w, y + ry);
+    d << " V" << y + h - ry;
+    corner(x + w - rx, y + h);
+    d << " H" << x + rx;
+    corner(x, y + h - ry);
+    d << " V" << y + ry;
+    corner(x + rx, y);
+    d << " Z";
+  } else if (name == "circle" || name == "ellipse") {
+    const double cx = n("cx"), cy = n("cy");
+    const double rx = name == "circle" ? n("r") : n("rx"), ry = name == "circle" ? n("r") : n("ry");
+    if (!(rx > 0 && ry > 0)) return {};
+    d << "M" << cx + rx << "," << cy << " A" << rx << "," << ry << " 0 0 1 " << cx - rx << "," << cy << " A" << rx << ","
+      << ry << " 0 0 1 " << cx + rx << "," << cy << " Z";
+  }
+  return d.str();
 }
 
-// One path's data (M, L, H, V, C, Z, absolute or relative) traced into polylines; cubic
-// Beziers are sampled about every `step` units of their control polygon.
-class PathTracer {
+bool hidden(const Attributes& a) {
+  if (const auto it = a.find("display"); it != a.end() && it->second.find("none") != std::string::npos) return true;
+  const auto it = a.find("style");
+  if (it == a.end()) return false;
+  std::string style;
+  for (char c : it->second)
+    if (!std::isspace(static_cast<unsigned char>(c))) style += c;
+  return style.find("display:none") != std::string::npos;
+}
+
+// The document walked element by element: each element's transform and whether it is drawn.
+class Reader {
  public:
-  // `points` counts the points of the whole file, over its paths.
-  PathTracer(const cv::Matx23d& transform, double step, SvgPolylines& out, const std::filesystem::path& file,
-             std::size_t& points)
-      : transform_(transform), step_(step), out_(out), file_(file), points_(points) {}
+  explicit Reader(double step) : step_(step) {}
 
-  void trace(const std::string& data, const std::filesystem::path& file) {
-    std::size_t i = 0;
-    char command = 0;
-    while (i < data.size()) {
-      if (std::isalpha(static_cast<unsigned char>(data[i])) && data[i] != 'e' && data[i] != 'E') command = data[i++];
-      std::size_t j = i;
-      while (j < data.size() && (!std::isalpha(static_cast<unsigned char>(data[j])) || data[j] == 'e' || data[j] == 'E')) ++j;
-      const auto v = numbers(data.substr(i, j - i));
-      i = j;
-      relative_ = std::islower(static_cast<unsigned char>(command));
-      switch (std::toupper(static_cast<unsigned char>(command))) {
-        case 'M': move_to(v); break;
-        case 'L':
-          for (std::size_t k = 0; k + 1 < v.size(); k += 2) line_to(at(v[k], v[k + 1]));
-          break;
-        case 'H':
-          for (double x : v) line_to(relative_ ? pen_ + cv::Point2d(x, 0) : cv::Point2d(x, pen_.y));
-          break;
-        case 'V':
-          for (double y : v) line_to(relative_ ? pen_ + cv::Point2d(0, y) : cv::Point2d(pen_.x, y));
-          break;
-        case 'C': curve_to(v); break;
-        case 'Z':
-          finish(true);
-          pen_ = start_;
-          break;
-        case 0: break;
-        default: throw InputError(file.string() + ": unsupported path command '" + std::string(1, command) + "'");
-      }
+  void start(const std::string& qualified, const Attributes& a) {
+    const std::string name = qualified.substr(qualified.find(':') == std::string::npos ? 0 : qualified.find(':') + 1);
+    if (stack_.empty()) {
+      if (name != "svg") throw InputError("no <svg> element");
+      read_view_box(a);
     }
-    finish(false);
+    const auto t = a.find("transform");
+    const cv::Matx33d m = (stack_.empty() ? cv::Matx33d::eye() : stack_.back().transform) *
+                          (t == a.end() ? cv::Matx33d::eye() : transform_list(t->second));
+    static const std::set<std::string> undrawn = {"defs", "symbol", "clipPath", "mask", "marker", "pattern"};
+    const bool drawn = (stack_.empty() || stack_.back().drawn) && !undrawn.count(name) && !hidden(a);
+    stack_.push_back({m, drawn});
+    if (!drawn) return;
+    if (name == "use") throw InputError("<use> is not read: draw its target in place");
+    std::string data;
+    if (name == "path") {
+      const auto d = a.find("d");
+      if (d != a.end()) data = d->second;
+    } else {
+      data = shape_path(name, a);
+    }
+    if (data.empty()) return;
+    for (SvgSubpath& s : flatten_path_data(data, m.get_minor<2, 3>(0, 0), step_, points_)) {
+      out_.polylines.push_back(std::move(s.points));
+      out_.closed.push_back(s.closed);
+    }
+  }
+  void end() { stack_.pop_back(); }
+  SvgPolylines take() {
+    if (!read_svg_) throw InputError("no <svg> element");
+    return std::move(out_);
   }
 
  private:
-  cv::Point2d at(double x, double y) const { return relative_ ? pen_ + cv::Point2d(x, y) : cv::Point2d(x, y); }
-  cv::Point2d place(cv::Point2d p) const {
-    const cv::Matx23d& t = transform_;
-    return {t(0, 0) * p.x + t(0, 1) * p.y + t(0, 2), t(1, 0) * p.x + t(1, 1) * p.y + t(1, 2)};
-  }
-
-  void line_to(cv::Point2d p) {
-    pen_ = p;
-    add(place(p));
-  }
-
-  // Every point the tracer makes: within kMaxSvgCoordinate, and kMaxSvgPoints in all.
-  void add(cv::Point2d p) {
-    if (!(std::abs(p.x) <= kMaxSvgCoordinate && std::abs(p.y) <= kMaxSvgCoordinate))
-      throw InputError(file_.string() + ": a coordinate that is not finite or beyond 1e6");
-    if (++points_ > kMaxSvgPoints) throw InputError(file_.string() + ": more than 20 million points once curves are flattened");
-    line_.push_back(p);
-  }
-
-  // The first pair starts a new polyline; later pairs are line-tos.
-  void move_to(const std::vector<double>& v) {
-    for (std::size_t k = 0; k + 1 < v.size(); k += 2) {
-      const cv::Point2d p = at(v[k], v[k + 1]);
-      if (k == 0) finish(false), start_ = p;
-      line_to(p);
+  void read_view_box(const Attributes& a) {
+    read_svg_ = true;
+    std::vector<double> box;
+    if (const auto it = a.find("viewBox"); it != a.end()) {
+      box = numbers(it->second);
+    } else if (a.count("width") && a.count("height")) {
+      box = {0, 0, user_length(a.at("width")), user_length(a.at("height"))};
     }
+    const auto usable = [](double v) { return std::isfinite(v) && std::abs(v) <= kMaxSvgCoordinate; };
+    if (box.size() != 4 || !(box[2] > 0 && box[3] > 0) || !usable(box[0]) || !usable(box[1]) || !usable(box[2]) ||
+        !usable(box[3]))
+      throw InputError("no usable viewBox (nor a width and height in px, pt, pc, mm, cm or in)");
+    out_.view_origin = {box[0], box[1]};
+    out_.view_box = {box[2], box[3]};
   }
 
-  void curve_to(const std::vector<double>& v) {
-    for (std::size_t k = 0; k + 5 < v.size(); k += 6) {
-      const cv::Point2d p1 = at(v[k], v[k + 1]), p2 = at(v[k + 2], v[k + 3]), p3 = at(v[k + 4], v[k + 5]);
-      const double length = cv::norm(p1 - pen_) + cv::norm(p2 - p1) + cv::norm(p3 - p2);
-      if (!(length <= 8 * kMaxSvgCoordinate)) throw InputError(file_.string() + ": a curve with a coordinate that is not finite or beyond 1e6");
-      const long n = std::max(1L, static_cast<long>(std::ceil(length / step_)));
-      if (points_ + n > kMaxSvgPoints) throw InputError(file_.string() + ": more than 20 million points once curves are flattened");
-      for (long s = 1; s <= n; ++s) add(place(bezier(pen_, p1, p2, p3, static_cast<double>(s) / n)));
-      pen_ = p3;
-    }
-  }
-
-  void finish(bool closed) {
-    if (line_.size() >= 2) {
-      if (closed) line_.push_back(line_.front());
-      out_.polylines.push_back(line_);
-      out_.closed.push_back(closed);
-    }
-    line_.clear();
-  }
-
-  cv::Matx23d transform_;
+  struct Frame {
+    cv::Matx33d transform;
+    bool drawn;
+  };
   double step_;
-  SvgPolylines& out_;
-  std::filesystem::path file_;
-  std::size_t& points_;
-  std::vector<cv::Point2d> line_;
-  cv::Point2d pen_{0, 0}, start_{0, 0};
-  bool relative_ = false;
+  std::vector<Frame> stack_;
+  std::size_t points_ = 0;
+  bool read_svg_ = false;
+  SvgPolylines out_;
 };
+
+// expat calls C functions; an exception must not cross them, so it stops the parser and waits.
+struct Parse {
+  XML_Parser parser;
+  Reader reader;
+  std::string error;
+};
+
+void XMLCALL on_start(void* user, const XML_Char* name, const XML_Char** attributes) {
+  auto* p = static_cast<Parse*>(user);
+  try {
+    Attributes a;
+    for (int k = 0; attributes[k] && attributes[k + 1]; k += 2) a[attributes[k]] = attributes[k + 1];
+    p->reader.start(name, a);
+  } catch (const std::exception& e) {
+    p->error = e.what();
+    XML_StopParser(p->parser, XML_FALSE);
+  }
+}
+
+// After a stop, expat may still end the element whose start failed (one written <x/>).
+void XMLCALL on_end(void* user, const XML_Char*) {
+  auto* p = static_cast<Parse*>(user);
+  if (p->error.empty()) p->reader.end();
+}
 
 }  // namespace
 
 SvgPolylines read_svg_polylines(const std::filesystem::path& path, double step) {
-  std::ifstream file(path);
+  std::ifstream file(path, std::ios::binary);
   if (!file) throw InputError(path.string() + ": cannot open the SVG");
   std::stringstream buffer;
   buffer << file.rdbuf();
   const std::string text = buffer.str();
-  SvgPolylines out;
-  const std::vector<std::string> svg = tags(text, "svg");
-  if (svg.empty()) throw InputError(path.string() + ": no <svg> element");
-  const auto box = numbers(attribute(svg.front(), "viewBox"));
-  const auto usable = [](double v) { return std::isfinite(v) && std::abs(v) <= kMaxSvgCoordinate; };
-  if (box.size() != 4 || !(box[2] > 0 && box[3] > 0) || !usable(box[0]) || !usable(box[1]) || !usable(box[2]) || !usable(box[3]))
-    throw InputError(path.string() + ": no usable viewBox");
-  out.view_origin = {box[0], box[1]};
-  out.view_box = {box[2], box[3]};
-  std::size_t points = 0;
-  for (const std::string& element : tags(text, "path"))
-    PathTracer(path_transform(element, path), step, out, path, points).trace(attribute(element, "d"), path);
-  return out;
+  if (text.size() > static_cast<std::size_t>(INT_MAX)) throw InputError(path.string() + ": over 2 GB, not a drawing");
+  const std::unique_ptr<XML_ParserStruct, void (*)(XML_Parser)> parser(XML_ParserCreate(nullptr), XML_ParserFree);
+  if (!parser) throw std::bad_alloc();
+  Parse parse{parser.get(), Reader(step), {}};
+  XML_SetUserData(parser.get(), &parse);
+  XML_SetElementHandler(parser.get(), on_start, on_end);
+  if (XML_Parse(parser.get(), text.data(), static_cast<int>(text.size()), XML_TRUE) == XML_STATUS_ERROR) {
+    if (!parse.error.empty()) throw InputError(path.string() + ": " + parse.error);
+    throw InputError(path.string() + ": not XML (" + XML_ErrorString(XML_GetErrorCode(parser.get())) + " at line " +
+                     std::to_string(XML_GetCurrentLineNumber(parser.get())) + ")");
+  }
+  try {
+    return parse.reader.take();
+  } catch (const InputError& e) {
+    throw InputError(path.string() + ": " + e.what());
+  }
 }
 
 cv::Point2d svg_to_pixel(const SvgPolylines& svg, cv::Point2d p, cv::Size2d size) {

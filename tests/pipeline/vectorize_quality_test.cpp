@@ -221,14 +221,16 @@ TEST(VectorizeQuality, RoughKeysConsolidateIntoTheLinesTheyMean) {
   // Measured, consolidated by default (auto) / kept as drawn (--consolidate off):
   //   20-0  Chamfer 1.728 to truth, 1.233 from it; 80 / 175 lines for 44 (1.82 / 3.98)
   //   24-0  Chamfer 1.163, 1.178; 45 / 98 lines for 43 (1.05 / 2.28)
-  //   30-0  Chamfer 1.776, 1.957; 25 / 105 lines for 14 (1.79 / 7.5) (pencil on grey paper)
+  //   30-0  Chamfer 1.777, 1.985; 25 / 105 lines for 14 (1.79 / 7.5) (pencil on grey paper; its
+  //         SVG's paths are scaled by their matrix() about 1 %, and flattened since at 0.5 units
+  //         after it rather than before: 1.776, 1.957 then)
   // The bundle's centre line lies off some single passes of the truth (Chamfer from the truth
   // grows on 20-0 and 24-0), and hatching the clean drawing leaves out stays (to the truth).
   struct Rough {
     const char* key;
     double chamfer_to, chamfer_from, line_ratio;  // consolidated, within 0.02 (px) and 0.05
   };
-  for (const Rough& c : {Rough{"20-0", 1.728, 1.233, 1.82}, Rough{"24-0", 1.163, 1.178, 1.05}, Rough{"30-0", 1.776, 1.957, 1.79}}) {
+  for (const Rough& c : {Rough{"20-0", 1.728, 1.233, 1.82}, Rough{"24-0", 1.163, 1.178, 1.05}, Rough{"30-0", 1.777, 1.985, 1.79}}) {
     const std::string scan = std::string("jostc/rough/raster/") + c.key + ".png";
     const cv::Mat ink = vectorize::ink_mask(read_image(test::data_dir() / scan));
     const VectorTruth truth = read_vector_truth(test::data_dir() / (std::string("jostc/rough/svg/") + c.key + ".svg"), ink.size());

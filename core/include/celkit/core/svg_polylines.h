@@ -1,13 +1,18 @@
 #pragma once
-// Reading the centrelines of an SVG drawing (the ground truth of the vectorization data sets):
-// every <path> as a polyline, cubic Béziers flattened. This reads the subset such files use -
-// path commands M, L, C, H, V, Z in absolute or relative form, and a translate() or matrix()
-// transform on the path - not SVG in general (no groups' transforms, arcs or styles).
-#include <cstddef>
+// Reading the centrelines of an SVG drawing (the ground truth of the vectorization data sets,
+// and vector keys drawn in any editor): every drawn path and basic shape (line, polyline,
+// polygon, rect, circle, ellipse) as polylines, curves and arcs flattened (svg_path_data.h), in
+// the outermost viewBox's units. The document is parsed as XML (expat); each element's
+// transform list (matrix, translate, scale, rotate, skewX, skewY) composes with its groups'.
+// What is not drawn is left out: <defs>, <symbol>, <clipPath>, <mask>, <marker>, <pattern> and
+// elements with display none. Styles, text and images carry no centrelines and are ignored;
+// <use> (a reference to a drawn element elsewhere) is refused.
 #include <filesystem>
 #include <vector>
 
 #include <opencv2/core/types.hpp>
+
+#include <celkit/core/svg_path_data.h>
 
 namespace celkit {
 
@@ -15,16 +20,14 @@ struct SvgPolylines {
   cv::Point2d view_origin;                          // the viewBox's min-x and min-y
   cv::Size2d view_box;                              // the viewBox's width and height
   std::vector<std::vector<cv::Point2d>> polylines;  // one per subpath, in viewBox units
-  std::vector<bool> closed;                         // whether each subpath ended with Z
+  std::vector<bool> closed;                         // whether each subpath is closed (Z, or a closed shape)
 };
 
-// What an SVG may hold: coordinates (and the viewBox) within 1e6 units, and 20 million points once
-// its curves are flattened. Beyond them a file is malformed, not a drawing.
-inline constexpr double kMaxSvgCoordinate = 1e6;
-inline constexpr std::size_t kMaxSvgPoints = 20'000'000;
-
-// Béziers are flattened to segments of at most `step` viewBox units. Throws InputError naming the
-// file for a missing file, no viewBox, a path command outside the subset, or beyond the limits.
+// Curves are flattened to segments of at most `step` viewBox units. Without a viewBox the
+// document's width and height (px, or pt, pc, mm, cm, in converted to px) are the user space.
+// Throws InputError naming the file for a missing file, a document that is not XML or has no
+// <svg>, no usable viewBox or size, a path command or transform outside SVG's, a <use>, or
+// beyond the limits of svg_path_data.h.
 SvgPolylines read_svg_polylines(const std::filesystem::path& path, double step = 0.5);
 
 // A point in viewBox units on a raster of `size` whose viewBox covers it edge to edge, in
