@@ -41,6 +41,36 @@ TEST(TweenCli, WritesGraphsSvgPngOnionSheetAndManifest) {
   EXPECT_TRUE(listed);
 }
 
+TEST(TweenCli, SvgKeysFromAnEditorTweenTheirShapesAndCurves) {
+  // A group's translate, a circle, a quadratic with its smooth continuation, a rounded rectangle:
+  // three strokes a key, each moved a few pixels. At t = 1/2 the circle is halfway: its drawn
+  // ring centres on (95, 92.5) between (90, 90) and (100, 95), radius 31 between 30 and 32; in
+  // pixel coordinates (pixel centres at integers, half a unit off the SVG's) at (94.5, 92).
+  const auto dir = test::scratch_dir("tween_svg");
+  const auto key = [&](const std::string& name, int dx, int dy, int r, int q) {
+    std::ofstream(dir / name) << R"svg(<svg xmlns="http://www.w3.org/2000/svg" width="200" height="200" viewBox="0 0 200 200">)svg"
+                              << "<g transform=\"translate(" << dx << " " << dy << ")\"><circle cx=\"50\" cy=\"50\" r=\"" << r
+                              << "\"/><path d=\"M20 140 q40 -" << q << " 80 0 t80 0\"/></g>"
+                              << R"svg(<rect x="120" y="20" width="50" height="40" rx="8"/></svg>)svg";
+    return (dir / name).string();
+  };
+  const std::string a = key("a.svg", 40, 40, 30, 40), b = key("b.svg", 50, 45, 32, 50);
+  const auto r = run_celkit("tween " + a + " " + b + " --timing 0.5 -o " + (dir / "out").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto manifest = read_json(dir / "out" / "manifest.json");
+  EXPECT_EQ(manifest["strokes_a"], 3);
+  EXPECT_EQ(manifest["matched"], 3);
+  const StrokeGraph half = read_stroke_graph(dir / "out" / "tween_01.json");
+  ASSERT_EQ(half.strokes.size(), 3u);
+  double best = 1e9;  // the stroke nearest a ring of radius 31 about (94.5, 92)
+  for (const Stroke& s : half.strokes) {
+    double worst = 0;
+    for (const StrokeVertex& v : s.points) worst = std::max(worst, std::abs(cv::norm(v.position - cv::Point2d(94.5, 92)) - 31));
+    best = std::min(best, worst);
+  }
+  EXPECT_LT(best, 0.2) << best;
+}
+
 TEST(TweenCli, BadInputIsOneLineAndWritesNothing) {
   const auto dir = test::scratch_dir("tween_errors");
   write_image(dir / "small.png", cv::Mat(100, 80, CV_8U, cv::Scalar(255)));
