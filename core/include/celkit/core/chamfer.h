@@ -16,11 +16,13 @@ struct ChamferDistance {
 // Between two point sets. Throws InputError if either is empty.
 ChamferDistance chamfer_distance(const std::vector<cv::Point2d>& a, const std::vector<cv::Point2d>& b);
 
-// The points of closed polylines resampled every `spacing` pixels along their edges.
+// The points of closed polylines: every vertex, and each edge divided evenly into pieces of at
+// most `spacing` pixels. Vertices closer than that stay as they are, so a mean over the points
+// weighs a stretch by its vertices where they are denser than `spacing`.
 std::vector<cv::Point2d> sample_closed_polylines(const std::vector<std::vector<cv::Point2d>>& polylines,
                                                  double spacing = 0.25);
 
-// The points of one open polyline resampled every `spacing` pixels, both ends included.
+// The same for one open polyline, both ends included.
 std::vector<cv::Point2d> sample_polyline(const std::vector<cv::Point2d>& line, double spacing = 0.25);
 
 }  // namespace celkit
