@@ -14,6 +14,7 @@
 #include <celkit/pipeline/evaluate_segmentation.h>
 #include <celkit/pipeline/evaluate_tween.h>
 #include <celkit/pipeline/evaluate_vectorization.h>
+#include <celkit/pipeline/evaluate_vectorization_set.h>
 
 #include "commands.h"
 #include "options.h"
@@ -83,7 +84,39 @@ struct VectorizeEvalArguments {
   bool json = false;
 };
 
+// Over folders: a line per key of celkit's figures, then their spread.
+void run_vectorize_set_eval(const VectorizeEvalArguments& a) {
+  const pipeline::VectorizationSet set = pipeline::compare_vectorization_set(a.scan, a.truth, a.options);
+  if (!a.overlay.empty()) {
+    std::filesystem::create_directories(a.overlay);
+    for (const auto& c : set.keys)
+      write_image(a.overlay / (c.scan.stem().string() + "_overlay.png"), pipeline::vectorization_overlay(read_image(c.scan), c));
+  }
+  if (a.json) return print_json(pipeline::to_json(set));
+  std::printf("celkit on %zu keys (%zu scans without an SVG of their stem); matches within %.1f px\n", set.keys.size(),
+              set.without_truth.size(), a.options.radius);
+  std::printf("%-20s %7s %6s %7s %9s %9s %8s %10s %10s\n", "key", "junc F1", "lines", "purity", "CD->true", "CD<-true",
+              "ink IoU", "redraw", "on marks");
+  for (const auto& c : set.keys) {
+    const auto& s = c.methods[0].scores;
+    const auto& ink = c.ink[0].scores;
+    std::printf("%-20s %7.3f %6.2f %7.3f %9.3f %9.3f %8.4f %10.3f %10.3f\n", c.scan.stem().c_str(), s.junction_f1(),
+                s.line_ratio(), s.line_purity, s.chamfer_to_truth, s.chamfer_from_truth, ink.iou, ink.redraw_chamfer,
+                ink.redraw_marks_chamfer);
+  }
+  const auto spread = pipeline::celkit_spread(set);  // the columns above, in their order
+  constexpr int widths[] = {7, 6, 7, 9, 9, 8, 10, 10}, digits[] = {3, 2, 3, 3, 3, 4, 3, 3};
+  using pipeline::Spread;
+  for (const auto& [row, field] : {std::pair{"median", &Spread::median}, {"min", &Spread::min}, {"max", &Spread::max}}) {
+    std::printf("%-20s", row);
+    for (std::size_t k = 0; k < spread.size() && k < std::size(widths); ++k)
+      std::printf(" %*.*f", widths[k], digits[k], spread[k].*field);
+    std::printf("\n");
+  }
+}
+
 void run_vectorize_eval(const VectorizeEvalArguments& a) {
+  if (std::filesystem::is_directory(a.scan)) return run_vectorize_set_eval(a);
   const pipeline::VectorizationComparison c = pipeline::compare_vectorization(a.scan, a.truth, a.options);
   if (!a.overlay.empty()) write_image(a.overlay, pipeline::vectorization_overlay(read_image(a.scan), c));
   if (a.json) return print_json(pipeline::to_json(c));
@@ -204,18 +237,21 @@ void add_segment_eval(CLI::App* eval) {
 
 void add_vectorize_eval(CLI::App* eval) {
   const auto [cmd, a] = add_command<VectorizeEvalArguments>(*eval, "vectorize", kAboutEvalVectorize, run_vectorize_eval);
-  cmd->add_option("--scan", a->scan, "The line art")->required()->check(CLI::ExistingFile);
-  cmd->add_option("--truth", a->truth, "SVG of the true centrelines (its viewBox is scaled onto the scan)")
+  cmd->add_option("--scan", a->scan, "The line art, or a folder of keys: each scored against the SVG of its stem in --truth, with the spread")
       ->required()
-      ->check(CLI::ExistingFile);
+      ->check(CLI::ExistingPath);
+  cmd->add_option("--truth", a->truth, "SVG of the true centrelines (its viewBox is scaled onto the scan), or a folder of them")
+      ->required()
+      ->check(CLI::ExistingPath);
   cmd->add_option("--graph", a->options.graph, "celkit's stroke graph (default: vectorize the scan now)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--radius", a->options.radius, "Match junctions and ends within this many px")->capture_default_str();
   cmd->add_flag("--visible-only", a->options.visible_only,
                 "Keep only the truth within 2 px of the scan's ink (truth that includes hidden strokes)");
   cmd->add_option("--overlay", a->overlay,
-                  "Also write this PNG: the truth (grey) under celkit's strokes, true junctions and ends found "
-                  "(green) or missed (orange), celkit's that match nothing (red)");
+                  "Also write this PNG (over folders: this folder of STEM_overlay.png): the truth (grey) under "
+                  "celkit's strokes, true junctions and ends found (green) or missed (orange), celkit's that match "
+                  "nothing (red)");
   add_consolidate_options(cmd, a->options.consolidate);
   add_json_flag(cmd, a->json);
 }

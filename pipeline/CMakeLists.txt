@@ -13,6 +13,7 @@ celkit_module(NAME pipeline
     src/evaluate_segmentation.cpp
     src/evaluate_tween.cpp
     src/evaluate_vectorization.cpp
+    src/evaluate_vectorization_set.cpp
     src/vectorization_overlay.cpp
     src/frame_reader.cpp
     src/inbetween_baselines.cpp

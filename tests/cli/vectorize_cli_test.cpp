@@ -1,4 +1,6 @@
 // `celkit vectorize` on a file and on several, and its answers to bad input.
+#include <algorithm>
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
@@ -70,6 +72,35 @@ TEST(VectorizeCli, EvalScoresCelkitAndThePlainSkeletonInOneRun) {
   // Its JPEG noise on blank paper is no mark: the redraw is nearer the marks (measured 2.92 / 7.00).
   EXPECT_LT(doc["ink"][0]["redraw_marks_chamfer_x1e5"].get<double>(), doc["ink"][0]["redraw_chamfer_x1e5"].get<double>() - 2);
   EXPECT_EQ(doc["methods"][0]["scores"]["truth_strokes"], 24);
+}
+
+TEST(VectorizeCli, EvalOverFoldersScoresEveryKeyWithATruthAndTheirSpread) {
+  // data/jostc/clean: 7 scans, 3 with an SVG of their stem (2-0, 4-0, 7-0). Each key scores as it
+  // does alone (4-0: junction F1 0.750, as above), and the spread is over the three: junction F1
+  // measured 0.750, 0.750, 0.667 (median 0.750, least 0.667).
+  const auto dir = test::scratch_dir("eval_vectorize_set");
+  const auto r = run_celkit("eval vectorize --scan " + data("jostc/clean/raster") + " --truth " + data("jostc/clean/svg") +
+                            " --overlay " + (dir / "overlays").string() + " --json");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto doc = nlohmann::json::parse(r.output);
+  ASSERT_EQ(doc["keys"].size(), 3u);
+  EXPECT_EQ(doc["without_truth"].size(), 4u);
+  std::vector<double> f1;
+  for (const auto& key : doc["keys"]) f1.push_back(key["methods"][0]["scores"]["junction_f1"].get<double>());
+  EXPECT_NE(doc["keys"][1]["scan"].get<std::string>().find("4-0.png"), std::string::npos);
+  EXPECT_NEAR(f1[1], 0.750, 0.03);
+  const auto& spread = doc["spread"][0];
+  EXPECT_EQ(spread["figure"], "junction_f1");
+  EXPECT_DOUBLE_EQ(spread["min"].get<double>(), *std::min_element(f1.begin(), f1.end()));
+  EXPECT_DOUBLE_EQ(spread["max"].get<double>(), *std::max_element(f1.begin(), f1.end()));
+  std::sort(f1.begin(), f1.end());
+  EXPECT_DOUBLE_EQ(spread["median"].get<double>(), f1[1]);
+  for (const char* stem : {"2-0", "4-0", "7-0"}) EXPECT_TRUE(fs::exists(dir / "overlays" / (std::string(stem) + "_overlay.png")));
+  test::expect_input_errors({{"eval vectorize --scan " + data("jostc/clean/raster") + " --truth " + data("jostc/clean/svg/2-0.svg"),
+                              "not a folder of SVG truths"},
+                             {"eval vectorize --scan " + data("jostc/clean/raster") + " --truth " + data("kid"),
+                              "no scan has an SVG of its stem"}},
+                            dir / "none");
 }
 
 }  // namespace
