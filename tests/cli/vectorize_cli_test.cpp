@@ -69,8 +69,9 @@ TEST(VectorizeCli, EvalScoresCelkitAndThePlainSkeletonInOneRun) {
   EXPECT_EQ(doc["ink"][0]["method"], "celkit");
   EXPECT_NEAR(doc["ink"][0]["iou"].get<double>(), 0.950, 0.01);
   EXPECT_GT(doc["ink"][0]["redraw_chamfer_x1e5"].get<double>(), 0);
-  // Its JPEG noise on blank paper is no mark: the redraw is nearer the marks (measured 2.92 / 7.00).
-  EXPECT_LT(doc["ink"][0]["redraw_marks_chamfer_x1e5"].get<double>(), doc["ink"][0]["redraw_chamfer_x1e5"].get<double>() - 2);
+  // Its JPEG noise is no mark: the redraw is nearer the marks (measured 0.73) than the scan (7.00).
+  EXPECT_LT(doc["ink"][0]["redraw_marks_chamfer_x1e5"].get<double>(), 0.8);
+  EXPECT_LT(doc["ink"][0]["redraw_marks_chamfer_x1e5"].get<double>(), doc["ink"][0]["redraw_chamfer_x1e5"].get<double>() - 5);
   EXPECT_EQ(doc["methods"][0]["scores"]["truth_strokes"], 24);
 }
 

@@ -114,13 +114,13 @@ TEST(VectorizeQuality, OnThePhotographedSketchTheRedrawIsScoredAgainstItsMarksNo
   // jostc rough 30-0 is a photograph: its paper is grey (about 60 % of white) and grainy, so
   // against the scan itself every pixel is ink and every method scores in the thousands
   // (measured: celkit 4962, the ink mask 4980). Against the scan's marks on white the figures
-  // part: celkit 8.99, the plain skeleton 8.98, potrace 9.56, the ink mask 9.46. On kid frame 0,
+  // part: celkit 2.50, the plain skeleton 3.83, potrace 2.63, the ink mask 2.58. On kid frame 0,
   // a render on white, the two scores are one (0.442).
   const VectorizationComparison photo = compare_vectorization(test::data_dir() / "jostc/rough/raster/30-0.png",
                                                               test::data_dir() / "jostc/rough/svg/30-0.svg");
   ASSERT_EQ(photo.ink.size(), 4u);
   EXPECT_GT(photo.ink[3].scores.redraw_chamfer, 1000);  // the grey paper, all ink to the raw score
-  EXPECT_LT(photo.ink[0].scores.redraw_marks_chamfer, 9.5);
+  EXPECT_LT(photo.ink[0].scores.redraw_marks_chamfer, 2.7);
   EXPECT_LT(photo.ink[0].scores.redraw_marks_chamfer, photo.ink[2].scores.redraw_marks_chamfer);
   EXPECT_GT(photo.ink[0].scores.iou, 0.80);
   const VectorizationComparison render = compare_vectorization(test::data_dir() / "kid/lineart/frame_0000.png",

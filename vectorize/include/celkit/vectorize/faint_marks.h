@@ -46,9 +46,12 @@ void append_marks(StrokeGraph& lines, const StrokeGraph& marks);
 // grain or compression noise is ink wherever it is. The paper's tone is divided out
 // (ink_contrast), and so is its noise: blank paper (further than kBlankPaperReach from any ink or
 // faint mark) reaches a contrast whose kPaperNoiseQuantile is the paper's noise ceiling, and only
-// contrast above it is a mark, rescaled so black stays black. A render on white paper, noiseless,
-// comes back as its own grey. Throws InputError as ink_mask() does.
-inline constexpr double kBlankPaperReach = 10.0;      // px
+// contrast above it is a mark, rescaled so black stays black. Blank paper starts just past the
+// lines' antialiased edges, because a JPEG's ringing crowds the lines: on jostc clean 4-0 and 7-0,
+// with blank paper taken only over 10 px from the ink, it stayed a mark around every line (the
+// ink mask drawn again scored 6.06 and 5.45 against the marks; from 3 px, 1.51 and 1.05). A render
+// on white paper, noiseless, comes back as its own grey. Throws InputError as ink_mask() does.
+inline constexpr double kBlankPaperReach = 3.0;      // px: past the lines' antialiased edges
 inline constexpr double kPaperNoiseQuantile = 0.999;  // of blank paper's contrast
 cv::Mat marks_on_white(const cv::Mat& image);
 
