@@ -212,7 +212,7 @@ std::string stroke_graph_svg(const StrokeGraph& graph) {
     svg << "<filter id=\"edge\"><feGaussianBlur stdDeviation=\"" << graph.appearance.edge_blur_px << "\"/></filter>\n";
   }
   svg << "<g fill=\"" << fill << "\"" << (graph.appearance.edge_blur_px > 0 ? " filter=\"url(#edge)\"" : "") << ">\n";
-  for (const auto& s : graph.strokes) {
+  const auto draw = [&](const Stroke& s) {
     const auto& p = s.points;
     // Offset each vertex along the normal of its neighbouring chord, half the width each side.
     std::vector<cv::Point2d> side_a, side_b;
@@ -231,7 +231,20 @@ std::string stroke_graph_svg(const StrokeGraph& graph) {
       svg << "<circle cx=\"" << end->position.x << "\" cy=\"" << end->position.y << "\" r=\"" << 0.5 * end->thickness
           << "\"/>\n";
     }
+  };
+  // Each line (chain) a group of its strokes, so that an editor selects a line as drawn; strokes
+  // in no chain on their own.
+  std::map<int, const Stroke*> by_id;
+  for (const auto& s : graph.strokes) by_id[s.id] = &s;
+  std::set<int> chained;
+  for (const auto& chain : graph.chains) {
+    svg << "<g id=\"line-" << chain.id << "\">\n";
+    for (int id : chain.strokes)
+      if (const auto it = by_id.find(id); it != by_id.end()) draw(*it->second), chained.insert(id);
+    svg << "</g>\n";
   }
+  for (const auto& s : graph.strokes)
+    if (!chained.count(s.id)) draw(s);
   svg << "</g>\n</svg>\n";
   return svg.str();
 }

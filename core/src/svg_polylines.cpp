@@ -148,7 +148,8 @@ class Reader {
   explicit Reader(double step) : step_(step) {}
 
   void start(const std::string& qualified, const Attributes& a) {
-    const std::string name = qualified.substr(qualified.find(':') == std::string::npos ? 0 : qualified.find(':') + 1);
+    const std::size_t colon = qualified.find(':');  // an "svg:" prefix names SVG's elements too
+    const std::string name = colon == std::string::npos ? qualified : qualified.substr(colon + 1);
     if (stack_.empty()) {
       if (name != "svg") throw InputError("no <svg> element");
       read_view_box(a);

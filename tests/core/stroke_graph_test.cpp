@@ -136,6 +136,26 @@ TEST(StrokeGraph, SvgDrawsEachStrokeAsAFilledOutlineWithRoundEnds) {
   ASSERT_NE(start, std::string::npos) << svg.substr(0, 400);
   EXPECT_NE(svg.find("L50 49 Z", start), std::string::npos);
   EXPECT_EQ(svg.find("nan"), std::string::npos);
+  EXPECT_EQ(svg.find("<g id=\"line-"), std::string::npos);  // no chains, no lines
+}
+
+TEST(StrokeGraph, SvgGroupsEachChainsStrokesAsOneLine) {
+  // East and west chained through the centre, north alone: one line of two strokes, in the
+  // chain's order, and one stroke on its own; every stroke drawn once.
+  StrokeGraph g = plus_sign();
+  g.strokes.erase(g.strokes.begin() + 3);
+  g.chains = {{7, {2, 0}}};
+  const std::string svg = stroke_graph_svg(g);
+  const std::size_t line = svg.find("<g id=\"line-7\">"), end = svg.find("</g>", line);
+  ASSERT_NE(line, std::string::npos) << svg;
+  const std::size_t west = svg.find("id=\"stroke-2\"", line), east = svg.find("id=\"stroke-0\"", line);
+  EXPECT_LT(west, east);
+  EXPECT_LT(east, end);
+  const std::size_t north = svg.find("id=\"stroke-1\"");
+  EXPECT_GT(north, end);
+  std::size_t paths = 0;
+  for (std::size_t at = 0; (at = svg.find("<path", at)) != std::string::npos; ++at) ++paths;
+  EXPECT_EQ(paths, 3u);
 }
 
 }  // namespace

@@ -104,7 +104,9 @@ StrokeGraph read_stroke_graph(const std::filesystem::path& path);
 void write_stroke_graph(const std::filesystem::path& path, const StrokeGraph& graph);
 
 // SVG of the graph: each stroke as a filled outline of its variable width (the centreline offset
-// by half the thickness on both sides, with round ends), dark on transparent, in the image's size.
+// by half the thickness on both sides, with round ends), dark on transparent, in the image's size;
+// the strokes of each chain in a group <g id="line-K"> in the chain's order, so that an editor
+// selects a line as the artist drew it.
 std::string stroke_graph_svg(const StrokeGraph& graph);
 
 }  // namespace celkit
