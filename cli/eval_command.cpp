@@ -97,21 +97,24 @@ void run_vectorize_set_eval(const VectorizeEvalArguments& a) {
               set.without_truth.size(), a.options.radius);
   std::printf("%-20s %7s %6s %7s %9s %9s %8s %10s %10s\n", "key", "junc F1", "lines", "purity", "CD->true", "CD<-true",
               "ink IoU", "redraw", "on marks");
-  for (const auto& c : set.keys) {
-    const auto& s = c.methods[0].scores;
-    const auto& ink = c.ink[0].scores;
-    std::printf("%-20s %7.3f %6.2f %7.3f %9.3f %9.3f %8.4f %10.3f %10.3f\n", c.scan.stem().c_str(), s.junction_f1(),
-                s.line_ratio(), s.line_purity, s.chamfer_to_truth, s.chamfer_from_truth, ink.iou, ink.redraw_chamfer,
-                ink.redraw_marks_chamfer);
-  }
-  const auto spread = pipeline::celkit_spread(set);  // the columns above, in their order
+  // The columns of celkit_figures, in its order.
   constexpr int widths[] = {7, 6, 7, 9, 9, 8, 10, 10}, digits[] = {3, 2, 3, 3, 3, 4, 3, 3};
-  using pipeline::Spread;
-  for (const auto& [row, field] : {std::pair{"median", &Spread::median}, {"min", &Spread::min}, {"max", &Spread::max}}) {
-    std::printf("%-20s", row);
-    for (std::size_t k = 0; k < spread.size() && k < std::size(widths); ++k)
-      std::printf(" %*.*f", widths[k], digits[k], spread[k].*field);
+  const auto row = [&](const std::string& name, const std::vector<double>& values) {
+    std::printf("%-20s", name.c_str());
+    for (std::size_t k = 0; k < values.size() && k < std::size(widths); ++k) std::printf(" %*.*f", widths[k], digits[k], values[k]);
     std::printf("\n");
+  };
+  for (const auto& c : set.keys) {
+    std::vector<double> values;
+    for (const auto& figure : pipeline::celkit_figures(c)) values.push_back(figure.second);
+    row(c.scan.stem().string(), values);
+  }
+  const auto spread = pipeline::celkit_spread(set);
+  using pipeline::Spread;
+  for (const auto& [name, field] : {std::pair{"median", &Spread::median}, {"min", &Spread::min}, {"max", &Spread::max}}) {
+    std::vector<double> values;
+    for (const Spread& s : spread) values.push_back(s.*field);
+    row(name, values);
   }
 }
 

@@ -1,7 +1,6 @@
 #include <celkit/pipeline/evaluate_vectorization_set.h>
 
 #include <algorithm>
-#include <functional>
 #include <utility>
 
 #include <nlohmann/json.hpp>
@@ -34,24 +33,28 @@ VectorizationSet compare_vectorization_set(const std::filesystem::path& scans, c
   return set;
 }
 
+std::vector<std::pair<std::string, double>> celkit_figures(const VectorizationComparison& key) {
+  const VectorScores& s = key.methods[0].scores;
+  const InkScores& ink = key.ink[0].scores;
+  return {{"junction_f1", s.junction_f1()},
+          {"line_ratio", s.line_ratio()},
+          {"line_purity", s.line_purity},
+          {"chamfer_to_truth_px", s.chamfer_to_truth},
+          {"chamfer_from_truth_px", s.chamfer_from_truth},
+          {"ink_iou", ink.iou},
+          {"redraw_chamfer_x1e5", ink.redraw_chamfer},
+          {"redraw_marks_chamfer_x1e5", ink.redraw_marks_chamfer}};
+}
+
 std::vector<Spread> celkit_spread(const VectorizationSet& set) {
-  using Figure = std::function<double(const VectorizationComparison&)>;
-  const std::vector<std::pair<std::string, Figure>> figures = {
-      {"junction_f1", [](const auto& c) { return c.methods[0].scores.junction_f1(); }},
-      {"line_ratio", [](const auto& c) { return c.methods[0].scores.line_ratio(); }},
-      {"line_purity", [](const auto& c) { return c.methods[0].scores.line_purity; }},
-      {"chamfer_to_truth_px", [](const auto& c) { return c.methods[0].scores.chamfer_to_truth; }},
-      {"chamfer_from_truth_px", [](const auto& c) { return c.methods[0].scores.chamfer_from_truth; }},
-      {"ink_iou", [](const auto& c) { return c.ink[0].scores.iou; }},
-      {"redraw_chamfer_x1e5", [](const auto& c) { return c.ink[0].scores.redraw_chamfer; }},
-      {"redraw_marks_chamfer_x1e5", [](const auto& c) { return c.ink[0].scores.redraw_marks_chamfer; }}};
+  std::vector<std::vector<std::pair<std::string, double>>> figures;
+  for (const auto& key : set.keys) figures.push_back(celkit_figures(key));
   std::vector<Spread> out;
-  if (set.keys.empty()) return out;
-  for (const auto& [name, figure] : figures) {
+  for (std::size_t f = 0; !figures.empty() && f < figures.front().size(); ++f) {
     std::vector<double> v;
-    for (const auto& c : set.keys) v.push_back(figure(c));
+    for (const auto& key : figures) v.push_back(key[f].second);
     const auto [least, greatest] = std::minmax_element(v.begin(), v.end());
-    out.push_back({name, 0, *least, *greatest});
+    out.push_back({figures.front()[f].first, 0, *least, *greatest});
     out.back().median = upper_median(std::move(v));
   }
   return out;

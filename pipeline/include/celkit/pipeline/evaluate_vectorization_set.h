@@ -4,6 +4,7 @@
 // (issue 13: "report the spread over every key you have, not the best one").
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json_fwd.hpp>
@@ -28,9 +29,12 @@ struct Spread {
   double median = 0, min = 0, max = 0;
 };
 
-// Over the keys, celkit's: junction F1, lines per true stroke, line purity, centreline Chamfer
-// to and from the truth (px), ink IoU, the redraw's AnimeInbet Chamfer distance against the scan
-// and against its marks (x1e5). Empty without keys.
+// celkit's figures of one key, by name: junction F1, lines per true stroke, line purity,
+// centreline Chamfer to and from the truth (px), ink IoU, the redraw's AnimeInbet Chamfer
+// distance against the scan and against its marks (x1e5), in that order.
+std::vector<std::pair<std::string, double>> celkit_figures(const VectorizationComparison& key);
+
+// Each of celkit_figures over the keys, in its order. Empty without keys.
 std::vector<Spread> celkit_spread(const VectorizationSet& set);
 
 // {"keys": [to_json(comparison)...], "without_truth": [...], "spread": [{"figure", "median", "min", "max"}]}
