@@ -35,6 +35,7 @@ celkit_module(NAME pipeline
     src/train_job.cpp
     src/tween_job.cpp
     src/tween_keys.cpp
+    src/vector_truth.cpp
     src/vectorize_job.cpp
   PUBLIC_DEPS celkit::core celkit::segment celkit::contour celkit::register celkit::tween celkit::vectorize celkit::kort celkit::calm celkit::resequence
   PRIVATE_DEPS opencv_imgproc opencv_video nlohmann_json::nlohmann_json TBB::tbb)

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
-#include <optional>
 #include <tuple>
 
 #include <nlohmann/json.hpp>
@@ -15,10 +14,9 @@
 #include <celkit/core/image_io.h>
 #include <celkit/core/mask_metrics.h>
 #include <celkit/core/nearest_points.h>
-#include <celkit/core/segment_crossing.h>
 #include <celkit/core/stroke_raster.h>
-#include <celkit/core/svg_polylines.h>
 #include <celkit/pipeline/evaluate_tween.h>
+#include <celkit/vectorize/consolidation.h>
 #include <celkit/vectorize/faint_marks.h>
 #include <celkit/vectorize/ink_mask.h>
 #include <celkit/vectorize/line_appearance.h>
@@ -28,140 +26,8 @@
 namespace celkit::pipeline {
 namespace {
 
-constexpr double kVisibleReach = 2.0;  // px from ink that counts as visible
-constexpr double kTouch = 2.0;         // px: an end this close to another line makes a T
-constexpr double kBranchReach = 6.0;   // px from a junction at which a branch's direction is read
-// Branches less than this angle apart are one: at kBranchReach they are under 3 px apart, inside
-// one line's width of ink, so no drawing shows them as two.
-const double kSameBranch = std::cos(0.5);
-constexpr double kSample = 0.5;        // px between curve samples
-constexpr double kNearTruth = 4.0;     // px: line purity counts the samples this near the truth
-
-std::optional<cv::Point2d> cross(cv::Point2d p, cv::Point2d p2, cv::Point2d q, cv::Point2d q2) {
-  if (const auto c = segment_crossing(p, p2, q, q2)) return p + c->along_first * (p2 - p);
-  return std::nullopt;
-}
-
-// Points closer than `radius` become one (their mean).
-std::vector<cv::Point2d> merge_close(const std::vector<cv::Point2d>& points, double radius) {
-  std::vector<cv::Point2d> out;
-  std::vector<int> count;
-  for (const auto& p : points) {
-    bool merged = false;
-    for (std::size_t k = 0; k < out.size() && !merged; ++k) {
-      if (cv::norm(out[k] - p) < radius) {
-        out[k] = (out[k] * count[k] + p) * (1.0 / (count[k] + 1)), ++count[k], merged = true;
-      }
-    }
-    if (!merged) out.push_back(p), count.push_back(1);
-  }
-  return out;
-}
-
-// The drawing's polylines scaled onto the raster and sampled every kSample px. With `near_ink`,
-// each is cut into its runs near the ink; a polyline seen whole keeps its closedness.
-void add_visible_runs(const SvgPolylines& drawing, cv::Size size, const cv::Mat& near_ink, VectorTruth& truth,
-                      std::vector<bool>& closed) {
-  for (std::size_t k = 0; k < drawing.polylines.size(); ++k) {
-    std::vector<cv::Point2d> scaled;
-    for (const auto& p : drawing.polylines[k]) scaled.push_back(svg_to_pixel(drawing, p, size));
-    const auto samples = sample_polyline(scaled, kSample);
-    if (near_ink.empty()) {
-      truth.polylines.push_back(samples);
-      closed.push_back(drawing.closed[k]);
-      continue;
-    }
-    std::vector<cv::Point2d> run;
-    const auto flush = [&] {
-      if (run.size() >= 2) truth.polylines.push_back(run), closed.push_back(false);
-      run.clear();
-    };
-    for (const auto& p : samples) {
-      const cv::Point q(cvRound(p.x), cvRound(p.y));
-      const bool seen = q.x >= 0 && q.y >= 0 && q.x < size.width && q.y < size.height && near_ink.at<uchar>(q);
-      if (seen) run.push_back(p);
-      else flush();
-    }
-    if (run.size() == samples.size()) {
-      truth.polylines.push_back(run), closed.push_back(drawing.closed[k]);
-      run.clear();
-    }
-    flush();
-  }
-}
-
-// The ends of the open polylines: free ends into truth.ends, ends that touch another polyline
-// (a T) into `junctions`.
-void add_ends(const std::vector<bool>& closed, VectorTruth& truth, std::vector<cv::Point2d>& junctions) {
-  const auto& lines = truth.polylines;
-  for (std::size_t k = 0; k < lines.size(); ++k) {
-    if (closed[k]) continue;
-    for (const auto& end : {lines[k].front(), lines[k].back()}) {
-      bool touches = false;
-      for (std::size_t m = 0; m < lines.size() && !touches; ++m) {
-        if (m == k) continue;
-        touches = std::any_of(lines[m].begin(), lines[m].end(), [&](cv::Point2d p) { return cv::norm(p - end) <= kTouch; });
-      }
-      (touches ? junctions : truth.ends).push_back(end);
-    }
-  }
-}
-
-// Crossings between polylines (X junctions), among segments binned in a coarse grid.
-void add_crossings(const std::vector<std::vector<cv::Point2d>>& lines, std::vector<cv::Point2d>& junctions) {
-  const double cell = 8;
-  std::map<std::pair<int, int>, std::vector<std::pair<std::size_t, std::size_t>>> grid;
-  for (std::size_t k = 0; k < lines.size(); ++k)
-    for (std::size_t i = 1; i < lines[k].size(); ++i) {
-      const cv::Point2d m = 0.5 * (lines[k][i] + lines[k][i - 1]);
-      grid[{static_cast<int>(m.x / cell), static_cast<int>(m.y / cell)}].emplace_back(k, i);
-    }
-  for (const auto& [key, segments] : grid) {
-    for (int dx = 0; dx <= 1; ++dx)
-      for (int dy = -1; dy <= 1; ++dy) {
-        if (dx == 0 && dy < 0) continue;
-        const auto it = grid.find({key.first + dx, key.second + dy});
-        if (it == grid.end()) continue;
-        for (const auto& [ka, ia] : segments)
-          for (const auto& [kb, ib] : it->second) {
-            if (ka == kb || (dx == 0 && dy == 0 && ka > kb)) continue;
-            const auto& a = lines[ka];
-            const auto& b = lines[kb];
-            if (const auto x = cross(a[ia - 1], a[ia], b[ib - 1], b[ib])) junctions.push_back(*x);
-          }
-      }
-  }
-}
-
-// The directions in which lines leave `p`: each line passing within kTouch of it, followed both ways
-// from its nearest sample to kBranchReach px away. Directions within kSameBranch are one branch. A
-// junction has three branches or more: a line drawn twice over itself, or two lines joined end to
-// end (two branches), is none, though the SVG's ends touch there.
-int branch_count(cv::Point2d p, const std::vector<std::vector<cv::Point2d>>& lines, const std::vector<bool>& closed) {
-  std::vector<cv::Point2d> directions;
-  for (std::size_t k = 0; k < lines.size(); ++k) {
-    const auto& line = lines[k];
-    const auto n = static_cast<long>(line.size());
-    if (n < 2) continue;
-    long nearest = 0;
-    for (long i = 1; i < n; ++i)
-      if (cv::norm(line[i] - p) < cv::norm(line[nearest] - p)) nearest = i;
-    if (cv::norm(line[nearest] - p) > kTouch) continue;
-    for (const long step : {-1L, 1L}) {
-      for (long i = nearest + step, walked = 0; walked < n; i += step, ++walked) {
-        if (closed[k]) i = (i + n) % n;
-        if (i < 0 || i >= n) break;
-        if (const cv::Point2d d = line[i] - p; cv::norm(d) >= kBranchReach) {
-          const cv::Point2d u = d * (1.0 / cv::norm(d));
-          if (std::none_of(directions.begin(), directions.end(), [&](cv::Point2d v) { return u.dot(v) > kSameBranch; }))
-            directions.push_back(u);
-          break;
-        }
-      }
-    }
-  }
-  return static_cast<int>(directions.size());
-}
+constexpr double kSample = 0.5;     // px between curve samples
+constexpr double kNearTruth = 4.0;  // px: line purity counts the samples this near the truth
 
 // VectorScores::line_purity: the lines as chains of strokes, or each stroke a line of its own.
 double line_purity(const StrokeGraph& graph, const VectorTruth& truth) {
@@ -216,29 +82,6 @@ GraphPoints graph_points(const StrokeGraph& graph) {
   return p;
 }
 
-VectorTruth read_vector_truth(const std::filesystem::path& svg, cv::Size size, const cv::Mat& visible_ink) {
-  const SvgPolylines drawing = read_svg_polylines(svg);
-  cv::Mat near_ink;
-  if (!visible_ink.empty()) {
-    if (visible_ink.size() != size) throw InputError(svg.string() + ": the line art's size differs from the raster's");
-    cv::Mat paper_distance;
-    cv::distanceTransform(visible_ink == 0, paper_distance, cv::DIST_L2, cv::DIST_MASK_PRECISE);
-    near_ink = paper_distance <= kVisibleReach;
-  }
-  VectorTruth truth;
-  truth.strokes = drawing.polylines.size();
-  std::vector<bool> closed;
-  add_visible_runs(drawing, size, near_ink, truth, closed);
-  std::vector<cv::Point2d> junctions;
-  add_ends(closed, truth, junctions);
-  add_crossings(truth.polylines, junctions);
-  truth.junctions.clear();
-  for (const auto& j : merge_close(junctions, kTouch))
-    if (branch_count(j, truth.polylines, closed) >= 3) truth.junctions.push_back(j);
-  truth.ends = merge_close(truth.ends, kTouch);
-  return truth;
-}
-
 InkScores score_ink(const cv::Mat& coverage, const cv::Mat& art, const cv::Mat& ink, const cv::Mat& scan,
                     const cv::Mat& marks) {
   InkScores s;
@@ -287,7 +130,7 @@ VectorizationComparison compare_vectorization(const std::filesystem::path& scan,
   const cv::Mat ink = vectorize::ink_mask(image);
   // Drawn lightly is drawn: the faint marks are visible ink as well.
   const cv::Mat visible = options.visible_only ? ink | vectorize::faint_mark_mask(vectorize::ink_contrast(image), ink, {}) : cv::Mat();
-  const VectorTruth truth = read_vector_truth(svg, image.size(), visible);
+  const VectorTruth truth = read_vector_truth(svg, image.size(), visible, vectorize::typical_line_width(ink));
   VectorizationComparison c;
   StrokeGraph ours;
   if (options.graph.empty()) {

@@ -12,6 +12,7 @@
 #include <celkit/core/image_io.h>
 #include <celkit/core/stroke_raster.h>
 #include <celkit/pipeline/evaluate_vectorization.h>
+#include <celkit/vectorize/consolidation.h>
 #include <celkit/vectorize/ink_mask.h>
 #include <celkit/vectorize/vectorizer.h>
 #include "support/test_support.h"
@@ -54,7 +55,8 @@ TEST(VectorizeQuality, RealLineArtAgainstGroundTruth) {
         Case{"jostc/clean/raster/4-0.png", "jostc/clean/svg/4-0.svg", false, 0.460, 0.447, 0.950, 1.04, 0.750}}) {
     const cv::Mat image = read_image(test::data_dir() / c.scan);
     const cv::Mat ink = vectorize::ink_mask(image), marks = vectorize::marks_on_white(image);
-    const VectorTruth truth = read_vector_truth(test::data_dir() / c.truth, image.size(), c.visible_only ? ink : cv::Mat());
+    const VectorTruth truth = read_vector_truth(test::data_dir() / c.truth, image.size(), c.visible_only ? ink : cv::Mat(),
+                                                vectorize::typical_line_width(ink));
     VectorScores scores[2];
     double ink_iou[2];
     vectorize::VectorizeReport report;
@@ -173,6 +175,35 @@ TEST(VectorizeQuality, TrueJunctionsAreWhereThreeBranchesMeetNotWhereTheSvgsPath
   EXPECT_LT(cv::norm(found[1] - cv::Point2d(24.5, 87)), 0.1);
   // The join and the overdraw leave no free end either: the free ends are the lines' own.
   EXPECT_EQ(truth.ends.size(), 2u + 2u + 3u + 4u);
+}
+
+TEST(VectorizeQuality, TrueJunctionsAndEndsAreTheDrawingsWhereverThePenLifted) {
+  // Three drawings of one path each (viewBox 100 onto 100 x 100 px, so the SVG's (x, y) is the
+  // pixel (x - 0.5, y - 0.5)):
+  // - a spur drawn out and back: along y = 20 to (80, 20), back over itself to (50, 20), then
+  //   down. The drawing is a T at (50, 20) with a free end at the fold (80, 20).
+  // - a line ending on itself: along y = 50 to (90, 50), round a box and back up onto (50, 50).
+  //   A T at (50, 50) and one free end, (10, 50).
+  // - a closed loop drawn as an open path: no end, no junction.
+  const auto dir = test::scratch_dir("true_folds");
+  std::ofstream(dir / "truth.svg") << R"(<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 100 100">)"
+                                   << R"(<path d="M10 20 L80 20 L50 20 L50 40"/>)"
+                                   << R"(<path d="M10 50 L90 50 L90 70 L50 70 L50 50"/>)"
+                                   << R"(<path d="M20 80 L40 80 L40 95 L20 95 L20 80"/></svg>)";
+  // The ink's line width says where the passes part: where the return is one width off the
+  // first pass. The return turns straight down, so that is 3 px below the bar, midway 1.5 px.
+  const VectorTruth truth = read_vector_truth(dir / "truth.svg", {100, 100}, {}, 3.0);
+  ASSERT_EQ(truth.junctions.size(), 2u);
+  std::vector<cv::Point2d> junctions = truth.junctions, ends = truth.ends;
+  const auto by_y = [](cv::Point2d a, cv::Point2d b) { return a.y < b.y; };
+  std::sort(junctions.begin(), junctions.end(), by_y), std::sort(ends.begin(), ends.end(), by_y);
+  EXPECT_LT(cv::norm(junctions[0] - cv::Point2d(49.5, 21.0)), 0.6);  // the parting, sampled every 0.5 px
+  EXPECT_LT(cv::norm(junctions[1] - cv::Point2d(49.5, 49.5)), 0.1);
+  ASSERT_EQ(ends.size(), 4u);  // the spur's path: (10, 20), the fold, (50, 40); the box's (10, 50)
+  EXPECT_LT(cv::norm(ends[0] - cv::Point2d(9.5, 19.5)), 0.1);
+  EXPECT_LT(cv::norm(ends[1] - cv::Point2d(79.5, 19.5)), 0.1);
+  EXPECT_LT(cv::norm(ends[2] - cv::Point2d(49.5, 39.5)), 0.1);
+  EXPECT_LT(cv::norm(ends[3] - cv::Point2d(9.5, 49.5)), 0.1);
 }
 
 TEST(VectorizeQuality, PointsMatchOneToOneNearestPairFirst) {

@@ -13,22 +13,10 @@
 #include <opencv2/core/types.hpp>
 
 #include <celkit/core/stroke_graph.h>
+#include <celkit/pipeline/vector_truth.h>
 #include <celkit/vectorize/vectorizer.h>
 
 namespace celkit::pipeline {
-
-struct VectorTruth {
-  std::vector<std::vector<cv::Point2d>> polylines;  // raster pixels
-  std::vector<cv::Point2d> junctions, ends;
-  std::size_t strokes = 0;  // the SVG's paths (before any splitting into visible runs)
-};
-
-// The centrelines of an SVG, its viewBox scaled onto a raster of `size`. With `visible_ink`
-// (the line art, CV_8U nonzero = ink), only the parts within 2 px of ink are kept: ground truth
-// that includes strokes hidden behind fills (kid/vector_gt) is then compared like with like.
-// Ends are the ends of open polylines; junctions are ends that touch another polyline (a T) and
-// crossings between polylines (an X), merged within 2 px.
-VectorTruth read_vector_truth(const std::filesystem::path& svg, cv::Size size, const cv::Mat& visible_ink = {});
 
 // Predicted points matched one to one to true points within a radius, nearest pairs first.
 struct PointMatch {
