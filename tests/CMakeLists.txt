@@ -76,6 +76,7 @@ celkit_test(vectorize_tests
   vectorize/cross_section_test.cpp
   vectorize/faint_marks_test.cpp
   vectorize/graph_cleanup_test.cpp
+  vectorize/junction_placement_test.cpp
   vectorize/marks_on_white_test.cpp
   vectorize/line_appearance_test.cpp
   vectorize/thinning_test.cpp

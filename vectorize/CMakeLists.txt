@@ -6,6 +6,7 @@ celkit_module(NAME vectorize
     src/faint_marks.cpp
     src/graph_cleanup.cpp
     src/ink_mask.cpp
+    src/junction_placement.cpp
     src/line_appearance.cpp
     src/line_width.cpp
     src/pixel_graph.cpp

@@ -75,7 +75,10 @@ TEST(KortQuality, JostcHandThatTurnsBeatsLinearAndTheNearestKey) {
   const TweenComparison c = compare_tween(data("jostc/clean/raster/2-0.png"), data("jostc/clean/raster/2-2.png"),
                                           data("jostc/clean/raster/2-1.png"), 0.5);
   ASSERT_TRUE(c.kort_coons.has_value());
-  EXPECT_LT(*c.kort_coons, 44.5);       // measured 41.83 (its own linear paths: 44.94)
+  // Measured 45.15 (its own linear paths: 44.76); 33.38 (34.80) before T-junctions were placed
+  // where the drawn lines cross (junction_placement.h): the keys' nodes move 0.4-2.4 px, and
+  // Kort pairs 26 of key A's strokes instead of 22. At t = 0.75 it gains: 17.20 against 28.53.
+  EXPECT_LT(*c.kort_coons, 46.0);
   EXPECT_LT(*c.kort_coons, c.nearest);  // 49.30
   EXPECT_LT(*c.kort_coons, c.linear);   // BetweenIT's correspondence on straight lines: 55.71
 }

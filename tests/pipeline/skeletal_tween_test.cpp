@@ -152,18 +152,22 @@ TEST(SkeletalTween, OnKortsCorrespondenceJostcsArmBeatsLinearAtHalfTime) {
   // against key 2-0's 29), and Kort pairs 22 of key A's strokes instead of 26: at t = 1/2 32.56
   // against Kort's linear 34.80, BetweenIT + linear 76.36, spirals 85.38; at t = 0.75 27.68
   // against Kort's linear 27.42 (seed 1; seeds 2-4 28.49 / 28.65, 27.80 / 27.96, 27.75 / 27.85)
-  // and BetweenIT + linear 62.44. It was 44.47 and 14.66 before.
+  // and BetweenIT + linear 62.44. It was 44.47 and 14.66 before. Since T-junctions are placed
+  // where the drawn lines cross (junction_placement.h: five of key 2-0's nodes and eight of 2-2's
+  // move 0.4-2.4 px), Kort pairs 26 again: at t = 1/2 43.97 against Kort's linear 44.76, the
+  // nearest key 49.30, BetweenIT + linear 120.70; at t = 0.75 14.22 against Kort's linear 16.30
+  // (27.68 and 27.42 before). On a pair this loose the matching turns on such details.
   const fs::path d = test::data_dir() / "jostc/clean";
   const TweenComparison half = compare_tween(d / "raster/2-0.png", d / "raster/2-2.png", d / "raster/2-1.png", 0.5, {},
                                              d / "skeletons/2-0.json");
   ASSERT_TRUE(half.kort_skeletal);
-  EXPECT_LT(*half.kort_skeletal, 34.5);
+  EXPECT_LT(*half.kort_skeletal, 44.5);
   EXPECT_LT(*half.kort_skeletal, half.linear);
   EXPECT_LT(*half.kort_skeletal, half.celkit);
   EXPECT_LT(*half.kort_skeletal, half.nearest);
   const TweenComparison late = compare_tween(d / "raster/2-0.png", d / "raster/2-2.png", d / "raster/2-1.png", 0.75, {},
                                              d / "skeletons/2-0.json");
-  EXPECT_LT(*late.kort_skeletal, 29.5);
+  EXPECT_LT(*late.kort_skeletal, 15.0);
   EXPECT_LT(*late.kort_skeletal, late.linear);
   EXPECT_LT(*late.kort_skeletal, late.nearest);
 }

@@ -37,8 +37,10 @@ TEST(VectorizeQuality, RealLineArtAgainstGroundTruth) {
   //             352 / 419 for 123 (35 of them dots, both trace them: the blush's hatching breaks
   //             into specks of ink); ink IoU 0.876 / 0.673; 198 lines (chains through
   //             junctions), 1.61 per true stroke.
-  //   jostc 2-0 Chamfer 0.996 / 1.048 and 0.548 / 0.607; junction P 0.692 / 0.643, R 0.818 / 0.818
-  //             (F1 0.750); end P 0.625 / 0.438; ink IoU 0.926 / 0.811; 19 lines for 12 (1.58).
+  //   jostc 2-0 Chamfer 0.993 / 1.044 and 0.550 / 0.602; junction P 0.769 / 0.643, R 0.909 / 0.818
+  //             (F1 0.833 / 0.720); end P 0.625 / 0.438; ink IoU 0.925 / 0.811; 19 lines for 12
+  //             (1.58). Its T-junctions lie where the drawn lines cross, not at the skeleton's
+  //             branch point (junction_placement.h): F1 0.750 before.
   //   jostc 4-0 Chamfer 0.460 / 0.476 and 0.447 / 0.465; junction P 0.643 / 0.474, R 0.900 / 0.900
   //             (F1 0.750); end P 0.750 / 0.706; ink IoU 0.950 / 0.845; 25 lines for 24 (1.04).
   // celkit's strokes lie on the middle of their ink (cross_section.h), the skeleton's half a pixel
@@ -51,7 +53,7 @@ TEST(VectorizeQuality, RealLineArtAgainstGroundTruth) {
   // specks.
   for (const Case& c :
        {Case{"kid/lineart/frame_0000.png", "kid/vector_gt/frame_0000_centerlines.svg", true, 0.226, 0.500, 0.876, 1.61, 0.650},
-        Case{"jostc/clean/raster/2-0.png", "jostc/clean/svg/2-0.svg", false, 0.996, 0.548, 0.926, 1.58, 0.750},
+        Case{"jostc/clean/raster/2-0.png", "jostc/clean/svg/2-0.svg", false, 0.993, 0.550, 0.925, 1.58, 0.833},
         Case{"jostc/clean/raster/4-0.png", "jostc/clean/svg/4-0.svg", false, 0.460, 0.447, 0.950, 1.04, 0.750}}) {
     const cv::Mat image = read_image(test::data_dir() / c.scan);
     const cv::Mat ink = vectorize::ink_mask(image), marks = vectorize::marks_on_white(image);

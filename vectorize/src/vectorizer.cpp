@@ -11,6 +11,7 @@
 #include <celkit/vectorize/continuation.h>
 #include <celkit/vectorize/cross_section.h>
 #include <celkit/vectorize/ink_mask.h>
+#include <celkit/vectorize/junction_placement.h>
 #include <celkit/vectorize/line_appearance.h>
 #include <celkit/vectorize/line_width.h>
 #include <celkit/vectorize/pixel_graph.h>
@@ -217,6 +218,7 @@ StrokeGraph fit_lines(Traced t, const VectorizeOptions& options, const CleanupOp
   // The continuation compares the widths as traced, over two line widths from the node: narrowed
   // first, some of its ends would read one vertex's width there (jostc 4-0 loses a line's join).
   graph.chains = chain_strokes(graph, options.continuation);
+  place_t_junctions(graph);
   narrow_junction_ends(graph);
   return graph;
 }

@@ -3,7 +3,8 @@
 // (Guo-Hall thinning) -> a graph of pixel chains -> cleanup (junctions merged, spurs pruned,
 // gaps closed) -> strokes smoothed, centred on their ink (cross_section.h) and simplified, with the
 // line's thickness at every vertex, and split at sharp corners, which become salient points too
-// -> the strokes chained into the lines the artist drew (continuation.h).
+// -> the strokes chained into the lines the artist drew (continuation.h) -> each T's node moved
+// from the skeleton's branch point to where the drawn lines cross (junction_placement.h).
 #include <opencv2/core/mat.hpp>
 
 #include <celkit/core/stroke_graph.h>
