@@ -147,7 +147,8 @@ std::optional<cv::Point2d> drawn_meeting(const Tee& t, cv::Point2d at, double w,
     bar_path.insert(bar_path.end(), out.begin(), out.end());
   }
   const cv::Point2d u0 = bar_path.front() - at, u1 = bar_path.back() - at;
-  if (angle_between(u0, u1) < CV_PI - o.max_bar_turn_degrees * CV_PI / 180) return std::nullopt;
+  if (std::min(cv::norm(u0), cv::norm(u1)) < zone || angle_between(u0, u1) < CV_PI - o.max_bar_turn_degrees * CV_PI / 180)
+    return std::nullopt;  // a bar that curls back to the node, or turns at it (a Y)
   const cv::Point2d stem_out = (cv::Point2d(stem_samples.back()) - at).dot(stem_line->direction) >= 0 ? stem_line->direction
                                                                                                       : -stem_line->direction;
   const double alpha0 = angle_between(stem_out, u0), alpha1 = angle_between(stem_out, u1);
