@@ -95,7 +95,6 @@ std::map<int, std::pair<int, int>> lines_through_nodes(const StrokeGraph& g) {
   return through;
 }
 
-
 // A T of the chained graph: the two strokes of the line through the node (the bar) and the
 // third (the stem), each read outwards.
 struct Tee {
