@@ -12,13 +12,17 @@ option(CELKIT_BUILD_TESTS "Build the GoogleTest suite (ctest)" ON)
 option(CELKIT_BUILD_BENCH "Build the Google Benchmark targets in bench/" ON)
 option(CELKIT_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(CELKIT_FUZZ "Build only the libFuzzer targets in fuzz/ and what they read with (clang)" OFF)
-# Each target's sources compile in batches of 8 (CMake's unity build): every source file pays for
-# the heavy headers (CLI11, nlohmann/json, OpenCV, CGAL, OpenVDB, GoogleTest) once per batch
-# instead of once per file, so a clean build takes about a third of the CPU time. So that any
-# batching compiles, names in anonymous namespaces are unique within a target. Pass
-# -DCMAKE_UNITY_BUILD=OFF to compile file by file.
+# Each target's sources compile in batches of 16 (CMake's unity build): every source file pays
+# for the heavy headers (CLI11, nlohmann/json, OpenCV, CGAL, OpenVDB, GoogleTest) once per batch
+# instead of once per file, so a clean build takes about a third of the CPU time. Batches of 16
+# rather than CMake's 8: the sanitizer tree's clean build on 2 cores took 359 s instead of 441 s
+# (CPU 674 s instead of 821 s). So that any batching compiles, names in anonymous namespaces are
+# unique within a target. Pass -DCMAKE_UNITY_BUILD=OFF to compile file by file.
 if(NOT DEFINED CMAKE_UNITY_BUILD)
   set(CMAKE_UNITY_BUILD ON CACHE BOOL "Compile each target's sources in batches")
+endif()
+if(NOT DEFINED CMAKE_UNITY_BUILD_BATCH_SIZE)
+  set(CMAKE_UNITY_BUILD_BATCH_SIZE 16 CACHE STRING "Sources per unity batch")
 endif()
 
 if(CELKIT_FUZZ)
