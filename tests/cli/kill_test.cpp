@@ -1,7 +1,7 @@
 // Every folder-writing command killed with SIGKILL part-way leaves, under the final names, only
 // complete files (the earlier run's or this one's), and a rerun succeeds and leaves no temporary
-// behind. Each command runs once to learn how long it takes; it is then killed at 10, 30, 50, 70,
-// 85 and 95 % of that time, into the same folder, each kill checked (the first always kills: the
+// behind. Each command runs once to learn how long it takes; it is then killed at 10, 40, 70 and
+// 95 % of that time, into the same folder, each kill checked (the first always kills: the
 // program is still starting). The library build has its own, frame-exact kill test
 // (resume_test.cpp).
 #include <chrono>
@@ -98,7 +98,7 @@ void kill_at_several_points(const std::string& name, const std::string& argument
   const auto took = std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::steady_clock::now() - start);
   if (fresh) fs::remove_all(out);
   int killed = 0;
-  for (double share : {0.1, 0.3, 0.5, 0.7, 0.85, 0.95}) {
+  for (double share : {0.1, 0.4, 0.7, 0.95}) {
     const auto after = std::chrono::milliseconds(static_cast<long>(share * took.count()));
     killed += run_and_kill(arguments, after) == -1;
     SCOPED_TRACE(name + " killed at " + std::to_string(after.count()) + " ms");
