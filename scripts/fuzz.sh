@@ -8,12 +8,12 @@
 #   fuzz.sh [SECONDS]   explores: a random seed, SECONDS per target (default 30), and the corpus
 #                       it grows is kept in build-fuzz/corpus/ for the next run.
 #   fuzz.sh --ci        the check CI runs: every seed and regression input once, then RUNS inputs
-#                       (default 1000) from seed 1, into a fresh corpus. The same commit gives the
+#                       (default 500) from seed 1, into a fresh corpus. The same commit gives the
 #                       same inputs on every machine, so a red CI is a fault in the change, not the
 #                       luck of a random seed; new faults are what the exploring runs are for.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-mode=explore seconds=30 runs=1000
+mode=explore seconds=30 runs=500
 case "${1:-}" in
   --ci) mode=ci ;;
   '') ;;

@@ -19,4 +19,5 @@ if [ "${1:-}" = --ci ]; then
   echo "sanitize: leaving out $(ctest --test-dir build-asan -N -R "$slow" | grep -c 'Test *#') slow tests (tests/sanitizer-skip.txt)"
   skip=(-E "$slow")
 fi
-UBSAN_OPTIONS=print_stacktrace=1 ctest --test-dir build-asan --output-on-failure -j"$(nproc)" "${skip[@]}"
+# One test more than cores: several wait on the processes they start.
+UBSAN_OPTIONS=print_stacktrace=1 ctest --test-dir build-asan --output-on-failure -j"$(($(nproc) + 1))" "${skip[@]}"
