@@ -117,13 +117,9 @@ std::optional<Tee> read_tee(const StrokeNode& node, const std::map<int, Stroke*>
 
 // The nearest point of `path` to `p`.
 cv::Point2d nearest_on(const std::vector<cv::Point2d>& path, cv::Point2d p) {
-  cv::Point2d best = path.front();
-  for (std::size_t k = 1; k < path.size(); ++k) {
-    const cv::Point2d a = path[k - 1], d = path[k] - a;
-    const double f = std::clamp((p - a).dot(d) / std::max(1e-12, d.dot(d)), 0.0, 1.0);
-    if (cv::norm(a + f * d - p) < cv::norm(best - p)) best = a + f * d;
-  }
-  return best;
+  const double at = nearest_position(path, p);
+  const auto k = std::min(static_cast<std::size_t>(at), path.size() - 1);
+  return k + 1 < path.size() ? path[k] + (at - static_cast<double>(k)) * (path[k + 1] - path[k]) : path[k];
 }
 
 // Where the tee's lines meet on paper, from its node at `at` and its line width `w`: on the bar's
