@@ -27,18 +27,18 @@ TEST(KortCli, TweenWritesCoonsInbetweensAndTheChainMatches) {
   EXPECT_NE(r.output.find("by their chains"), std::string::npos) << r.output;
   read_stroke_graph(dir / "out" / "tween_01.json");  // validates
   const cv::Mat png = read_image(dir / "out" / "tween_01.png");
-  // Measured 1.29 (BetweenIT's spirals 1.19, the nearest key 1.79).
+  // Measured 1.16 (BetweenIT's spirals 0.98, the nearest key 1.79).
   EXPECT_LT(pipeline::animeinbet_chamfer(png, read_image(kid("lineart/frame_0030.png"))), 1.55);
   const auto manifest = read_json(dir / "out" / "manifest.json");
   EXPECT_EQ(manifest["matcher"], "kort");
   EXPECT_EQ(manifest["path_model"], "coons");
   const auto& k = manifest["kort"];
-  EXPECT_GT(k["chain_matches"].size(), 190u);  // measured 218, over all rounds, of 225 chains
+  EXPECT_GT(k["chain_matches"].size(), 190u);  // measured 238, over all rounds, of 224 chains
   // The kid is redrawn in place: its lines move less than the 1 % floor of the unit.
   EXPECT_EQ(k["translation_unit_from"], "shot");
   EXPECT_DOUBLE_EQ(k["translation_unit"].get<double>(), 0.01);
   EXPECT_LT(k["assignment"]["residual_motion_px"].get<double>(), 6.0);  // measured 4.0
-  EXPECT_EQ(k["chains_a"].size(), 225u);
+  EXPECT_EQ(k["chains_a"].size(), 224u);
   EXPECT_EQ(k["unassigned"], "hold");
   EXPECT_EQ(k["rules"].size(), 8u);
   for (const auto& m : k["chain_matches"]) ASSERT_GE(m["paths"].size(), 2u);
@@ -122,9 +122,9 @@ TEST(KortCli, EvalMatchScoresBothMatchersAgainstTheStrokeLabels) {
   ASSERT_EQ(doc["matchers"].size(), 3u);
   EXPECT_EQ(doc["matchers"][0]["matcher"], "kort");
   EXPECT_EQ(doc["matchers"][1]["matcher"], "cta (proximity)");
-  EXPECT_EQ(doc["strokes_a"].get<int>(), 382);
+  EXPECT_EQ(doc["strokes_a"].get<int>(), 385);
   for (const auto& m : doc["matchers"]) {
-    EXPECT_EQ(m["labelled"].get<int>(), 382);
+    EXPECT_EQ(m["labelled"].get<int>(), 385);
     EXPECT_LE(m["right"].get<int>(), m["matched"].get<int>());
   }
   EXPECT_TRUE(doc["kort_assignment"].contains("hungarian_cost"));

@@ -39,8 +39,8 @@ TEST(TweenQuality, KidScansVectorizedToTheHeldOutFrame) {
   // The keys vectorized onto their ink (cross_section.h) and drawn antialiased as the scans are:
   // the inbetween is nearer the true frame than either key.
   const auto c = compare("kid/lineart/frame_0000.png", "kid/lineart/frame_0060.png", "kid/lineart/frame_0030.png");
-  EXPECT_LT(c.celkit, 1.00);                // measured 0.936, with the faint hatching traced
-  EXPECT_LT(c.celkit, 1.01 * c.linear);     // 0.947: on this near-translation the two tie
+  EXPECT_LT(c.celkit, 1.00);                // measured 0.978, with the faint hatching traced
+  EXPECT_LT(c.celkit, 1.01 * c.linear);     // 1.006: on this near-translation the two tie
   EXPECT_LT(c.celkit, c.dissolve);          // 2.96
   EXPECT_LT(c.celkit, c.nearest);   // 1.789, the nearer key's scan itself
 }

@@ -1,6 +1,6 @@
 // Vectorization of real line art against its vector ground truth, celkit and the plain thinning
 // skeleton in the same run: kid frame 0 (visible strokes of kid/vector_gt against kid/lineart),
-// jostc clean keys 2-0 and 4-0 (SVG centrelines, viewBox 675 onto the raster); jostc rough keys
+// jostc clean keys 2-0, 4-0 and 7-0 (SVG centrelines, viewBox 675 onto the raster); jostc rough keys
 // 20-0, 24-0 and 30-0 consolidated (their truth: the clean lines the sketch was meant to be).
 #include <algorithm>
 #include <cstdio>
@@ -43,6 +43,9 @@ TEST(VectorizeQuality, RealLineArtAgainstGroundTruth) {
   //             branch point (junction_placement.h): F1 0.750 before.
   //   jostc 4-0 Chamfer 0.460 / 0.476 and 0.447 / 0.465; junction P 0.643 / 0.474, R 0.900 / 0.900
   //             (F1 0.750); end P 0.750 / 0.706; ink IoU 0.950 / 0.845; 25 lines for 24 (1.04).
+  //   jostc 7-0 Chamfer 0.413 / 0.470 and 0.457 / 0.494; junction P 0.667 / 0.555, R 0.747 / 0.890
+  //             (F1 0.705); ink IoU 0.945 / 0.810; 71 lines for 55 (1.29). Its double outlines
+  //             are stitched by short rungs, each end a T (merge_junctions): F1 0.663 before.
   // celkit's strokes lie on the middle of their ink (cross_section.h), the skeleton's half a pixel
   // off on lines of even width, and they meet without the blob of merged ink at a junction
   // (narrow_junction_ends: kid 0.845 -> 0.849, 2-0 0.909 -> 0.917), and their widths are
@@ -54,7 +57,8 @@ TEST(VectorizeQuality, RealLineArtAgainstGroundTruth) {
   for (const Case& c :
        {Case{"kid/lineart/frame_0000.png", "kid/vector_gt/frame_0000_centerlines.svg", true, 0.226, 0.500, 0.876, 1.61, 0.650},
         Case{"jostc/clean/raster/2-0.png", "jostc/clean/svg/2-0.svg", false, 0.993, 0.550, 0.925, 1.58, 0.833},
-        Case{"jostc/clean/raster/4-0.png", "jostc/clean/svg/4-0.svg", false, 0.460, 0.447, 0.950, 1.04, 0.750}}) {
+        Case{"jostc/clean/raster/4-0.png", "jostc/clean/svg/4-0.svg", false, 0.460, 0.447, 0.950, 1.04, 0.750},
+        Case{"jostc/clean/raster/7-0.png", "jostc/clean/svg/7-0.svg", false, 0.413, 0.457, 0.945, 1.29, 0.705}}) {
     const cv::Mat image = read_image(test::data_dir() / c.scan);
     const cv::Mat ink = vectorize::ink_mask(image), marks = vectorize::marks_on_white(image);
     const VectorTruth truth = read_vector_truth(test::data_dir() / c.truth, image.size(), c.visible_only ? ink : cv::Mat(),

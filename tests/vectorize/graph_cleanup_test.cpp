@@ -1,8 +1,8 @@
 // The skeleton graph's cleanup steps on hand-made graphs with known answers: a passing node is
 // dissolved into one chain, facing free ends a few pixels apart are bridged (and no others), a
 // spur inside a junction's blob is pruned while a real branch stays, the two branch nodes of a
-// split crossing become one four-way junction, and the Y that a sharp V thins to is one line
-// with its cusp at the tip.
+// split crossing become one four-way junction (and a rung between two lines does not), and the
+// Y that a sharp V thins to is one line with its cusp at the tip.
 #include <celkit/vectorize/graph_cleanup.h>
 
 #include <gtest/gtest.h>
@@ -101,6 +101,38 @@ TEST(GraphCleanup, TheYASharpVThinsToIsOneLineToItsTip) {
                                {{{20, 38}, {50, 50}}, {{20, 62}, {50, 50}}, {{50, 50}, stem}});
     EXPECT_TRUE(y.chains[2].alive && y.nodes[0].alive) << stem;
   }
+}
+
+TEST(GraphCleanup, ARungBetweenTwoLinesKeepsItsTwoJunctionsAndASplitCrossingBesideItMerges) {
+  // Two lines 3 px wide, 4 px apart (y = 42 and 46), joined at x = 50 by a rung from node 0 to
+  // the lower line, which a third line crosses there, going on down: the skeleton split that
+  // crossing into nodes 1 and 2, 2.8 px apart. The rung is the first chain, as tracing may order it.
+  PixelGraph g = graph({{50, 42}, {51, 45}, {49, 47}, {20, 42}, {80, 42}, {80, 46}, {20, 46}, {50, 80}},
+                       {{0, 1}, {1, 2}, {0, 3}, {0, 4}, {1, 5}, {2, 6}, {2, 7}});
+  const LineWidth width(ink_of(g, 3));
+  PixelGraph merged = g;
+  merge_junctions(g, width, CleanupOptions{});
+  EXPECT_TRUE(g.chains[0].alive);
+  EXPECT_FALSE(g.chains[1].alive);
+  const int crossing = g.nodes[1].alive ? 1 : 2;
+  EXPECT_EQ(g.degree(0), 3);
+  EXPECT_EQ(g.degree(crossing), 4);
+  EXPECT_NEAR(cv::norm(g.nodes[static_cast<std::size_t>(crossing)].position - cv::Point2d(50, 46)), 0.0, 1e-12);
+  // Told that no rung is drawn (a consolidated key's band), all three are one junction.
+  CleanupOptions bands;
+  bands.keep_rungs = false;
+  merge_junctions(merged, width, bands);
+  EXPECT_FALSE(merged.chains[0].alive || merged.chains[1].alive);
+}
+
+TEST(GraphCleanup, LinesConvergingAtANarrowAngleMeetInOneJunction) {
+  // Lines 3 px wide fanning out from nodes 0 and 1, 4 px apart: from node 0 a line runs on to
+  // the right past the chain to node 1, and through node 1 a line passes from the left; the
+  // chain between them runs along those lines, within 25 degrees, not across them: no rung.
+  PixelGraph g = graph({{50, 50}, {54, 51}, {20, 50}, {80, 44}, {80, 56}, {20, 46}}, {{0, 1}, {0, 2}, {0, 3}, {1, 4}, {1, 5}});
+  merge_junctions(g, LineWidth(ink_of(g, 3)), CleanupOptions{});
+  EXPECT_FALSE(g.chains[0].alive);
+  EXPECT_EQ(g.degree(g.nodes[0].alive ? 0 : 1), 4);
 }
 
 TEST(GraphCleanup, TheTwoBranchNodesOfASplitCrossingBecomeOneJunction) {

@@ -13,6 +13,9 @@ namespace celkit::vectorize {
 namespace {
 
 constexpr double kContinuation = 25 * CV_PI / 180;  // a line continues if it turns less than this
+// A rung crosses the lines it joins at this much or more. Where lines converge at a narrow angle,
+// the short chain between their nodes runs along them instead, inside their merged ink.
+constexpr double kRungAcross = 45 * CV_PI / 180;
 
 // The median width of a chain, over its middle half (its ends sit in the junctions).
 double chain_width(const PixelChain& c, const LineWidth& width) {
@@ -63,22 +66,57 @@ bool passes_through(const std::vector<cv::Point2d>& at_a, const std::vector<cv::
   return false;
 }
 
+// Whether two of the directions continue each other, a line passing straight through the node,
+// and `rung` crosses that line.
+bool line_across(const std::vector<cv::Point2d>& dirs, cv::Point2d rung) {
+  for (std::size_t i = 0; i < dirs.size(); ++i)
+    for (std::size_t j = i + 1; j < dirs.size(); ++j)
+      if (angle_between(dirs[i], -dirs[j]) < kContinuation &&
+          std::min(angle_between(rung, dirs[i]), angle_between(rung, dirs[j])) >= kRungAcross)
+        return true;
+  return false;
+}
+
+// other_directions(), except that a chain shorter than `split_px` to another branch node (the
+// other half of a crossing the skeleton split, not merged yet) stands for that node's chains.
+// `degree` is each node's.
+std::vector<cv::Point2d> directions_past_splits(const PixelGraph& g, const std::vector<int>& degree, int node,
+                                                const PixelChain& skip, double reach, double split_px) {
+  std::vector<cv::Point2d> dirs;
+  for (const auto& c : g.chains) {
+    if (!c.alive || &c == &skip || (c.from != node && c.to != node)) continue;
+    const int other = c.from == node ? c.to : c.from;
+    if (other == node || degree[static_cast<std::size_t>(other)] < 3 || g.length(c) >= split_px) {
+      dirs.push_back(leaving(c, node, reach));
+      continue;
+    }
+    const auto past = other_directions(g, other, c, reach);
+    dirs.insert(dirs.end(), past.begin(), past.end());
+  }
+  return dirs;
+}
+
 }  // namespace
 
 void merge_junctions(PixelGraph& g, const LineWidth& width, const CleanupOptions& o) {
   // The branch points each node stands for, so that merges cannot walk a node away from them.
   std::vector<std::vector<cv::Point2d>> members(g.nodes.size());
   for (std::size_t n = 0; n < g.nodes.size(); ++n) members[n] = {g.nodes[n].position};
+  std::vector<int> degree(g.nodes.size(), 0);  // PixelGraph::degree, kept as the nodes merge
+  for (const auto& c : g.chains)
+    if (c.alive) ++degree[static_cast<std::size_t>(c.from)], ++degree[static_cast<std::size_t>(c.to)];
   for (bool changed = true; changed;) {
     changed = false;
     for (auto& c : g.chains) {
-      if (!c.alive || c.from == c.to || g.degree(c.from) < 3 || g.degree(c.to) < 3) continue;
+      if (!c.alive || c.from == c.to || degree[static_cast<std::size_t>(c.from)] < 3 || degree[static_cast<std::size_t>(c.to)] < 3)
+        continue;
       // Two lines of width w crossing at angle phi leave the skeleton's two branch points about
       // w / sin(phi / 2) apart. Nodes closer than 1.5 w are one junction (a T's offset node);
       // further apart, up to 1.5 w / sin(phi / 2), only if the lines pass straight through, as
       // at an X: elsewhere (a scribble, a fan of strokes) a narrow angle is the drawing's own.
       const double w = chain_width(c, width), reach = std::max(5.0, 3 * w), length = g.length(c);
-      double limit = o.junction_merge_widths * w;
+      const double split = o.junction_merge_widths * w;
+      double limit = split;
       if (length >= limit) {
         const auto at_a = other_directions(g, c.from, c, reach), at_b = other_directions(g, c.to, c, reach);
         limit /= std::max(half_angle_sine(at_a), half_angle_sine(at_b));
@@ -95,7 +133,16 @@ void merge_junctions(PixelGraph& g, const LineWidth& width, const CleanupOptions
       bool compact = true;
       for (const auto& p : joined) compact &= cv::norm(p - centre) <= 0.5 * limit + w;
       if (!compact) continue;
+      // A line passing straight through each node, crossed by the chain: a rung between two
+      // lines (a ladder, the stitches between a double outline), two T's however short the
+      // rung. A line may cross at the rung's end, its crossing split in two nodes not merged yet.
+      const auto line_across_at = [&](int node) {
+        return line_across(directions_past_splits(g, degree, node, c, reach, split), leaving(c, node, reach));
+      };
+      if (o.keep_rungs && line_across_at(c.from) && line_across_at(c.to)) continue;
       c.alive = false;
+      degree[static_cast<std::size_t>(keep)] += degree[static_cast<std::size_t>(gone)] - 2;
+      degree[static_cast<std::size_t>(gone)] = 0;
       g.nodes[static_cast<std::size_t>(keep)].position = centre;
       members[static_cast<std::size_t>(keep)] = std::move(joined);
       g.nodes[static_cast<std::size_t>(gone)].alive = false;

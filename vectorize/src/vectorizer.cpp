@@ -288,6 +288,9 @@ StrokeGraph vectorize_ink(const cv::Mat& ink, const VectorizeOptions& options, V
   if (r.consolidated) {
     CleanupOptions cleanup = options.cleanup;
     cleanup.overshoot_px = std::max(cleanup.overshoot_px, c.overshoot_widths * r.line_width);
+    // Passes closer than the gap are one band now: a short chain between two lines through it is
+    // the band's uneven edge, not a drawn rung.
+    cleanup.keep_rungs = false;
     graph = fit_lines(trace(close_bundles(ink, c.gap_widths * r.line_width)), options, cleanup);
   }
   if (report) *report = r;

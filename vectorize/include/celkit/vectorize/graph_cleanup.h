@@ -2,7 +2,9 @@
 // Cleaning a traced skeleton graph into the graph a person would draw:
 //  - merge_junctions: a plain skeleton splits an X crossing into two 3-way nodes joined by a
 //    chain about w / sin(phi / 2) long (w the line width, phi the crossing angle), and a T into
-//    a node off the bar's centre: such nodes are one junction;
+//    a node off the bar's centre: such nodes are one junction. Nodes each with a line passing
+//    straight through, which the chain between them crosses, are two T's (a rung between two
+//    lines), however near;
 //  - prune_spurs: a chain from a branch node to a free end that stays within the junction's
 //    inscribed disc is a thinning artefact of a thick line's corner or bump, not a stroke;
 //  - resolve_cusps: a sharp V of thick lines thins to a Y, its arms meeting a few pixels short
@@ -25,6 +27,7 @@ struct CleanupOptions {
   double gap_px = 4.0;                 // close gaps between free ends up to this long
   double overshoot_px = 0;             // prune end chains from a junction up to this long (rough keys)
   double cusp_degrees = 45;            // a V whose arms leave at less than this may be a cusp
+  bool keep_rungs = true;              // two lines passing straight through nodes a rung apart stay apart
 };
 
 void merge_junctions(PixelGraph& graph, const LineWidth& width, const CleanupOptions& options);
