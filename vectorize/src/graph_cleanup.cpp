@@ -40,11 +40,42 @@ cv::Point2d leaving(const PixelChain& c, int node, double reach) {
   return cv::Point2d(p[k - 1] - p[0]);
 }
 
+// Each node's chains (alive or not) and its degree, kept as merge_junctions merges nodes, so that
+// a node's chains are not looked for among all the graph's.
+struct Incidence {
+  std::vector<std::vector<std::size_t>> chains;
+  std::vector<int> degree;  // PixelGraph::degree
+
+  explicit Incidence(const PixelGraph& g) : chains(g.nodes.size()), degree(g.nodes.size(), 0) {
+    for (std::size_t i = 0; i < g.chains.size(); ++i) {
+      const PixelChain& c = g.chains[i];
+      chains[static_cast<std::size_t>(c.from)].push_back(i);
+      if (c.to != c.from) chains[static_cast<std::size_t>(c.to)].push_back(i);
+      if (c.alive) ++degree[static_cast<std::size_t>(c.from)], ++degree[static_cast<std::size_t>(c.to)];
+    }
+  }
+
+  // The chain between `keep` and `gone` has died: `gone`'s chains now end at `keep`.
+  void merge(PixelGraph& g, int keep, int gone) {
+    auto& kept = chains[static_cast<std::size_t>(keep)];
+    for (std::size_t i : chains[static_cast<std::size_t>(gone)]) {
+      PixelChain& c = g.chains[i];
+      if (c.from == gone) c.from = keep;
+      if (c.to == gone) c.to = keep;
+      if (std::find(kept.begin(), kept.end(), i) == kept.end()) kept.push_back(i);
+    }
+    chains[static_cast<std::size_t>(gone)].clear();
+    degree[static_cast<std::size_t>(keep)] += degree[static_cast<std::size_t>(gone)] - 2;
+    degree[static_cast<std::size_t>(gone)] = 0;
+  }
+};
+
 // The directions in which the chains at `node`, other than `skip`, leave it.
-std::vector<cv::Point2d> other_directions(const PixelGraph& g, int node, const PixelChain& skip, double reach) {
+std::vector<cv::Point2d> other_directions(const PixelGraph& g, const Incidence& at, int node, const PixelChain& skip,
+                                          double reach) {
   std::vector<cv::Point2d> dirs;
-  for (const auto& c : g.chains)
-    if (c.alive && &c != &skip && (c.from == node || c.to == node)) dirs.push_back(leaving(c, node, reach));
+  for (std::size_t i : at.chains[static_cast<std::size_t>(node)])
+    if (const PixelChain& c = g.chains[i]; c.alive && &c != &skip) dirs.push_back(leaving(c, node, reach));
   return dirs;
 }
 
@@ -79,18 +110,18 @@ bool line_across(const std::vector<cv::Point2d>& dirs, cv::Point2d rung) {
 
 // other_directions(), except that a chain shorter than `split_px` to another branch node (the
 // other half of a crossing the skeleton split, not merged yet) stands for that node's chains.
-// `degree` is each node's.
-std::vector<cv::Point2d> directions_past_splits(const PixelGraph& g, const std::vector<int>& degree, int node,
-                                                const PixelChain& skip, double reach, double split_px) {
+std::vector<cv::Point2d> directions_past_splits(const PixelGraph& g, const Incidence& at, int node, const PixelChain& skip,
+                                                double reach, double split_px) {
   std::vector<cv::Point2d> dirs;
-  for (const auto& c : g.chains) {
-    if (!c.alive || &c == &skip || (c.from != node && c.to != node)) continue;
+  for (std::size_t i : at.chains[static_cast<std::size_t>(node)]) {
+    const PixelChain& c = g.chains[i];
+    if (!c.alive || &c == &skip) continue;
     const int other = c.from == node ? c.to : c.from;
-    if (other == node || degree[static_cast<std::size_t>(other)] < 3 || g.length(c) >= split_px) {
+    if (other == node || at.degree[static_cast<std::size_t>(other)] < 3 || g.length(c) >= split_px) {
       dirs.push_back(leaving(c, node, reach));
       continue;
     }
-    const auto past = other_directions(g, other, c, reach);
+    const auto past = other_directions(g, at, other, c, reach);
     dirs.insert(dirs.end(), past.begin(), past.end());
   }
   return dirs;
@@ -102,13 +133,11 @@ void merge_junctions(PixelGraph& g, const LineWidth& width, const CleanupOptions
   // The branch points each node stands for, so that merges cannot walk a node away from them.
   std::vector<std::vector<cv::Point2d>> members(g.nodes.size());
   for (std::size_t n = 0; n < g.nodes.size(); ++n) members[n] = {g.nodes[n].position};
-  std::vector<int> degree(g.nodes.size(), 0);  // PixelGraph::degree, kept as the nodes merge
-  for (const auto& c : g.chains)
-    if (c.alive) ++degree[static_cast<std::size_t>(c.from)], ++degree[static_cast<std::size_t>(c.to)];
+  Incidence at(g);
   for (bool changed = true; changed;) {
     changed = false;
     for (auto& c : g.chains) {
-      if (!c.alive || c.from == c.to || degree[static_cast<std::size_t>(c.from)] < 3 || degree[static_cast<std::size_t>(c.to)] < 3)
+      if (!c.alive || c.from == c.to || at.degree[static_cast<std::size_t>(c.from)] < 3 || at.degree[static_cast<std::size_t>(c.to)] < 3)
         continue;
       // Two lines of width w crossing at angle phi leave the skeleton's two branch points about
       // w / sin(phi / 2) apart. Nodes closer than 1.5 w are one junction (a T's offset node);
@@ -118,7 +147,7 @@ void merge_junctions(PixelGraph& g, const LineWidth& width, const CleanupOptions
       const double split = o.junction_merge_widths * w;
       double limit = split;
       if (length >= limit) {
-        const auto at_a = other_directions(g, c.from, c, reach), at_b = other_directions(g, c.to, c, reach);
+        const auto at_a = other_directions(g, at, c.from, c, reach), at_b = other_directions(g, at, c.to, c, reach);
         limit /= std::max(half_angle_sine(at_a), half_angle_sine(at_b));
         if (length >= limit || !passes_through(at_a, at_b)) continue;
       }
@@ -137,19 +166,14 @@ void merge_junctions(PixelGraph& g, const LineWidth& width, const CleanupOptions
       // lines (a ladder, the stitches between a double outline), two T's however short the
       // rung. A line may cross at the rung's end, its crossing split in two nodes not merged yet.
       const auto line_across_at = [&](int node) {
-        return line_across(directions_past_splits(g, degree, node, c, reach, split), leaving(c, node, reach));
+        return line_across(directions_past_splits(g, at, node, c, reach, split), leaving(c, node, reach));
       };
       if (o.keep_rungs && line_across_at(c.from) && line_across_at(c.to)) continue;
       c.alive = false;
-      degree[static_cast<std::size_t>(keep)] += degree[static_cast<std::size_t>(gone)] - 2;
-      degree[static_cast<std::size_t>(gone)] = 0;
+      at.merge(g, keep, gone);
       g.nodes[static_cast<std::size_t>(keep)].position = centre;
       members[static_cast<std::size_t>(keep)] = std::move(joined);
       g.nodes[static_cast<std::size_t>(gone)].alive = false;
-      for (auto& other : g.chains) {
-        if (other.from == gone) other.from = keep;
-        if (other.to == gone) other.to = keep;
-      }
       changed = true;
     }
   }
