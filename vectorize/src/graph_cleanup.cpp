@@ -70,12 +70,23 @@ struct Incidence {
   }
 };
 
-// The directions in which the chains at `node`, other than `skip`, leave it.
+// The directions in which the chains at `node`, other than `skip`, leave it. A chain shorter than
+// `split_px` to another branch node (the other half of a crossing the skeleton split, not merged
+// yet) stands for that node's own chains.
 std::vector<cv::Point2d> other_directions(const PixelGraph& g, const Incidence& at, int node, const PixelChain& skip,
-                                          double reach) {
+                                          double reach, double split_px = 0) {
   std::vector<cv::Point2d> dirs;
-  for (std::size_t i : at.chains[static_cast<std::size_t>(node)])
-    if (const PixelChain& c = g.chains[i]; c.alive && &c != &skip) dirs.push_back(leaving(c, node, reach));
+  for (std::size_t i : at.chains[static_cast<std::size_t>(node)]) {
+    const PixelChain& c = g.chains[i];
+    if (!c.alive || &c == &skip) continue;
+    const int other = c.from == node ? c.to : c.from;
+    if (split_px <= 0 || other == node || at.degree[static_cast<std::size_t>(other)] < 3 || g.length(c) >= split_px) {
+      dirs.push_back(leaving(c, node, reach));
+      continue;
+    }
+    const auto past = other_directions(g, at, other, c, reach);
+    dirs.insert(dirs.end(), past.begin(), past.end());
+  }
   return dirs;
 }
 
@@ -106,25 +117,6 @@ bool line_across(const std::vector<cv::Point2d>& dirs, cv::Point2d rung) {
           std::min(angle_between(rung, dirs[i]), angle_between(rung, dirs[j])) >= kRungAcross)
         return true;
   return false;
-}
-
-// other_directions(), except that a chain shorter than `split_px` to another branch node (the
-// other half of a crossing the skeleton split, not merged yet) stands for that node's chains.
-std::vector<cv::Point2d> directions_past_splits(const PixelGraph& g, const Incidence& at, int node, const PixelChain& skip,
-                                                double reach, double split_px) {
-  std::vector<cv::Point2d> dirs;
-  for (std::size_t i : at.chains[static_cast<std::size_t>(node)]) {
-    const PixelChain& c = g.chains[i];
-    if (!c.alive || &c == &skip) continue;
-    const int other = c.from == node ? c.to : c.from;
-    if (other == node || at.degree[static_cast<std::size_t>(other)] < 3 || g.length(c) >= split_px) {
-      dirs.push_back(leaving(c, node, reach));
-      continue;
-    }
-    const auto past = other_directions(g, at, other, c, reach);
-    dirs.insert(dirs.end(), past.begin(), past.end());
-  }
-  return dirs;
 }
 
 }  // namespace
@@ -166,7 +158,7 @@ void merge_junctions(PixelGraph& g, const LineWidth& width, const CleanupOptions
       // lines (a ladder, the stitches between a double outline), two T's however short the
       // rung. A line may cross at the rung's end, its crossing split in two nodes not merged yet.
       const auto line_across_at = [&](int node) {
-        return line_across(directions_past_splits(g, at, node, c, reach, split), leaving(c, node, reach));
+        return line_across(other_directions(g, at, node, c, reach, split), leaving(c, node, reach));
       };
       if (o.keep_rungs && line_across_at(c.from) && line_across_at(c.to)) continue;
       c.alive = false;
