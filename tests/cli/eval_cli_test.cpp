@@ -74,8 +74,8 @@ TEST(EvalCli, TweenScoresBothMatchersAndTheBaselinesInOneRun) {
   EXPECT_LT(celkit, 1.00);
   EXPECT_LT(celkit, doc["methods"][4]["chamfer_x1e5"].get<double>());
   EXPECT_LT(celkit, doc["methods"][5]["chamfer_x1e5"].get<double>());
-  EXPECT_GT(doc["matched"].get<int>(), 310);  // measured 338 of 385
-  EXPECT_EQ(doc["strokes_a"].get<int>(), 385);
+  EXPECT_GT(doc["matched"].get<int>(), 310);  // measured 340 of 387
+  EXPECT_EQ(doc["strokes_a"].get<int>(), 387);
 
   const auto text = run_celkit(eval_tween_args(kid("lineart/frame_0030.png")));
   ASSERT_EQ(text.exit_code, 0) << text.output;

@@ -122,9 +122,9 @@ TEST(KortCli, EvalMatchScoresBothMatchersAgainstTheStrokeLabels) {
   ASSERT_EQ(doc["matchers"].size(), 3u);
   EXPECT_EQ(doc["matchers"][0]["matcher"], "kort");
   EXPECT_EQ(doc["matchers"][1]["matcher"], "cta (proximity)");
-  EXPECT_EQ(doc["strokes_a"].get<int>(), 385);
+  EXPECT_EQ(doc["strokes_a"].get<int>(), 387);
   for (const auto& m : doc["matchers"]) {
-    EXPECT_EQ(m["labelled"].get<int>(), 385);
+    EXPECT_EQ(m["labelled"].get<int>(), 387);
     EXPECT_LE(m["right"].get<int>(), m["matched"].get<int>());
   }
   EXPECT_TRUE(doc["kort_assignment"].contains("hungarian_cost"));

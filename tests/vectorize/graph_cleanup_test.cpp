@@ -1,8 +1,9 @@
 // The skeleton graph's cleanup steps on hand-made graphs with known answers: a passing node is
 // dissolved into one chain, facing free ends a few pixels apart are bridged (and no others), a
 // spur inside a junction's blob is pruned while a real branch stays, the two branch nodes of a
-// split crossing become one four-way junction (and a rung between two lines does not), and the
-// Y that a sharp V thins to is one line with its cusp at the tip.
+// split crossing become one four-way junction (and a rung between two lines does not, nor two
+// stems ending on one line from one side), and the Y that a sharp V thins to is one line with its
+// cusp at the tip.
 #include <celkit/vectorize/graph_cleanup.h>
 
 #include <gtest/gtest.h>
@@ -133,6 +134,22 @@ TEST(GraphCleanup, LinesConvergingAtANarrowAngleMeetInOneJunction) {
   merge_junctions(g, LineWidth(ink_of(g, 3)), CleanupOptions{});
   EXPECT_FALSE(g.chains[0].alive);
   EXPECT_EQ(g.degree(g.nodes[0].alive ? 0 : 1), 4);
+}
+
+TEST(GraphCleanup, TwoStemsEndingOnOneLineFromOneSideStayTwoTeesAndFromEitherSideMerge) {
+  // A line 3 px wide along y = 50, with nodes 0 and 1 on it 4 px apart; a stem ends at each,
+  // both from above, at about 60 degrees to the line: two T's, however close.
+  const std::vector<std::pair<int, int>> chains{{0, 1}, {0, 2}, {1, 3}, {0, 4}, {1, 5}};
+  PixelGraph fan = graph({{48, 50}, {52, 50}, {20, 50}, {80, 50}, {30, 20}, {70, 20}}, chains);
+  merge_junctions(fan, LineWidth(ink_of(fan, 3)), CleanupOptions{});
+  EXPECT_TRUE(fan.chains[0].alive);
+  EXPECT_EQ(fan.degree(0), 3);
+  EXPECT_EQ(fan.degree(1), 3);
+  // The second stem from below: the two lines cross, and the skeleton's two nodes are one.
+  PixelGraph cross = graph({{48, 50}, {52, 50}, {20, 50}, {80, 50}, {30, 20}, {70, 80}}, chains);
+  merge_junctions(cross, LineWidth(ink_of(cross, 3)), CleanupOptions{});
+  EXPECT_FALSE(cross.chains[0].alive);
+  EXPECT_EQ(cross.degree(cross.nodes[0].alive ? 0 : 1), 4);
 }
 
 TEST(GraphCleanup, TheTwoBranchNodesOfASplitCrossingBecomeOneJunction) {

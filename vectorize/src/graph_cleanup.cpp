@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include <opencv2/imgproc.hpp>
 
@@ -16,6 +17,9 @@ constexpr double kContinuation = 25 * CV_PI / 180;  // a line continues if it tu
 // A rung crosses the lines it joins at this much or more. Where lines converge at a narrow angle,
 // the short chain between their nodes runs along them instead, inside their merged ink.
 constexpr double kRungAcross = 45 * CV_PI / 180;
+// Two stems on one bar leave it at this much or more, on the same side (a fan of strokes ending on
+// a line). A crossing split in two nodes leaves its two lines on either side of the chain between.
+constexpr double kStemAcross = 30 * CV_PI / 180;
 
 // The median width of a chain, over its middle half (its ends sit in the junctions).
 double chain_width(const PixelChain& c, const LineWidth& width) {
@@ -119,6 +123,20 @@ bool line_across(const std::vector<cv::Point2d>& dirs, cv::Point2d rung) {
   return false;
 }
 
+// The stem of a T at `node` whose bar carries on along `chain`: of the node's two other chains,
+// one continues the chain within kContinuation and the other leaves that line at kStemAcross or
+// more. None at a node of another shape.
+std::optional<cv::Point2d> stem_off_bar(const std::vector<cv::Point2d>& dirs, cv::Point2d chain) {
+  if (dirs.size() != 2) return std::nullopt;
+  for (int bar = 0; bar < 2; ++bar) {
+    const cv::Point2d stem = dirs[static_cast<std::size_t>(1 - bar)];
+    if (angle_between(dirs[static_cast<std::size_t>(bar)], -chain) < kContinuation &&
+        std::min(angle_between(stem, chain), angle_between(stem, -chain)) >= kStemAcross)
+      return stem;
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 void merge_junctions(PixelGraph& g, const LineWidth& width, const CleanupOptions& o) {
@@ -161,6 +179,12 @@ void merge_junctions(PixelGraph& g, const LineWidth& width, const CleanupOptions
         return line_across(other_directions(g, at, node, c, reach, split), leaving(c, node, reach));
       };
       if (o.keep_rungs && line_across_at(c.from) && line_across_at(c.to)) continue;
+      // One line through both nodes, the chain a stretch of it, and a stem off each on the same
+      // side: two T's on one bar, not a crossing.
+      const cv::Point2d along = leaving(c, c.from, reach);
+      const auto stem_a = stem_off_bar(other_directions(g, at, c.from, c, reach, split), along);
+      const auto stem_b = stem_off_bar(other_directions(g, at, c.to, c, reach, split), leaving(c, c.to, reach));
+      if (o.keep_rungs && stem_a && stem_b && along.cross(*stem_a) * along.cross(*stem_b) > 0) continue;
       c.alive = false;
       at.merge(g, keep, gone);
       g.nodes[static_cast<std::size_t>(keep)].position = centre;

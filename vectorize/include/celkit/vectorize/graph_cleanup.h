@@ -4,7 +4,8 @@
 //    chain about w / sin(phi / 2) long (w the line width, phi the crossing angle), and a T into
 //    a node off the bar's centre: such nodes are one junction. Nodes each with a line passing
 //    straight through, which the chain between them crosses, are two T's (a rung between two
-//    lines), however near;
+//    lines), however near; so are two nodes on one line, each with a stem off it to the same
+//    side (strokes fanning onto a line: a crossing's lines leave on either side);
 //  - prune_spurs: a chain from a branch node to a free end that stays within the junction's
 //    inscribed disc is a thinning artefact of a thick line's corner or bump, not a stroke;
 //  - resolve_cusps: a sharp V of thick lines thins to a Y, its arms meeting a few pixels short
