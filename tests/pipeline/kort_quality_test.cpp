@@ -71,16 +71,24 @@ TEST(KortQuality, KidFirstKeyToTheMiddle) {
 }
 
 TEST(KortQuality, JostcHandThatTurnsBeatsLinearAndTheNearestKey) {
-  // A pair of large motion, where holding a key beats BetweenIT's every trajectory.
-  const TweenComparison c = compare_tween(data("jostc/clean/raster/2-0.png"), data("jostc/clean/raster/2-2.png"),
-                                          data("jostc/clean/raster/2-1.png"), 0.5);
-  ASSERT_TRUE(c.kort_coons.has_value());
-  // Measured 45.15 (its own linear paths: 44.76); 33.38 (34.80) before T-junctions were placed
-  // where the drawn lines cross (junction_placement.h): the keys' nodes move 0.4-2.4 px, and
-  // Kort pairs 26 of key A's strokes instead of 22. At t = 0.75 it gains: 17.20 against 28.53.
-  EXPECT_LT(*c.kort_coons, 46.0);
-  EXPECT_LT(*c.kort_coons, c.nearest);  // 49.30
-  EXPECT_LT(*c.kort_coons, c.linear);   // BetweenIT's correspondence on straight lines: 55.71
+  // A pair of large motion, where holding a key beats BetweenIT's every trajectory. On it Kort's
+  // Coons inbetween moves by a third from one seed to the next (seeds 1-4: 45.15, 36.36, 54.26,
+  // 34.29), and by as much when a speck of the keys changes: the test takes their mean, as the
+  // kid's take their recall's.
+  constexpr int kSeeds = 4;
+  double coons = 0;
+  TweenComparison c;
+  for (int seed = 1; seed <= kSeeds; ++seed) {
+    TweenMethods methods;
+    methods.seed = static_cast<std::uint64_t>(seed);
+    c = compare_tween(data("jostc/clean/raster/2-0.png"), data("jostc/clean/raster/2-2.png"), data("jostc/clean/raster/2-1.png"),
+                      0.5, {}, {}, {}, methods);
+    ASSERT_TRUE(c.kort_coons.has_value());
+    coons += *c.kort_coons / kSeeds;
+  }
+  EXPECT_LT(coons, 46.0);        // measured 42.52
+  EXPECT_LT(coons, c.nearest);   // 49.30
+  EXPECT_LT(coons, c.linear);    // BetweenIT's correspondence on straight lines: 120.70
 }
 
 TEST(KortQuality, JostcCarThatSquashesBeatsLinearAndTheNearestKey) {
