@@ -1,8 +1,10 @@
 // BetweenIT Sec. 3.2's correspondence tracing: copies match stroke for stroke, a stroke drawn the
-// other way is matched reversed, and a stroke with no counterpart stays unmatched.
+// other way is matched reversed, a stroke with no counterpart stays unmatched, and no global
+// motion is taken that shrinks the drawing to a quarter.
 #include <celkit/tween/correspondence_tracing.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include <gtest/gtest.h>
 
@@ -61,6 +63,42 @@ TEST(CorrespondenceTracing, AStrokeWithoutACounterpartStaysUnmatched) {
     ASSERT_TRUE(matching.match_of_a(id).has_value()) << "stroke " << id;
     EXPECT_EQ(matching.match_of_a(id)->b, id);
   }
+}
+
+// Four small strokes of unlike shapes (a line, an L, a V, a zigzag, each under 13 px long), each
+// at `spread` times its offset from the canvas centre: the keys' strokes keep their size.
+StrokeGraph marks_spread(double spread) {
+  const std::vector<std::vector<cv::Point2d>> shapes{{{0, 0}, {4, 0}, {8, 0}},
+                                                      {{0, 0}, {5, 0}, {5, 5}},
+                                                      {{0, 0}, {3, 4}, {6, 0}},
+                                                      {{0, 0}, {3, 3}, {6, 0}, {9, 3}}};
+  const std::vector<cv::Point2d> places{{-80, -80}, {80, -80}, {80, 80}, {-80, 80}};
+  StrokeGraph g;
+  g.width = 400, g.height = 400;
+  for (std::size_t k = 0; k < shapes.size(); ++k) {
+    const cv::Point2d at = cv::Point2d(200, 200) + spread * places[k];
+    Stroke s;
+    s.id = static_cast<int>(k), s.from = static_cast<int>(2 * k), s.to = static_cast<int>(2 * k + 1);
+    for (const auto& p : shapes[k]) s.points.push_back({at + p, 2.0});
+    g.nodes.push_back({s.from, s.points.front().position, {}});
+    g.nodes.push_back({s.to, s.points.back().position, {}});
+    g.strokes.push_back(s);
+  }
+  g.order_strokes_ccw();
+  return g;
+}
+
+TEST(CorrespondenceTracing, NoGlobalMotionThatShrinksTheDrawingToAQuarter) {
+  // Key B's four marks sit at a quarter of their distance from the centre in key A, as they are:
+  // the similarity that carries A's marks onto B's within a few pixels shrinks the drawing to
+  // 0.25, look-alikes agreeing, no motion of one drawing. The keys are taken as unmoved. Spread
+  // to 1.25 instead, the drawing grows by 1.25, as a shot may: that motion is found.
+  const StrokeMatching quarter(marks_spread(1.0), marks_spread(0.25));
+  EXPECT_FALSE(quarter.global_motion_found());
+  const StrokeMatching wider(marks_spread(1.0), marks_spread(1.25));
+  ASSERT_TRUE(wider.global_motion_found());
+  const cv::Matx23d& m = wider.global_motion();
+  EXPECT_NEAR(std::hypot(m(0, 0), m(1, 0)), 1.25, 0.05);
 }
 
 }  // namespace

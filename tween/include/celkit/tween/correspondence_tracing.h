@@ -29,7 +29,8 @@ struct MatchingOptions {
   // Weight of stroke_displacement added to E. 0 is the paper's E alone, which ignores where the
   // strokes are: on real scans it matched nearly every stroke to some far-away look-alike. The
   // displacement is measured after the keys' global motion: the similarity transform (RANSAC)
-  // that carries the mutually most similar, distinctive stroke pairs of A onto B.
+  // that carries the mutually most similar, distinctive stroke pairs of A onto B, unless it would
+  // shrink or grow the drawing more than twice (look-alikes agreeing by chance: then none).
   double proximity = 1.0;
   std::vector<std::pair<int, int>> seeds;   // user seeds (stroke ids in A, B), traced first, in order
   std::vector<int> removed_a, removed_b;    // strokes never to be matched (removed matches)
