@@ -1,6 +1,6 @@
 // BetweenIT Sec. 3.2's correspondence tracing: copies match stroke for stroke, a stroke drawn the
 // other way is matched reversed, a stroke with no counterpart stays unmatched, and no global
-// motion is taken that shrinks the drawing to a quarter.
+// motion is taken that shrinks the drawing to a quarter or turns it over.
 #include <celkit/tween/correspondence_tracing.h>
 
 #include <algorithm>
@@ -66,20 +66,24 @@ TEST(CorrespondenceTracing, AStrokeWithoutACounterpartStaysUnmatched) {
 }
 
 // Four small strokes of unlike shapes (a line, an L, a V, a zigzag, each under 13 px long), each
-// at `spread` times its offset from the canvas centre: the keys' strokes keep their size.
-StrokeGraph marks_spread(double spread) {
+// at `spread` times its offset from the canvas centre (the strokes keep their size), the whole
+// then turned by `degrees` about the centre.
+StrokeGraph marks(double spread, double degrees = 0) {
   const std::vector<std::vector<cv::Point2d>> shapes{{{0, 0}, {4, 0}, {8, 0}},
                                                       {{0, 0}, {5, 0}, {5, 5}},
                                                       {{0, 0}, {3, 4}, {6, 0}},
                                                       {{0, 0}, {3, 3}, {6, 0}, {9, 3}}};
   const std::vector<cv::Point2d> places{{-80, -80}, {80, -80}, {80, 80}, {-80, 80}};
+  const double a = degrees * CV_PI / 180;
+  const auto turn = [&](cv::Point2d d) {
+    return cv::Point2d(200 + std::cos(a) * d.x - std::sin(a) * d.y, 200 + std::sin(a) * d.x + std::cos(a) * d.y);
+  };
   StrokeGraph g;
   g.width = 400, g.height = 400;
   for (std::size_t k = 0; k < shapes.size(); ++k) {
-    const cv::Point2d at = cv::Point2d(200, 200) + spread * places[k];
     Stroke s;
     s.id = static_cast<int>(k), s.from = static_cast<int>(2 * k), s.to = static_cast<int>(2 * k + 1);
-    for (const auto& p : shapes[k]) s.points.push_back({at + p, 2.0});
+    for (const auto& p : shapes[k]) s.points.push_back({turn(spread * places[k] + p), 2.0});
     g.nodes.push_back({s.from, s.points.front().position, {}});
     g.nodes.push_back({s.to, s.points.back().position, {}});
     g.strokes.push_back(s);
@@ -88,17 +92,21 @@ StrokeGraph marks_spread(double spread) {
   return g;
 }
 
-TEST(CorrespondenceTracing, NoGlobalMotionThatShrinksTheDrawingToAQuarter) {
+TEST(CorrespondenceTracing, NoGlobalMotionThatShrinksTheDrawingToAQuarterOrTurnsItOver) {
   // Key B's four marks sit at a quarter of their distance from the centre in key A, as they are:
   // the similarity that carries A's marks onto B's within a few pixels shrinks the drawing to
   // 0.25, look-alikes agreeing, no motion of one drawing. The keys are taken as unmoved. Spread
-  // to 1.25 instead, the drawing grows by 1.25, as a shot may: that motion is found.
-  const StrokeMatching quarter(marks_spread(1.0), marks_spread(0.25));
-  EXPECT_FALSE(quarter.global_motion_found());
-  const StrokeMatching wider(marks_spread(1.0), marks_spread(1.25));
+  // to 1.25 instead, the drawing grows by 1.25, as a shot may: that motion is found. Turned by
+  // 30 degrees it is found; turned upside down it is not (a limit: a half turn is what symmetric
+  // strokes matched the other way agree on).
+  EXPECT_FALSE(StrokeMatching(marks(1.0), marks(0.25)).global_motion_found());
+  const StrokeMatching wider(marks(1.0), marks(1.25));
   ASSERT_TRUE(wider.global_motion_found());
-  const cv::Matx23d& m = wider.global_motion();
-  EXPECT_NEAR(std::hypot(m(0, 0), m(1, 0)), 1.25, 0.05);
+  EXPECT_NEAR(std::hypot(wider.global_motion()(0, 0), wider.global_motion()(1, 0)), 1.25, 0.05);
+  const StrokeMatching turned(marks(1.0), marks(1.0, 30));
+  ASSERT_TRUE(turned.global_motion_found());
+  EXPECT_NEAR(std::atan2(turned.global_motion()(1, 0), turned.global_motion()(0, 0)) * 180 / CV_PI, 30, 1.0);
+  EXPECT_FALSE(StrokeMatching(marks(1.0), marks(1.0, 180)).global_motion_found());
 }
 
 }  // namespace

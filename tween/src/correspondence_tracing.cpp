@@ -15,7 +15,8 @@
 namespace celkit::tween {
 namespace {
 
-constexpr double kMaxScale = 2.0;  // a global motion scales the drawing by less than this, either way
+constexpr double kMaxScale = 2.0;       // a global motion scales the drawing by less than this, either way,
+constexpr double kMaxTurn = CV_PI / 2;  // and turns it by less than this
 
 std::map<int, std::size_t> index_of_strokes(const StrokeGraph& g) {
   std::map<int, std::size_t> out;
@@ -113,11 +114,13 @@ double StrokeMatching::similarity(int sa, int sb, bool reversed) const {
 // Pairs that are each other's most similar stroke by the paper's E, and clearly similar
 // (E < T_E / 4), vote with their samples for the similarity transform from A to B; RANSAC keeps
 // the consistent ones. The keys are taken as unmoved with fewer than two such pairs, or where the
-// transform shrinks or grows the drawing more than twice: two keys of one character are drawn at
-// about one size, and such a transform is look-alike pairs agreeing by chance. On the jostc arm
-// that turns (keys 2-0 and 2-2) RANSAC's best shrank the drawing to 0.22 of its size, and carried
-// by it, key A's strokes matched the wrong ones of B. (Its share of the votes, 14 %, is no test:
-// the car's squash 4-0 to 4-2 gets 14 % too, at a scale of 1.12, and matches better for it.)
+// transform scales the drawing by more than 2 either way or turns it by more than a quarter
+// turn: two keys of one character are drawn at about one size and way up, and such a transform
+// is look-alike pairs agreeing by chance (symmetric strokes matched reversed give a half turn).
+// On the jostc arm that turns (keys 2-0 and 2-2) RANSAC's best shrank the drawing to 0.22, or,
+// with a speck less in key A, turned it by 169 degrees; carried by either, key A's strokes
+// matched the wrong ones of B. (Its share of the votes, 14 %, is no test: the car's squash 4-0
+// to 4-2 gets 14 % too, at a scale of 1.12 and a turn of 1 degree, and matches better for it.)
 void StrokeMatching::estimate_global_motion() {
   const std::size_t na = shapes_a_.size(), nb = shapes_b_.size();
   std::vector<int> best_b(na, -1), best_a(nb, -1);
@@ -152,7 +155,8 @@ void StrokeMatching::estimate_global_motion() {
   const cv::Mat m = cv::estimateAffinePartial2D(from, to, cv::noArray(), cv::RANSAC, reach);
   if (m.empty()) return;
   const double scale = std::hypot(m.at<double>(0, 0), m.at<double>(1, 0));
-  if (scale < 1 / kMaxScale || scale > kMaxScale) return;
+  const double turn = std::abs(std::atan2(m.at<double>(1, 0), m.at<double>(0, 0)));
+  if (scale < 1 / kMaxScale || scale > kMaxScale || turn > kMaxTurn) return;
   global_motion_ = cv::Matx23d(m);
   global_motion_found_ = true;
   for (auto& shape : placed_a_)

@@ -30,7 +30,8 @@ struct MatchingOptions {
   // strokes are: on real scans it matched nearly every stroke to some far-away look-alike. The
   // displacement is measured after the keys' global motion: the similarity transform (RANSAC)
   // that carries the mutually most similar, distinctive stroke pairs of A onto B, unless it would
-  // shrink or grow the drawing more than twice (look-alikes agreeing by chance: then none).
+  // scale the drawing by more than 2 either way or turn it by more than a quarter turn
+  // (look-alikes agreeing by chance: then none, and the keys are taken as unmoved).
   double proximity = 1.0;
   std::vector<std::pair<int, int>> seeds;   // user seeds (stroke ids in A, B), traced first, in order
   std::vector<int> removed_a, removed_b;    // strokes never to be matched (removed matches)
