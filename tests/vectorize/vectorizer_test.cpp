@@ -165,6 +165,19 @@ TEST(Vectorize, ADotOfInkIsAStrokeOfItsOwn) {
   EXPECT_EQ(g.chains.size(), 2u);
 }
 
+TEST(Vectorize, ASliverAlongTheFrameIsPaperAndALineTheFrameCutsRunsStraightToIt) {
+  // Lines 5 px wide. Along the bottom edge, a row of ink 1 px deep and 20 long: the fringe of a
+  // line just outside the frame, not drawn in it. A line that runs off the right edge stays, and
+  // goes on straight to the edge (thinning keeps the border's pixels, which would bend it).
+  cv::Mat ink = cv::Mat::zeros(60, 100, CV_8U);
+  cv::line(ink, {20, 20}, {99, 20}, 255, 5, cv::LINE_8);
+  ink(cv::Rect(30, 59, 20, 1)).setTo(255);
+  const StrokeGraph g = vectorize_ink(ink);
+  ASSERT_EQ(g.strokes.size(), 1u);
+  for (const auto& v : g.strokes[0].points) EXPECT_NEAR(v.position.y, 20, 1.0) << v.position.x;
+  EXPECT_GT(arc_length(stroke_polyline(g.strokes[0])), 75);
+}
+
 TEST(Vectorize, ATaperedLineIsDrawnAgainAsItsRaster) {
   // A brush stroke along a gentle arc, 8 px wide at its butt (a round end at x = 30) tapering
   // linearly to a point at x = 250: as a pen with falling pressure draws it.

@@ -48,14 +48,47 @@ bool fill_pinholes(cv::Mat& ink, double line_width) {
   return any;
 }
 
-// The ink thinned and traced, its pinholes filled first. The line width, which decides whether a
-// key is consolidated, is measured before the filling, as that decision was measured: a pencil's
-// grain holds many pinholes, and filled, its lines read up to a third wider (rough 30-0: 2.81 ->
-// 3.62 px), which would close its bundles wider.
+// Slivers along the frame: ink touching an edge of the image and reaching less than half a line
+// width in from it is the antialiased fringe of a line just outside the frame, not a mark drawn
+// in it: a drawn line that the frame cuts is cut across, and one running along the edge is a
+// line width deep. They become paper. Returns whether any did.
+bool clear_edge_slivers(cv::Mat& ink, double line_width) {
+  cv::Mat labels, stats, centroids;
+  const int n = cv::connectedComponentsWithStats(ink, labels, stats, centroids, 8, CV_32S);
+  bool any = false;
+  for (int k = 1; k < n; ++k) {
+    const cv::Rect box(stats.at<int>(k, cv::CC_STAT_LEFT), stats.at<int>(k, cv::CC_STAT_TOP), stats.at<int>(k, cv::CC_STAT_WIDTH),
+                       stats.at<int>(k, cv::CC_STAT_HEIGHT));
+    const double shallow = 0.5 * line_width;
+    const bool along_top_or_bottom = (box.y == 0 || box.br().y == ink.rows) && box.height < shallow;
+    const bool along_a_side = (box.x == 0 || box.br().x == ink.cols) && box.width < shallow;
+    if (!along_top_or_bottom && !along_a_side) continue;
+    ink(box).setTo(0, labels(box) == k);
+    any = true;
+  }
+  return any;
+}
+
+// Thinning never deletes the image's border pixels, so a line that runs off the frame would end in
+// a bar across its cut, and its skeleton bend into one corner of it. The ink is thinned with its
+// border carried on outwards (replicated, kFramePad px), which runs such a line on straight.
+constexpr int kFramePad = 16;
+
+cv::Mat thin_through_frame(const cv::Mat& ink) {
+  cv::Mat padded;
+  cv::copyMakeBorder(ink, padded, kFramePad, kFramePad, kFramePad, kFramePad, cv::BORDER_REPLICATE);
+  return thin_ink(padded)(cv::Rect(kFramePad, kFramePad, ink.cols, ink.rows)).clone();
+}
+
+// The ink thinned and traced, its slivers along the frame cleared and its pinholes filled first.
+// The line width, which decides whether a key is consolidated, is measured before the filling, as
+// that decision was measured: a pencil's grain holds many pinholes, and filled, its lines read up
+// to a third wider (rough 30-0: 2.81 -> 3.62 px), which would close its bundles wider.
 Traced trace(const cv::Mat& scan_ink) {
-  cv::Mat ink = scan_ink != 0, skeleton = thin_ink(ink);
+  cv::Mat ink = scan_ink != 0, skeleton = thin_through_frame(ink);
   const double line_width = typical_line_width(ink, skeleton);
-  if (fill_pinholes(ink, line_width)) skeleton = thin_ink(ink);
+  const bool slivers = clear_edge_slivers(ink, line_width);
+  if (fill_pinholes(ink, line_width) || slivers) skeleton = thin_through_frame(ink);
   Traced t{{}, LineWidth(ink), ink};
   t.graph = trace_skeleton(skeleton);
   t.line_width = line_width;
