@@ -12,6 +12,7 @@ celkit_module(NAME vectorize
     src/pixel_graph.cpp
     src/potrace_outlines.cpp
     src/thinning.cpp
+    src/touching_lines.cpp
     src/vectorizer.cpp
   PUBLIC_DEPS celkit::core opencv_core
   PRIVATE_DEPS opencv_imgproc celkit_potrace)

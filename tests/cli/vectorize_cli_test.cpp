@@ -65,9 +65,9 @@ TEST(VectorizeCli, EvalScoresCelkitAndThePlainSkeletonInOneRun) {
   EXPECT_EQ(doc["methods"][0]["method"], "celkit");
   EXPECT_EQ(doc["methods"][1]["method"], "plain skeleton");
   // The same figures as tests/pipeline/vectorize_quality_test.cpp.
-  EXPECT_NEAR(doc["methods"][0]["scores"]["chamfer_to_truth_px"].get<double>(), 0.456, 0.02);
+  EXPECT_NEAR(doc["methods"][0]["scores"]["chamfer_to_truth_px"].get<double>(), 0.449, 0.02);
   EXPECT_EQ(doc["ink"][0]["method"], "celkit");
-  EXPECT_NEAR(doc["ink"][0]["iou"].get<double>(), 0.950, 0.01);
+  EXPECT_NEAR(doc["ink"][0]["iou"].get<double>(), 0.952, 0.01);
   EXPECT_GT(doc["ink"][0]["redraw_chamfer_x1e5"].get<double>(), 0);
   // Its JPEG noise is no mark: the redraw is nearer the marks (measured 0.73) than the scan (7.00).
   EXPECT_LT(doc["ink"][0]["redraw_marks_chamfer_x1e5"].get<double>(), 0.8);
@@ -77,8 +77,8 @@ TEST(VectorizeCli, EvalScoresCelkitAndThePlainSkeletonInOneRun) {
 
 TEST(VectorizeCli, EvalOverFoldersScoresEveryKeyWithATruthAndTheirSpread) {
   // data/jostc/clean: 7 scans, 3 with an SVG of their stem (2-0, 4-0, 7-0). Each key scores as it
-  // does alone (4-0: junction F1 0.750, as above), and the spread is over the three: junction F1
-  // measured 0.750, 0.750, 0.667 (median 0.750, least 0.667).
+  // does alone, and the spread is over the three: junction F1 measured 0.833, 0.818, 0.701
+  // (median 0.818, least 0.701).
   const auto dir = test::scratch_dir("eval_vectorize_set");
   const auto r = run_celkit("eval vectorize --scan " + data("jostc/clean/raster") + " --truth " + data("jostc/clean/svg") +
                             " --overlay " + (dir / "overlays").string() + " --json");
@@ -89,7 +89,7 @@ TEST(VectorizeCli, EvalOverFoldersScoresEveryKeyWithATruthAndTheirSpread) {
   std::vector<double> f1;
   for (const auto& key : doc["keys"]) f1.push_back(key["methods"][0]["scores"]["junction_f1"].get<double>());
   EXPECT_NE(doc["keys"][1]["scan"].get<std::string>().find("4-0.png"), std::string::npos);
-  EXPECT_NEAR(f1[1], 0.750, 0.03);
+  EXPECT_NEAR(f1[1], 0.818, 0.03);
   const auto& spread = doc["spread"][0];
   EXPECT_EQ(spread["figure"], "junction_f1");
   EXPECT_DOUBLE_EQ(spread["min"].get<double>(), *std::min_element(f1.begin(), f1.end()));

@@ -37,14 +37,17 @@ TEST(VectorizeQuality, RealLineArtAgainstGroundTruth) {
   //             352 / 419 for 123 (35 of them dots, both trace them: the blush's hatching breaks
   //             into specks of ink); ink IoU 0.876 / 0.673; 198 lines (chains through
   //             junctions), 1.61 per true stroke.
-  //   jostc 2-0 Chamfer 0.993 / 1.044 and 0.550 / 0.602; junction P 0.769 / 0.643, R 0.909 / 0.818
-  //             (F1 0.833 / 0.720); end P 0.625 / 0.438; ink IoU 0.925 / 0.811; 19 lines for 12
-  //             (1.58). Its T-junctions lie where the drawn lines cross, not at the skeleton's
-  //             branch point (junction_placement.h): F1 0.750 before.
-  //   jostc 4-0 Chamfer 0.460 / 0.476 and 0.447 / 0.465; junction P 0.643 / 0.474, R 0.900 / 0.900
-  //             (F1 0.750); end P 0.750 / 0.706; ink IoU 0.950 / 0.845; 25 lines for 24 (1.04).
-  //   jostc 7-0 Chamfer 0.413 / 0.470 and 0.457 / 0.494; junction P 0.667 / 0.555, R 0.747 / 0.890
-  //             (F1 0.705); ink IoU 0.945 / 0.810; 71 lines for 55 (1.29). Its double outlines
+  //   jostc 2-0 Chamfer 0.487 / 0.552 and 0.550 / 0.602; junction P 0.769 / 0.643, R 0.909 / 0.818
+  //             (F1 0.833 / 0.720); end P 0.714 / 0.500; ink IoU 0.925 / 0.810; 18 lines for 12
+  //             (1.50). Its T-junctions lie where the drawn lines cross, not at the skeleton's
+  //             branch point (junction_placement.h): F1 0.750 before. A 5 px sliver of ink on its
+  //             bottom row, the fringe of a line outside the frame, is paper: Chamfer 0.993 before.
+  //   jostc 4-0 Chamfer 0.449 / 0.470 and 0.438 / 0.455; junction P 0.750 / 0.474, R 0.900 / 0.900
+  //             (F1 0.818); end P 0.750 / 0.706; ink IoU 0.952 / 0.845; 25 lines for 24 (1.04).
+  //             Two pairs of its lines touch side by side without crossing
+  //             (separate_touching_lines): F1 0.750 before.
+  //   jostc 7-0 Chamfer 0.413 / 0.470 and 0.457 / 0.494; junction P 0.660 / 0.555, R 0.747 / 0.890
+  //             (F1 0.701); ink IoU 0.945 / 0.810; 73 lines for 55 (1.33). Its double outlines
   //             are stitched by short rungs, each end a T (merge_junctions): F1 0.663 before.
   // celkit's strokes lie on the middle of their ink (cross_section.h), the skeleton's half a pixel
   // off on lines of even width, and they meet without the blob of merged ink at a junction
@@ -56,9 +59,9 @@ TEST(VectorizeQuality, RealLineArtAgainstGroundTruth) {
   // specks.
   for (const Case& c :
        {Case{"kid/lineart/frame_0000.png", "kid/vector_gt/frame_0000_centerlines.svg", true, 0.226, 0.500, 0.876, 1.61, 0.650},
-        Case{"jostc/clean/raster/2-0.png", "jostc/clean/svg/2-0.svg", false, 0.993, 0.550, 0.925, 1.58, 0.833},
-        Case{"jostc/clean/raster/4-0.png", "jostc/clean/svg/4-0.svg", false, 0.460, 0.447, 0.950, 1.04, 0.750},
-        Case{"jostc/clean/raster/7-0.png", "jostc/clean/svg/7-0.svg", false, 0.413, 0.457, 0.945, 1.29, 0.705}}) {
+        Case{"jostc/clean/raster/2-0.png", "jostc/clean/svg/2-0.svg", false, 0.487, 0.550, 0.925, 1.50, 0.833},
+        Case{"jostc/clean/raster/4-0.png", "jostc/clean/svg/4-0.svg", false, 0.449, 0.438, 0.952, 1.04, 0.818},
+        Case{"jostc/clean/raster/7-0.png", "jostc/clean/svg/7-0.svg", false, 0.413, 0.457, 0.945, 1.33, 0.701}}) {
     const cv::Mat image = read_image(test::data_dir() / c.scan);
     const cv::Mat ink = vectorize::ink_mask(image), marks = vectorize::marks_on_white(image);
     const VectorTruth truth = read_vector_truth(test::data_dir() / c.truth, image.size(), c.visible_only ? ink : cv::Mat(),

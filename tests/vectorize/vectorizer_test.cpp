@@ -178,6 +178,33 @@ TEST(Vectorize, ASliverAlongTheFrameIsPaperAndALineTheFrameCutsRunsStraightToIt)
   EXPECT_GT(arc_length(stroke_polyline(g.strokes[0])), 75);
 }
 
+TEST(Vectorize, TwoRingsThatTouchAreTwoClosedLinesAndTwoLinesThatCrossACrossing) {
+  // Two rings of radius 20, lines 4 px wide, their centrelines 4 px apart where they touch: the
+  // ink there is two lines thick, and each ring goes on round its own side. Two closed lines.
+  cv::Mat ink = cv::Mat::zeros(80, 130, CV_8U);
+  cv::circle(ink, {40, 40}, 20, 255, 4, cv::LINE_8);
+  cv::circle(ink, {84, 40}, 20, 255, 4, cv::LINE_8);
+  const StrokeGraph g = vectorize_ink(ink);
+  EXPECT_TRUE(junctions(g).empty());
+  ASSERT_EQ(g.chains.size(), 2u);
+  for (const auto& chain : g.chains) {
+    const Stroke& first = g.stroke(chain.strokes.front());
+    const Stroke& last = g.stroke(chain.strokes.back());
+    EXPECT_TRUE(first.from == last.to || first.from == last.from || first.to == last.to) << "closed";
+  }
+  // Two straight lines as wide, crossing at 30 degrees: their inks overlap, one line thick where
+  // they cross, and they stay one four-way junction with a line through it each way.
+  cv::Mat cross = cv::Mat::zeros(80, 130, CV_8U);
+  const double half = 15 * CV_PI / 180;
+  for (const double a : {half, -half})
+    cv::line(cross, cv::Point(cvRound(65 - 60 * std::cos(a)), cvRound(40 - 60 * std::sin(a))),
+             cv::Point(cvRound(65 + 60 * std::cos(a)), cvRound(40 + 60 * std::sin(a))), 255, 4, cv::LINE_8);
+  const StrokeGraph x = vectorize_ink(cross);
+  ASSERT_EQ(junctions(x).size(), 1u);
+  EXPECT_EQ(junctions(x)[0]->strokes.size(), 4u);
+  EXPECT_EQ(x.chains.size(), 2u);
+}
+
 TEST(Vectorize, ATaperedLineIsDrawnAgainAsItsRaster) {
   // A brush stroke along a gentle arc, 8 px wide at its butt (a round end at x = 30) tapering
   // linearly to a point at x = 250: as a pen with falling pressure draws it.

@@ -20,7 +20,6 @@ constexpr double kRungAcross = 45 * CV_PI / 180;
 // Two stems on one bar leave it at this much or more, on the same side (a fan of strokes ending on
 // a line). A crossing split in two nodes leaves its two lines on either side of the chain between.
 constexpr double kStemAcross = 30 * CV_PI / 180;
-
 // The median width of a chain, over its middle half (its ends sit in the junctions).
 double chain_width(const PixelChain& c, const LineWidth& width) {
   const auto w = width.along(c.pixels);
@@ -36,13 +35,7 @@ std::vector<cv::Point> from_node(const PixelChain& c, int node) {
 }
 
 // The direction in which a chain leaves `node`, taken `reach` pixels along it.
-cv::Point2d leaving(const PixelChain& c, int node, double reach) {
-  const auto p = from_node(c, node);
-  std::size_t k = 1;
-  double along = 0;
-  for (; k < p.size() && along < reach; ++k) along += cv::norm(p[k] - p[k - 1]);
-  return cv::Point2d(p[k - 1] - p[0]);
-}
+cv::Point2d leaving(const PixelChain& c, int node, double reach) { return chain_leaving(c, c.from == node, reach); }
 
 // Each node's chains (alive or not) and its degree, kept as merge_junctions merges nodes, so that
 // a node's chains are not looked for among all the graph's.

@@ -40,6 +40,14 @@ double PixelGraph::length(const PixelChain& chain) const {
   return l;
 }
 
+cv::Point2d chain_leaving(const PixelChain& c, bool at_from, double reach) {
+  const auto at = [&](std::size_t k) { return c.pixels[at_from ? k : c.pixels.size() - 1 - k]; };
+  std::size_t k = 1;
+  double along = 0;
+  for (; k < c.pixels.size() && along < reach; ++k) along += cv::norm(at(k) - at(k - 1));
+  return cv::Point2d(at(k - 1) - at(0));
+}
+
 namespace {
 
 // The skeleton being traced: its pixels, the node each node pixel belongs to (-1 for chain

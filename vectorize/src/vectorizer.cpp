@@ -16,6 +16,7 @@
 #include <celkit/vectorize/line_width.h>
 #include <celkit/vectorize/pixel_graph.h>
 #include <celkit/vectorize/thinning.h>
+#include <celkit/vectorize/touching_lines.h>
 
 namespace celkit::vectorize {
 namespace {
@@ -244,6 +245,7 @@ StrokeGraph fit_lines(Traced t, const VectorizeOptions& options, const CleanupOp
   merge_junctions(t.graph, t.width, cleanup);
   prune_spurs(t.graph, t.width, cleanup);
   resolve_cusps(t.graph, t.width, cleanup);
+  separate_touching_lines(t.graph, t.width, t.line_width);
   close_gaps(t.graph, cleanup);
   dissolve_passing_nodes(t.graph);
   StrokeGraph graph = to_strokes(t.graph, t, t.ink.size(), &options);

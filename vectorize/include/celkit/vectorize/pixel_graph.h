@@ -29,6 +29,10 @@ struct PixelGraph {
   double length(const PixelChain& chain) const;
 };
 
+// The direction in which a chain leaves its `from` end (or its `to` end): from there to its pixel
+// `reach` px along it (or its last).
+cv::Point2d chain_leaving(const PixelChain& chain, bool at_from, double reach);
+
 // Traces a one-pixel-wide skeleton (CV_8U, nonzero = skeleton): a node at every end pixel (one
 // neighbour) and at every connected cluster of branch pixels (three or more neighbours, by the
 // crossing number), a chain along every path between nodes, and a node on every closed loop
