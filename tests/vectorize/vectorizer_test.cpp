@@ -166,12 +166,14 @@ TEST(Vectorize, ADotOfInkIsAStrokeOfItsOwn) {
 }
 
 TEST(Vectorize, ASliverAlongTheFrameIsPaperAndALineTheFrameCutsRunsStraightToIt) {
-  // Lines 5 px wide. Along the bottom edge, a row of ink 1 px deep and 20 long: the fringe of a
-  // line just outside the frame, not drawn in it. A line that runs off the right edge stays, and
-  // goes on straight to the edge (thinning keeps the border's pixels, which would bend it).
+  // Lines 5 px wide. Along the bottom edge, rows of ink 1 px deep, 20 and 2 px long: the fringe
+  // of lines just outside the frame, not drawn in it (traced, the short one would be a dot). A
+  // line that runs off the right edge stays, and goes on straight to the edge (thinning keeps the
+  // border's pixels, which would bend it).
   cv::Mat ink = cv::Mat::zeros(60, 100, CV_8U);
   cv::line(ink, {20, 20}, {99, 20}, 255, 5, cv::LINE_8);
   ink(cv::Rect(30, 59, 20, 1)).setTo(255);
+  ink(cv::Rect(70, 59, 2, 1)).setTo(255);
   const StrokeGraph g = vectorize_ink(ink);
   ASSERT_EQ(g.strokes.size(), 1u);
   for (const auto& v : g.strokes[0].points) EXPECT_NEAR(v.position.y, 20, 1.0) << v.position.x;
