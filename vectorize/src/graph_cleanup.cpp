@@ -20,6 +20,7 @@ constexpr double kRungAcross = 45 * CV_PI / 180;
 // Two stems on one bar leave it at this much or more, on the same side (a fan of strokes ending on
 // a line). A crossing split in two nodes leaves its two lines on either side of the chain between.
 constexpr double kStemAcross = 30 * CV_PI / 180;
+
 // The median width of a chain, over its middle half (its ends sit in the junctions).
 double chain_width(const PixelChain& c, const LineWidth& width) {
   const auto w = width.along(c.pixels);
@@ -171,13 +172,15 @@ void merge_junctions(PixelGraph& g, const LineWidth& width, const CleanupOptions
       const auto line_across_at = [&](int node) {
         return line_across(other_directions(g, at, node, c, reach, split), leaving(c, node, reach));
       };
-      if (o.keep_rungs && line_across_at(c.from) && line_across_at(c.to)) continue;
       // One line through both nodes, the chain a stretch of it, and a stem off each on the same
       // side: two T's on one bar, not a crossing.
-      const cv::Point2d along = leaving(c, c.from, reach);
-      const auto stem_a = stem_off_bar(other_directions(g, at, c.from, c, reach, split), along);
-      const auto stem_b = stem_off_bar(other_directions(g, at, c.to, c, reach, split), leaving(c, c.to, reach));
-      if (o.keep_rungs && stem_a && stem_b && along.cross(*stem_a) * along.cross(*stem_b) > 0) continue;
+      const auto tees_on_one_bar = [&] {
+        const cv::Point2d along = leaving(c, c.from, reach);
+        const auto stem_a = stem_off_bar(other_directions(g, at, c.from, c, reach, split), along);
+        const auto stem_b = stem_off_bar(other_directions(g, at, c.to, c, reach, split), leaving(c, c.to, reach));
+        return stem_a && stem_b && along.cross(*stem_a) * along.cross(*stem_b) > 0;
+      };
+      if (o.keep_rungs && ((line_across_at(c.from) && line_across_at(c.to)) || tees_on_one_bar())) continue;
       c.alive = false;
       at.merge(g, keep, gone);
       g.nodes[static_cast<std::size_t>(keep)].position = centre;
