@@ -30,23 +30,32 @@ struct Traced {
   double line_width = 1;  // typical_line_width()
 };
 
+// Sets to `value` every component of `mask` (connected by `connectivity`) that `pick(box, area)`
+// accepts, in `ink`. Returns whether any was.
+template <typename Pick>
+bool set_components(cv::Mat& ink, const cv::Mat& mask, int connectivity, uchar value, Pick pick) {
+  cv::Mat labels, stats, centroids;
+  const int n = cv::connectedComponentsWithStats(mask, labels, stats, centroids, connectivity, CV_32S);
+  bool any = false;
+  for (int k = 1; k < n; ++k) {
+    const cv::Rect box(stats.at<int>(k, cv::CC_STAT_LEFT), stats.at<int>(k, cv::CC_STAT_TOP), stats.at<int>(k, cv::CC_STAT_WIDTH),
+                       stats.at<int>(k, cv::CC_STAT_HEIGHT));
+    if (!pick(box, stats.at<int>(k, cv::CC_STAT_AREA))) continue;
+    ink(box).setTo(value, labels(box) == k);
+    any = true;
+  }
+  return any;
+}
+
 // Pinholes: specks of paper enclosed by ink, where two lines run together (at the fork of a sharp
 // V, along lines that touch) or the ink is uneven. Thinned, each becomes a loop of skeleton and
 // two junctions. A hole under half a line width squared is too small to be a drawn enclosure: it
 // becomes ink. Returns whether any did.
 bool fill_pinholes(cv::Mat& ink, double line_width) {
-  cv::Mat labels, stats, centroids;
-  const int n = cv::connectedComponentsWithStats(ink == 0, labels, stats, centroids, 4, CV_32S);
-  bool any = false;
-  for (int k = 1; k < n; ++k) {
-    const cv::Rect box(stats.at<int>(k, cv::CC_STAT_LEFT), stats.at<int>(k, cv::CC_STAT_TOP), stats.at<int>(k, cv::CC_STAT_WIDTH),
-                       stats.at<int>(k, cv::CC_STAT_HEIGHT));
+  return set_components(ink, ink == 0, 4, 255, [&](cv::Rect box, int area) {
     const bool enclosed = box.x > 0 && box.y > 0 && box.br().x < ink.cols && box.br().y < ink.rows;
-    if (!enclosed || stats.at<int>(k, cv::CC_STAT_AREA) > 0.5 * line_width * line_width) continue;
-    ink(box).setTo(255, labels(box) == k);
-    any = true;
-  }
-  return any;
+    return enclosed && area <= 0.5 * line_width * line_width;
+  });
 }
 
 // Slivers along the frame: ink touching an edge of the image and reaching less than half a line
@@ -54,20 +63,12 @@ bool fill_pinholes(cv::Mat& ink, double line_width) {
 // in it: a drawn line that the frame cuts is cut across, and one running along the edge is a
 // line width deep. They become paper. Returns whether any did.
 bool clear_edge_slivers(cv::Mat& ink, double line_width) {
-  cv::Mat labels, stats, centroids;
-  const int n = cv::connectedComponentsWithStats(ink, labels, stats, centroids, 8, CV_32S);
-  bool any = false;
-  for (int k = 1; k < n; ++k) {
-    const cv::Rect box(stats.at<int>(k, cv::CC_STAT_LEFT), stats.at<int>(k, cv::CC_STAT_TOP), stats.at<int>(k, cv::CC_STAT_WIDTH),
-                       stats.at<int>(k, cv::CC_STAT_HEIGHT));
-    const double shallow = 0.5 * line_width;
+  const double shallow = 0.5 * line_width;
+  return set_components(ink, ink, 8, 0, [&](cv::Rect box, int) {  // labelled before any is cleared
     const bool along_top_or_bottom = (box.y == 0 || box.br().y == ink.rows) && box.height < shallow;
     const bool along_a_side = (box.x == 0 || box.br().x == ink.cols) && box.width < shallow;
-    if (!along_top_or_bottom && !along_a_side) continue;
-    ink(box).setTo(0, labels(box) == k);
-    any = true;
-  }
-  return any;
+    return along_top_or_bottom || along_a_side;
+  });
 }
 
 // Thinning never deletes the image's border pixels, so a line that runs off the frame would end in
