@@ -96,15 +96,73 @@ bool touches_a_line(cv::Point2d p, std::size_t k, long at, const std::vector<std
   return false;
 }
 
+// The direction from `origin` in which a line leaves its sample `from` going `step`: to its
+// first sample kBranchReach px from `origin`; none if the line ends first.
+std::optional<cv::Point2d> branch_from(const std::vector<cv::Point2d>& line, bool closed, long from, long step,
+                                       cv::Point2d origin) {
+  const long n = static_cast<long>(line.size());
+  for (long walked = 1; walked < n; ++walked) {
+    const long i = along(from + step * walked, n, closed);
+    if (i < 0) return std::nullopt;
+    if (const cv::Point2d d = line[i] - origin; cv::norm(d) >= kBranchReach) return d * (1.0 / cv::norm(d));
+  }
+  return std::nullopt;
+}
+
+// Where a stroke that ends on another line tangentially (the stem and the line leave the end in
+// one branch's direction, so the end itself shows two branches) parts from that line: as at a
+// fold, at the stem's first sample more than `apart` from every other line, midway to the
+// nearest. None if the end is no such tangent end, or if the stem runs along other lines to its
+// own other end or to theirs (a line drawn twice, or two drawn end over end).
+std::optional<cv::Point2d> tangent_parting(const std::vector<std::vector<cv::Point2d>>& lines,
+                                           const std::vector<bool>& closed, std::size_t k, long at, double apart) {
+  const auto& stem = lines[k];
+  const long n = static_cast<long>(stem.size()), inward = at == 0 ? 1 : -1;
+  std::size_t m = 0;
+  long touched = -1;
+  for (std::size_t o = 0; o < lines.size(); ++o)
+    for (long i = 0; o != k && i < static_cast<long>(lines[o].size()); ++i)
+      if (cv::norm(lines[o][i] - stem[at]) <= kTouch && (touched < 0 || cv::norm(lines[o][i] - stem[at]) <
+                                                                            cv::norm(lines[m][touched] - stem[at])))
+        m = o, touched = i;
+  if (touched < 0) return std::nullopt;
+  const auto u = branch_from(stem, false, at, inward, stem[at]);
+  const auto before = branch_from(lines[m], closed[m], touched, -1, lines[m][touched]);
+  const auto after = branch_from(lines[m], closed[m], touched, 1, lines[m][touched]);
+  if (!u || !before || !after || std::max(u->dot(*before), u->dot(*after)) <= kSameBranch) return std::nullopt;
+  const long reach = std::lround(kBranchReach / kSample);
+  for (long i = at; i >= 0 && i < n; i += inward) {
+    std::size_t line = k;
+    long nearest = -1;
+    for (std::size_t o = 0; o < lines.size(); ++o)
+      for (long j = 0; o != k && j < static_cast<long>(lines[o].size()); ++j)
+        if (nearest < 0 || cv::norm(lines[o][j] - stem[i]) < cv::norm(lines[line][nearest] - stem[i])) line = o, nearest = j;
+    const cv::Point2d q = lines[line][nearest];
+    if (cv::norm(q - stem[i]) <= apart) continue;
+    // Parted where the other line ends: two lines drawn end over end, one line in the drawing.
+    const bool at_its_end = !closed[line] && std::min(nearest, static_cast<long>(lines[line].size()) - 1 - nearest) < reach;
+    return at_its_end ? std::nullopt : std::optional<cv::Point2d>(0.5 * (stem[i] + q));
+  }
+  return std::nullopt;
+}
+
 // The ends of the open polylines: free ends into truth.ends, ends that touch a line (a T, or a
-// line that runs back onto itself) into `junctions`.
-void add_ends(const std::vector<bool>& closed, VectorTruth& truth, std::vector<cv::Point2d>& junctions) {
+// line that runs back onto itself) into `junctions`, and where a stem that ends tangentially on
+// another line parts from it into `partings`.
+void add_ends(const std::vector<bool>& closed, double apart, VectorTruth& truth, std::vector<cv::Point2d>& junctions,
+              std::vector<cv::Point2d>& partings) {
   const auto& lines = truth.polylines;
   for (std::size_t k = 0; k < lines.size(); ++k) {
     if (closed[k]) continue;
     const long last = static_cast<long>(lines[k].size()) - 1;
-    for (const long at : {0L, last})
-      (touches_a_line(lines[k][at], k, at, lines) ? junctions : truth.ends).push_back(lines[k][at]);
+    for (const long at : {0L, last}) {
+      if (!touches_a_line(lines[k][at], k, at, lines)) {
+        truth.ends.push_back(lines[k][at]);
+        continue;
+      }
+      junctions.push_back(lines[k][at]);
+      if (const auto p = tangent_parting(lines, closed, k, at, apart)) partings.push_back(*p);
+    }
   }
 }
 
@@ -134,7 +192,7 @@ std::optional<cv::Point2d> parting(const std::vector<cv::Point2d>& line, bool cl
 // tip is the one farthest from its arms: an end, or a junction candidate if it touches another
 // line. Where the passes part is a junction: it lies between them, off both, and has three
 // branches by construction.
-void add_folds(const std::vector<bool>& closed, double line_width, VectorTruth& truth, std::vector<cv::Point2d>& junctions,
+void add_folds(const std::vector<bool>& closed, double apart, VectorTruth& truth, std::vector<cv::Point2d>& junctions,
                std::vector<cv::Point2d>& partings) {
   const long reach = std::lround(kBranchReach / kSample);
   for (std::size_t k = 0; k < truth.polylines.size(); ++k) {
@@ -151,7 +209,7 @@ void add_folds(const std::vector<bool>& closed, double line_width, VectorTruth& 
       }
       if (tip < 0) continue;
       (touches_a_line(line[tip], k, tip, truth.polylines) ? junctions : truth.ends).push_back(line[tip]);
-      if (const auto p = parting(line, closed[k], tip, std::max(line_width, kTouch))) partings.push_back(*p);
+      if (const auto p = parting(line, closed[k], tip, apart)) partings.push_back(*p);
       tip = -1, farthest = 0;
     }
   }
@@ -190,18 +248,11 @@ void add_crossings(const std::vector<std::vector<cv::Point2d>>& lines, std::vect
 int branch_count(cv::Point2d p, const std::vector<std::vector<cv::Point2d>>& lines, const std::vector<bool>& closed) {
   std::vector<cv::Point2d> directions;
   const auto follow = [&](const std::vector<cv::Point2d>& line, bool is_closed, long from) {
-    const auto n = static_cast<long>(line.size());
-    for (const long step : {-1L, 1L})
-      for (long walked = 1; walked < n; ++walked) {
-        const long i = along(from + step * walked, n, is_closed);
-        if (i < 0) break;
-        if (const cv::Point2d d = line[i] - p; cv::norm(d) >= kBranchReach) {
-          const cv::Point2d u = d * (1.0 / cv::norm(d));
-          if (std::none_of(directions.begin(), directions.end(), [&](cv::Point2d v) { return u.dot(v) > kSameBranch; }))
-            directions.push_back(u);
-          break;
-        }
-      }
+    for (const long step : {-1L, 1L}) {
+      const auto u = branch_from(line, is_closed, from, step, p);
+      if (u && std::none_of(directions.begin(), directions.end(), [&](cv::Point2d v) { return u->dot(v) > kSameBranch; }))
+        directions.push_back(*u);
+    }
   };
   for (std::size_t k = 0; k < lines.size(); ++k) {
     const auto& line = lines[k];
@@ -232,8 +283,9 @@ VectorTruth read_vector_truth(const std::filesystem::path& svg, cv::Size size, c
   std::vector<bool> closed;
   add_visible_runs(drawing, size, near_ink, truth, closed);
   std::vector<cv::Point2d> junctions, partings;
-  add_ends(closed, truth, junctions);
-  add_folds(closed, line_width, truth, junctions, partings);
+  const double apart = std::max(line_width, kTouch);  // centrelines this far apart have paper between
+  add_ends(closed, apart, truth, junctions, partings);
+  add_folds(closed, apart, truth, junctions, partings);
   add_crossings(truth.polylines, junctions);
   for (const auto& j : merge_close(junctions, kTouch))
     if (branch_count(j, truth.polylines, closed) >= 3) truth.junctions.push_back(j);

@@ -32,11 +32,12 @@ struct Case {
 
 TEST(VectorizeQuality, RealLineArtAgainstGroundTruth) {
   // Measured (celkit / plain skeleton):
-  //   kid       Chamfer 0.226 / 0.356 to truth, 0.500 / 0.533 from it; junction P 0.720 / 0.688,
-  //             R 0.592 / 0.736 (F1 0.650 / 0.711); end P 0.446 / 0.358, R 0.259 / 0.303; strokes
-  //             352 / 419 for 123 (35 of them dots, both trace them: the blush's hatching breaks
-  //             into specks of ink); ink IoU 0.876 / 0.673; 198 lines (chains through
-  //             junctions), 1.61 per true stroke.
+  //   kid       Chamfer 0.209 / 0.351 to truth, 0.476 / 0.524 from it; junction P 0.811 / 0.790,
+  //             R 0.615 / 0.754 (F1 0.699 / 0.772); end P 0.457 / 0.381, R 0.263 / 0.320; strokes
+  //             358 / 419 for 123 (dots among them, both trace them: the blush's hatching breaks
+  //             into specks of ink); ink IoU 0.875 / 0.673; lines are chains through junctions.
+  //             A stroke ending tangentially on a line is a junction where it parts from it
+  //             (vector_truth.h): F1 0.667 before.
   //   jostc 2-0 Chamfer 0.487 / 0.552 and 0.550 / 0.602; junction P 0.769 / 0.643, R 0.909 / 0.818
   //             (F1 0.833 / 0.720); end P 0.714 / 0.500; ink IoU 0.925 / 0.810; 18 lines for 12
   //             (1.50). Its T-junctions lie where the drawn lines cross, not at the skeleton's
@@ -46,8 +47,8 @@ TEST(VectorizeQuality, RealLineArtAgainstGroundTruth) {
   //             (F1 0.818); end P 0.750 / 0.706; ink IoU 0.952 / 0.845; 25 lines for 24 (1.04).
   //             Two pairs of its lines touch side by side without crossing
   //             (separate_touching_lines): F1 0.750 before.
-  //   jostc 7-0 Chamfer 0.413 / 0.470 and 0.457 / 0.494; junction P 0.660 / 0.555, R 0.747 / 0.890
-  //             (F1 0.701); ink IoU 0.945 / 0.810; 73 lines for 55 (1.33). Its double outlines
+  //   jostc 7-0 Chamfer 0.413 / 0.470 and 0.457 / 0.494; junction P 0.689 / 0.582, R 0.710 / 0.850
+  //             (F1 0.700); ink IoU 0.945 / 0.810; 73 lines for 55 (1.33). Its double outlines
   //             are stitched by short rungs, each end a T (merge_junctions): F1 0.663 before.
   // celkit's strokes lie on the middle of their ink (cross_section.h), the skeleton's half a pixel
   // off on lines of even width, and they meet without the blob of merged ink at a junction
@@ -58,10 +59,10 @@ TEST(VectorizeQuality, RealLineArtAgainstGroundTruth) {
   // small grids, collapsed by junction merging); its dots (a lone skeleton pixel each) keep the
   // specks.
   for (const Case& c :
-       {Case{"kid/lineart/frame_0000.png", "kid/vector_gt/frame_0000_centerlines.svg", true, 0.226, 0.500, 0.876, 1.61, 0.650},
+       {Case{"kid/lineart/frame_0000.png", "kid/vector_gt/frame_0000_centerlines.svg", true, 0.226, 0.500, 0.876, 1.61, 0.699},
         Case{"jostc/clean/raster/2-0.png", "jostc/clean/svg/2-0.svg", false, 0.487, 0.550, 0.925, 1.50, 0.833},
         Case{"jostc/clean/raster/4-0.png", "jostc/clean/svg/4-0.svg", false, 0.449, 0.438, 0.952, 1.04, 0.818},
-        Case{"jostc/clean/raster/7-0.png", "jostc/clean/svg/7-0.svg", false, 0.413, 0.457, 0.945, 1.33, 0.701}}) {
+        Case{"jostc/clean/raster/7-0.png", "jostc/clean/svg/7-0.svg", false, 0.413, 0.457, 0.945, 1.33, 0.700}}) {
     const cv::Mat image = read_image(test::data_dir() / c.scan);
     const cv::Mat ink = vectorize::ink_mask(image), marks = vectorize::marks_on_white(image);
     const VectorTruth truth = read_vector_truth(test::data_dir() / c.truth, image.size(), c.visible_only ? ink : cv::Mat(),
@@ -213,6 +214,23 @@ TEST(VectorizeQuality, TrueJunctionsAndEndsAreTheDrawingsWhereverThePenLifted) {
   EXPECT_LT(cv::norm(ends[1] - cv::Point2d(79.5, 19.5)), 0.1);
   EXPECT_LT(cv::norm(ends[2] - cv::Point2d(49.5, 39.5)), 0.1);
   EXPECT_LT(cv::norm(ends[3] - cv::Point2d(9.5, 49.5)), 0.1);
+}
+
+TEST(VectorizeQuality, AStrokeEndingTangentiallyOnALineMakesAJunctionWhereItPartsFromIt) {
+  // A stroke that ends on a line running along it shows only two branches at its end, but the
+  // drawing shows a Y where its ink parts from the line's: that is the junction, as at a fold.
+  // The stroke leaves y = 50 at 10 degrees from (50, 50) and parts from it (3 px, one width)
+  // near x = 67, midway 1.5 px off the line. Two lines drawn end over end along y = 80, 20 px
+  // over each other, part nowhere: one line in the drawing. viewBox 100 onto 100 x 100 px.
+  const auto dir = test::scratch_dir("tangent_parting");
+  std::ofstream(dir / "truth.svg") << R"(<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 100 100">)"
+                                   << R"(<path d="M10 50 L90 50"/><path d="M50 50 L70 53.5 L90 70"/>)"
+                                   << R"(<path d="M10 80 L60 80"/><path d="M40 80 L90 80"/></svg>)";
+  const VectorTruth truth = read_vector_truth(dir / "truth.svg", {100, 100}, {}, 3.0);
+  ASSERT_EQ(truth.junctions.size(), 1u);
+  EXPECT_NEAR(truth.junctions[0].x, 66.7, 0.6);  // sampled every 0.5 px
+  EXPECT_NEAR(truth.junctions[0].y, 51.0, 0.1);
+  EXPECT_EQ(truth.ends.size(), 2u + 1u + 2u);  // the line's, the stroke's far end, the two lines'
 }
 
 TEST(VectorizeQuality, PointsMatchOneToOneNearestPairFirst) {

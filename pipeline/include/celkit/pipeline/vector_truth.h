@@ -21,10 +21,12 @@ struct VectorTruth {
 // (the line art, CV_8U nonzero = ink), only the parts within 2 px of ink are kept: ground truth
 // that includes strokes hidden behind fills (kid/vector_gt) is then compared like with like.
 // The candidates for junctions are the ends that touch another line (a T), the crossings
-// between lines (an X), and the points where a path that folds back over itself (a spur drawn
-// out and back in one path, as hair and feather hooks are) parts from its own first pass;
-// candidates within 2 px are one, and a candidate is a junction where three branches or more
-// leave it. Ends are the free ends of open paths and the tips of such folds.
+// between lines (an X); candidates within 2 px are one, and a candidate is a junction where
+// three branches or more leave it. Where two passes of ink run together before they part, the
+// junction is where they part, a line width apart: a path that folds back over itself (a spur
+// drawn out and back in one path, as hair and feather hooks are) and leaves its first pass, and
+// a stroke that ends on a line tangentially and leaves it. Ends are the free ends of open paths
+// and the tips of such folds.
 VectorTruth read_vector_truth(const std::filesystem::path& svg, cv::Size size, const cv::Mat& visible_ink = {},
                               double line_width = 0);
 
