@@ -127,9 +127,9 @@ TEST(SkeletalTween, JostcArmBendingAtTheElbow) {
   // jostc clean 2: an arm that bends at the elbow, key 1 held out. Its time between the keys is
   // not 1/2 (the held-out pose is near key B's), so each method is scored at its best t on a grid
   // of 0.5 to 0.9. Key A's skeleton is placed by hand (data/jostc/clean/skeletons/2-0.json), key
-  // B's fitted. Measured best: skeletal 15.13 (t = 0.75), linear 20.48 (0.75), spirals 28.87; at
-  // t = 1/2: 54.02, 50.07, 64.59, and the nearest key 49.30. (Before correspondence tracing
-  // refused a global motion that shrinks the drawing to a fifth: 12.82, 69.63, 74.93.)
+  // B's fitted. Measured best: skeletal 12.06, linear 20.48 (t = 0.75), spirals 28.87; at t = 1/2:
+  // 56.24, 50.07, 64.59, and the nearest key 49.30. (Before the fit of key B's skeleton tried
+  // three starts and kept the one whose matching costs least: 15.13 best, 54.02 at t = 1/2.)
   const fs::path d = test::data_dir() / "jostc/clean";
   double best_skeletal = 1e9, best_linear = 1e9, best_spirals = 1e9;
   for (double t = 0.5; t < 0.91; t += 0.05) {
@@ -139,7 +139,7 @@ TEST(SkeletalTween, JostcArmBendingAtTheElbow) {
     best_spirals = std::min(best_spirals, c.celkit);
   }
   std::printf("best over t: skeletal %.2f  linear %.2f  spirals %.2f\n", best_skeletal, best_linear, best_spirals);
-  EXPECT_LT(best_skeletal, 15.5);
+  EXPECT_LT(best_skeletal, 13.0);
   EXPECT_LT(best_skeletal, best_linear);
   EXPECT_LT(best_skeletal, best_spirals);
 }
@@ -201,9 +201,11 @@ TEST(SkeletonProposal, FindsTheArmOfJostc2AndTheBonesMostlyWhereAHandPutsThem) {
 }
 
 TEST(SkeletonProposal, AnUncorrectedProposalStillBeatsLinearTrajectoriesOnJostc2) {
-  // Measured with the proposed skeleton of key 0 as it is: at t = 1/2 43.36 (the hand-placed
-  // one: 54.02; BetweenIT + linear 50.07, the nearest key 49.30); at t = 0.75 21.12 (hand-placed
-  // 15.13, linear 20.48: level within 5 %).
+  // Measured with the proposed skeleton of key 0 as it is: at t = 1/2 47.88 (the hand-placed
+  // one: 56.24; BetweenIT + linear 50.07, the nearest key 49.30); at t = 0.75 11.95 (hand-placed
+  // 12.06, linear 20.48). Its fit of key B's skeleton starts best from key A's skeleton unmoved:
+  // from each bone's own motion, which turns the forearm's parallel lines by a quarter turn, it
+  // was 43.36 at t = 1/2 and 21.12 at t = 0.75.
   const fs::path d = test::data_dir() / "jostc/clean";
   const fs::path dir = test::scratch_dir("proposal");
   run_skeleton_proposal(d / "raster/2-0.png", dir / "s.json");
@@ -214,7 +216,7 @@ TEST(SkeletonProposal, AnUncorrectedProposalStillBeatsLinearTrajectoriesOnJostc2
               *half.skeletal, half.nearest, half.linear, *late.skeletal, late.linear);
   EXPECT_LT(*half.skeletal, half.linear);
   EXPECT_LT(*half.skeletal, half.nearest);
-  EXPECT_LT(*late.skeletal, 1.05 * late.linear);
+  EXPECT_LT(*late.skeletal, 0.7 * late.linear);
 }
 
 }  // namespace

@@ -1,6 +1,6 @@
 // BetweenIT Sec. 3.2's correspondence tracing: copies match stroke for stroke, a stroke drawn the
-// other way is matched reversed, a stroke with no counterpart stays unmatched, and no global
-// motion is taken that shrinks the drawing to a quarter or turns it over.
+// other way is matched reversed, a stroke with no counterpart stays unmatched (and costs half the
+// threshold), and no global motion is taken that shrinks the drawing to a quarter or turns it over.
 #include <celkit/tween/correspondence_tracing.h>
 
 #include <algorithm>
@@ -62,7 +62,10 @@ TEST(CorrespondenceTracing, AStrokeWithoutACounterpartStaysUnmatched) {
   for (int id : {0, 1, 3}) {
     ASSERT_TRUE(matching.match_of_a(id).has_value()) << "stroke " << id;
     EXPECT_EQ(matching.match_of_a(id)->b, id);
+    EXPECT_NEAR(matching.match_of_a(id)->error, 0.0, 1e-9);  // the same stroke, in the same place
   }
+  // The matching's cost: its errors (none) and half the threshold for the one stroke left over.
+  EXPECT_NEAR(matching.cost(), 0.5 * kSimilarityThreshold, 1e-9);
 }
 
 // Four small strokes of unlike shapes (a line, an L, a V, a zigzag, each under 13 px long), each

@@ -217,6 +217,14 @@ void StrokeMatching::trace(int seed_a, int seed_b) {
   }
 }
 
+double StrokeMatching::cost() const {
+  double cost = 0;
+  for (const StrokeMatch& m : matches_) cost += m.error;
+  for (std::size_t i = 0; i < match_a_.size(); ++i) cost += allowed_a_[i] && match_a_[i] < 0 ? 0.5 * options_.threshold : 0;
+  for (std::size_t j = 0; j < match_b_.size(); ++j) cost += allowed_b_[j] && match_b_[j] < 0 ? 0.5 * options_.threshold : 0;
+  return cost;
+}
+
 std::optional<StrokeMatch> StrokeMatching::match_of_a(int stroke_a) const {
   const auto it = index_a_.find(stroke_a);
   if (it == index_a_.end() || match_a_[it->second] < 0) return std::nullopt;

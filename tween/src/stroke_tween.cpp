@@ -80,26 +80,49 @@ StrokeTween::StrokeTween(const StrokeGraph& a, const StrokeGraph& b, const Tween
 }
 
 // The skeleton carries key A's strokes to where key B should have them, and the matching runs
-// again with its proximity measured there. Key B's skeleton, unless given, starts from each
-// bone's own motion (first_skeleton_b) and is fitted to the guided correspondence, which is
-// then found again with it: kSkeletonMatchingRounds times.
+// again with its proximity measured there. Key B's skeleton, unless given, is fitted to the
+// guided correspondence, which is then found again with it: kSkeletonMatchingRounds times. The
+// fit starts from each bone's own motion (first_skeleton_b), from key A's skeleton moved with the
+// whole drawing, and from key A's skeleton where it is; the start whose last matching costs least
+// is kept. A limb's parallel lines agree by chance on a motion that turns them onto other lines,
+// and the rounds do not recover from it (the jostc arm's forearm: its strokes take a quarter
+// turn), while a limb that swings far needs its own motion to find its strokes at all.
 void StrokeTween::match_by_skeleton(const SkeletalOptions& skeletal) {
   const auto corresponding = [&] {
     std::vector<CorrespondingStroke> strokes;
     for (const Pair& p : pairs_) strokes.push_back({p.a, &p.pa, &p.pb});
     return strokes;
   };
-  SkeletalOptions known = skeletal;
-  if (!known.b) known.b = first_skeleton_b(a_, b_, skeletal, options_.matching, matching_->global_motion());
-  for (int round = 0; round < kSkeletonMatchingRounds; ++round) {
+  const auto match_carried = [&](const SkeletalOptions& known) {
     MatchingOptions m = options_.matching;
     m.carry = [&known](int stroke, cv::Point2d p) { return carry_by_skeleton(known, stroke, p); };
     matching_ = std::make_unique<StrokeMatching>(a_, b_, m);
     build_pairs();
-    if (skeletal.b) break;
-    known.b = SkeletalInterpolation(skeletal, corresponding(), matching_->global_motion(), &*known.b).skeleton_b();
+  };
+  if (skeletal.b) {
+    match_carried(skeletal);
+    skeletal_.emplace(skeletal, corresponding(), matching_->global_motion(), &*skeletal.b);
+    return;
   }
-  skeletal_.emplace(skeletal, corresponding(), matching_->global_motion(), known.b ? &*known.b : nullptr);
+  std::vector<Skeleton> starts{first_skeleton_b(a_, b_, skeletal, options_.matching, matching_->global_motion()), skeletal.a};
+  if (matching_->global_motion_found()) {
+    starts.push_back(skeletal.a);
+    for (auto& j : starts.back().joints) j.position = cv::Point2d(matching_->global_motion() * cv::Vec3d(j.position.x, j.position.y, 1));
+  }
+  std::unique_ptr<StrokeMatching> best;
+  Skeleton best_b;
+  for (const Skeleton& start : starts) {
+    SkeletalOptions known = skeletal;
+    known.b = start;
+    for (int round = 0; round < kSkeletonMatchingRounds; ++round) {
+      match_carried(known);
+      known.b = SkeletalInterpolation(skeletal, corresponding(), matching_->global_motion(), &*known.b).skeleton_b();
+    }
+    if (!best || matching_->cost() < best->cost()) best = std::move(matching_), best_b = *known.b;
+  }
+  matching_ = std::move(best);
+  build_pairs();
+  skeletal_.emplace(skeletal, corresponding(), matching_->global_motion(), &best_b);
 }
 
 // Sec. 3.3: equal vertex counts, spacing at most vertex_spacing on the longer stroke.

@@ -55,6 +55,9 @@ class StrokeMatching {
   int traversals() const { return traversals_; }  // CTA runs (seeds, given or automatic)
   const cv::Matx23d& global_motion() const { return global_motion_; }  // A -> B, pixels
   bool global_motion_found() const { return global_motion_found_; }  // else the identity, by default
+  // What the matching costs: each match's error, and T_E for each allowed stroke of either key
+  // left unmatched, half for each key (what a match at the threshold would cost the pair).
+  double cost() const;
 
  private:
   void trace(int seed_a, int seed_b);
