@@ -47,9 +47,11 @@ TEST(VectorizeQuality, RealLineArtAgainstGroundTruth) {
   //             (F1 0.818); end P 0.750 / 0.706; ink IoU 0.952 / 0.845; 25 lines for 24 (1.04).
   //             Two pairs of its lines touch side by side without crossing
   //             (separate_touching_lines): F1 0.750 before.
-  //   jostc 7-0 Chamfer 0.413 / 0.470 and 0.457 / 0.494; junction P 0.689 / 0.582, R 0.710 / 0.850
-  //             (F1 0.700); ink IoU 0.945 / 0.810; 73 lines for 55 (1.33). Its double outlines
-  //             are stitched by short rungs, each end a T (merge_junctions): F1 0.663 before.
+  //   jostc 7-0 Chamfer 0.412 / 0.470 and 0.458 / 0.494; junction P 0.699 / 0.582, R 0.720 / 0.850
+  //             (F1 0.709); ink IoU 0.947 / 0.810; 73 lines for 55 (1.33). Its double outlines
+  //             are stitched by short rungs, each end a T (merge_junctions): F1 0.663 before. Stems
+  //             under 25 degrees to their bar stay at their parting (junction_placement.h): 0.700
+  //             before.
   // celkit's strokes lie on the middle of their ink (cross_section.h), the skeleton's half a pixel
   // off on lines of even width, and they meet without the blob of merged ink at a junction
   // (narrow_junction_ends: kid 0.845 -> 0.849, 2-0 0.909 -> 0.917), and their widths are
@@ -62,7 +64,7 @@ TEST(VectorizeQuality, RealLineArtAgainstGroundTruth) {
        {Case{"kid/lineart/frame_0000.png", "kid/vector_gt/frame_0000_centerlines.svg", true, 0.226, 0.500, 0.876, 1.61, 0.699},
         Case{"jostc/clean/raster/2-0.png", "jostc/clean/svg/2-0.svg", false, 0.487, 0.550, 0.925, 1.50, 0.833},
         Case{"jostc/clean/raster/4-0.png", "jostc/clean/svg/4-0.svg", false, 0.449, 0.438, 0.952, 1.04, 0.818},
-        Case{"jostc/clean/raster/7-0.png", "jostc/clean/svg/7-0.svg", false, 0.413, 0.457, 0.945, 1.33, 0.700}}) {
+        Case{"jostc/clean/raster/7-0.png", "jostc/clean/svg/7-0.svg", false, 0.413, 0.457, 0.945, 1.33, 0.709}}) {
     const cv::Mat image = read_image(test::data_dir() / c.scan);
     const cv::Mat ink = vectorize::ink_mask(image), marks = vectorize::marks_on_white(image);
     const VectorTruth truth = read_vector_truth(test::data_dir() / c.truth, image.size(), c.visible_only ? ink : cv::Mat(),

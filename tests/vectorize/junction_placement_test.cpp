@@ -53,7 +53,9 @@ TEST(JunctionPlacement, AnAcuteTsNodeSlidesAlongTheBarToWhereTheCentrelinesCross
 }
 
 TEST(JunctionPlacement, APerpendicularTAYAndAShallowStemStayAsTraced) {
-  for (const auto& [degrees, turn] : {std::pair{90.0, 0.0}, {60.0, 45.0}, {10.0, 0.0}}) {
+  // A stem under 25 degrees merges with the bar for more than two widths: its node stays at the
+  // parting (20 degrees would slide it (w / 2) cot(20) = 5.5 px).
+  for (const auto& [degrees, turn] : {std::pair{90.0, 0.0}, {60.0, 45.0}, {20.0, 0.0}, {10.0, 0.0}}) {
     StrokeGraph g = traced_tee(degrees, {0, 0}, turn);
     place_t_junctions(g);
     EXPECT_LT(cv::norm(g.nodes[0].position), 1e-6) << degrees << " degrees, bar turning " << turn;

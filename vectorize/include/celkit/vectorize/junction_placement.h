@@ -14,6 +14,12 @@
 // zone (straight across it) and (w / 2) cot(alpha) along it, away from the acute side, with
 // alpha read from the stem's straight line beyond the zone. Only the strokes' ends move: the
 // chains, the strokes and their order stay, so the chain layer's consumers see the same drawing.
+//
+// A stem that meets its bar at under 25 degrees stays where it was traced. Its ink runs along the
+// bar's for w / sin(alpha), over two widths, before it parts, and the node it thins to lies at
+// that parting, which is where a person puts such a junction; the slide to the centrelines'
+// crossing, (w / 2) cot(alpha), is then more than a width. On the six jostc clean keys, four of
+// the five such stems that were moved went 2.5-7 px further from the true junction.
 #include <celkit/core/stroke_graph.h>
 
 namespace celkit::vectorize {
@@ -23,7 +29,7 @@ struct JunctionPlacement {
   double fit_widths = 2.5;            // ... beyond which each line is read over this many
   double max_residual_widths = 0.25;  // a stem that bends more than this in its fit is not straight
   double max_bar_turn_degrees = 30;   // a bar that turns more than this at the node makes a Y
-  double min_angle_degrees = 15;      // a stem closer to the bar than this is left as traced ...
+  double min_angle_degrees = 25;      // a stem closer to the bar than this is left as traced ...
   double max_slide_widths = 2.0;      // ... and so is a node that would move more than this
 };
 
