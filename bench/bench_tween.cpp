@@ -118,7 +118,8 @@ int main(int argc, char** argv) {
                 m["BM_ScanInbetween/2"] / m["BM_ScanInbetween/1"], m["BM_ScanInbetween/0"]);
   }
   if (m.count("BM_ScanMatching/2") && m.count("BM_ScanMatching/1")) {
-    std::printf("matching and set-up: %.1f ms with the skeleton (fitted, %d guided rounds), %.1f ms without: %.2fx\n",
+    std::printf("matching and set-up: %.1f ms with the skeleton (fitted from up to 3 starts, %d guided rounds each), %.1f ms "
+                "without: %.2fx\n",
                 m["BM_ScanMatching/2"], tween::kSkeletonMatchingRounds, m["BM_ScanMatching/1"],
                 m["BM_ScanMatching/2"] / m["BM_ScanMatching/1"]);
   }

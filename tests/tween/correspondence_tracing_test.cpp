@@ -68,6 +68,23 @@ TEST(CorrespondenceTracing, AStrokeWithoutACounterpartStaysUnmatched) {
   EXPECT_NEAR(matching.cost(), 0.5 * kSimilarityThreshold, 1e-9);
 }
 
+TEST(CorrespondenceTracing, AMatchingThatSharesAnothersTableOfSimilaritiesMatchesAsIfItHadItsOwn) {
+  // The skeleton's guided rounds and per-bone matchings reuse the first matching's table of E.
+  const StrokeGraph a = still(), b = shapes::drawing([](cv::Point2d p) { return p + cv::Point2d(3, 2); });
+  const StrokeMatching first(a, b);
+  MatchingOptions fewer;
+  fewer.removed_a = {1};
+  const StrokeMatching own(a, b, fewer), shared(a, b, fewer, first.similarities());
+  EXPECT_EQ(shared.similarities(), first.similarities());  // the same table, not a copy
+  ASSERT_EQ(shared.matches().size(), own.matches().size());
+  ASSERT_EQ(own.matches().size(), a.strokes.size() - 1);
+  for (std::size_t k = 0; k < own.matches().size(); ++k) {
+    EXPECT_EQ(shared.matches()[k].a, own.matches()[k].a);
+    EXPECT_EQ(shared.matches()[k].b, own.matches()[k].b);
+    EXPECT_DOUBLE_EQ(shared.matches()[k].error, own.matches()[k].error);
+  }
+}
+
 // Four small strokes of unlike shapes (a line, an L, a V, a zigzag, each under 13 px long), each
 // at `spread` times its offset from the canvas centre (the strokes keep their size), the whole
 // then turned by `degrees` about the centre.

@@ -6,6 +6,7 @@
 #include <map>
 #include <stack>
 #include <string>
+#include <utility>
 
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
@@ -32,8 +33,9 @@ bool inside_lasso(const Stroke& s, const std::vector<cv::Point2f>& lasso) {
 
 }  // namespace
 
-StrokeMatching::StrokeMatching(const StrokeGraph& a, const StrokeGraph& b, const MatchingOptions& options)
-    : a_(a), b_(b), options_(options) {
+StrokeMatching::StrokeMatching(const StrokeGraph& a, const StrokeGraph& b, const MatchingOptions& options,
+                               SimilarityTable same_keys)
+    : a_(a), b_(b), options_(options), similarity_(std::move(same_keys)) {
   match_a_.assign(a.strokes.size(), -1), match_b_.assign(b.strokes.size(), -1);
   for (const auto& s : a.strokes) shapes_a_.push_back(stroke_shape(stroke_polyline(s)));
   for (const auto& s : b.strokes) shapes_b_.push_back(stroke_shape(stroke_polyline(s)));
@@ -50,7 +52,7 @@ StrokeMatching::StrokeMatching(const StrokeGraph& a, const StrokeGraph& b, const
     for (std::size_t i = 0; i < a.strokes.size(); ++i) allowed_a_[i] = allowed_a_[i] && inside_lasso(a.strokes[i], lasso);
     for (std::size_t i = 0; i < b.strokes.size(); ++i) allowed_b_[i] = allowed_b_[i] && inside_lasso(b.strokes[i], lasso);
   }
-  compute_similarities();
+  if (!similarity_ || similarity_->size() != 2 * a.strokes.size() * b.strokes.size()) compute_similarities();
   if (options.proximity > 0) estimate_global_motion();
   if (options.carry) {
     for (std::size_t i = 0; i < a.strokes.size(); ++i) {
@@ -94,7 +96,7 @@ StrokeMatching::StrokeMatching(const StrokeGraph& a, const StrokeGraph& b, const
 // them out are left at infinity.
 void StrokeMatching::compute_similarities() {
   const std::size_t na = shapes_a_.size(), nb = shapes_b_.size();
-  similarity_.assign(2 * na * nb, std::numeric_limits<double>::infinity());
+  auto table = std::make_shared<std::vector<double>>(2 * na * nb, std::numeric_limits<double>::infinity());
   for (std::size_t i = 0; i < na; ++i) {
     if (!allowed_a_[i]) continue;
     for (std::size_t j = 0; j < nb; ++j) {
@@ -102,13 +104,14 @@ void StrokeMatching::compute_similarities() {
       const double el = (shapes_a_[i].length - shapes_b_[j].length) / (shapes_a_[i].length + shapes_b_[j].length);
       if (el * el >= options_.threshold) continue;
       for (const bool reversed : {false, true})
-        similarity_[2 * (i * nb + j) + reversed] = stroke_similarity(shapes_a_[i], shapes_b_[j], reversed);
+        (*table)[2 * (i * nb + j) + reversed] = stroke_similarity(shapes_a_[i], shapes_b_[j], reversed);
     }
   }
+  similarity_ = std::move(table);
 }
 
 double StrokeMatching::similarity(int sa, int sb, bool reversed) const {
-  return similarity_[2 * (static_cast<std::size_t>(sa) * shapes_b_.size() + static_cast<std::size_t>(sb)) + reversed];
+  return (*similarity_)[2 * (static_cast<std::size_t>(sa) * shapes_b_.size() + static_cast<std::size_t>(sb)) + reversed];
 }
 
 // Pairs that are each other's most similar stroke by the paper's E, and clearly similar

@@ -18,7 +18,7 @@ namespace {
 // most similar, distinctive partners in key B, by RANSAC), the ends of one joint averaged. A bone
 // whose strokes agree on none moves with the whole drawing.
 Skeleton first_skeleton_b(const StrokeGraph& a, const StrokeGraph& b, const SkeletalOptions& skeletal,
-                          const MatchingOptions& base, const cv::Matx23d& global_motion) {
+                          const MatchingOptions& base, const cv::Matx23d& global_motion, const SimilarityTable& table) {
   std::vector<std::vector<int>> strokes_of_bone(skeletal.a.bones.size());
   for (const Stroke& s : a.strokes) {
     const Polyline line = stroke_polyline(s);
@@ -31,7 +31,7 @@ Skeleton first_skeleton_b(const StrokeGraph& a, const StrokeGraph& b, const Skel
     m.automatic = false, m.seeds.clear();
     for (std::size_t j = 0; j < ends.size(); ++j)
       if (j != k) m.removed_a.insert(m.removed_a.end(), strokes_of_bone[j].begin(), strokes_of_bone[j].end());
-    const StrokeMatching own(a, b, m);
+    const StrokeMatching own(a, b, m, table);
     const cv::Matx23d motion = own.global_motion_found() ? own.global_motion() : global_motion;
     const auto& bone = skeletal.a.bones[k];
     for (const auto& [s, p] : {std::pair{cv::Point2d(0, 0), skeletal.a.from(bone)}, std::pair{cv::Point2d(1, 0), skeletal.a.to(bone)}})
@@ -93,10 +93,11 @@ void StrokeTween::match_by_skeleton(const SkeletalOptions& skeletal) {
     for (const Pair& p : pairs_) strokes.push_back({p.a, &p.pa, &p.pb});
     return strokes;
   };
+  const SimilarityTable table = matching_->similarities();  // the keys' strokes are the same each round
   const auto match_carried = [&](const SkeletalOptions& known) {
     MatchingOptions m = options_.matching;
     m.carry = [&known](int stroke, cv::Point2d p) { return carry_by_skeleton(known, stroke, p); };
-    matching_ = std::make_unique<StrokeMatching>(a_, b_, m);
+    matching_ = std::make_unique<StrokeMatching>(a_, b_, m, table);
     build_pairs();
   };
   if (skeletal.b) {
@@ -104,7 +105,8 @@ void StrokeTween::match_by_skeleton(const SkeletalOptions& skeletal) {
     skeletal_.emplace(skeletal, corresponding(), matching_->global_motion(), &*skeletal.b);
     return;
   }
-  std::vector<Skeleton> starts{first_skeleton_b(a_, b_, skeletal, options_.matching, matching_->global_motion()), skeletal.a};
+  std::vector<Skeleton> starts{first_skeleton_b(a_, b_, skeletal, options_.matching, matching_->global_motion(), table),
+                              skeletal.a};
   if (matching_->global_motion_found()) {
     starts.push_back(skeletal.a);
     for (auto& j : starts.back().joints) j.position = cv::Point2d(matching_->global_motion() * cv::Vec3d(j.position.x, j.position.y, 1));

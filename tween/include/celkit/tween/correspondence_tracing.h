@@ -7,6 +7,7 @@
 // traces from it, and repeats until no pair with E < T_E is left.
 #include <functional>
 #include <map>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -44,10 +45,17 @@ struct MatchingOptions {
   std::function<cv::Point2d(int stroke_a, cv::Point2d)> carry;
 };
 
+// The paper's E of every pair of strokes of two keys, both ways: entry 2 (i nb + j) + reversed for
+// stroke indices i in key A and j in key B (infinite where the lengths alone rule the pair out).
+using SimilarityTable = std::shared_ptr<const std::vector<double>>;
+
 class StrokeMatching {
  public:
-  // Throws InputError for a seed naming an unknown stroke.
-  StrokeMatching(const StrokeGraph& a, const StrokeGraph& b, const MatchingOptions& options = {});
+  // Throws InputError for a seed naming an unknown stroke. `same_keys`, if given, is the table of
+  // an earlier matching of these keys with the same threshold, whose allowed strokes include
+  // this one's: it is shared rather than computed again (the skeleton's guided rounds).
+  StrokeMatching(const StrokeGraph& a, const StrokeGraph& b, const MatchingOptions& options = {},
+                 SimilarityTable same_keys = {});
 
   const std::vector<StrokeMatch>& matches() const { return matches_; }
   std::optional<StrokeMatch> match_of_a(int stroke_a) const;
@@ -58,6 +66,7 @@ class StrokeMatching {
   // What the matching costs: each match's error, and T_E for each allowed stroke of either key
   // left unmatched, half for each key (what a match at the threshold would cost the pair).
   double cost() const;
+  const SimilarityTable& similarities() const { return similarity_; }
 
  private:
   void trace(int seed_a, int seed_b);
@@ -73,9 +82,9 @@ class StrokeMatching {
   std::vector<int> match_a_, match_b_;  // by stroke index: index of the match, or -1
   std::vector<bool> allowed_a_, allowed_b_;
   std::vector<StrokeShape> shapes_a_, shapes_b_;
-  std::vector<StrokeShape> placed_a_;
+  std::vector<StrokeShape> placed_a_;             // A's shapes carried to key B, for the proximity term
   std::map<int, std::size_t> index_a_, index_b_;  // stroke id -> index
-  std::vector<double> similarity_;                // 2 (i nb + j) + reversed  // A's shapes carried by the global motion, for the proximity term
+  SimilarityTable similarity_;
   std::vector<StrokeMatch> matches_;
   int traversals_ = 0;
   cv::Matx23d global_motion_ = cv::Matx23d(1, 0, 0, 0, 1, 0);
