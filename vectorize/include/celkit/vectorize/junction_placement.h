@@ -18,8 +18,8 @@
 // A stem that meets its bar at under 25 degrees stays where it was traced. Its ink runs along the
 // bar's for w / sin(alpha), over two widths, before it parts, and the node it thins to lies at
 // that parting, which is where a person puts such a junction; the slide to the centrelines'
-// crossing, (w / 2) cot(alpha), is then more than a width. On the six jostc clean keys, four of
-// the five such stems that were moved went 2.5-7 px further from the true junction.
+// crossing, (w / 2) cot(alpha), is then more than a width. On the six jostc clean keys, of the
+// five such stems moved that lay near a true junction, four went 2.7-7.2 px further from it.
 #include <celkit/core/stroke_graph.h>
 
 namespace celkit::vectorize {
