@@ -180,6 +180,21 @@ nlohmann::json to_json(const VectorizationComparison& c) {
                           {"outline_chamfer_px", s.outline_chamfer},
                           {"redraw_chamfer_x1e5", s.redraw_chamfer},
                           {"redraw_marks_chamfer_x1e5", s.redraw_marks_chamfer}});
+  // Where celkit's point scores come from: the true points it has none for within the radius, and
+  // its own that match none (the overlay's orange rings and red marks).
+  const auto unmatched = [](const std::vector<cv::Point2d>& points, const std::vector<bool>& matched) {
+    nlohmann::json out = nlohmann::json::array();
+    for (std::size_t i = 0; i < points.size(); ++i)
+      if (!matched[i]) out.push_back({points[i].x, points[i].y});
+    return out;
+  };
+  const GraphPoints ours = graph_points(c.graph);
+  const PointMatch junctions = match_points(ours.junctions, c.expected.junctions, c.options.radius);
+  const PointMatch ends = match_points(ours.ends, c.expected.ends, c.options.radius);
+  doc["points"] = {{"missed_junctions", unmatched(c.expected.junctions, junctions.truth)},
+                   {"wrong_junctions", unmatched(ours.junctions, junctions.predicted)},
+                   {"missed_ends", unmatched(c.expected.ends, ends.truth)},
+                   {"wrong_ends", unmatched(ours.ends, ends.predicted)}};
   if (c.report) {
     doc["vectorized"] = {{"line_width_px", c.report->line_width},
                          {"lines_per_100_widths", c.report->lines_per_100_widths},

@@ -73,12 +73,26 @@ TEST(VectorizeCli, EvalScoresCelkitAndThePlainSkeletonInOneRun) {
   EXPECT_LT(doc["ink"][0]["redraw_marks_chamfer_x1e5"].get<double>(), 0.8);
   EXPECT_LT(doc["ink"][0]["redraw_marks_chamfer_x1e5"].get<double>(), doc["ink"][0]["redraw_chamfer_x1e5"].get<double>() - 5);
   EXPECT_EQ(doc["methods"][0]["scores"]["truth_strokes"], 24);
+  // The points behind celkit's junction and end scores: as many missed as recall leaves out, as
+  // many wrong as precision does, each a pixel position on the scan.
+  const auto& scores = doc["methods"][0]["scores"];
+  const auto& points = doc["points"];
+  const double truth_junctions = doc["truth_junctions"].get<double>();
+  EXPECT_NEAR(points["missed_junctions"].size(), truth_junctions * (1 - scores["junction_recall"].get<double>()), 1e-6);
+  const double found = truth_junctions * scores["junction_recall"].get<double>();
+  const double ours = found / scores["junction_precision"].get<double>();
+  EXPECT_NEAR(points["wrong_junctions"].size(), ours - found, 1e-6);
+  EXPECT_NEAR(points["missed_ends"].size(), doc["truth_ends"].get<double>() * (1 - scores["end_recall"].get<double>()), 1e-6);
+  for (const auto& p : points["missed_junctions"]) {
+    EXPECT_GE(p[0].get<double>(), 0);
+    EXPECT_LT(p[0].get<double>(), 640);
+  }
 }
 
 TEST(VectorizeCli, EvalOverFoldersScoresEveryKeyWithATruthAndTheirSpread) {
   // data/jostc/clean: 7 scans, 3 with an SVG of their stem (2-0, 4-0, 7-0). Each key scores as it
-  // does alone, and the spread is over the three: junction F1 measured 0.833, 0.818, 0.701
-  // (median 0.818, least 0.701).
+  // does alone, and the spread is over the three: junction F1 measured 0.833, 0.818, 0.709
+  // (median 0.818, least 0.709).
   const auto dir = test::scratch_dir("eval_vectorize_set");
   const auto r = run_celkit("eval vectorize --scan " + data("jostc/clean/raster") + " --truth " + data("jostc/clean/svg") +
                             " --overlay " + (dir / "overlays").string() + " --json");
