@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 #include <optional>
+#include <utility>
 
 #include <opencv2/imgproc.hpp>
 
@@ -109,6 +110,17 @@ std::optional<cv::Point2d> branch_from(const std::vector<cv::Point2d>& line, boo
   return std::nullopt;
 }
 
+// The sample nearest to `p` on the lines other than line k: (line, sample), the sample -1 if
+// there is no other line.
+std::pair<std::size_t, long> nearest_on_other_lines(const std::vector<std::vector<cv::Point2d>>& lines, std::size_t k,
+                                                    cv::Point2d p) {
+  std::pair<std::size_t, long> best{k, -1};
+  for (std::size_t o = 0; o < lines.size(); ++o)
+    for (long i = 0; o != k && i < static_cast<long>(lines[o].size()); ++i)
+      if (best.second < 0 || cv::norm(lines[o][i] - p) < cv::norm(lines[best.first][best.second] - p)) best = {o, i};
+  return best;
+}
+
 // Where a stroke that ends on another line tangentially (the stem and the line leave the end in
 // one branch's direction, so the end itself shows two branches) parts from that line: as at a
 // fold, at the stem's first sample more than `apart` from every other line, midway to the
@@ -118,25 +130,15 @@ std::optional<cv::Point2d> tangent_parting(const std::vector<std::vector<cv::Poi
                                            const std::vector<bool>& closed, std::size_t k, long at, double apart) {
   const auto& stem = lines[k];
   const long n = static_cast<long>(stem.size()), inward = at == 0 ? 1 : -1;
-  std::size_t m = 0;
-  long touched = -1;
-  for (std::size_t o = 0; o < lines.size(); ++o)
-    for (long i = 0; o != k && i < static_cast<long>(lines[o].size()); ++i)
-      if (cv::norm(lines[o][i] - stem[at]) <= kTouch && (touched < 0 || cv::norm(lines[o][i] - stem[at]) <
-                                                                            cv::norm(lines[m][touched] - stem[at])))
-        m = o, touched = i;
-  if (touched < 0) return std::nullopt;
+  const auto [m, touched] = nearest_on_other_lines(lines, k, stem[at]);
+  if (touched < 0 || cv::norm(lines[m][touched] - stem[at]) > kTouch) return std::nullopt;
   const auto u = branch_from(stem, false, at, inward, stem[at]);
   const auto before = branch_from(lines[m], closed[m], touched, -1, lines[m][touched]);
   const auto after = branch_from(lines[m], closed[m], touched, 1, lines[m][touched]);
   if (!u || !before || !after || std::max(u->dot(*before), u->dot(*after)) <= kSameBranch) return std::nullopt;
   const long reach = std::lround(kBranchReach / kSample);
   for (long i = at; i >= 0 && i < n; i += inward) {
-    std::size_t line = k;
-    long nearest = -1;
-    for (std::size_t o = 0; o < lines.size(); ++o)
-      for (long j = 0; o != k && j < static_cast<long>(lines[o].size()); ++j)
-        if (nearest < 0 || cv::norm(lines[o][j] - stem[i]) < cv::norm(lines[line][nearest] - stem[i])) line = o, nearest = j;
+    const auto [line, nearest] = nearest_on_other_lines(lines, k, stem[i]);
     const cv::Point2d q = lines[line][nearest];
     if (cv::norm(q - stem[i]) <= apart) continue;
     // Parted where the other line ends: two lines drawn end over end, one line in the drawing.
