@@ -10,6 +10,11 @@
 // inbetween <= 5 ms per frame, against CTA in the same run"): the kid's true centrelines again,
 // Kort's whole matching (chains, graph, rules, configurations, both assignments) against CTA's,
 // and one Coons inbetween against one along spirals.
+// An inbetween of the scans drawn with their ink (core/key_ink.h), against its strokes drawn as
+// the keys look (render_line_art), the same inbetween of the kid's frames 0 and 60.
+#include <celkit/core/image_io.h>
+#include <celkit/core/key_ink.h>
+#include <celkit/core/stroke_raster.h>
 #include <celkit/kort/kort_tween.h>
 #include <celkit/pipeline/tween_keys.h>
 #include <celkit/tween/skeleton.h>
@@ -52,6 +57,17 @@ void BM_ScanInbetween(benchmark::State& state) {
   state.counters["strokes"] = static_cast<double>(scan(0).strokes.size());
 }
 
+// Arg: 1 drawn with the scans' ink, 0 its strokes drawn as the keys look (the method it adds to).
+void BM_DrawInbetween(benchmark::State& state) {
+  static const cv::Mat ink_a = read_image(fs::path(CELKIT_DATA_DIR) / "kid/lineart/frame_0000.png");
+  static const cv::Mat ink_b = read_image(fs::path(CELKIT_DATA_DIR) / "kid/lineart/frame_0060.png");
+  const TracedInbetween inbetween = tween::StrokeTween(scan(0), scan(60)).traced(0.5);
+  for (auto _ : state) {
+    const cv::Mat art = state.range(0) ? draw_with_key_ink(inbetween, ink_a, ink_b, 0.5) : render_line_art(inbetween.graph);
+    benchmark::DoNotOptimize(art.data);
+  }
+}
+
 void BM_ScanMatching(benchmark::State& state) {
   const tween::TweenOptions o = path_model(static_cast<int>(state.range(0)));
   for (auto _ : state) benchmark::DoNotOptimize(tween::StrokeTween(scan(0), scan(60), o).matching().matches().size());
@@ -90,6 +106,7 @@ BENCHMARK(BM_KortInbetween)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->Repe
 BENCHMARK(BM_Matching)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_Inbetween)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_ScanInbetween)->Arg(2)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_DrawInbetween)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_ScanMatching)->Arg(2)->Arg(1)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 
 }  // namespace
@@ -116,6 +133,10 @@ int main(int argc, char** argv) {
     std::printf("one inbetween of %zu strokes: %.3f ms skeletal, %.3f ms along spirals (%.2fx), %.3f ms linear (target <= 5 ms)\n",
                 scan(0).strokes.size(), m["BM_ScanInbetween/2"], m["BM_ScanInbetween/1"],
                 m["BM_ScanInbetween/2"] / m["BM_ScanInbetween/1"], m["BM_ScanInbetween/0"]);
+  }
+  if (m.count("BM_DrawInbetween/1") && m.count("BM_DrawInbetween/0")) {
+    std::printf("one inbetween of the scans drawn: %.2f ms with their ink, %.2f ms its strokes as they look: %.2fx\n",
+                m["BM_DrawInbetween/1"], m["BM_DrawInbetween/0"], m["BM_DrawInbetween/1"] / m["BM_DrawInbetween/0"]);
   }
   if (m.count("BM_ScanMatching/2") && m.count("BM_ScanMatching/1")) {
     std::printf("matching and set-up: %.1f ms with the skeleton (fitted from up to 3 starts, %d guided rounds each), %.1f ms "

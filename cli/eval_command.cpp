@@ -189,8 +189,13 @@ void run_tween_eval(const TweenEvalArguments& a) {
   if (c.betweenit) std::printf("; betweenit matched %zu", c.matched);
   if (c.kort_coons) std::printf("; kort matched %zu (by chains)", c.kort_matched);
   std::printf("\n");
-  std::printf("%-22s %14s\n", "method", "CD (x1e5)");
-  for (const auto& [method, cd] : c.methods()) std::printf("%-22s %14.2f\n", method.c_str(), cd);
+  const bool ink = !c.key_ink.empty();
+  std::printf("%-22s %14s%s\n", "method", "CD (x1e5)", ink ? "   with the scans' ink" : "");
+  for (const auto& [method, cd] : c.methods()) {
+    std::printf("%-22s %14.2f", method.c_str(), cd);
+    if (const auto it = c.key_ink.find(method); it != c.key_ink.end()) std::printf(" %22.2f", it->second);
+    std::printf("\n");
+  }
 }
 
 struct MatchEvalArguments {

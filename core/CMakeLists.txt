@@ -6,6 +6,7 @@ celkit_module(NAME core
     src/image_headers.cpp
     src/image_io.cpp
     src/json_io.cpp
+    src/key_ink.cpp
     src/mask_metrics.cpp
     src/nearest_points.cpp
     src/output_lock.cpp

@@ -25,6 +25,7 @@ celkit_test(core_tests
   core/chamfer_test.cpp
   core/frame_sequence_test.cpp
   core/image_io_test.cpp
+  core/key_ink_test.cpp
   core/nearest_points_test.cpp
   core/stroke_graph_test.cpp
   core/stroke_raster_test.cpp

@@ -22,13 +22,15 @@ const StrokeGraph& same_size(const StrokeGraph& a, const StrokeGraph& b) {
   return a;
 }
 
-// Collects strokes into a graph, one node per distinct end point.
+// Collects strokes into a graph, one node per distinct end point, with their origins in the keys.
 class GraphBuilder {
  public:
-  explicit GraphBuilder(StrokeGraph& g) : g_(g) {}
+  explicit GraphBuilder(TracedInbetween& out) : out_(out) {}
 
   // Points with widths and, per segment, whether it is drawn: each drawn run becomes a stroke.
-  void add_runs(const Polyline& p, const std::vector<double>& w, const std::vector<bool>& drawn, bool closed) {
+  // `origin` holds the points' origins in the keys, each one per point or empty.
+  void add_runs(const Polyline& p, const std::vector<double>& w, const std::vector<bool>& drawn, bool closed,
+                const StrokeOrigin& origin) {
     const bool all = std::all_of(drawn.begin(), drawn.end(), [](bool d) { return d; });
     std::size_t j = 0;
     while (j < drawn.size()) {
@@ -39,18 +41,21 @@ class GraphBuilder {
       std::size_t k = j;
       while (k < drawn.size() && drawn[k]) ++k;
       Stroke s;
-      s.id = static_cast<int>(g_.strokes.size());
+      s.id = static_cast<int>(out_.graph.strokes.size());
       for (std::size_t v = j; v <= k; ++v) s.points.push_back({p[v], w[v]});
       s.from = node(p[j]);
       s.to = closed && all ? s.from : node(p[k]);
       if (closed && all) s.points.back().position = s.points.front().position;
-      g_.strokes.push_back(std::move(s));
+      out_.graph.strokes.push_back(std::move(s));
+      StrokeOrigin& run = out_.origins.emplace_back();
+      if (!origin.in_a.empty()) run.in_a.assign(origin.in_a.begin() + j, origin.in_a.begin() + k + 1);
+      if (!origin.in_b.empty()) run.in_b.assign(origin.in_b.begin() + j, origin.in_b.begin() + k + 1);
       j = k;
     }
   }
 
   void finish() {
-    g_.order_strokes_ccw();
+    out_.graph.order_strokes_ccw();
   }
 
  private:
@@ -58,22 +63,25 @@ class GraphBuilder {
     const auto key = std::pair{std::llround(p.x * 1e6), std::llround(p.y * 1e6)};
     const auto it = nodes_.find(key);
     if (it != nodes_.end()) return it->second;
-    const int id = static_cast<int>(g_.nodes.size());
-    g_.nodes.push_back({id, p, {}});
+    const int id = static_cast<int>(out_.graph.nodes.size());
+    out_.graph.nodes.push_back({id, p, {}});
     nodes_[key] = id;
     return id;
   }
 
-  StrokeGraph& g_;
+  TracedInbetween& out_;
   std::map<std::pair<long long, long long>, int> nodes_;
 };
 
-void add_chain(GraphBuilder& builder, const Chain& c, double width_scale) {
+// A chain without a partner, drawn at `width_scale` of its width, its origin itself in its key.
+void add_chain(GraphBuilder& builder, const Chain& c, double width_scale, bool from_a) {
   std::vector<double> w = c.width;
   for (double& v : w) v *= width_scale;
   std::vector<bool> drawn(c.segment_stroke.size());
   for (std::size_t j = 0; j < drawn.size(); ++j) drawn[j] = c.segment_stroke[j] >= 0;
-  builder.add_runs(c.points, w, drawn, c.closed);
+  StrokeOrigin origin;
+  for (std::size_t j = 0; j < c.points.size(); ++j) (from_a ? origin.in_a : origin.in_b).push_back({c.points[j], c.width[j]});
+  builder.add_runs(c.points, w, drawn, c.closed, origin);
 }
 
 }  // namespace
@@ -137,8 +145,10 @@ Polyline KortTween::skeletal_points(const Samples& samples, double t) const {
   return out;
 }
 
-StrokeGraph KortTween::at(double t) const {
-  StrokeGraph out = blank_inbetween(a_, b_, t, "tween");
+StrokeGraph KortTween::at(double t) const { return traced(t).graph; }
+
+TracedInbetween KortTween::traced(double t) const {
+  TracedInbetween out{blank_inbetween(a_, b_, t, "tween"), {}};
   GraphBuilder builder(out);
   for (std::size_t k = 0; k < samples_.size(); ++k) {
     const ChainMatch& m = matching_.matches()[k];
@@ -153,23 +163,27 @@ StrokeGraph KortTween::at(double t) const {
     else pair.inbetweens(x, samples, t, points);
     std::vector<double> width(count);
     std::vector<bool> drawn(count - 1);
+    StrokeOrigin origin;
     for (std::size_t j = 0; j < count; ++j) {
       const double s = samples[j], beta = pair.map(x, s);
-      width[j] = (1 - t) * pair.a().width_at(pair.chain_a(x, s)) + t * pair.b().width_at(pair.chain_b(x, beta));
+      const double wa = pair.a().width_at(pair.chain_a(x, s)), wb = pair.b().width_at(pair.chain_b(x, beta));
+      width[j] = (1 - t) * wa + t * wb;
+      origin.in_a.push_back({pair.point_a(x, s), wa});
+      origin.in_b.push_back({pair.point_b(x, beta), wb});
       if (j + 1 == count) break;
       const double mid = 0.5 * (samples[j] + samples[j + 1]);
       drawn[j] = t < 0.5 ? pair.a().stroke_at(pair.chain_a(x, mid)) >= 0 : pair.b().stroke_at(pair.chain_b(x, pair.map(x, mid))) >= 0;
     }
-    builder.add_runs(points, width, drawn, pair.a().closed && pair.b().closed);
+    builder.add_runs(points, width, drawn, pair.a().closed && pair.b().closed, origin);
   }
   // What has no partner: whole unassigned chains, and the uncovered ends of matched ones.
   const bool fade = options_.unassigned == Unassigned::fade;
   const bool draw_a = fade ? 1 - t >= kMinFade : t < 0.5, draw_b = fade ? t >= kMinFade : t >= 0.5;
   const double scale_a = fade ? 1 - t : 1.0, scale_b = fade ? t : 1.0;
   for (const Chain& c : matching_.unpartnered_a())
-    if (draw_a) add_chain(builder, c, scale_a);
+    if (draw_a) add_chain(builder, c, scale_a, true);
   for (const Chain& c : matching_.unpartnered_b())
-    if (draw_b) add_chain(builder, c, scale_b);
+    if (draw_b) add_chain(builder, c, scale_b, false);
   builder.finish();
   return out;
 }

@@ -8,6 +8,7 @@
 
 #include <celkit/core/error.h>
 #include <celkit/core/image_io.h>
+#include <celkit/core/key_ink.h>
 #include <celkit/core/stroke_raster.h>
 #include <celkit/pipeline/tween_keys.h>
 #include <celkit/pipeline/tween_job.h>
@@ -18,6 +19,14 @@ namespace {
 
 constexpr float kInkBelow = 0.99f;
 
+// The report's rows.
+constexpr const char* kSkeletal = "celkit (skeletal)";
+constexpr const char* kSpiral = "betweenit + spiral";
+constexpr const char* kLinear = "betweenit + linear";
+constexpr const char* kKortCoons = "kort + coons";
+constexpr const char* kKortLinear = "kort + linear";
+constexpr const char* kKortSkeletal = "kort + skeletal";
+
 // The sum over `from` ink pixels of the distance to the nearest `to` ink pixel.
 double summed_distance(const cv::Mat& from, const cv::Mat& to) {
   if (cv::countNonZero(to) == 0) return cv::countNonZero(from) * std::hypot(from.cols, from.rows);
@@ -26,10 +35,14 @@ double summed_distance(const cv::Mat& from, const cv::Mat& to) {
   return cv::sum(d.setTo(0, ~from))[0];
 }
 
+bool is_scan(const std::filesystem::path& path) {
+  const std::string ext = path.extension().string();
+  return ext != ".json" && ext != ".svg";
+}
+
 // A key as line art for the raster baselines: the scan itself, or the vector key drawn.
 cv::Mat key_raster(const std::filesystem::path& path, const StrokeGraph& graph) {
-  const std::string ext = path.extension().string();
-  return line_art_grey(ext == ".json" || ext == ".svg" ? render_line_art(graph) : read_image(path));
+  return line_art_grey(is_scan(path) ? read_image(path) : render_line_art(graph));
 }
 
 }  // namespace
@@ -65,15 +78,21 @@ TweenComparison compare_tween(const std::filesystem::path& key_a, const std::fil
   c.strokes_a = ka.strokes.size(), c.strokes_b = kb.strokes.size();
   c.dissolve = animeinbet_chamfer(dissolve, truth);
   c.nearest = animeinbet_chamfer(t < 0.5 ? ra : rb, truth);
+  const bool scans = is_scan(key_a) && is_scan(key_b);
+  // The inbetween's strokes drawn, and (from scans) drawn with the scans' ink under `method`.
+  const auto score = [&](const char* method, const TracedInbetween& inbetween) {
+    if (scans) c.key_ink[method] = animeinbet_chamfer(draw_with_key_ink(inbetween, ra, rb, t), truth);
+    return animeinbet_chamfer(render_line_art(inbetween.graph), truth);
+  };
   if (methods.betweenit) {
     tween::TweenOptions skeletal, linear;
     skeletal.skeletal = read_skeletons(skeleton_a, skeleton_b, ka, edits, edits_path);
     linear.linear = true;
     const tween::SegmentedTween ours(ka, kb, {}, edits, bd), straight(ka, kb, linear, edits, bd);
     c.betweenit = true, c.matched = ours.direct().matching().matches().size();
-    c.celkit = animeinbet_chamfer(render_line_art(ours.at(t)), truth);
-    c.linear = animeinbet_chamfer(render_line_art(straight.at(t)), truth);
-    if (skeletal.skeletal) c.skeletal = animeinbet_chamfer(render_line_art(tween::SegmentedTween(ka, kb, skeletal, edits, bd).at(t)), truth);
+    c.celkit = score(kSpiral, ours.traced(t));
+    c.linear = score(kLinear, straight.traced(t));
+    if (skeletal.skeletal) c.skeletal = score(kSkeletal, tween::SegmentedTween(ka, kb, skeletal, edits, bd).traced(t));
   }
   if (methods.kort) {
     kort::KortTweenOptions o;
@@ -84,20 +103,20 @@ TweenComparison compare_tween(const std::filesystem::path& key_a, const std::fil
     const kort::KortTween coons(ka, kb, o);
     for (const Stroke& s : ka.strokes) c.kort_matched += coons.matching().partner_of_stroke(s.id).has_value();
     o.linear = true;
-    c.kort_coons = animeinbet_chamfer(render_line_art(coons.at(t)), truth);
-    c.kort_linear = animeinbet_chamfer(render_line_art(kort::KortTween(ka, kb, o).at(t)), truth);
+    c.kort_coons = score(kKortCoons, coons.traced(t));
+    c.kort_linear = score(kKortLinear, kort::KortTween(ka, kb, o).traced(t));
     o.linear = false, o.skeletal = read_skeletons(skeleton_a, skeleton_b, ka, edits, edits_path);
-    if (o.skeletal) c.kort_skeletal = animeinbet_chamfer(render_line_art(kort::KortTween(ka, kb, o).at(t)), truth);
+    if (o.skeletal) c.kort_skeletal = score(kKortSkeletal, kort::KortTween(ka, kb, o).traced(t));
   }
   return c;
 }
 
 std::vector<std::pair<std::string, double>> TweenComparison::methods() const {
   std::vector<std::pair<std::string, double>> rows;
-  if (skeletal) rows.emplace_back("celkit (skeletal)", *skeletal);
-  if (betweenit) rows.insert(rows.end(), {{"betweenit + spiral", celkit}, {"betweenit + linear", linear}});
-  if (kort_coons) rows.insert(rows.end(), {{"kort + coons", *kort_coons}, {"kort + linear", *kort_linear}});
-  if (kort_skeletal) rows.emplace_back("kort + skeletal", *kort_skeletal);
+  if (skeletal) rows.emplace_back(kSkeletal, *skeletal);
+  if (betweenit) rows.insert(rows.end(), {{kSpiral, celkit}, {kLinear, linear}});
+  if (kort_coons) rows.insert(rows.end(), {{kKortCoons, *kort_coons}, {kKortLinear, *kort_linear}});
+  if (kort_skeletal) rows.emplace_back(kKortSkeletal, *kort_skeletal);
   rows.insert(rows.end(), {{"cross-dissolve", dissolve}, {"nearest key", nearest}});
   return rows;
 }
@@ -106,7 +125,11 @@ nlohmann::json to_json(const TweenComparison& c) {
   nlohmann::json doc = {{"key_a", c.key_a.string()}, {"key_b", c.key_b.string()}, {"truth", c.truth.string()}, {"t", c.t},
                         {"strokes_a", c.strokes_a}, {"strokes_b", c.strokes_b}, {"matched", c.matched}};
   if (c.kort_coons) doc["kort_matched"] = c.kort_matched;
-  for (const auto& [method, cd] : c.methods()) doc["methods"].push_back({{"method", method}, {"chamfer_x1e5", cd}});
+  for (const auto& [method, cd] : c.methods()) {
+    nlohmann::json row = {{"method", method}, {"chamfer_x1e5", cd}};
+    if (const auto ink = c.key_ink.find(method); ink != c.key_ink.end()) row["key_ink_chamfer_x1e5"] = ink->second;
+    doc["methods"].push_back(row);
+  }
   return doc;
 }
 

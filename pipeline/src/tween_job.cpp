@@ -9,6 +9,7 @@
 #include <celkit/core/error.h>
 #include <celkit/core/image_io.h>
 #include <celkit/core/json_io.h>
+#include <celkit/core/key_ink.h>
 #include <celkit/core/output_lock.h>
 #include <celkit/core/stopwatch.h>
 #include <celkit/core/stroke_raster.h>
@@ -82,17 +83,24 @@ struct TweenRun {
   const StrokeGraph& b;
   std::vector<Polyline> trajectories;
   const tween::SkeletalInterpolation* skeletal = nullptr;
+  cv::Mat scan_a, scan_b;  // the keys' scans, when both are scans: the inbetweens drawn with their ink
 };
 
+// A key's scan, or empty for a vector key.
+cv::Mat scan_of(const fs::path& key) {
+  const std::string ext = key.extension().string();
+  return ext == ".json" || ext == ".svg" ? cv::Mat() : read_image(key);
+}
+
 // Keys and inbetweens drawn over one another on white, then every trajectory on top.
-cv::Mat onion_sheet(const TweenRun& run, const std::vector<StrokeGraph>& frames, const std::vector<double>& ts) {
+cv::Mat onion_sheet(const TweenRun& run, const std::vector<TracedInbetween>& frames, const std::vector<double>& ts) {
   cv::Mat sheet(run.a.height, run.a.width, CV_8UC3, cv::Scalar(255, 255, 255));
   const auto paint = [&](const StrokeGraph& g, cv::Scalar colour) {
     sheet.setTo(colour, render_strokes(g, sheet.size()));
   };
   paint(run.a, {120, 160, 235});
   paint(run.b, {235, 130, 120});
-  for (const auto& frame : frames) paint(frame, {90, 90, 90});
+  for (const auto& frame : frames) paint(frame.graph, {90, 90, 90});
   for (const auto& path : run.trajectories) {
     std::vector<cv::Point> points;
     for (const auto& p : path) points.emplace_back(cvRound(p.x * 16), cvRound(p.y * 16));
@@ -104,15 +112,18 @@ cv::Mat onion_sheet(const TweenRun& run, const std::vector<StrokeGraph>& frames,
 
 // Every output but the manifest, each atomically: the inbetweens, the keys as edited, the onion
 // sheet and, with a skeleton, key B's. Returns their records for the manifest.
-nlohmann::json write_tween_outputs(const fs::path& out, const TweenRun& run, const std::vector<StrokeGraph>& frames,
+nlohmann::json write_tween_outputs(const fs::path& out, const TweenRun& run, const std::vector<TracedInbetween>& frames,
                                    const std::vector<double>& ts) {
   nlohmann::json outputs = nlohmann::json::array();
   for (std::size_t i = 0; i < frames.size(); ++i) {
-    write_stroke_graph(out / numbered("tween", i, "json"), frames[i]);
-    write_text_atomically(out / numbered("tween", i, "svg"), stroke_graph_svg(frames[i]));
-    write_image(out / numbered("tween", i, "png"), render_line_art(frames[i]));
+    const StrokeGraph& g = frames[i].graph;
+    write_stroke_graph(out / numbered("tween", i, "json"), g);
+    write_text_atomically(out / numbered("tween", i, "svg"), stroke_graph_svg(g));
+    write_image(out / numbered("tween", i, "png"),
+                run.scan_a.empty() ? render_line_art(g) : draw_with_key_ink(frames[i], run.scan_a, run.scan_b, ts[i]));
     for (const char* ext : {"json", "svg", "png"})
       outputs.push_back({{"path", numbered("tween", i, ext)}, {"kind", std::string("inbetween ") + ext}, {"t", ts[i]}});
+    outputs.back()["drawn_with"] = run.scan_a.empty() || frames[i].origins.empty() ? "strokes" : "scans' ink";
   }
   write_stroke_graph(out / "key_a.json", run.a);
   write_stroke_graph(out / "key_b.json", run.b);
@@ -171,10 +182,10 @@ nlohmann::json kort_json(const kort::KortTween& tween, const kort::KortTweenOpti
 
 // Every inbetween of the timing chart (summary.ts), timed into summary.tween_seconds.
 template <class Tween>
-std::vector<StrokeGraph> inbetweens_at(const Tween& tween, TweenJobSummary& summary) {
+std::vector<TracedInbetween> inbetweens_at(const Tween& tween, TweenJobSummary& summary) {
   const auto start = SteadyClock::now();
-  std::vector<StrokeGraph> frames;
-  for (double t : summary.ts) frames.push_back(tween.at(t));
+  std::vector<TracedInbetween> frames;
+  for (double t : summary.ts) frames.push_back(tween.traced(t));
   summary.tween_seconds = seconds_since(start);
   return frames;
 }
@@ -204,12 +215,12 @@ TweenJobSummary run_kort_job(const TweenJobOptions& o, PathModel paths, const tw
   summary.strokes_a = a.strokes.size(), summary.strokes_b = b.strokes.size();
   for (const Stroke& s : a.strokes) summary.matched += tween.matching().partner_of_stroke(s.id).has_value();
   summary.traversals = 0;
-  const std::vector<StrokeGraph> frames = inbetweens_at(tween, summary);
+  const std::vector<TracedInbetween> frames = inbetweens_at(tween, summary);
 
   const OutputLock lock(o.output);
   const EarlierOutputs earlier(o.output);
   summary.sheet = o.output / "onion.png";
-  const nlohmann::json outputs = write_tween_outputs(o.output, {a, b, tween.trajectories(), tween.skeletal()}, frames, summary.ts);
+  const nlohmann::json outputs = write_tween_outputs(o.output, {a, b, tween.trajectories(), tween.skeletal(), scan_of(o.key_a), scan_of(o.key_b)}, frames, summary.ts);
   nlohmann::json manifest = manifest_base(o, timing, summary, outputs);
   manifest["path_model"] = options.skeletal ? "skeletal" : options.linear ? "linear" : "coons";
   manifest["kort"] = kort_json(tween, options);
@@ -265,14 +276,15 @@ TweenJobSummary run_tween_job(const TweenJobOptions& o) {
   summary.matched = tween.direct().matching().matches().size();
   summary.traversals = tween.direct().matching().traversals();
 
-  const std::vector<StrokeGraph> frames = inbetweens_at(tween, summary);
+  const std::vector<TracedInbetween> frames = inbetweens_at(tween, summary);
 
   const OutputLock lock(o.output);
   const EarlierOutputs earlier(o.output);
   summary.sheet = o.output / "onion.png";
   const auto* sk = tween.direct().skeletal();
   const nlohmann::json outputs =
-      write_tween_outputs(o.output, {tween.key_a(), tween.key_b(), tween.trajectories(), sk}, frames, summary.ts);
+      write_tween_outputs(o.output, {tween.key_a(), tween.key_b(), tween.trajectories(), sk, scan_of(o.key_a), scan_of(o.key_b)},
+                          frames, summary.ts);
   double error = 0;
   for (const auto& m : tween.direct().matching().matches()) error += m.error;
   nlohmann::json manifest = manifest_base(o, timing, summary, outputs);

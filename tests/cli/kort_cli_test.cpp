@@ -1,4 +1,5 @@
 // `celkit tween --matcher kort` and `celkit eval match` end to end, and their answers to bad input.
+#include <algorithm>
 #include <fstream>
 
 #include <gtest/gtest.h>
@@ -27,9 +28,14 @@ TEST(KortCli, TweenWritesCoonsInbetweensAndTheChainMatches) {
   EXPECT_NE(r.output.find("by their chains"), std::string::npos) << r.output;
   read_stroke_graph(dir / "out" / "tween_01.json");  // validates
   const cv::Mat png = read_image(dir / "out" / "tween_01.png");
-  // Measured 1.16 (BetweenIT's spirals 0.98, the nearest key 1.79).
-  EXPECT_LT(pipeline::animeinbet_chamfer(png, read_image(kid("lineart/frame_0030.png"))), 1.55);
+  // Drawn with the scans' ink: measured 0.89 (its strokes drawn 1.03; BetweenIT's spirals 0.82
+  // with the ink, 0.98 drawn; the nearest key 1.79).
+  EXPECT_LT(pipeline::animeinbet_chamfer(png, read_image(kid("lineart/frame_0030.png"))), 0.95);
   const auto manifest = read_json(dir / "out" / "manifest.json");
+  const auto& outputs = manifest["outputs"];
+  const auto record = std::find_if(outputs.begin(), outputs.end(), [](const auto& o) { return o["path"] == "tween_01.png"; });
+  ASSERT_NE(record, outputs.end());
+  EXPECT_EQ((*record)["drawn_with"], "scans' ink");
   EXPECT_EQ(manifest["matcher"], "kort");
   EXPECT_EQ(manifest["path_model"], "coons");
   const auto& k = manifest["kort"];

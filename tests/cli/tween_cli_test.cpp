@@ -130,8 +130,9 @@ TEST(TweenCli, SkeletalInterpolationWritesTheFittedSkeletonAndAttachments) {
 
 TEST(TweenCli, KortsMatcherMovesItsChainsByTheSkeleton) {
   // The same arm on Kort's correspondence: key B's skeleton fitted to the chains' mapping, a run
-  // of vertices per key A stroke. Measured at t = 0.75: 27.68 (Kort's own linear paths 27.42;
-  // the nearest key 49.30; see tests/pipeline/skeletal_tween_test.cpp).
+  // of vertices per key A stroke. Measured at t = 0.75, drawn with the scans' ink: 16.69 (its
+  // strokes drawn 17.31; Kort's own linear paths 17.54; the nearest key 49.30; see
+  // tests/pipeline/skeletal_tween_test.cpp).
   const auto dir = test::scratch_dir("tween_kort_skeletal");
   const auto r = run_celkit("tween " + jostc("raster/2-0.png") + " " + jostc("raster/2-2.png") + " --matcher kort --skeleton-a " +
                             jostc("skeletons/2-0.json") + " --timing 0.75 -o " + (dir / "out").string());
@@ -145,7 +146,7 @@ TEST(TweenCli, KortsMatcherMovesItsChainsByTheSkeleton) {
   for (const auto& run : manifest["skeletal"]["attachment"]) strokes.insert(run["stroke"].get<int>());
   EXPECT_GT(strokes.size(), 15u);  // of key A's 29
   const cv::Mat truth = read_image(jostc("raster/2-1.png"));
-  EXPECT_LT(pipeline::animeinbet_chamfer(read_image(dir / "out" / "tween_01.png"), truth), 29.5);
+  EXPECT_LT(pipeline::animeinbet_chamfer(read_image(dir / "out" / "tween_01.png"), truth), 18.0);
 }
 
 TEST(TweenCli, BadSkeletonsAreOneLineNamingTheFileAndTheId) {

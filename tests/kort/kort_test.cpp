@@ -312,6 +312,26 @@ TEST(Coons, TheTransformOfIdenticalKeysIsTheKey) {
   }
 }
 
+TEST(KortTween, TheTracedInbetweenNamesEachStrokesPointsInBothKeys) {
+  // The scene shifted by (14, -9): every point comes from key A's drawing, and its partner in
+  // key B is the same point shifted.
+  const cv::Point2d shift(14, -9);
+  const StrokeGraph a = graph_of(scene()), b = graph_of(scene(), [&](cv::Point2d p) { return p + shift; });
+  const KortTween tween(a, b);
+  const TracedInbetween in = tween.traced(0.4);
+  EXPECT_LT(farthest_vertex(in.graph, tween.at(0.4)), 1e-12);
+  ASSERT_EQ(in.origins.size(), in.graph.strokes.size());
+  for (std::size_t s = 0; s < in.origins.size(); ++s) {
+    const StrokeOrigin& o = in.origins[s];
+    ASSERT_EQ(o.in_a.size(), in.graph.strokes[s].points.size());
+    ASSERT_EQ(o.in_b.size(), o.in_a.size());
+    StrokeGraph from_a;
+    from_a.strokes = {{0, 0, 1, o.in_a}};
+    EXPECT_LT(farthest_vertex(from_a, a), 1e-6);
+    for (std::size_t i = 0; i < o.in_a.size(); ++i) EXPECT_LT(cv::norm(o.in_b[i].position - o.in_a[i].position - shift), 1e-6);
+  }
+}
+
 TEST(KortTween, ASkeletonThatMovesWithTheDrawingCarriesItExactly) {
   // The scene shifted by (14, -9), and a bone that makes the same motion: every point keeps its
   // skeletal coordinates, so at t the drawing is key A shifted by t (14, -9). (Under a rotation

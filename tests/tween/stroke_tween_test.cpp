@@ -58,6 +58,28 @@ TEST(StrokeTween, PureTranslationMovesLinearly) {
   for (const double t : {0.3, 0.5, 0.9}) EXPECT_LT(largest_gap(start, tween.at(t), [&](cv::Point2d p) { return p + t * d; }), 1e-9);
 }
 
+TEST(StrokeTween, TheTracedInbetweenNamesEachStrokesVerticesInBothKeys) {
+  // Under a translation the inbetween at t is key A's smooth strokes moved by t d: its vertex i
+  // came from that vertex less t d in key A and plus (1 - t) d in key B.
+  const cv::Point2d d(37, -12);
+  const StrokeGraph a = shapes::drawing([](cv::Point2d p) { return p; }), b = shapes::drawing([&](cv::Point2d p) { return p + d; });
+  const StrokeTween tween(a, b);
+  const TracedInbetween in = tween.traced(0.3);
+  EXPECT_LT(largest_gap(tween.at(0.3), in.graph, [](cv::Point2d p) { return p; }), 1e-12);
+  ASSERT_EQ(in.origins.size(), in.graph.strokes.size());
+  for (std::size_t s = 0; s < in.origins.size(); ++s) {
+    const auto& points = in.graph.strokes[s].points;
+    const StrokeOrigin& o = in.origins[s];
+    ASSERT_EQ(o.in_a.size(), points.size());
+    ASSERT_EQ(o.in_b.size(), points.size());
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      EXPECT_LT(cv::norm(o.in_a[i].position - (points[i].position - 0.3 * d)), 1e-9);
+      EXPECT_LT(cv::norm(o.in_b[i].position - (points[i].position + 0.7 * d)), 1e-9);
+      EXPECT_DOUBLE_EQ(o.in_a[i].thickness, points[i].thickness);
+    }
+  }
+}
+
 TEST(StrokeTween, IdenticalKeysGiveTheKeyAtEveryTime) {
   const StrokeGraph a = shapes::drawing([](cv::Point2d p) { return p; });
   const StrokeTween tween(a, a);

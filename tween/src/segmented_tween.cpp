@@ -56,6 +56,11 @@ SegmentedTween::SegmentedTween(StrokeGraph a, StrokeGraph b, const TweenOptions&
   direct_ = std::make_unique<StrokeTween>(a, b, o);
 }
 
+TracedInbetween SegmentedTween::traced(double t) const {
+  if (!to_breakdown_) return direct_->traced(t);
+  return {at(t), {}};
+}
+
 StrokeGraph SegmentedTween::at(double t) const {
   if (!to_breakdown_) return direct_->at(t);
   const StrokeGraph through = t <= breakdown_t_ ? to_breakdown_->at(t / breakdown_t_, false)

@@ -198,18 +198,23 @@ Polyline StrokeTween::inbetween(const Pair& p, double t) const {
   return deform_stroke(p.pa, p.pb, t, start, end);
 }
 
-StrokeGraph StrokeTween::at(double t, bool held_strokes) const {
-  StrokeGraph out = blank_inbetween(a_, b_, t, "tween");  // drawn as the keys are drawn, their looks blended
+StrokeGraph StrokeTween::at(double t, bool held_strokes) const { return traced(t, held_strokes).graph; }
+
+TracedInbetween StrokeTween::traced(double t, bool held_strokes) const {
+  TracedInbetween out{blank_inbetween(a_, b_, t, "tween"), {}};  // drawn as the keys are drawn, their looks blended
   // Node and stroke ids: key A's for matched and held-A strokes, key B's shifted past them.
   int shift = 0, stroke_shift = 0;
   for (const auto& n : a_.nodes) shift = std::max(shift, n.id + 1);
   for (const auto& s : a_.strokes) stroke_shift = std::max(stroke_shift, s.id + 1);
   std::map<int, cv::Point2d> nodes;
-  const auto add = [&](int id, int from, int to, const Polyline& line, const std::vector<double>& w) {
-    Stroke s;
-    s.id = id, s.from = from, s.to = to;
-    for (std::size_t i = 0; i < line.size(); ++i) s.points.push_back({line[i], w[i]});
-    out.strokes.push_back(std::move(s));
+  const auto add = [&](int id, int from, int to, std::vector<StrokeVertex> points, StrokeOrigin origin) {
+    out.graph.strokes.push_back({id, from, to, std::move(points)});
+    out.origins.push_back(std::move(origin));
+  };
+  const auto vertices = [](const Polyline& line, const std::vector<double>& w) {
+    std::vector<StrokeVertex> v;
+    for (std::size_t i = 0; i < line.size(); ++i) v.push_back({line[i], w[i]});
+    return v;
   };
   for (const Pair& p : pairs_) {
     if (!(t < 0.5 ? p.visible_a : p.visible_b)) continue;
@@ -218,7 +223,7 @@ StrokeGraph StrokeTween::at(double t, bool held_strokes) const {
     for (std::size_t i = 0; i < w.size(); ++i) w[i] = (1 - t) * p.ta[i] + t * p.tb[i];
     const Stroke& sa = a_.stroke(p.a);
     nodes[sa.from] = line.front(), nodes[sa.to] = line.back();
-    add(sa.id, sa.from, sa.to, line, w);
+    add(sa.id, sa.from, sa.to, vertices(line, w), {vertices(p.pa, p.ta), vertices(p.pb, p.tb)});
   }
   const StrokeGraph& held = t < 0.5 ? a_ : b_;
   const std::set<int>& hidden = t < 0.5 ? options_.hidden_a : options_.hidden_b;
@@ -226,14 +231,15 @@ StrokeGraph StrokeTween::at(double t, bool held_strokes) const {
   for (const Stroke& s : held.strokes) {
     if (!held_strokes) break;
     if ((t < 0.5 ? matching_->match_of_a(s.id) : matching_->match_of_b(s.id)) || hidden.count(s.id)) continue;
-    const Polyline line = stroke_polyline(s);
-    const std::vector<double> w = stroke_thickness(s);
     for (int id : {s.from, s.to})
       if (!nodes.count(id + offset)) nodes[id + offset] = held.node(id).position;
-    add(s.id + (t < 0.5 ? 0 : stroke_shift), s.from + offset, s.to + offset, line, w);
+    StrokeOrigin origin;
+    (t < 0.5 ? origin.in_a : origin.in_b) = s.points;
+    add(s.id + (t < 0.5 ? 0 : stroke_shift), s.from + offset, s.to + offset, s.points, std::move(origin));
   }
-  for (const auto& [id, position] : nodes) out.nodes.push_back({id, position, {}});
-  out.order_strokes_ccw();
+  for (const auto& [id, position] : nodes) out.graph.nodes.push_back({id, position, {}});
+  // Sorting the nodes' incident lists leaves the strokes, and so their origins, in order.
+  out.graph.order_strokes_ccw();
   return out;
 }
 

@@ -18,6 +18,7 @@
 #include <optional>
 #include <vector>
 
+#include <celkit/core/key_ink.h>
 #include <celkit/core/stroke_graph.h>
 #include <celkit/kort/kort_matching.h>
 #include <celkit/tween/skeletal_interpolation.h>
@@ -40,6 +41,9 @@ class KortTween {
   KortTween(const StrokeGraph& a, const StrokeGraph& b, const KortTweenOptions& options = {});
 
   StrokeGraph at(double t) const;
+  // The same inbetween with each stroke's origin in the keys (core/key_ink.h): a matched
+  // chain's corresponding points in both keys, an unassigned chain's own points in its key.
+  TracedInbetween traced(double t) const;
   // Every animation path, sampled at `samples` times (the onion sheet's green lines).
   std::vector<Polyline> trajectories(int samples = 24) const;
 

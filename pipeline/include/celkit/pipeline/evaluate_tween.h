@@ -6,6 +6,7 @@
 // reported times 1e5.
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 #include <utility>
@@ -38,6 +39,9 @@ struct TweenComparison {
   std::optional<double> kort_coons, kort_linear;            // with Kort's matcher
   std::optional<double> kort_skeletal;                      // ... and a skeleton
   std::size_t kort_matched = 0;                             // strokes of A whose chain is matched
+  // When both keys are scans: each method's inbetween drawn with the scans' ink (core/key_ink.h),
+  // by the method's row name.
+  std::map<std::string, double> key_ink;
 
   // The methods with their distances, celkit's first: the rows of every report ("betweenit +
   // spiral", "betweenit + linear", "kort + coons", "kort + linear", "kort + skeletal", then the
@@ -56,7 +60,7 @@ TweenComparison compare_tween(const std::filesystem::path& key_a, const std::fil
                               const TweenMethods& methods = {});
 
 // {"key_a", "key_b", "truth", "t", "strokes_a", "strokes_b", "matched",
-//  "methods": [{"method", "chamfer_x1e5"}]}
+//  "methods": [{"method", "chamfer_x1e5", "key_ink_chamfer_x1e5" (from scans)}]}
 nlohmann::json to_json(const TweenComparison& comparison);
 
 }  // namespace celkit::pipeline

@@ -51,7 +51,10 @@ struct TweenJobSummary {
 
 // Writes into `output`, every file atomically:
 //   tween_NN.json / .svg / .png   the inbetween at t_NN: stroke graph, variable-width SVG, and
-//                                 dark lines on white at the keys' size
+//                                 dark lines on white at the keys' size - when both keys are
+//                                 scans, drawn with their ink (core/key_ink.h), else its strokes
+//                                 drawn as the keys look; the PNG's record says which
+//                                 ("drawn_with": "scans' ink" or "strokes")
 //   key_a.json, key_b.json        the keys as stroke graphs (vectorized if they were scans)
 //   onion.png                     keys (blue, red) and inbetweens (grey) over one another, with
 //                                 the vertex trajectories in green (BetweenIT Fig. 7, right); with

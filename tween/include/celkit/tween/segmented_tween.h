@@ -21,6 +21,9 @@ class SegmentedTween {
                  const StrokeGraph* breakdown = nullptr);
 
   StrokeGraph at(double t) const;
+  // With the strokes' origins in the keys (StrokeTween::traced); through a breakdown key, which
+  // has no scan, without them.
+  TracedInbetween traced(double t) const;
   std::vector<Polyline> trajectories() const;
 
   const StrokeGraph& key_a() const { return direct_->key_a(); }  // as edited

@@ -14,6 +14,7 @@
 #include <set>
 #include <vector>
 
+#include <celkit/core/key_ink.h>
 #include <celkit/core/stroke_graph.h>
 #include <celkit/tween/correspondence_tracing.h>
 #include <celkit/tween/skeletal_interpolation.h>
@@ -56,6 +57,9 @@ class StrokeTween {
   // The inbetween at t in [0, 1] as a stroke graph of the keys' size; with `held` false, only
   // the matched strokes.
   StrokeGraph at(double t, bool held = true) const;
+  // The same inbetween with each stroke's origin in the keys (core/key_ink.h): a matched stroke's
+  // corresponding vertices in both, a held stroke's own vertices in its key.
+  TracedInbetween traced(double t, bool held = true) const;
 
   // The paths of every moving node (with a skeleton: of every moving joint) and of every matched
   // stroke's middle vertex, sampled at `samples` times from 0 to 1 (BetweenIT Fig. 7, right).

@@ -1,0 +1,126 @@
+#include <celkit/core/key_ink.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include <celkit/core/error.h>
+#include <celkit/core/stroke_raster.h>
+
+namespace celkit {
+namespace {
+
+// A key's grey at p: the nearest pixel's, white past the image.
+float grey_at(const cv::Mat& grey, cv::Point2d p) {
+  const int x = cvRound(p.x), y = cvRound(p.y);
+  return x < 0 || y < 0 || x >= grey.cols || y >= grey.rows ? 1.0f : grey.at<float>(y, x);
+}
+
+// One segment's frame: its start, unit direction and normal (any unit pair for a point), length.
+struct SegmentFrame {
+  cv::Point2d start, along, across;
+  double length = 0;
+
+  SegmentFrame(cv::Point2d a, cv::Point2d b) : start(a), length(cv::norm(b - a)) {
+    along = length > 1e-9 ? (b - a) / length : cv::Point2d(1, 0);
+    across = {-along.y, along.x};
+  }
+};
+
+// One key's ink for a stroke: its grey, the stroke's vertices in it, its weight in the blend.
+struct KeyInk {
+  const cv::Mat* grey = nullptr;
+  const std::vector<StrokeVertex>* vertices = nullptr;
+  float weight = 0;
+};
+
+// The same segment in one key: its frame and its widths at the two ends.
+struct KeySegment {
+  const KeyInk* key;
+  SegmentFrame frame;
+  double width_from, width_to;
+
+  KeySegment(const KeyInk& k, std::size_t i)
+      : key(&k), frame((*k.vertices)[i].position, (*k.vertices)[i + 1].position),
+        width_from((*k.vertices)[i].thickness), width_to((*k.vertices)[i + 1].thickness) {}
+
+  // Where an offset (along, across) from the point at u of the inbetween's segment, whose line
+  // is `width` wide there, lies in the key: the part inside the line scaled to the key's width,
+  // the part past its edge kept as it is.
+  cv::Point2d point(double u, cv::Point2d offset, double width) const {
+    const double key_width = (1 - u) * width_from + u * width_to, d = std::sqrt(offset.dot(offset));
+    const double half = 0.5 * width, mapped = d <= half ? (half > 0 ? d * key_width / width : 0) : 0.5 * key_width + d - half;
+    const cv::Point2d dir = d > 0 ? offset / d : cv::Point2d(0, 0);
+    return frame.start + u * frame.length * frame.along + mapped * (dir.x * frame.along + dir.y * frame.across);
+  }
+};
+
+// The stroke's band drawn into `out` (CV_32F grey) with ink from its keys, where the stroke is
+// nearer than any drawn before (`nearest`, CV_32F px).
+void draw_band(const Stroke& s, const std::vector<KeyInk>& keys, cv::Mat& out, cv::Mat& nearest) {
+  const cv::Rect image(0, 0, out.cols, out.rows);
+  std::vector<KeySegment> in_keys;
+  for (std::size_t i = 0; i + 1 < s.points.size(); ++i) {
+    in_keys.clear();
+    for (const KeyInk& key : keys) in_keys.emplace_back(key, i);
+    const StrokeVertex &p = s.points[i], &q = s.points[i + 1];
+    const SegmentFrame f(p.position, q.position);
+    const double reach = 0.5 * std::max(p.thickness, q.thickness) + kKeyInkHaloPx;
+    const cv::Point lo(static_cast<int>(std::floor(std::min(p.position.x, q.position.x) - reach)),
+                       static_cast<int>(std::floor(std::min(p.position.y, q.position.y) - reach)));
+    const cv::Point hi(static_cast<int>(std::ceil(std::max(p.position.x, q.position.x) + reach)) + 1,
+                       static_cast<int>(std::ceil(std::max(p.position.y, q.position.y) + reach)) + 1);
+    const cv::Rect box = cv::Rect(lo, hi) & image;
+    for (int y = box.y; y < box.br().y; ++y) {
+      float* row = out.ptr<float>(y);
+      float* best = nearest.ptr<float>(y);
+      for (int x = box.x; x < box.br().x; ++x) {
+        const cv::Point2d v = cv::Point2d(x, y) - f.start;
+        const double u = f.length > 1e-9 ? std::clamp(v.dot(f.along) / f.length, 0.0, 1.0) : 0.0;
+        const cv::Point2d offset = v - u * f.length * f.along;
+        const double width = (1 - u) * p.thickness + u * q.thickness;
+        const double d = std::sqrt(offset.dot(offset));
+        if (d > 0.5 * width + kKeyInkHaloPx || d >= best[x]) continue;
+        const cv::Point2d local(offset.dot(f.along), offset.dot(f.across));
+        float grey = 0;
+        for (const KeySegment& k : in_keys) grey += k.key->weight * grey_at(*k.key->grey, k.point(u, local, width));
+        row[x] = grey, best[x] = static_cast<float>(d);
+      }
+    }
+  }
+}
+
+cv::Mat key_grey(const cv::Mat& key, const StrokeGraph& graph, const char* which) {
+  if (key.cols != graph.width || key.rows != graph.height) {
+    throw InputError(std::string("key ink: key ") + which + " is " + std::to_string(key.cols) + "x" + std::to_string(key.rows) +
+                     ", the inbetween " + std::to_string(graph.width) + "x" + std::to_string(graph.height));
+  }
+  return line_art_grey(key);
+}
+
+}  // namespace
+
+cv::Mat draw_with_key_ink(const TracedInbetween& inbetween, const cv::Mat& key_a, const cv::Mat& key_b, double t) {
+  const StrokeGraph& g = inbetween.graph;
+  if (inbetween.origins.empty()) return render_line_art(g);
+  if (inbetween.origins.size() != g.strokes.size()) throw std::invalid_argument("key ink: an origin per stroke is needed");
+  const cv::Mat a = key_grey(key_a, g, "A"), b = key_grey(key_b, g, "B");
+  cv::Mat out(g.height, g.width, CV_32F, cv::Scalar(1.0f)), nearest(out.size(), CV_32F, cv::Scalar(1e9f));
+  for (std::size_t k = 0; k < g.strokes.size(); ++k) {
+    const Stroke& s = g.strokes[k];
+    const StrokeOrigin& o = inbetween.origins[k];
+    for (const auto* in : {&o.in_a, &o.in_b})
+      if (!in->empty() && in->size() != s.points.size()) throw std::invalid_argument("key ink: an origin per vertex is needed");
+    std::vector<KeyInk> keys;
+    const bool both = !o.in_a.empty() && !o.in_b.empty();
+    if (!o.in_a.empty()) keys.push_back({&a, &o.in_a, static_cast<float>(both ? 1 - t : 1.0)});
+    if (!o.in_b.empty()) keys.push_back({&b, &o.in_b, static_cast<float>(both ? t : 1.0)});
+    if (!keys.empty()) draw_band(s, keys, out, nearest);
+  }
+  cv::Mat art;
+  out.convertTo(art, CV_8U, 255.0);
+  return art;
+}
+
+}  // namespace celkit
