@@ -11,7 +11,8 @@
 // Kort's whole matching (chains, graph, rules, configurations, both assignments) against CTA's,
 // and one Coons inbetween against one along spirals.
 // An inbetween of the scans drawn with their ink (core/key_ink.h), against its strokes drawn as
-// the keys look (render_line_art), the same inbetween of the kid's frames 0 and 60.
+// the keys look (render_line_art), the same inbetween of the kid's frames 0 and 60 (with the
+// registration of the two keys' ink along each stroke).
 #include <celkit/core/image_io.h>
 #include <celkit/core/key_ink.h>
 #include <celkit/core/stroke_raster.h>

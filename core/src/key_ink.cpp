@@ -56,10 +56,17 @@ struct KeySegment {
   }
 };
 
-// The stroke's band drawn into `out` (CV_32F grey) with ink from its keys, where the stroke is
-// nearer than any drawn before (`nearest`, CV_32F px).
-void draw_band(const Stroke& s, const std::vector<KeyInk>& keys, cv::Mat& out, cv::Mat& nearest) {
-  const cv::Rect image(0, 0, out.cols, out.rows);
+// A pixel of a stroke's band: where it is, how far from the stroke, where it lies in each key.
+struct BandPixel {
+  int x, y;
+  float distance;
+  cv::Point2d in_key[2];
+};
+
+// The pixels of the stroke's band, each with its place in the keys (KeySegment::point).
+std::vector<BandPixel> band_of(const Stroke& s, const std::vector<KeyInk>& keys, cv::Size size) {
+  const cv::Rect image(0, 0, size.width, size.height);
+  std::vector<BandPixel> band;
   std::vector<KeySegment> in_keys;
   for (std::size_t i = 0; i + 1 < s.points.size(); ++i) {
     in_keys.clear();
@@ -73,21 +80,65 @@ void draw_band(const Stroke& s, const std::vector<KeyInk>& keys, cv::Mat& out, c
                        static_cast<int>(std::ceil(std::max(p.position.y, q.position.y) + reach)) + 1);
     const cv::Rect box = cv::Rect(lo, hi) & image;
     for (int y = box.y; y < box.br().y; ++y) {
-      float* row = out.ptr<float>(y);
-      float* best = nearest.ptr<float>(y);
       for (int x = box.x; x < box.br().x; ++x) {
         const cv::Point2d v = cv::Point2d(x, y) - f.start;
         const double u = f.length > 1e-9 ? std::clamp(v.dot(f.along) / f.length, 0.0, 1.0) : 0.0;
         const cv::Point2d offset = v - u * f.length * f.along;
         const double width = (1 - u) * p.thickness + u * q.thickness;
         const double d = std::sqrt(offset.dot(offset));
-        if (d > 0.5 * width + kKeyInkHaloPx || d >= best[x]) continue;
+        if (d > 0.5 * width + kKeyInkHaloPx) continue;
         const cv::Point2d local(offset.dot(f.along), offset.dot(f.across));
-        float grey = 0;
-        for (const KeySegment& k : in_keys) grey += k.key->weight * grey_at(*k.key->grey, k.point(u, local, width));
-        row[x] = grey, best[x] = static_cast<float>(d);
+        BandPixel b{x, y, static_cast<float>(d), {}};
+        for (std::size_t k = 0; k < in_keys.size(); ++k) b.in_key[k] = in_keys[k].point(u, local, width);
+        band.push_back(b);
       }
     }
+  }
+  return band;
+}
+
+// The shift between the two keys' ink along the band that makes their greys agree best (least
+// squares): the best whole-pixel shift within kMaxRegistrationPx, then the best half-pixel step
+// about it; no shift unless one does better.
+cv::Point2d registration(const std::vector<BandPixel>& band, const std::vector<KeyInk>& keys, double t) {
+  const auto cost = [&](cv::Point2d delta) {
+    double sum = 0;
+    for (const BandPixel& b : band) {
+      const float d = grey_at(*keys[0].grey, b.in_key[0] + t * delta) - grey_at(*keys[1].grey, b.in_key[1] - (1 - t) * delta);
+      sum += d * d;
+    }
+    return sum;
+  };
+  cv::Point2d best(0, 0);
+  double lowest = cost(best);
+  const auto search = [&](cv::Point2d centre, double step, int steps) {
+    for (int j = -steps; j <= steps; ++j)
+      for (int i = -steps; i <= steps; ++i) {
+        if (!i && !j) continue;
+        const cv::Point2d delta = centre + step * cv::Point2d(i, j);
+        if (const double c = cost(delta); c < lowest - 1e-9) lowest = c, best = delta;
+      }
+  };
+  search({0, 0}, 1.0, kMaxRegistrationPx);
+  search(best, 0.5, 1);
+  return best;
+}
+
+// The stroke's band drawn into `out` (CV_32F grey) with ink from its keys, where the stroke is
+// nearer than any drawn before (`nearest`, CV_32F px).
+void draw_band(const Stroke& s, const std::vector<KeyInk>& keys, double t, cv::Mat& out, cv::Mat& nearest) {
+  const std::vector<BandPixel> band = band_of(s, keys, out.size());
+  cv::Point2d shift[2] = {{0, 0}, {0, 0}};
+  if (keys.size() == 2) {
+    const cv::Point2d delta = registration(band, keys, t);
+    shift[0] = t * delta, shift[1] = -(1 - t) * delta;
+  }
+  for (const BandPixel& b : band) {
+    float& best = nearest.at<float>(b.y, b.x);
+    if (b.distance >= best) continue;
+    float grey = 0;
+    for (std::size_t k = 0; k < keys.size(); ++k) grey += keys[k].weight * grey_at(*keys[k].grey, b.in_key[k] + shift[k]);
+    out.at<float>(b.y, b.x) = grey, best = b.distance;
   }
 }
 
@@ -116,7 +167,7 @@ cv::Mat draw_with_key_ink(const TracedInbetween& inbetween, const cv::Mat& key_a
     const bool both = !o.in_a.empty() && !o.in_b.empty();
     if (!o.in_a.empty()) keys.push_back({&a, &o.in_a, static_cast<float>(both ? 1 - t : 1.0)});
     if (!o.in_b.empty()) keys.push_back({&b, &o.in_b, static_cast<float>(both ? t : 1.0)});
-    if (!keys.empty()) draw_band(s, keys, out, nearest);
+    if (!keys.empty()) draw_band(s, keys, t, out, nearest);
   }
   cv::Mat art;
   out.convertTo(art, CV_8U, 255.0);

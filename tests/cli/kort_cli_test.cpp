@@ -28,7 +28,7 @@ TEST(KortCli, TweenWritesCoonsInbetweensAndTheChainMatches) {
   EXPECT_NE(r.output.find("by their chains"), std::string::npos) << r.output;
   read_stroke_graph(dir / "out" / "tween_01.json");  // validates
   const cv::Mat png = read_image(dir / "out" / "tween_01.png");
-  // Drawn with the scans' ink: measured 0.89 (its strokes drawn 1.03; BetweenIT's spirals 0.82
+  // Drawn with the scans' ink: measured 0.88 (its strokes drawn 1.03; BetweenIT's spirals 0.81
   // with the ink, 0.98 drawn; the nearest key 1.79).
   EXPECT_LT(pipeline::animeinbet_chamfer(png, read_image(kid("lineart/frame_0030.png"))), 0.95);
   const auto manifest = read_json(dir / "out" / "manifest.json");

@@ -1,6 +1,7 @@
 // Drawing an inbetween with its keys' ink: cases whose every pixel is known - a held stroke
-// copies its key, a moved one carries the ink across and blends the keys by t, a wider one
-// stretches the inside of the line and keeps its edge.
+// copies its key, a moved one carries the ink across and blends the keys by t, a key whose
+// centreline misses its line is registered onto the other, a wider stroke stretches the inside
+// of the line and keeps its edge.
 #include <celkit/core/key_ink.h>
 
 #include <stdexcept>
@@ -67,6 +68,19 @@ TEST(KeyInk, AMovedStrokeCarriesBothKeysInkAndBlendsThemByT) {
   EXPECT_EQ(quarter.at<std::uint8_t>(10, 25), 255);  // nothing left where the keys' lines were
   EXPECT_EQ(quarter.at<std::uint8_t>(30, 25), 255);
   EXPECT_EQ(draw_with_key_ink(in, a, b, 1.0).at<std::uint8_t>(20, 25), 200);
+}
+
+TEST(KeyInk, TheKeysInkIsRegisteredWhereATracedCentrelineMissesItsLine) {
+  // Key B's line lies at row 31, but its centreline was traced at row 30. Registered, key B is
+  // read 1 px further down than its centreline says (delta = -1 row: key A's samples move by
+  // -0.25, B's by +0.75, both round to whole rows), so at t = 1/4 the two lines blend as one:
+  // 0.75 x 100 + 0.25 x 200 across rows 19-21, both edges at rows 18 and 22.
+  const cv::Mat a = key_with_line(10, 1, 100), b = key_with_line(31, 1, 200);
+  const cv::Mat art = draw_with_key_ink(one_stroke(20, 3, {along_row(10, 3), along_row(30, 3)}), a, b, 0.25);
+  for (int y = 16; y <= 24; ++y) {
+    const int d = std::abs(y - 20);
+    EXPECT_EQ(art.at<std::uint8_t>(y, 25), d <= 1 ? 125 : d == 2 ? 128 : 255) << y;
+  }
 }
 
 TEST(KeyInk, AWiderStrokeStretchesTheInsideOfItsLineAndKeepsItsEdge) {

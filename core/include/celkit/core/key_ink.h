@@ -10,9 +10,17 @@
 // kKeyInkHaloPx of a segment (the scan's soft edge). Its offset from the nearest point of the
 // segment is carried into each key's frame of the same segment: the same offset along and across
 // the line, the part inside the line scaled by the key's width over the inbetween's, the part
-// beyond the edge kept. The grey there is read from each key with bilinear weights (white past
-// the image); the stroke's grey is the keys' blend by t (one key's alone for a stroke from one
-// key only). Where bands overlap, the darker grey; past every band, white.
+// beyond the edge kept. The grey there is read from each key at the nearest pixel (white past
+// the image: a bilinear read would spread a faint edge by a pixel); the stroke's grey is the
+// keys' blend by t (one key's alone for a stroke from one key only). Each pixel belongs to the
+// nearest stroke's band; past every band, white.
+//
+// Each key's centreline was traced on its own and lies off its ink by its own error, a fraction
+// of a pixel that would show as a doubled edge in the blend. So before a stroke is drawn from
+// both keys, the keys' ink along its band is registered: the shift delta between them (key A's
+// samples moved by t delta, key B's by -(1 - t) delta) whose greys differ least in the squared
+// sum over the band, the best whole pixel within kMaxRegistrationPx, then the best half-pixel
+// step about it, none unless it does better than none.
 #include <vector>
 
 #include <opencv2/core/mat.hpp>
@@ -22,6 +30,7 @@
 namespace celkit {
 
 inline constexpr double kKeyInkHaloPx = 2.0;
+inline constexpr int kMaxRegistrationPx = 2;
 
 // Where one stroke of an inbetween lies in the keys: a vertex (position and width) per vertex of
 // the stroke, or none where the stroke has no part in that key (a held stroke of the other key).
