@@ -35,14 +35,9 @@ double summed_distance(const cv::Mat& from, const cv::Mat& to) {
   return cv::sum(d.setTo(0, ~from))[0];
 }
 
-bool is_scan(const std::filesystem::path& path) {
-  const std::string ext = path.extension().string();
-  return ext != ".json" && ext != ".svg";
-}
-
 // A key as line art for the raster baselines: the scan itself, or the vector key drawn.
 cv::Mat key_raster(const std::filesystem::path& path, const StrokeGraph& graph) {
-  return line_art_grey(is_scan(path) ? read_image(path) : render_line_art(graph));
+  return line_art_grey(is_scan_key(path) ? read_image(path) : render_line_art(graph));
 }
 
 }  // namespace
@@ -78,7 +73,7 @@ TweenComparison compare_tween(const std::filesystem::path& key_a, const std::fil
   c.strokes_a = ka.strokes.size(), c.strokes_b = kb.strokes.size();
   c.dissolve = animeinbet_chamfer(dissolve, truth);
   c.nearest = animeinbet_chamfer(t < 0.5 ? ra : rb, truth);
-  const bool scans = is_scan(key_a) && is_scan(key_b);
+  const bool scans = is_scan_key(key_a) && is_scan_key(key_b);
   // The inbetween's strokes drawn, and (from scans) drawn with the scans' ink under `method`.
   const auto score = [&](const char* method, const TracedInbetween& inbetween) {
     if (scans) c.key_ink[method] = animeinbet_chamfer(draw_with_key_ink(inbetween, ra, rb, t), truth);

@@ -83,13 +83,13 @@ struct TweenRun {
   const StrokeGraph& b;
   std::vector<Polyline> trajectories;
   const tween::SkeletalInterpolation* skeletal = nullptr;
-  cv::Mat scan_a, scan_b;  // the keys' scans, when both are scans: the inbetweens drawn with their ink
+  std::pair<cv::Mat, cv::Mat> scans;  // when both keys are scans: the inbetweens drawn with their ink
 };
 
-// A key's scan, or empty for a vector key.
-cv::Mat scan_of(const fs::path& key) {
-  const std::string ext = key.extension().string();
-  return ext == ".json" || ext == ".svg" ? cv::Mat() : read_image(key);
+// The keys' scans when both keys are scans, else none.
+std::pair<cv::Mat, cv::Mat> scans_of(const TweenJobOptions& o) {
+  if (!is_scan_key(o.key_a) || !is_scan_key(o.key_b)) return {};
+  return {read_image(o.key_a), read_image(o.key_b)};
 }
 
 // Keys and inbetweens drawn over one another on white, then every trajectory on top.
@@ -119,11 +119,11 @@ nlohmann::json write_tween_outputs(const fs::path& out, const TweenRun& run, con
     const StrokeGraph& g = frames[i].graph;
     write_stroke_graph(out / numbered("tween", i, "json"), g);
     write_text_atomically(out / numbered("tween", i, "svg"), stroke_graph_svg(g));
-    write_image(out / numbered("tween", i, "png"),
-                run.scan_a.empty() ? render_line_art(g) : draw_with_key_ink(frames[i], run.scan_a, run.scan_b, ts[i]));
+    const auto& [scan_a, scan_b] = run.scans;
+    write_image(out / numbered("tween", i, "png"), scan_a.empty() ? render_line_art(g) : draw_with_key_ink(frames[i], scan_a, scan_b, ts[i]));
     for (const char* ext : {"json", "svg", "png"})
       outputs.push_back({{"path", numbered("tween", i, ext)}, {"kind", std::string("inbetween ") + ext}, {"t", ts[i]}});
-    outputs.back()["drawn_with"] = run.scan_a.empty() || frames[i].origins.empty() ? "strokes" : "scans' ink";
+    outputs.back()["drawn_with"] = scan_a.empty() || frames[i].origins.empty() ? "strokes" : "scans' ink";
   }
   write_stroke_graph(out / "key_a.json", run.a);
   write_stroke_graph(out / "key_b.json", run.b);
@@ -220,7 +220,7 @@ TweenJobSummary run_kort_job(const TweenJobOptions& o, PathModel paths, const tw
   const OutputLock lock(o.output);
   const EarlierOutputs earlier(o.output);
   summary.sheet = o.output / "onion.png";
-  const nlohmann::json outputs = write_tween_outputs(o.output, {a, b, tween.trajectories(), tween.skeletal(), scan_of(o.key_a), scan_of(o.key_b)}, frames, summary.ts);
+  const nlohmann::json outputs = write_tween_outputs(o.output, {a, b, tween.trajectories(), tween.skeletal(), scans_of(o)}, frames, summary.ts);
   nlohmann::json manifest = manifest_base(o, timing, summary, outputs);
   manifest["path_model"] = options.skeletal ? "skeletal" : options.linear ? "linear" : "coons";
   manifest["kort"] = kort_json(tween, options);
@@ -283,7 +283,7 @@ TweenJobSummary run_tween_job(const TweenJobOptions& o) {
   summary.sheet = o.output / "onion.png";
   const auto* sk = tween.direct().skeletal();
   const nlohmann::json outputs =
-      write_tween_outputs(o.output, {tween.key_a(), tween.key_b(), tween.trajectories(), sk, scan_of(o.key_a), scan_of(o.key_b)},
+      write_tween_outputs(o.output, {tween.key_a(), tween.key_b(), tween.trajectories(), sk, scans_of(o)},
                           frames, summary.ts);
   double error = 0;
   for (const auto& m : tween.direct().matching().matches()) error += m.error;

@@ -86,10 +86,14 @@ std::optional<tween::SkeletalOptions> read_skeletons(const std::filesystem::path
   return o;
 }
 
-StrokeGraph read_tween_key(const std::filesystem::path& path) {
+bool is_scan_key(const std::filesystem::path& path) {
   const std::string ext = path.extension().string();
-  if (ext == ".json") return read_stroke_graph(path);
-  if (ext == ".svg") return stroke_graph_from_svg(path);
+  return ext != ".json" && ext != ".svg";
+}
+
+StrokeGraph read_tween_key(const std::filesystem::path& path) {
+  if (path.extension() == ".json") return read_stroke_graph(path);
+  if (path.extension() == ".svg") return stroke_graph_from_svg(path);
   StrokeGraph g = vectorize::vectorize_image(read_image(path));
   if (g.strokes.empty()) throw InputError(path.string() + ": no line art found in this image");
   return g;

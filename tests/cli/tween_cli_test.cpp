@@ -34,11 +34,22 @@ TEST(TweenCli, WritesGraphsSvgPngOnionSheetAndManifest) {
   EXPECT_GT(g.strokes.size(), 300u);
   const cv::Mat png = read_image(dir / "out" / "tween_02.png");
   EXPECT_EQ(png.size(), cv::Size(576, 1008));
-  EXPECT_LT(pipeline::animeinbet_chamfer(png, read_image(kid("lineart/frame_0030.png"))), 2.03);  // measured 1.99
+  // Drawn with the scans' ink: measured 0.81 (its strokes drawn 0.98; the nearest key 1.79).
+  EXPECT_LT(pipeline::animeinbet_chamfer(png, read_image(kid("lineart/frame_0030.png"))), 0.85);
   const auto manifest = read_json(dir / "out" / "manifest.json");
   bool listed = false;
-  for (const auto& o : manifest["outputs"]) listed |= o["path"] == "tween_02.png" && o["t"].get<double>() == 0.5;
+  for (const auto& o : manifest["outputs"])
+    listed |= o["path"] == "tween_02.png" && o["t"].get<double>() == 0.5 && o["drawn_with"] == "scans' ink";
   EXPECT_TRUE(listed);
+  // A vector key and a scan: no ink to carry from the vector key, so the strokes are drawn.
+  const auto mixed = run_celkit("tween " + kid("lineart/frame_0000.png") + " " + (dir / "out" / "key_b.json").string() +
+                                " --timing 0.5 -o " + (dir / "mixed").string());
+  ASSERT_EQ(mixed.exit_code, 0) << mixed.output;
+  bool drawn = false;
+  const auto mixed_manifest = read_json(dir / "mixed" / "manifest.json");
+  for (const auto& o : mixed_manifest["outputs"])
+    drawn |= o["path"] == "tween_01.png" && o["drawn_with"] == "strokes";
+  EXPECT_TRUE(drawn);
 }
 
 TEST(TweenCli, SvgKeysFromAnEditorTweenTheirShapesAndCurves) {

@@ -20,6 +20,8 @@ inline constexpr std::size_t kMaxSvgKeyPaths = 20000;
 
 // By extension: .json, .svg, anything else an image. Throws InputError naming the file.
 StrokeGraph read_tween_key(const std::filesystem::path& path);
+// Whether read_tween_key reads `path` as a raster scan.
+bool is_scan_key(const std::filesystem::path& path);
 
 // The edits' breakdown key, if they name one (read like the keys), else nullopt. Throws
 // InputError naming the file if it is not of the keys' size.
