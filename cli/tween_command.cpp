@@ -54,6 +54,12 @@ void add_tween_command(CLI::App& app) {
   add_matcher_options(cmd, arguments->matcher);
   cmd->add_flag("--linear", o->tween.linear, "Straight vertex trajectories instead of spirals (the baseline; as --paths linear)")
       ->excludes("--skeleton-a");
+  cmd->add_option_function<std::string>(
+         "--draw", [o](const std::string& v) { o->draw_strokes = v == "strokes"; },
+         "The PNGs: ink (when both keys are scans, each inbetween drawn with their own ink, carried along the strokes) "
+         "or strokes (the vector inbetween drawn as the keys look)")
+      ->check(CLI::IsMember({"ink", "strokes"}))
+      ->default_str("ink");
   add_output_folder(cmd, o->output);
 }
 

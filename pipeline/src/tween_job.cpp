@@ -86,9 +86,9 @@ struct TweenRun {
   std::pair<cv::Mat, cv::Mat> scans;  // when both keys are scans: the inbetweens drawn with their ink
 };
 
-// The keys' scans when both keys are scans, else none.
+// The keys' scans when both keys are scans and the PNGs are to carry their ink, else none.
 std::pair<cv::Mat, cv::Mat> scans_of(const TweenJobOptions& o) {
-  if (!is_scan_key(o.key_a) || !is_scan_key(o.key_b)) return {};
+  if (o.draw_strokes || !is_scan_key(o.key_a) || !is_scan_key(o.key_b)) return {};
   return {read_image(o.key_a), read_image(o.key_b)};
 }
 

@@ -45,11 +45,19 @@ TEST(TweenCli, WritesGraphsSvgPngOnionSheetAndManifest) {
   const auto mixed = run_celkit("tween " + kid("lineart/frame_0000.png") + " " + (dir / "out" / "key_b.json").string() +
                                 " --timing 0.5 -o " + (dir / "mixed").string());
   ASSERT_EQ(mixed.exit_code, 0) << mixed.output;
-  bool drawn = false;
-  const auto mixed_manifest = read_json(dir / "mixed" / "manifest.json");
-  for (const auto& o : mixed_manifest["outputs"])
-    drawn |= o["path"] == "tween_01.png" && o["drawn_with"] == "strokes";
-  EXPECT_TRUE(drawn);
+  const auto strokes = run_celkit("tween " + kid("lineart/frame_0000.png") + " " + kid("lineart/frame_0060.png") +
+                                  " --timing 0.5 --draw strokes -o " + (dir / "strokes").string());
+  ASSERT_EQ(strokes.exit_code, 0) << strokes.output;
+  for (const char* run : {"mixed", "strokes"}) {
+    bool drawn = false;
+    const auto run_manifest = read_json(dir / run / "manifest.json");
+    for (const auto& o : run_manifest["outputs"]) drawn |= o["path"] == "tween_01.png" && o["drawn_with"] == "strokes";
+    EXPECT_TRUE(drawn) << run;
+  }
+  // The same inbetween's strokes drawn as the keys look: measured 0.98, against 0.81 with the ink.
+  const double drawn = pipeline::animeinbet_chamfer(read_image(dir / "strokes" / "tween_01.png"), read_image(kid("lineart/frame_0030.png")));
+  EXPECT_LT(drawn, 1.02);
+  EXPECT_LT(pipeline::animeinbet_chamfer(png, read_image(kid("lineart/frame_0030.png"))), drawn);
 }
 
 TEST(TweenCli, SvgKeysFromAnEditorTweenTheirShapesAndCurves) {

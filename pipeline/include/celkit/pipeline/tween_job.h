@@ -35,6 +35,7 @@ struct TweenJobOptions {
   std::optional<PathModel> paths;  // unset: the matcher's own (spiral for BetweenIT, coons for Kort)
   kort::KortTweenOptions kort;   // Kort's (kort.linear is --paths linear); the edits' groups,
                                  // rules_off, paths and remove_paths are added to it
+  bool draw_strokes = false;     // the PNGs drawn from the strokes even when both keys are scans
 };
 
 // Kort's options with the edits' guidance in them (named after `edits_path` in errors).
@@ -52,8 +53,9 @@ struct TweenJobSummary {
 // Writes into `output`, every file atomically:
 //   tween_NN.json / .svg / .png   the inbetween at t_NN: stroke graph, variable-width SVG, and
 //                                 dark lines on white at the keys' size - when both keys are
-//                                 scans, drawn with their ink (core/key_ink.h), else its strokes
-//                                 drawn as the keys look; the PNG's record says which
+//                                 scans, drawn with their ink (core/key_ink.h), else (or with
+//                                 draw_strokes) its strokes drawn as the keys look; the PNG's
+//                                 record says which
 //                                 ("drawn_with": "scans' ink" or "strokes")
 //   key_a.json, key_b.json        the keys as stroke graphs (vectorized if they were scans)
 //   onion.png                     keys (blue, red) and inbetweens (grey) over one another, with
