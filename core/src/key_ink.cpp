@@ -8,6 +8,8 @@
 #include <celkit/core/error.h>
 #include <celkit/core/stroke_raster.h>
 
+#include "segment_box.h"
+
 namespace celkit {
 namespace {
 
@@ -65,7 +67,6 @@ struct BandPixel {
 
 // The pixels of the stroke's band, each with its place in the keys (KeySegment::point).
 std::vector<BandPixel> band_of(const Stroke& s, const std::vector<KeyInk>& keys, cv::Size size) {
-  const cv::Rect image(0, 0, size.width, size.height);
   std::vector<BandPixel> band;
   std::vector<KeySegment> in_keys;
   for (std::size_t i = 0; i + 1 < s.points.size(); ++i) {
@@ -74,11 +75,7 @@ std::vector<BandPixel> band_of(const Stroke& s, const std::vector<KeyInk>& keys,
     const StrokeVertex &p = s.points[i], &q = s.points[i + 1];
     const SegmentFrame f(p.position, q.position);
     const double reach = 0.5 * std::max(p.thickness, q.thickness) + kKeyInkHaloPx;
-    const cv::Point lo(static_cast<int>(std::floor(std::min(p.position.x, q.position.x) - reach)),
-                       static_cast<int>(std::floor(std::min(p.position.y, q.position.y) - reach)));
-    const cv::Point hi(static_cast<int>(std::ceil(std::max(p.position.x, q.position.x) + reach)) + 1,
-                       static_cast<int>(std::ceil(std::max(p.position.y, q.position.y) + reach)) + 1);
-    const cv::Rect box = cv::Rect(lo, hi) & image;
+    const cv::Rect box = segment_box(p.position, q.position, reach, size);
     for (int y = box.y; y < box.br().y; ++y) {
       for (int x = box.x; x < box.br().x; ++x) {
         const cv::Point2d v = cv::Point2d(x, y) - f.start;

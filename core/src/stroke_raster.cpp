@@ -8,6 +8,8 @@
 
 #include <celkit/core/rgba.h>
 
+#include "segment_box.h"
+
 namespace celkit {
 namespace {
 
@@ -113,11 +115,7 @@ cv::Mat render_strokes_antialiased(const StrokeGraph& graph, cv::Size size) {
     const double ru = 0.5 * std::max(0.0, u.thickness), rv = 0.5 * std::max(0.0, v.thickness);
     const double reach = std::max(ru, rv) + kRampReach;
     const DrawnSegment segment(u.position, ru, v.position, rv);
-    const cv::Rect box = cv::Rect(cv::Point(static_cast<int>(std::floor(std::min(u.position.x, v.position.x) - reach)),
-                                            static_cast<int>(std::floor(std::min(u.position.y, v.position.y) - reach))),
-                                  cv::Point(static_cast<int>(std::ceil(std::max(u.position.x, v.position.x) + reach)) + 1,
-                                            static_cast<int>(std::ceil(std::max(u.position.y, v.position.y) + reach)) + 1)) &
-                         cv::Rect(0, 0, size.width, size.height);
+    const cv::Rect box = segment_box(u.position, v.position, reach, size);
     for (int y = box.y; y < box.y + box.height; ++y) {
       std::uint8_t* row = coverage.ptr<std::uint8_t>(y);
       for (int x = box.x; x < box.x + box.width; ++x) {
