@@ -68,14 +68,14 @@ TEST(EvalCli, TweenScoresBothMatchersAndTheBaselinesInOneRun) {
   EXPECT_EQ(doc["methods"][3]["method"], "kort + linear");
   EXPECT_EQ(doc["methods"][4]["method"], "cross-dissolve");
   EXPECT_EQ(doc["methods"][5]["method"], "nearest key");
-  // The figures of tests/pipeline/tween_quality_test.cpp: measured 0.978, cross-dissolve 2.96,
+  // The figures of tests/pipeline/tween_quality_test.cpp: measured 0.952, cross-dissolve 2.96,
   // the nearest key 1.789.
   const double celkit = doc["methods"][0]["chamfer_x1e5"].get<double>();
   EXPECT_LT(celkit, 1.00);
   EXPECT_LT(celkit, doc["methods"][4]["chamfer_x1e5"].get<double>());
   EXPECT_LT(celkit, doc["methods"][5]["chamfer_x1e5"].get<double>());
-  EXPECT_GT(doc["matched"].get<int>(), 310);  // measured 340 of 387
-  EXPECT_EQ(doc["strokes_a"].get<int>(), 387);
+  EXPECT_GT(doc["matched"].get<int>(), 320);  // measured 379 of 399
+  EXPECT_EQ(doc["strokes_a"].get<int>(), 399);
 
   const auto text = run_celkit(eval_tween_args(kid("lineart/frame_0030.png")));
   ASSERT_EQ(text.exit_code, 0) << text.output;

@@ -28,8 +28,8 @@ TEST(KortCli, TweenWritesCoonsInbetweensAndTheChainMatches) {
   EXPECT_NE(r.output.find("by their chains"), std::string::npos) << r.output;
   read_stroke_graph(dir / "out" / "tween_01.json");  // validates
   const cv::Mat png = read_image(dir / "out" / "tween_01.png");
-  // Drawn with the scans' ink: measured 0.88 (its strokes drawn 1.03; BetweenIT's spirals 0.81
-  // with the ink, 0.98 drawn; the nearest key 1.79).
+  // Drawn with the scans' ink: measured 0.89 (its strokes drawn 1.06; BetweenIT's spirals 0.80
+  // with the ink, 0.95 drawn; the nearest key 1.79).
   EXPECT_LT(pipeline::animeinbet_chamfer(png, read_image(kid("lineart/frame_0030.png"))), 0.95);
   const auto manifest = read_json(dir / "out" / "manifest.json");
   const auto& outputs = manifest["outputs"];
@@ -39,12 +39,12 @@ TEST(KortCli, TweenWritesCoonsInbetweensAndTheChainMatches) {
   EXPECT_EQ(manifest["matcher"], "kort");
   EXPECT_EQ(manifest["path_model"], "coons");
   const auto& k = manifest["kort"];
-  EXPECT_GT(k["chain_matches"].size(), 190u);  // measured 238, over all rounds, of 224 chains
+  EXPECT_GT(k["chain_matches"].size(), 190u);  // measured 234, over all rounds, of 214 chains
   // The kid is redrawn in place: its lines move less than the 1 % floor of the unit.
   EXPECT_EQ(k["translation_unit_from"], "shot");
   EXPECT_DOUBLE_EQ(k["translation_unit"].get<double>(), 0.01);
   EXPECT_LT(k["assignment"]["residual_motion_px"].get<double>(), 6.0);  // measured 4.0
-  EXPECT_EQ(k["chains_a"].size(), 224u);
+  EXPECT_EQ(k["chains_a"].size(), 214u);
   EXPECT_EQ(k["unassigned"], "hold");
   EXPECT_EQ(k["rules"].size(), 8u);
   for (const auto& m : k["chain_matches"]) ASSERT_GE(m["paths"].size(), 2u);
@@ -128,9 +128,9 @@ TEST(KortCli, EvalMatchScoresBothMatchersAgainstTheStrokeLabels) {
   ASSERT_EQ(doc["matchers"].size(), 3u);
   EXPECT_EQ(doc["matchers"][0]["matcher"], "kort");
   EXPECT_EQ(doc["matchers"][1]["matcher"], "cta (proximity)");
-  EXPECT_EQ(doc["strokes_a"].get<int>(), 387);
+  EXPECT_EQ(doc["strokes_a"].get<int>(), 399);
   for (const auto& m : doc["matchers"]) {
-    EXPECT_EQ(m["labelled"].get<int>(), 387);
+    EXPECT_EQ(m["labelled"].get<int>(), 399);
     EXPECT_LE(m["right"].get<int>(), m["matched"].get<int>());
   }
   EXPECT_TRUE(doc["kort_assignment"].contains("hungarian_cost"));

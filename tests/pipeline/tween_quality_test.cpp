@@ -39,8 +39,8 @@ TEST(TweenQuality, KidScansVectorizedToTheHeldOutFrame) {
   // The keys vectorized onto their ink (cross_section.h) and drawn antialiased as the scans are:
   // the inbetween is nearer the true frame than either key.
   const auto c = compare("kid/lineart/frame_0000.png", "kid/lineart/frame_0060.png", "kid/lineart/frame_0030.png");
-  EXPECT_LT(c.celkit, 1.00);                // measured 0.978, with the faint hatching traced
-  EXPECT_LT(c.celkit, 1.01 * c.linear);     // 1.006: on this near-translation the two tie
+  EXPECT_LT(c.celkit, 1.00);                // measured 0.952, with the faint hatching traced
+  EXPECT_LT(c.celkit, 1.01 * c.linear);     // 0.978: on this near-translation the two tie
   EXPECT_LT(c.celkit, c.dissolve);          // 2.96
   EXPECT_LT(c.celkit, c.nearest);   // 1.789, the nearer key's scan itself
 }
@@ -48,7 +48,7 @@ TEST(TweenQuality, KidScansVectorizedToTheHeldOutFrame) {
 // The same inbetweens drawn with the scans' own ink (core/key_ink.h) instead of their strokes:
 // the redraw's error (its strokes' weight, antialiasing and darkness against the scan's) is gone,
 // and what remains is the motion's. Kort's matcher with Coons paths, which matches the kid's
-// chains best (10 pairs at t = 1/2: mean 0.444 with the scans' ink, 0.658 drawn; nearest key
+// chains best (10 pairs at t = 1/2: mean 0.413 with the scans' ink, 0.614 drawn; nearest key
 // 0.832, cross-dissolve 1.048). The frames between the keys are the kid's clean line art, as
 // kept for `celkit calm` in kid/sketchy/truth/.
 TEST(TweenQuality, KidScansInbetweenDrawnWithTheScansInk) {
@@ -57,17 +57,18 @@ TEST(TweenQuality, KidScansInbetweenDrawnWithTheScansInk) {
   ASSERT_TRUE(c.key_ink.count("kort + coons"));
   const double ink = c.key_ink.at("kort + coons");
   std::printf("kort + coons: %.3f drawn, %.3f with the scans' ink\n", *c.kort_coons, ink);
-  EXPECT_LT(ink, 0.50);                // measured 0.47
-  EXPECT_LT(ink, 0.85 * *c.kort_coons);  // 0.66 drawn
+  EXPECT_LT(ink, 0.45);                // measured 0.41
+  EXPECT_LT(ink, 0.85 * *c.kort_coons);  // 0.59 drawn
   EXPECT_LT(ink, c.nearest);           // 1.48
   EXPECT_LT(ink, c.dissolve);          // 1.50
   const auto d = compare(art + "frame_0025.png", art + "frame_0045.png", art + "frame_0035.png");
   const double close = d.key_ink.at("kort + coons");
-  EXPECT_LT(close, 0.24);                 // measured 0.22
+  std::printf("kort + coons: %.3f drawn, %.3f with the scans' ink\n", *d.kort_coons, close);
+  EXPECT_LT(close, 0.26);                 // measured 0.24 (0.22 while the hatching's specks were dots)
   EXPECT_LT(close, 0.85 * *d.kort_coons);   // 0.47 drawn
   EXPECT_LT(close, d.nearest);            // 0.58
   EXPECT_LT(close, d.dissolve);           // 0.63
-  // BetweenIT's spirals gain too: 0.81 with the ink against 0.98 drawn on frames 0 and 60.
+  // BetweenIT's spirals gain too: 0.80 with the ink against 0.95 drawn on frames 0 and 60.
   const auto e = compare("kid/lineart/frame_0000.png", "kid/lineart/frame_0060.png", "kid/lineart/frame_0030.png");
   EXPECT_LT(e.key_ink.at("betweenit + spiral"), 0.9 * e.celkit);
 }

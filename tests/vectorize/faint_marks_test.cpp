@@ -2,6 +2,7 @@
 // a shadow and paper noise are not marks.
 #include <celkit/vectorize/faint_marks.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -63,6 +64,40 @@ TEST(FaintMarks, AMarkIsFollowedUpToTheInkItMeets) {
   for (const int x : {38, 42}) EXPECT_EQ(mask.at<uchar>(40, x), 255) << x;
   for (const int x : {39, 41}) EXPECT_EQ(mask.at<uchar>(40, x), 0) << x;
   EXPECT_EQ(cv::countNonZero(mask.row(37)), 0);  // the ridge only, not its flanks
+}
+
+TEST(FaintMarks, HatchesCrossingDarkerThanTheInkThresholdStayWholeMarks) {
+  // Two hatches at 20 % contrast cross at (40, 40), where their ink adds up to 65 %: enough for
+  // the ink threshold, and under 3/4 of the lines' darkness. Traced as ink, the speck would be a
+  // dot and cut both hatches in two; it is a light fragment, traced with the faint marks.
+  cv::Mat page = page_with_ink();
+  page.row(40).colRange(20, 61).setTo(204);
+  page.col(40).rowRange(25, 56).setTo(204);
+  for (const cv::Point p : {cv::Point(40, 40), cv::Point(39, 40), cv::Point(41, 40), cv::Point(40, 39), cv::Point(40, 41)})
+    page.at<uchar>(p) = 89;
+  const cv::Mat contrast = ink_contrast(page), ink = ink_mask(page);
+  ASSERT_EQ(cv::countNonZero(ink.rowRange(25, 56)), 5);
+  EXPECT_EQ(cv::countNonZero(light_fragments(contrast, ink)), 5);
+  EXPECT_EQ(cv::countNonZero(light_fragments(contrast, ink).rowRange(0, 20)), 0);  // the black line is not light
+  VectorizeReport report;
+  const StrokeGraph g = vectorize_image(page, {}, &report);
+  EXPECT_NO_THROW(g.validate());
+  EXPECT_EQ(report.faint_marks, 2u);
+  // Each hatch is one line through the crossing, along its row or column, over most of its length.
+  int along_row = 0, along_column = 0;
+  for (const StrokeChain& c : g.chains) {
+    const Stroke& first = g.strokes[static_cast<std::size_t>(c.strokes.front())];
+    if (first.points.front().position.y < 20) continue;
+    double x0 = 1e9, x1 = -1e9, y0 = 1e9, y1 = -1e9;
+    for (const int id : c.strokes)
+      for (const StrokeVertex& v : g.strokes[static_cast<std::size_t>(id)].points)
+        x0 = std::min(x0, v.position.x), x1 = std::max(x1, v.position.x), y0 = std::min(y0, v.position.y),
+        y1 = std::max(y1, v.position.y);
+    if (x1 - x0 > 30 && y1 - y0 < 2) ++along_row;
+    if (y1 - y0 > 22 && x1 - x0 < 2) ++along_column;
+  }
+  EXPECT_EQ(along_row, 1);
+  EXPECT_EQ(along_column, 1);
 }
 
 TEST(FaintMarks, ShadingAShadowAndPaperNoiseAreNotMarks) {

@@ -60,11 +60,13 @@ void drop_short_trails(cv::Mat& mask, double min_length) {
 }  // namespace
 
 cv::Mat faint_mark_mask(const cv::Mat& contrast, const cv::Mat& ink, const FaintMarkOptions& options) {
-  // A difference of Gaussians: the contrast smoothed across a mark, less the contrast around it,
-  // so that only thin lines stand out, not shading, shadows or uneven paper.
+  // A top-hat: the contrast smoothed across a mark, less its opening by a disc wider than a mark,
+  // so that only thin lines stand out, not shading, shadows or uneven paper. The opening, unlike
+  // a wide blur, does not rise beside a darker speck: a hatch stays whole up to where two cross.
   cv::Mat smoothed, around, from_ink;
   cv::GaussianBlur(contrast, smoothed, {0, 0}, options.smoothing_px);
-  cv::GaussianBlur(contrast, around, {0, 0}, options.surround_px);
+  const int reach = static_cast<int>(std::lround(options.surround_px));
+  cv::morphologyEx(smoothed, around, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_ELLIPSE, {2 * reach + 1, 2 * reach + 1}));
   smoothed -= around;
   cv::distanceTransform(ink == 0, from_ink, cv::DIST_L2, cv::DIST_MASK_5);  // within 3 % of exact; the levels are 1, 2 and 6 px
   const double noise = robust_spread(smoothed, from_ink > kPaperFromInkPx);
@@ -80,6 +82,39 @@ cv::Mat faint_mark_mask(const cv::Mat& contrast, const cv::Mat& ink, const Faint
   }
   drop_short_trails(mask, options.min_length_px);
   return mask;
+}
+
+cv::Mat light_fragments(const cv::Mat& contrast, const cv::Mat& ink) {
+  std::vector<float> dark;
+  for (int y = 0; y < ink.rows; ++y) {
+    const float* c = contrast.ptr<float>(y);
+    const uchar* m = ink.ptr<uchar>(y);
+    for (int x = 0; x < ink.cols; ++x)
+      if (m[x]) dark.push_back(c[x]);
+  }
+  cv::Mat fragments = cv::Mat::zeros(ink.size(), CV_8U);
+  if (dark.empty()) return fragments;
+  const auto q95 = dark.begin() + static_cast<long>(0.95 * static_cast<double>(dark.size() - 1));
+  std::nth_element(dark.begin(), q95, dark.end());
+  const double level = kFragmentOfDarkness * *q95;
+  cv::Mat labels;
+  const int n = cv::connectedComponents(ink, labels, 8, CV_32S);
+  std::vector<float> peak(static_cast<std::size_t>(n), 0.f);
+  for (int y = 0; y < ink.rows; ++y) {
+    const float* c = contrast.ptr<float>(y);
+    const int* l = labels.ptr<int>(y);
+    for (int x = 0; x < ink.cols; ++x) {
+      float& p = peak[static_cast<std::size_t>(l[x])];
+      p = std::max(p, c[x]);
+    }
+  }
+  for (int y = 0; y < ink.rows; ++y) {
+    const int* l = labels.ptr<int>(y);
+    uchar* f = fragments.ptr<uchar>(y);
+    for (int x = 0; x < ink.cols; ++x)
+      if (l[x] > 0 && peak[static_cast<std::size_t>(l[x])] < level) f[x] = 255;
+  }
+  return fragments;
 }
 
 void measure_faint_widths(StrokeGraph& marks, const cv::Mat& contrast, double darkness) {

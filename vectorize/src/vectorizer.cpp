@@ -280,11 +280,15 @@ StrokeGraph shifted(StrokeGraph g, cv::Point offset, cv::Size size) {
 StrokeGraph vectorize_scan(const cv::Mat& image, const cv::Mat& contrast, const cv::Mat& ink, const VectorizeOptions& options,
                            VectorizeReport* report) {
   VectorizeReport r;
-  StrokeGraph graph = vectorize_ink(ink, options, &r);
+  // The ink's light fragments are the darker specks of faint marks (where hatches cross), traced
+  // with them; in a consolidated key they go with its roughs.
+  const cv::Mat fragments = options.faint.enabled ? light_fragments(contrast, ink) : cv::Mat();
+  const cv::Mat lines = fragments.empty() ? ink : ink & ~fragments;
+  StrokeGraph graph = vectorize_ink(lines, options, &r);
   graph.appearance = fit_line_appearance(graph, image);
   // A consolidated key is a rough drawing cleaned up: its light passes are the roughs.
   if (options.faint.enabled && !r.consolidated) {
-    const cv::Mat mask = faint_mark_mask(contrast, ink, options.faint);
+    const cv::Mat mask = faint_mark_mask(contrast, lines, options.faint);
     if (cv::countNonZero(mask) > 0) {
       const cv::Rect box = add_margin(cv::boundingRect(mask), kMarkMarginPx, mask.size());
       VectorizeOptions marks_options = options;

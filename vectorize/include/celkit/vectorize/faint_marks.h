@@ -5,10 +5,11 @@
 //
 // A mark a pixel wide or less, antialiased, is a broken trail of grey pixels, many lighter than
 // any threshold that paper noise allows. Smoothed across a pixel, its contrast becomes a
-// continuous ridge: the marks are the smoothed contrast above a level that the paper's own noise
-// sets, away from the lines already found, traced by the same pipeline as the ink. A faint mark
-// is lighter than the lines, not narrower in its trail, so its drawn width is the ink it holds: the
-// contrast summed across it, over the lines' darkness. Drawn again it is as light as on paper.
+// continuous ridge: the marks are the smoothed contrast, less its opening, above a level that the
+// paper's own noise sets, away from the lines already found, traced by the same pipeline as the
+// ink (with the ink's light fragments, light_fragments() below). A faint mark is lighter than the
+// lines, not narrower in its trail, so its drawn width is the ink it holds: the contrast summed
+// across it, over the lines' darkness. Drawn again it is as light as on paper.
 #include <opencv2/core/mat.hpp>
 
 #include <celkit/core/stroke_graph.h>
@@ -18,7 +19,7 @@ namespace celkit::vectorize {
 struct FaintMarkOptions {
   bool enabled = true;
   double smoothing_px = 0.7;      // Gaussian sigma across the mark before the threshold ...
-  double surround_px = 3;         // ... less the contrast smoothed over this sigma around it
+  double surround_px = 3;         // ... less its opening by a disc of this radius
   double min_contrast = 0.06;     // the smoothed contrast a mark has at least ...
   double noise_multiple = 5;      // ... and at least this many times the paper's noise
   double clearance_px = 2;        // marks are found this far from the ink (past its antialiased
@@ -31,6 +32,13 @@ struct FaintMarkOptions {
 // smoothed contrast more than 6 px from any ink. A mark found clear of the ink is followed on
 // towards it as far as its ridge goes, so that a hatch that meets a line or a speck keeps its end.
 cv::Mat faint_mark_mask(const cv::Mat& contrast, const cv::Mat& ink, const FaintMarkOptions& options);
+
+// The ink's light fragments, CV_8U 0/255: its connected parts (8-connected) whose darkest contrast
+// is under kFragmentOfDarkness of the ink's darkness (its 95th percentile contrast). A faint mark
+// is darker where two cross or the pen pressed: there it passes the ink threshold in specks, and
+// the specks, traced as lines, cut the mark into pieces. They belong with the faint marks.
+inline constexpr double kFragmentOfDarkness = 0.75;
+cv::Mat light_fragments(const cv::Mat& contrast, const cv::Mat& ink);
 
 // Gives each stroke of `marks` the width of the ink it holds: the median over its length (every
 // 0.5 px) of the contrast summed across it (1.5 px either side), over the lines' `darkness`, as
