@@ -121,22 +121,62 @@ cv::Point2d registration(const std::vector<BandPixel>& band, const std::vector<K
   return best;
 }
 
+// How much the two keys' greys differ along a band, over the ink they hold there: 0 where they
+// agree, 1 where their ink never overlaps. `at(b, k)` is band pixel b's place in key k.
+template <typename Place>
+double disagreement(const std::vector<BandPixel>& band, const cv::Mat& a, const cv::Mat& b, Place at) {
+  double diff = 0, ink = 0;
+  for (const BandPixel& p : band) {
+    const float ga = grey_at(a, at(p, 0)), gb = grey_at(b, at(p, 1));
+    diff += std::abs(ga - gb), ink += (1 - ga) + (1 - gb);
+  }
+  return ink > 0 ? diff / ink : 0;
+}
+
+cv::Point2d pixel_of(const BandPixel& b) { return {static_cast<double>(b.x), static_cast<double>(b.y)}; }
+
+// `grey_of(b)` drawn at each pixel b of the band where the stroke is nearer than any drawn before.
+void draw_pixels(const std::vector<BandPixel>& band, cv::Mat& out, cv::Mat& nearest, auto grey_of) {
+  for (const BandPixel& b : band) {
+    float& best = nearest.at<float>(b.y, b.x);
+    if (b.distance >= best) continue;
+    out.at<float>(b.y, b.x) = grey_of(b), best = b.distance;
+  }
+}
+
 // The stroke's band drawn into `out` (CV_32F grey) with ink from its keys, where the stroke is
 // nearer than any drawn before (`nearest`, CV_32F px).
 void draw_band(const Stroke& s, const std::vector<KeyInk>& keys, double t, cv::Mat& out, cv::Mat& nearest) {
   const std::vector<BandPixel> band = band_of(s, keys, out.size());
-  cv::Point2d shift[2] = {{0, 0}, {0, 0}};
-  if (keys.size() == 2) {
-    const cv::Point2d delta = registration(band, keys, t);
-    shift[0] = t * delta, shift[1] = -(1 - t) * delta;
+  if (keys.size() == 1) {
+    draw_pixels(band, out, nearest, [&](const BandPixel& b) { return grey_at(*keys[0].grey, b.in_key[0]); });
+    return;
   }
-  for (const BandPixel& b : band) {
-    float& best = nearest.at<float>(b.y, b.x);
-    if (b.distance >= best) continue;
-    float grey = 0;
-    for (std::size_t k = 0; k < keys.size(); ++k) grey += keys[k].weight * grey_at(*keys[k].grey, b.in_key[k] + shift[k]);
-    out.at<float>(b.y, b.x) = grey, best = b.distance;
+  const cv::Point2d delta = registration(band, keys, t);
+  const cv::Point2d shift[2] = {t * delta, -(1 - t) * delta};
+  const cv::Mat &a = *keys[0].grey, &b = *keys[1].grey;
+  const double moved = disagreement(band, a, b, [&](const BandPixel& p, int k) { return p.in_key[k] + shift[k]; });
+  // The stroke where each key drew it, and the two keys compared there, pixel for pixel.
+  std::vector<BandPixel> in_place[2];
+  double still = 0;
+  for (std::size_t k = 0; k < 2; ++k) {
+    Stroke own = s;
+    own.points = *keys[k].vertices;
+    in_place[k] = band_of(own, {keys[k]}, out.size());
+    still += 0.5 * disagreement(in_place[k], a, b, [](const BandPixel& p, int) { return pixel_of(p); });
   }
+  if (still < moved) {
+    // The keys agree better where they lie than along the correspondence: the stroke hardly moves
+    // and its match is wrong. Where either key drew it, the keys are dissolved by t.
+    const auto dissolved = [&](const BandPixel& p) {
+      return keys[0].weight * grey_at(a, pixel_of(p)) + keys[1].weight * grey_at(b, pixel_of(p));
+    };
+    for (const auto& own : in_place) draw_pixels(own, out, nearest, dissolved);
+    return;
+  }
+  draw_pixels(band, out, nearest, [&](const BandPixel& p) {
+    return keys[0].weight * grey_at(a, p.in_key[0] + shift[0]) + keys[1].weight * grey_at(b, p.in_key[1] + shift[1]);
+  });
 }
 
 cv::Mat key_grey(const cv::Mat& key, const StrokeGraph& graph, const char* which) {

@@ -28,9 +28,9 @@ TEST(KortCli, TweenWritesCoonsInbetweensAndTheChainMatches) {
   EXPECT_NE(r.output.find("by their chains"), std::string::npos) << r.output;
   read_stroke_graph(dir / "out" / "tween_01.json");  // validates
   const cv::Mat png = read_image(dir / "out" / "tween_01.png");
-  // Drawn with the scans' ink: measured 0.89 (its strokes drawn 1.06; BetweenIT's spirals 0.80
+  // Drawn with the scans' ink: measured 0.81 (its strokes drawn 1.06; BetweenIT's spirals 0.70
   // with the ink, 0.95 drawn; the nearest key 1.79).
-  EXPECT_LT(pipeline::animeinbet_chamfer(png, read_image(kid("lineart/frame_0030.png"))), 0.95);
+  EXPECT_LT(pipeline::animeinbet_chamfer(png, read_image(kid("lineart/frame_0030.png"))), 0.86);
   const auto manifest = read_json(dir / "out" / "manifest.json");
   const auto& outputs = manifest["outputs"];
   const auto record = std::find_if(outputs.begin(), outputs.end(), [](const auto& o) { return o["path"] == "tween_01.png"; });

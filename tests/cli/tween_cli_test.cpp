@@ -34,8 +34,8 @@ TEST(TweenCli, WritesGraphsSvgPngOnionSheetAndManifest) {
   EXPECT_GT(g.strokes.size(), 300u);
   const cv::Mat png = read_image(dir / "out" / "tween_02.png");
   EXPECT_EQ(png.size(), cv::Size(576, 1008));
-  // Drawn with the scans' ink: measured 0.80 (its strokes drawn 0.95; the nearest key 1.79).
-  EXPECT_LT(pipeline::animeinbet_chamfer(png, read_image(kid("lineart/frame_0030.png"))), 0.85);
+  // Drawn with the scans' ink: measured 0.70 (its strokes drawn 0.95; the nearest key 1.79).
+  EXPECT_LT(pipeline::animeinbet_chamfer(png, read_image(kid("lineart/frame_0030.png"))), 0.75);
   const auto manifest = read_json(dir / "out" / "manifest.json");
   bool listed = false;
   for (const auto& o : manifest["outputs"])
@@ -54,7 +54,7 @@ TEST(TweenCli, WritesGraphsSvgPngOnionSheetAndManifest) {
     for (const auto& o : run_manifest["outputs"]) drawn |= o["path"] == "tween_01.png" && o["drawn_with"] == "strokes";
     EXPECT_TRUE(drawn) << run;
   }
-  // The same inbetween's strokes drawn as the keys look: measured 0.95, against 0.80 with the ink.
+  // The same inbetween's strokes drawn as the keys look: measured 0.95, against 0.70 with the ink.
   const double drawn = pipeline::animeinbet_chamfer(read_image(dir / "strokes" / "tween_01.png"), read_image(kid("lineart/frame_0030.png")));
   EXPECT_LT(drawn, 1.02);
   EXPECT_LT(pipeline::animeinbet_chamfer(png, read_image(kid("lineart/frame_0030.png"))), drawn);

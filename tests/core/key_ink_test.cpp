@@ -1,7 +1,8 @@
 // Drawing an inbetween with its keys' ink: cases whose every pixel is known - a held stroke
 // copies its key, a moved one carries the ink across and blends the keys by t, a key whose
 // centreline misses its line is registered onto the other, a wider stroke stretches the inside
-// of the line and keeps its edge.
+// of the line and keeps its edge, a still stroke matched to the wrong line keeps each key's ink
+// in place.
 #include <celkit/core/key_ink.h>
 
 #include <stdexcept>
@@ -68,6 +69,26 @@ TEST(KeyInk, AMovedStrokeCarriesBothKeysInkAndBlendsThemByT) {
   EXPECT_EQ(quarter.at<std::uint8_t>(10, 25), 255);  // nothing left where the keys' lines were
   EXPECT_EQ(quarter.at<std::uint8_t>(30, 25), 255);
   EXPECT_EQ(draw_with_key_ink(in, a, b, 1.0).at<std::uint8_t>(20, 25), 200);
+}
+
+TEST(KeyInk, AStillStrokeMatchedToTheWrongLineKeepsEachKeysInkInPlace) {
+  // Both keys hold the same two lines, at rows 12 (grey 100) and 28 (grey 40): nothing moves. The
+  // inbetween's stroke matched key A's line at row 12 with key B's at row 28, so it lies at row
+  // 20, where neither key has ink. The keys agree where they lie, and not along the match: each
+  // key's ink stays in place, dissolved by t, and row 20 stays white.
+  cv::Mat a = key_with_line(12, 1, 100);
+  a.rowRange(27, 30).setTo(40);
+  const cv::Mat b = a.clone();
+  const cv::Mat art = draw_with_key_ink(one_stroke(20, 3, {along_row(12, 3), along_row(28, 3)}), a, b, 0.25);
+  for (int y = 0; y < kHeight; ++y) {
+    const bool in_a_band = std::abs(y - 12) <= 3, in_b_band = std::abs(y - 28) <= 3;
+    EXPECT_EQ(art.at<std::uint8_t>(y, 25), in_a_band || in_b_band ? a.at<std::uint8_t>(y, 25) : 255) << y;
+  }
+  // Where the keys differ (a speck only in key B, inside A's band), they are dissolved by t.
+  cv::Mat b_speck = b.clone();
+  b_speck.at<std::uint8_t>(14, 30) = 0;
+  EXPECT_EQ(draw_with_key_ink(one_stroke(20, 3, {along_row(12, 3), along_row(28, 3)}), a, b_speck, 0.25).at<std::uint8_t>(14, 30),
+            96);  // 0.75 x 128 + 0.25 x 0
 }
 
 TEST(KeyInk, TheKeysInkIsRegisteredWhereATracedCentrelineMissesItsLine) {

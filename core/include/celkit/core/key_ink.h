@@ -21,6 +21,17 @@
 // samples moved by t delta, key B's by -(1 - t) delta) whose greys differ least in the squared
 // sum over the band, the best whole pixel within kMaxRegistrationPx, then the best half-pixel
 // step about it, none unless it does better than none.
+//
+// A correspondence can be wrong where the keys hardly differ: a hatch matched to its neighbour
+// in a grid, a strand of hair to the next. Along such a match the keys' ink disagrees, while
+// where each key drew the stroke the two keys agree, because nothing moved. The keys'
+// disagreement is measured both ways, as the sum of their greys' differences over the ink they
+// hold: along the registered correspondence, and at the stroke's own pixels in each key (the
+// mean over its place in A and its place in B). Where the keys agree better in place, the
+// stroke's pixels in either key take the cross-dissolve of the two keys, (1 - t) A + t B at that
+// pixel: for the strokes whose match the scans contradict, the morph falls back to the dissolve,
+// which is exact wherever nothing moves. A stroke that moved has no ink in the other key where it
+// lay, so it never falls back.
 #include <vector>
 
 #include <opencv2/core/mat.hpp>
