@@ -4,6 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>
@@ -98,6 +101,63 @@ TEST(FaintMarks, HatchesCrossingDarkerThanTheInkThresholdStayWholeMarks) {
   }
   EXPECT_EQ(along_row, 1);
   EXPECT_EQ(along_column, 1);
+}
+
+// Five hatches each way, 7 px apart, crossing at about 80 degrees, each a pixel wide at 35 %
+// contrast (antialiased: drawn 4x larger and averaged down), their ink adding up where they
+// cross, inside a black frame 3 px wide: the 25 crossings of `grid_crossings()`.
+cv::Mat hatch_grid() {
+  constexpr int kSize = 120, kScale = 4;
+  cv::Mat sum(kSize, kSize, CV_32F, cv::Scalar(0));
+  for (int k = 0; k < 5; ++k) {
+    for (const auto& [p, q] : {std::pair{cv::Point(30 + 7 * k, 40), cv::Point(60 + 7 * k, 90)},
+                               std::pair{cv::Point(40, 50 + 7 * k), cv::Point(90, 30 + 7 * k)}}) {
+      cv::Mat big(kSize * kScale, kSize * kScale, CV_32F, cv::Scalar(0)), line;
+      cv::line(big, p * kScale, q * kScale, cv::Scalar(1.0), kScale);
+      cv::resize(big, line, sum.size(), 0, 0, cv::INTER_AREA);
+      sum += line;
+    }
+  }
+  cv::Mat page = 1.0 - cv::min(0.35 * sum, 1.0);
+  cv::rectangle(page, {8, 8}, {111, 111}, cv::Scalar(0.0), 3);
+  page.convertTo(page, CV_8U, 255);
+  return page;
+}
+
+std::vector<cv::Point2d> grid_crossings() {
+  std::vector<cv::Point2d> out;
+  for (int i = 0; i < 5; ++i)
+    for (int j = 0; j < 5; ++j) {
+      // (30 + 7i, 40) + s (30, 50) = (40, 50 + 7j) + u (50, -20)
+      const cv::Matx22d m(30, -50, 50, 20);
+      const cv::Vec2d su = m.inv() * cv::Vec2d(10 - 7.0 * i, 10 + 7.0 * j);
+      out.emplace_back(30 + 7.0 * i + 30 * su[0], 40 + 50 * su[0]);
+    }
+  return out;
+}
+
+TEST(FaintMarks, AGridOfHatchesTracesAsItsHatchesNotOneJunction) {
+  // Measured: 14 faint lines for the 10 hatches, a junction within 3 px of 21 of the 25
+  // crossings, no node of more than 6 strokes. While the darker crossings were traced as ink
+  // (and the marks' surround was a blur), the grid came out in 37 lines with 1 junction and 72
+  // ends.
+  VectorizeReport report;
+  const StrokeGraph g = vectorize_image(hatch_grid(), {}, &report);
+  EXPECT_NO_THROW(g.validate());
+  EXPECT_FALSE(report.consolidated);
+  EXPECT_GE(report.faint_marks, 10u);
+  EXPECT_LE(report.faint_marks, 14u);
+  int found = 0;
+  std::size_t widest = 0;
+  for (const StrokeNode& n : g.nodes) widest = std::max(widest, n.strokes.size());
+  for (const cv::Point2d& c : grid_crossings()) {
+    bool near = false;
+    for (const StrokeNode& n : g.nodes) near |= n.strokes.size() >= 3 && cv::norm(n.position - c) < 3;
+    found += near;
+  }
+  std::printf("%zu faint lines, %d crossings found, widest node %zu\n", report.faint_marks, found, widest);
+  EXPECT_GE(found, 20);
+  EXPECT_LE(widest, 6u);
 }
 
 TEST(FaintMarks, ShadingAShadowAndPaperNoiseAreNotMarks) {
