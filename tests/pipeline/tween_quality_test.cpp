@@ -50,36 +50,44 @@ TEST(TweenQuality, KidScansVectorizedToTheHeldOutFrame) {
 // and what remains is the motion's. Kort's matcher with Coons paths, which matches the kid's
 // chains best (10 pairs at t = 1/2: mean 0.372 with the scans' ink, 0.614 drawn; nearest key
 // 0.832, cross-dissolve 1.048). A stroke that hardly moves and whose match the keys' ink
-// contradicts keeps each key's ink in place, dissolved (key_ink.h): 0.413 before. The frames between the keys are the kid's clean line art, as
-// kept for `celkit calm` in kid/sketchy/truth/.
-TEST(TweenQuality, KidScansInbetweenDrawnWithTheScansInk) {
+// contradicts keeps each key's ink in place, dissolved (key_ink.h): 0.413 before. The frames
+// between the keys are the kid's clean line art, as kept for `celkit calm` in kid/sketchy/truth/.
+struct KortWithInk {
+  TweenComparison c;
+  double ink = 0;  // Kort + Coons drawn with the scans' ink
+};
+
+KortWithInk kort_with_ink(const std::string& a, const std::string& b, const std::string& truth) {
   const std::string art = "kid/sketchy/truth/";
-  const auto c = compare(art + "frame_0000.png", art + "frame_0030.png", art + "frame_0015.png");
-  ASSERT_TRUE(c.key_ink.count("kort + coons"));
-  const double ink = c.key_ink.at("kort + coons");
-  std::printf("kort + coons: %.3f drawn, %.3f with the scans' ink\n", *c.kort_coons, ink);
-  EXPECT_LT(ink, 0.42);                // measured 0.39
-  EXPECT_LT(ink, 0.85 * *c.kort_coons);  // 0.59 drawn
-  EXPECT_LT(ink, c.nearest);           // 1.48
-  EXPECT_LT(ink, c.dissolve);          // 1.50
-  const auto d = compare(art + "frame_0025.png", art + "frame_0045.png", art + "frame_0035.png");
-  const double close = d.key_ink.at("kort + coons");
-  std::printf("kort + coons: %.3f drawn, %.3f with the scans' ink\n", *d.kort_coons, close);
-  EXPECT_LT(close, 0.24);                 // measured 0.22
-  EXPECT_LT(close, 0.85 * *d.kort_coons);   // 0.47 drawn
-  EXPECT_LT(close, d.nearest);            // 0.58
-  EXPECT_LT(close, d.dissolve);           // 0.63
+  KortWithInk k{compare(art + a, art + b, art + truth)};
+  k.ink = k.c.key_ink.at("kort + coons");
+  std::printf("kort + coons: %.3f drawn, %.3f with the scans' ink\n", *k.c.kort_coons, k.ink);
+  return k;
+}
+
+// The ink under `share` of the strokes drawn, and under both baselines.
+void expect_ink_beats_drawn_and_baselines(const KortWithInk& k, double share) {
+  EXPECT_LT(k.ink, share * *k.c.kort_coons);
+  EXPECT_LT(k.ink, k.c.nearest);
+  EXPECT_LT(k.ink, k.c.dissolve);
+}
+
+TEST(TweenQuality, KidScansInbetweenDrawnWithTheScansInk) {
+  const KortWithInk c = kort_with_ink("frame_0000.png", "frame_0030.png", "frame_0015.png");
+  EXPECT_LT(c.ink, 0.42);  // measured 0.39; 0.59 drawn, nearest key 1.48, dissolve 1.50
+  expect_ink_beats_drawn_and_baselines(c, 0.85);
+  const KortWithInk d = kort_with_ink("frame_0025.png", "frame_0045.png", "frame_0035.png");
+  EXPECT_LT(d.ink, 0.24);  // measured 0.22; 0.47 drawn, nearest key 0.58, dissolve 0.63
+  expect_ink_beats_drawn_and_baselines(d, 0.85);
   // BetweenIT's spirals gain too: 0.70 with the ink against 0.95 drawn on frames 0 and 60.
   const auto e = compare("kid/lineart/frame_0000.png", "kid/lineart/frame_0060.png", "kid/lineart/frame_0030.png");
   EXPECT_LT(e.key_ink.at("betweenit + spiral"), 0.8 * e.celkit);
   // Keys 4 frames apart, where the kid hardly moves: the vector inbetween drawn with the ink beats
   // holding a key, and comes near the cross-dissolve, which is exact wherever nothing moves.
-  const auto f = compare(art + "frame_0010.png", art + "frame_0014.png", art + "frame_0012.png");
-  const double small = f.key_ink.at("kort + coons");
-  std::printf("kort + coons: %.3f drawn, %.3f with the scans' ink\n", *f.kort_coons, small);
-  EXPECT_LT(small, 0.14);            // measured 0.12; 0.52 drawn
-  EXPECT_LT(small, f.nearest);       // 0.15
-  EXPECT_LT(small, 1.2 * f.dissolve);  // 0.11
+  const KortWithInk f = kort_with_ink("frame_0010.png", "frame_0014.png", "frame_0012.png");
+  EXPECT_LT(f.ink, 0.14);                // measured 0.12; 0.52 drawn
+  EXPECT_LT(f.ink, f.c.nearest);         // 0.15
+  EXPECT_LT(f.ink, 1.2 * f.c.dissolve);  // 0.11
 }
 
 TEST(TweenQuality, JostcSequence4Key1HeldOut) {
