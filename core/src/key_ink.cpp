@@ -39,12 +39,11 @@ struct KeyInk {
 
 // The same segment in one key: its frame and its widths at the two ends.
 struct KeySegment {
-  const KeyInk* key;
   SegmentFrame frame;
   double width_from, width_to;
 
   KeySegment(const KeyInk& k, std::size_t i)
-      : key(&k), frame((*k.vertices)[i].position, (*k.vertices)[i + 1].position),
+      : frame((*k.vertices)[i].position, (*k.vertices)[i + 1].position),
         width_from((*k.vertices)[i].thickness), width_to((*k.vertices)[i + 1].thickness) {}
 
   // Where an offset (along, across) from the point at u of the inbetween's segment, whose line
@@ -65,7 +64,7 @@ struct BandPixel {
   cv::Point2d in_key[2];
 };
 
-// The pixels of the stroke's band, each with its place in the keys (KeySegment::point).
+// The pixels of the stroke's band, each with its place in the `keys` given (KeySegment::point).
 std::vector<BandPixel> band_of(const Stroke& s, const std::vector<KeyInk>& keys, cv::Size size) {
   std::vector<BandPixel> band;
   std::vector<KeySegment> in_keys;
@@ -156,13 +155,14 @@ void draw_band(const Stroke& s, const std::vector<KeyInk>& keys, double t, cv::M
   const cv::Point2d shift[2] = {t * delta, -(1 - t) * delta};
   const cv::Mat &a = *keys[0].grey, &b = *keys[1].grey;
   const double moved = disagreement(band, a, b, [&](const BandPixel& p, int k) { return p.in_key[k] + shift[k]; });
-  // The stroke where each key drew it, and the two keys compared there, pixel for pixel.
+  // The stroke where each key drew it, and the two keys compared there, pixel for pixel (so its
+  // band needs no place in either key).
   std::vector<BandPixel> in_place[2];
   double still = 0;
   for (std::size_t k = 0; k < 2; ++k) {
     Stroke own = s;
     own.points = *keys[k].vertices;
-    in_place[k] = band_of(own, {keys[k]}, out.size());
+    in_place[k] = band_of(own, {}, out.size());
     still += 0.5 * disagreement(in_place[k], a, b, [](const BandPixel& p, int) { return pixel_of(p); });
   }
   if (still < moved) {
